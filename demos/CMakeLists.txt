@@ -1,0 +1,8 @@
+# Command-line tools (installed) and examples.
+foreach(_tool hire_world hire_explore hire_benchmark)
+  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${_tool}.cpp")
+    add_executable(${_tool} ${_tool}.cpp)
+    target_compile_options(${_tool} PRIVATE ${HIRE_WARNINGS})
+    target_link_libraries(${_tool} PRIVATE hire hire_sim CLI11::CLI11)
+  endif()
+endforeach()

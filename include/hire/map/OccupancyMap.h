@@ -1,0 +1,180 @@
+#ifndef HIRE_MAP_OCCUPANCY_MAP_H
+#define HIRE_MAP_OCCUPANCY_MAP_H
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "hire/map/DepthImage.h"
+#include "hire/map/Types.h"
+
+namespace octomap
+{
+    class OcTree;
+}
+class DynamicEDTOctomap;
+
+namespace hire
+{
+    /// State of one voxel of the occupancy map.
+    enum class VoxelState : std::uint8_t
+    {
+        Unknown = 0,
+        Free = 1,
+        Occupied = 2
+    };
+
+    /// How box and segment queries treat unknown voxels.
+    enum class UnknownPolicy
+    {
+        Occupied,  ///< unknown space blocks (the safe default for planning)
+        Free       ///< unknown space is traversable (optimistic)
+    };
+
+    /// OctoMap's probabilistic sensor model (DESIGN.md §4 defaults).
+    struct SensorModel
+    {
+        double probHit{0.70};             ///< P(occupied | hit), range (0.5, 1)
+        double probMiss{0.35};            ///< P(occupied | pass-through), range (0, 0.5)
+        double clampMin{0.12};            ///< lower clamping probability, range (0, 0.5)
+        double clampMax{0.97};            ///< upper clamping probability, range (0.5, 1)
+        double occupancyThreshold{0.80};  ///< a voxel is occupied above this, range (0.5, 1)
+        void validate() const;            ///< throws InvalidInput naming the bad field
+    };
+
+    /// Parameters of an OccupancyMap.
+    struct MapParams
+    {
+        double resolution{0.1};  ///< voxel edge (m), range (0, 10]
+        SensorModel sensor;
+        /// Region of interest: covered by the dense state mirror and the distance field. Must be a
+        /// finite, non-empty box. Outside it, queries fall back to the octree.
+        Box3 bounds{Vec3(-10, -10, 0), Vec3(10, 10, 3)};
+        bool distanceField{true};                 ///< maintain the Euclidean distance field
+        double maxDistance{2.0};                  ///< distance field saturation (m), range (0, 20]
+        bool unknownAsOccupiedInDistance{false};  ///< distance field treats unknown as obstacle
+        void validate() const;                    ///< throws InvalidInput naming the bad field
+    };
+
+    /// A voxel whose state differs from the state it had when changes were last taken.
+    struct VoxelChange
+    {
+        Vec3 center;
+        VoxelState previous;
+        VoxelState current;
+    };
+
+    /**
+     * The map of record: an octomap::OcTree with OctoMap's sensor model, plus
+     *  - a dense mirror of voxel states over MapParams::bounds so that the queries the planners
+     *    call millions of times (state, box, segment) are array lookups;
+     *  - a Euclidean distance field (OctoMap's dynamicEDT3D), updated incrementally after every
+     *    insertion, for clearance queries and trajectory optimisation;
+     *  - a change set: voxels whose state changed since takeChanges() was last called (paper
+     *    IV-C: node pruning and information-gain updates run on exactly this).
+     *
+     * All const methods are thread-safe (no hidden mutation), as OMPL validity checkers require.
+     * Every mutating method validates its input first and throws InvalidInput leaving the map
+     * unchanged.
+     */
+    class OccupancyMap
+    {
+    public:
+        explicit OccupancyMap(const MapParams &params = MapParams());
+        ~OccupancyMap();
+        OccupancyMap(const OccupancyMap &) = delete;
+        OccupancyMap &operator=(const OccupancyMap &) = delete;
+
+        const MapParams &params() const { return params_; }
+        double resolution() const { return params_.resolution; }
+        const Box3 &bounds() const { return params_.bounds; }
+
+        /// Integrates a depth image taken from T_world_optical (optical frame: x right, y down,
+        /// z forward). Pixels with depth in [minRange, maxRange] mark their end voxel occupied
+        /// and the ray free; pixels with no return or beyond maxRange clear free space up to
+        /// maxRange along their ray; pixels closer than minRange are ignored.
+        void insertDepthImage(const DepthImage &image, const CameraIntrinsics &intrinsics,
+                              const Eigen::Isometry3d &T_world_optical, double minRange, double maxRange);
+
+        /// Integrates a point cloud measured from origin; points beyond maxRange only clear.
+        void insertPointCloud(const std::vector<Vec3> &points, const Vec3 &origin, double maxRange);
+
+        /// Sets the voxels inside box to the given state with clamped certainty (for building
+        /// maps by hand: tests, loading ground truth, scripted scenarios).
+        void setBox(const Box3 &box, VoxelState state);
+
+        /// State of the voxel containing p.
+        VoxelState state(const Vec3 &p) const;
+
+        /// True when every voxel overlapping the box center +/- halfExtents is free (unknown ones
+        /// per policy). Voxels outside bounds() are treated as unknown.
+        bool isBoxFree(const Vec3 &center, const Vec3 &halfExtents, UnknownPolicy policy) const;
+
+        /// True when the box swept from a to b is free: the box is checked at steps no longer than
+        /// the resolution, so no voxel between is skipped.
+        bool isSegmentFree(const Vec3 &a, const Vec3 &b, const Vec3 &halfExtents, UnknownPolicy policy) const;
+
+        /// Volume (m^3) of known (free or occupied) voxels inside region.
+        double exploredVolume(const Box3 &region) const;
+
+        /// Number of known voxels inside bounds().
+        std::size_t knownVoxelCount() const { return knownCount_; }
+
+        /// Axis-aligned bounds of all known voxels (empty box if nothing is known).
+        Box3 knownBounds() const;
+
+        /// Voxels whose state changed since the last call, and resets the change set.
+        std::vector<VoxelChange> takeChanges();
+
+        /// Distance (m) from p to the nearest occupied voxel, saturated at maxDistance; returns
+        /// maxDistance when the field is disabled or p is outside bounds().
+        double distance(const Vec3 &p) const;
+
+        /// Gradient of distance() by central differences at the map resolution.
+        Vec3 distanceGradient(const Vec3 &p) const;
+
+        /// Saves the octree as an OctoMap binary (.bt) file; throws InvalidInput on I/O failure.
+        void save(const std::string &path) const;
+
+        /// Loads a .bt file. Resolution comes from the file; when params.bounds is empty
+        /// (Box3()) the bounds of the file's tree are used. Throws InvalidInput naming the file
+        /// when it is missing or not a valid OctoMap.
+        static std::unique_ptr<OccupancyMap> load(const std::string &path, MapParams params);
+
+        /// The underlying octree (read-only).
+        const octomap::OcTree &octree() const { return *tree_; }
+
+        /// Dense-grid helpers over bounds().
+        Eigen::Vector3i gridSize() const { return size_; }
+        bool toIndex(const Vec3 &p, Eigen::Vector3i &idx) const;
+        Vec3 indexCenter(const Eigen::Vector3i &idx) const;
+        VoxelState stateAt(const Eigen::Vector3i &idx) const
+        {
+            return VoxelState(grid_[linear(idx)]);
+        }
+
+    private:
+        std::size_t linear(const Eigen::Vector3i &idx) const
+        {
+            return (std::size_t(idx.z()) * size_.y() + idx.y()) * size_.x() + idx.x();
+        }
+        /// Copies the octree's changed keys into the mirror and the change set, then updates the
+        /// distance field (which consumes the octree's change detection).
+        void syncChanges();
+        void setGrid(std::size_t lin, VoxelState s);
+
+        MapParams params_;
+        std::unique_ptr<octomap::OcTree> tree_;
+        std::unique_ptr<DynamicEDTOctomap> edt_;
+        Vec3 origin_;            ///< min corner of the dense grid (voxel-aligned)
+        Eigen::Vector3i size_;   ///< voxels per axis
+        std::vector<std::uint8_t> grid_;
+        std::size_t knownCount_{0};
+        /// linear index -> state at the time changes were last taken
+        std::unordered_map<std::size_t, VoxelState> pending_;
+    };
+}  // namespace hire
+
+#endif

@@ -1,0 +1,47 @@
+#ifndef HIRE_MAP_TYPES_H
+#define HIRE_MAP_TYPES_H
+
+#include <Eigen/Geometry>
+#include <stdexcept>
+#include <string>
+
+namespace hire
+{
+    /// A point or vector in the world frame (x forward/east, y left/north, z up), metres.
+    using Vec3 = Eigen::Vector3d;
+    /// An axis-aligned box in the world frame, metres.
+    using Box3 = Eigen::AlignedBox3d;
+
+    /// Thrown for every bad input (NaN pose, malformed file, out-of-range parameter...). The
+    /// message names the problem; the object that threw is left unchanged.
+    class InvalidInput : public std::invalid_argument
+    {
+    public:
+        using std::invalid_argument::invalid_argument;
+    };
+
+    /// True when every component of the vector is finite (no NaN, no infinity).
+    template <typename Derived>
+    inline bool allFinite(const Eigen::MatrixBase<Derived> &v)
+    {
+        return v.allFinite();
+    }
+
+    /// Throws InvalidInput("<what> must be finite") unless v is finite.
+    template <typename Derived>
+    inline void requireFinite(const Eigen::MatrixBase<Derived> &v, const std::string &what)
+    {
+        if (!v.allFinite())
+            throw InvalidInput(what + " must be finite (got NaN or infinity)");
+    }
+
+    /// Throws InvalidInput("<what> must be in [lo, hi]") unless lo <= value <= hi.
+    inline void requireInRange(double value, double lo, double hi, const std::string &what)
+    {
+        if (!(value >= lo && value <= hi))
+            throw InvalidInput(what + " must be in [" + std::to_string(lo) + ", " + std::to_string(hi) +
+                               "], got " + std::to_string(value));
+    }
+}  // namespace hire
+
+#endif
