@@ -4,7 +4,8 @@
 
 namespace hire
 {
-    CameraIntrinsics CameraIntrinsics::fromFov(int width, int height, double hfovDeg, double vfovDeg)
+    CameraIntrinsics CameraIntrinsics::fromFov(int width, int height, double hfovDeg,
+                                               double vfovDeg)
     {
         requireInRange(hfovDeg, 1.0, 179.0, "horizontal field of view (deg)");
         requireInRange(vfovDeg, 1.0, 179.0, "vertical field of view (deg)");
@@ -22,8 +23,8 @@ namespace hire
     void CameraIntrinsics::validate() const
     {
         if (width <= 0 || height <= 0)
-            throw InvalidInput("camera image size must be positive, got " + std::to_string(width) + " x " +
-                               std::to_string(height));
+            throw InvalidInput("camera image size must be positive, got " + std::to_string(width) +
+                               " x " + std::to_string(height));
         if (!(std::isfinite(fx) && std::isfinite(fy) && fx > 0.0 && fy > 0.0))
             throw InvalidInput("camera focal lengths must be positive and finite");
         if (!(std::isfinite(cx) && std::isfinite(cy)))
@@ -33,7 +34,8 @@ namespace hire
     Eigen::Isometry3d opticalToBody()
     {
         Eigen::Matrix3d r;
-        // columns: optical x (right) = -body y, optical y (down) = -body z, optical z (fwd) = body x
+        // columns: optical x (right) = -body y, optical y (down) = -body z, optical z (fwd) = body
+        // x
         r << 0, 0, 1, -1, 0, 0, 0, -1, 0;
         Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
         t.linear() = r;

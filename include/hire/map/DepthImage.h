@@ -34,7 +34,8 @@ namespace hire
         std::vector<float> depth;
 
         DepthImage() = default;
-        DepthImage(int w, int h, float fill = 0.0f) : width(w), height(h), depth(std::size_t(w) * h, fill)
+        DepthImage(int w, int h, float fill = 0.0f)
+            : width(w), height(h), depth(std::size_t(w) * h, fill)
         {
         }
         float &at(int u, int v) { return depth[std::size_t(v) * width + u]; }

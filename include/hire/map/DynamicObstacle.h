@@ -12,7 +12,7 @@ namespace hire
     /// are predicted at constant velocity over a short horizon.
     struct DynamicObstacle
     {
-        int id{-1};         ///< track id (stable over time for the same person), -1 if unknown
+        int id{-1};  ///< track id (stable over time for the same person), -1 if unknown
         Vec3 position{Vec3::Zero()};
         Vec3 velocity{Vec3::Zero()};
         Vec3 size{0.5, 0.5, 1.8};

@@ -16,7 +16,7 @@ namespace hire
     /// message names the problem; the object that threw is left unchanged.
     class InvalidInput : public std::invalid_argument
     {
-    public:
+      public:
         using std::invalid_argument::invalid_argument;
     };
 
@@ -39,8 +39,8 @@ namespace hire
     inline void requireInRange(double value, double lo, double hi, const std::string &what)
     {
         if (!(value >= lo && value <= hi))
-            throw InvalidInput(what + " must be in [" + std::to_string(lo) + ", " + std::to_string(hi) +
-                               "], got " + std::to_string(value));
+            throw InvalidInput(what + " must be in [" + std::to_string(lo) + ", " +
+                               std::to_string(hi) + "], got " + std::to_string(value));
     }
 }  // namespace hire
 

@@ -1,0 +1,50 @@
+#include "hire/validity/OctomapValidityChecker.h"
+
+#include <ompl/base/SpaceInformation.h>
+#include <algorithm>
+
+#include "hire/spaces/PositionYawStateSpace.h"
+
+namespace hire::validity
+{
+    namespace
+    {
+        constexpr double kMaxBoxEdge = 10.0;  ///< largest accepted collision box edge (m)
+    }
+
+    void CollisionBox::validate() const
+    {
+        static const char *axis[3] = {"x", "y", "z"};
+        for (int i = 0; i < 3; ++i)
+            requireInRange(size[i], 1e-6, kMaxBoxEdge,
+                           std::string("collision box size ") + axis[i] + " (m)");
+    }
+
+    OctomapValidityChecker::OctomapValidityChecker(const ompl::base::SpaceInformationPtr &si,
+                                                   std::shared_ptr<const OccupancyMap> map,
+                                                   CollisionBox box, UnknownPolicy unknown)
+        : ompl::base::StateValidityChecker(si), map_(std::move(map)), box_(box), unknown_(unknown)
+    {
+        if (!map_)
+            throw InvalidInput("OctomapValidityChecker needs a map");
+        box_.validate();
+        half_ = box_.halfExtents();
+        specs_.clearanceComputationType = ompl::base::StateValidityCheckerSpecs::APPROXIMATE;
+    }
+
+    bool OctomapValidityChecker::isValid(const ompl::base::State *state) const
+    {
+        const Vec3 p = spaces::PositionYawStateSpace::position(state);
+        if (!p.allFinite() || !si_->satisfiesBounds(state))
+            return false;
+        return map_->isBoxFree(p, half_, unknown_);
+    }
+
+    double OctomapValidityChecker::clearance(const ompl::base::State *state) const
+    {
+        const Vec3 p = spaces::PositionYawStateSpace::position(state);
+        if (!p.allFinite())
+            return 0.0;
+        return std::max(0.0, map_->distance(p) - half_.norm());
+    }
+}  // namespace hire::validity
