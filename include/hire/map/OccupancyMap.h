@@ -14,7 +14,10 @@ namespace octomap
 {
     class OcTree;
 }
-class DynamicEDTOctomap;
+// dynamicEDT3D's DynamicEDTOctomap is a typedef of a class template.
+template <class TREE>
+class DynamicEDTOctomapBase;
+typedef DynamicEDTOctomapBase<octomap::OcTree> DynamicEDTOctomap;
 
 namespace hire
 {
@@ -55,7 +58,10 @@ namespace hire
         bool distanceField{true};                 ///< maintain the Euclidean distance field
         double maxDistance{2.0};                  ///< distance field saturation (m), range (0, 20]
         bool unknownAsOccupiedInDistance{false};  ///< distance field treats unknown as obstacle
-        void validate() const;                    ///< throws InvalidInput naming the bad field
+        /// Largest dense grid (voxels in bounds) accepted, range [1, 2^31]; the distance field
+        /// costs about 25 bytes per voxel, so the default (2^26) caps it near 1.7 GB.
+        std::size_t maxGridVoxels{std::size_t(1) << 26};
+        void validate() const;  ///< throws InvalidInput naming the bad field
     };
 
     /// A voxel whose state differs from the state it had when changes were last taken.
@@ -81,7 +87,7 @@ namespace hire
      */
     class OccupancyMap
     {
-    public:
+      public:
         explicit OccupancyMap(const MapParams &params = MapParams());
         ~OccupancyMap();
         OccupancyMap(const OccupancyMap &) = delete;
@@ -96,7 +102,8 @@ namespace hire
         /// and the ray free; pixels with no return or beyond maxRange clear free space up to
         /// maxRange along their ray; pixels closer than minRange are ignored.
         void insertDepthImage(const DepthImage &image, const CameraIntrinsics &intrinsics,
-                              const Eigen::Isometry3d &T_world_optical, double minRange, double maxRange);
+                              const Eigen::Isometry3d &T_world_optical, double minRange,
+                              double maxRange);
 
         /// Integrates a point cloud measured from origin; points beyond maxRange only clear.
         void insertPointCloud(const std::vector<Vec3> &points, const Vec3 &origin, double maxRange);
@@ -114,7 +121,8 @@ namespace hire
 
         /// True when the box swept from a to b is free: the box is checked at steps no longer than
         /// the resolution, so no voxel between is skipped.
-        bool isSegmentFree(const Vec3 &a, const Vec3 &b, const Vec3 &halfExtents, UnknownPolicy policy) const;
+        bool isSegmentFree(const Vec3 &a, const Vec3 &b, const Vec3 &halfExtents,
+                           UnknownPolicy policy) const;
 
         /// Volume (m^3) of known (free or occupied) voxels inside region.
         double exploredVolume(const Box3 &region) const;
@@ -155,22 +163,55 @@ namespace hire
             return VoxelState(grid_[linear(idx)]);
         }
 
-    private:
+      private:
         std::size_t linear(const Eigen::Vector3i &idx) const
         {
             return (std::size_t(idx.z()) * size_.y() + idx.y()) * size_.x() + idx.x();
         }
+        /// Adopts an already filled octree (load()): builds mirror and distance field from it.
+        OccupancyMap(const MapParams &params, std::unique_ptr<octomap::OcTree> tree);
+        /// Grid geometry (origin, size, keys) from params_; throws if the grid is too large.
+        void initGrid();
+        /// Fills mirror, clamp cache and known count from the whole octree, builds the distance
+        /// field, and arms change detection.
+        void rebuildFromTree();
         /// Copies the octree's changed keys into the mirror and the change set, then updates the
         /// distance field (which consumes the octree's change detection).
         void syncChanges();
         void setGrid(std::size_t lin, VoxelState s);
+        /// Applies one scan with OctoMap's sensor model (paper Table I camera): every ray from
+        /// origin to hits[i] marks its cells free and its end cell occupied; rays to clears[i] only
+        /// mark free. Each voxel is updated once per scan, occupied taking precedence.
+        void integrate(const Vec3 &origin, const std::vector<Vec3> &hits,
+                       const std::vector<Vec3> &clears);
+        /// Grid cell of octree key components (may lie outside the grid).
+        Eigen::Vector3i keyToIndex(const Eigen::Vector3i &key) const { return key - originKey_; }
+        bool inGrid(const Eigen::Vector3i &idx) const
+        {
+            return (idx.array() >= 0).all() && (idx.array() < size_.array()).all();
+        }
+        /// True when every grid cell in [lo, hi] is acceptable under policy; cells outside the
+        /// grid count as unknown.
+        bool rangeFree(const Eigen::Vector3i &lo, const Eigen::Vector3i &hi,
+                       UnknownPolicy policy) const;
+        /// Grid cell range of the voxels containing a point of the closed box c +/- h.
+        void boxRange(const Vec3 &c, const Vec3 &h, Eigen::Vector3i &lo, Eigen::Vector3i &hi) const;
 
         MapParams params_;
         std::unique_ptr<octomap::OcTree> tree_;
         std::unique_ptr<DynamicEDTOctomap> edt_;
-        Vec3 origin_;            ///< min corner of the dense grid (voxel-aligned)
-        Eigen::Vector3i size_;   ///< voxels per axis
+        Vec3 origin_;                 ///< min corner of the dense grid (voxel-aligned)
+        Eigen::Vector3i size_;        ///< voxels per axis
+        double invRes_{10.0};         ///< 1 / resolution, exactly as OctoMap computes keys
+        Eigen::Vector3i originCell_;  ///< global cell index (floor(x / res)) of grid cell 0
+        Eigen::Vector3i originKey_;   ///< octree key of grid cell 0
         std::vector<std::uint8_t> grid_;
+        /// Per grid cell: 1 when its log-odds sits at the lower clamp, 2 at the upper clamp, else
+        /// 0 — lets insertion skip the updates OctoMap would ignore without searching the tree.
+        std::vector<std::uint8_t> clamp_;
+        /// Per grid cell: scan stamp used to visit every voxel once per scan (insertion only).
+        std::vector<std::uint32_t> stamp_;
+        std::uint32_t epoch_{0};
         std::size_t knownCount_{0};
         /// linear index -> state at the time changes were last taken
         std::unordered_map<std::size_t, VoxelState> pending_;

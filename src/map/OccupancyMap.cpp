@@ -1,0 +1,340 @@
+// OccupancyMap core: construction, the dense state mirror kept in step with the octree through
+// OctoMap's change detection, the change set of paper Sec. IV-C, setBox, point queries and the
+// Euclidean distance field (dynamicEDT3D).
+#include "hire/map/OccupancyMap.h"
+
+#include <dynamicEDT3D/dynamicEDTOctomap.h>
+#include <octomap/OcTree.h>
+#include <algorithm>
+#include <cmath>
+
+#include "MapGrid.h"
+
+namespace hire
+{
+    OccupancyMap::OccupancyMap(const MapParams &params) : params_(params)
+    {
+        params.validate();
+        initGrid();
+        tree_ = std::make_unique<octomap::OcTree>(params_.resolution);
+        grid::applySensorModel(*tree_, params_.sensor);
+        rebuildFromTree();
+    }
+
+    OccupancyMap::OccupancyMap(const MapParams &params, std::unique_ptr<octomap::OcTree> tree)
+        : params_(params), tree_(std::move(tree))
+    {
+        params.validate();
+        initGrid();
+        rebuildFromTree();
+    }
+
+    OccupancyMap::~OccupancyMap() = default;
+
+    void OccupancyMap::initGrid()
+    {
+        invRes_ = 1.0 / params_.resolution;
+        const Box3 &b = params_.bounds;
+        Eigen::Vector3i lo, hi;
+        for (int i = 0; i < 3; ++i)
+        {
+            lo[i] = int(std::floor(b.min()[i] * invRes_ + grid::kSnapCells));
+            hi[i] = std::max(lo[i], int(std::ceil(b.max()[i] * invRes_ - grid::kSnapCells)) - 1);
+        }
+        originCell_ = lo;
+        size_ = hi - lo + Eigen::Vector3i::Ones();
+        origin_ = lo.cast<double>() * params_.resolution;
+        originKey_ = lo + Eigen::Vector3i::Constant(grid::kKeyOffset);
+        const std::size_t n = std::size_t(size_.x()) * size_.y() * size_.z();
+        if (n > params_.maxGridVoxels)
+            throw InvalidInput("MapParams::bounds need " + std::to_string(n) +
+                               " voxels, more than MapParams::maxGridVoxels");
+    }
+
+    void OccupancyMap::rebuildFromTree()
+    {
+        const std::size_t n = std::size_t(size_.x()) * size_.y() * size_.z();
+        grid_.assign(n, std::uint8_t(VoxelState::Unknown));
+        clamp_.assign(n, grid::kClampNone);
+        stamp_.assign(n, 0u);
+        epoch_ = 0;
+        knownCount_ = 0;
+        pending_.clear();
+
+        const octomap::OcTreeKey kmin = grid::toKey(originKey_);
+        const octomap::OcTreeKey kmax = grid::toKey(originKey_ + size_ - Eigen::Vector3i::Ones());
+        const unsigned depth = tree_->getTreeDepth();
+        for (auto it = tree_->begin_leafs_bbx(kmin, kmax), end = tree_->end_leafs_bbx(); it != end;
+             ++it)
+        {
+            // A pruned leaf covers a cube of 2^(depth - d) voxels starting at its index key.
+            const int side = 1 << (depth - it.getDepth());
+            const Eigen::Vector3i k0 = grid::fromKey(it.getIndexKey());
+            const Eigen::Vector3i lo = keyToIndex(k0).cwiseMax(Eigen::Vector3i::Zero());
+            const Eigen::Vector3i hi = keyToIndex(k0 + Eigen::Vector3i::Constant(side - 1))
+                                           .cwiseMin(size_ - Eigen::Vector3i::Ones());
+            const VoxelState s =
+                tree_->isNodeOccupied(*it) ? VoxelState::Occupied : VoxelState::Free;
+            const std::uint8_t c = grid::clampFlag(*tree_, it->getLogOdds());
+            for (int z = lo.z(); z <= hi.z(); ++z)
+                for (int y = lo.y(); y <= hi.y(); ++y)
+                    for (int x = lo.x(); x <= hi.x(); ++x)
+                    {
+                        const std::size_t lin = linear(Eigen::Vector3i(x, y, z));
+                        grid_[lin] = std::uint8_t(s);
+                        clamp_[lin] = c;
+                        ++knownCount_;
+                    }
+        }
+
+        tree_->enableChangeDetection(true);
+        tree_->resetChangeDetection();
+        edt_.reset();
+        if (params_.distanceField)
+        {
+            const Vec3 cmin = indexCenter(Eigen::Vector3i::Zero());
+            const Vec3 cmax = indexCenter(size_ - Eigen::Vector3i::Ones());
+            edt_ = std::make_unique<DynamicEDTOctomap>(float(params_.maxDistance), tree_.get(),
+                                                       grid::toPoint(cmin), grid::toPoint(cmax),
+                                                       params_.unknownAsOccupiedInDistance);
+            edt_->update();  // computes the initial field (the constructor only copies occupancy)
+        }
+    }
+
+    void OccupancyMap::setGrid(std::size_t lin, VoxelState s)
+    {
+        const auto old = VoxelState(grid_[lin]);
+        if (old == s)
+            return;
+        auto it = pending_.find(lin);
+        if (it == pending_.end())
+            pending_.emplace(lin, old);
+        else if (it->second == s)
+            pending_.erase(it);  // back to the state it had when changes were last taken
+        if (old == VoxelState::Unknown)
+            ++knownCount_;
+        else if (s == VoxelState::Unknown)
+            --knownCount_;
+        grid_[lin] = std::uint8_t(s);
+    }
+
+    void OccupancyMap::syncChanges()
+    {
+        // Read the keys first: DynamicEDTOctomap::update() consumes and resets them.
+        for (auto it = tree_->changedKeysBegin(), end = tree_->changedKeysEnd(); it != end; ++it)
+        {
+            const Eigen::Vector3i idx = keyToIndex(grid::fromKey(it->first));
+            if (!inGrid(idx))
+                continue;
+            const octomap::OcTreeNode *node = tree_->search(it->first);
+            const VoxelState s = !node                         ? VoxelState::Unknown
+                                 : tree_->isNodeOccupied(node) ? VoxelState::Occupied
+                                                               : VoxelState::Free;
+            setGrid(linear(idx), s);
+        }
+        if (edt_)
+            edt_->update();
+        else
+            tree_->resetChangeDetection();
+    }
+
+    void OccupancyMap::setBox(const Box3 &box, VoxelState state)
+    {
+        requireFinite(box.min(), "setBox box min corner");
+        requireFinite(box.max(), "setBox box max corner");
+        if (box.isEmpty())
+            throw InvalidInput("setBox box is empty (min > max on some axis)");
+        if (!(state == VoxelState::Unknown || state == VoxelState::Free ||
+              state == VoxelState::Occupied))
+            throw InvalidInput("setBox state is not a VoxelState");
+        Eigen::Vector3i lo, hi;
+        if (!grid::centreRange(box, invRes_, lo, hi))
+            return;  // no voxel centre inside the box
+        for (int i = 0; i < 3; ++i)
+            if (lo[i] < -grid::kKeyOffset || hi[i] >= grid::kKeyOffset)
+                throw InvalidInput("setBox box reaches beyond the octree's addressable space");
+        const Eigen::Array3d span = (hi - lo).cast<double>().array() + 1.0;
+        if (span.prod() > double(params_.maxGridVoxels))
+            throw InvalidInput("setBox box covers more than MapParams::maxGridVoxels voxels");
+
+        const Eigen::Vector3i koff = Eigen::Vector3i::Constant(grid::kKeyOffset);
+        const float value = state == VoxelState::Occupied ? tree_->getClampingThresMaxLog()
+                                                          : tree_->getClampingThresMinLog();
+        std::vector<Eigen::Vector3i> existing;  // keys of known voxels, for deletion
+        for (int z = lo.z(); z <= hi.z(); ++z)
+            for (int y = lo.y(); y <= hi.y(); ++y)
+                for (int x = lo.x(); x <= hi.x(); ++x)
+                {
+                    const Eigen::Vector3i key = Eigen::Vector3i(x, y, z) + koff;
+                    const octomap::OcTreeKey k = grid::toKey(key);
+                    if (state == VoxelState::Unknown)
+                    {
+                        if (tree_->search(k))
+                            existing.push_back(key);
+                        continue;
+                    }
+                    const octomap::OcTreeNode *node = tree_->setNodeValue(k, value, true);
+                    const Eigen::Vector3i idx = keyToIndex(key);
+                    if (node && inGrid(idx))
+                        clamp_[linear(idx)] = grid::clampFlag(*tree_, node->getLogOdds());
+                }
+        if (state != VoxelState::Unknown)
+        {
+            tree_->updateInnerOccupancy();
+            syncChanges();
+            return;
+        }
+        if (existing.empty())
+            return;
+        // OctoMap records no change when a node is deleted and DynamicEDTOctomap would search a
+        // deleted key, so first move the voxels to the state the distance field gives unknown
+        // space, let it absorb that, then delete them and fix the mirror by hand.
+        if (edt_)
+        {
+            const float v = params_.unknownAsOccupiedInDistance ? tree_->getClampingThresMaxLog()
+                                                                : tree_->getClampingThresMinLog();
+            for (const auto &key : existing)
+                tree_->setNodeValue(grid::toKey(key), v, true);
+            tree_->updateInnerOccupancy();
+            syncChanges();
+        }
+        for (const auto &key : existing)
+        {
+            grid::deleteVoxel(*tree_, grid::toKey(key));
+            const Eigen::Vector3i idx = keyToIndex(key);
+            if (inGrid(idx))
+            {
+                setGrid(linear(idx), VoxelState::Unknown);
+                clamp_[linear(idx)] = grid::kClampNone;
+            }
+        }
+        tree_->resetChangeDetection();
+    }
+
+    std::vector<VoxelChange> OccupancyMap::takeChanges()
+    {
+        std::vector<std::pair<std::size_t, VoxelState>> order(pending_.begin(), pending_.end());
+        std::sort(order.begin(), order.end(),
+                  [](const auto &a, const auto &b) { return a.first < b.first; });
+        std::vector<VoxelChange> out;
+        out.reserve(order.size());
+        const std::size_t sx = std::size_t(size_.x()), sxy = sx * std::size_t(size_.y());
+        for (const auto &[lin, prev] : order)
+        {
+            const Eigen::Vector3i idx(int(lin % sx), int((lin % sxy) / sx), int(lin / sxy));
+            out.push_back(VoxelChange{indexCenter(idx), prev, VoxelState(grid_[lin])});
+        }
+        pending_.clear();
+        return out;
+    }
+
+    bool OccupancyMap::toIndex(const Vec3 &p, Eigen::Vector3i &idx) const
+    {
+        bool inside = p.allFinite();
+        for (int i = 0; i < 3; ++i)
+        {
+            // floor first, then shift by the integer origin: exactly OctoMap's key arithmetic
+            const double c = inside ? std::floor(p[i] * invRes_) - originCell_[i] : -1.0;
+            inside = inside && c >= 0.0 && c < size_[i];
+            idx[i] = int(std::clamp(c, -1.0, double(size_[i])));
+        }
+        return inside;
+    }
+
+    Vec3 OccupancyMap::indexCenter(const Eigen::Vector3i &idx) const
+    {
+        return ((originCell_ + idx).cast<double>().array() + 0.5).matrix() * params_.resolution;
+    }
+
+    VoxelState OccupancyMap::state(const Vec3 &p) const
+    {
+        requireFinite(p, "state query point");
+        Eigen::Vector3i idx;
+        if (toIndex(p, idx))
+            return VoxelState(grid_[linear(idx)]);
+        octomap::OcTreeKey key;
+        if (!grid::pointToKey(*tree_, p, key))
+            return VoxelState::Unknown;
+        const octomap::OcTreeNode *node = tree_->search(key);
+        if (!node)
+            return VoxelState::Unknown;
+        return tree_->isNodeOccupied(node) ? VoxelState::Occupied : VoxelState::Free;
+    }
+
+    double OccupancyMap::exploredVolume(const Box3 &region) const
+    {
+        requireFinite(region.min(), "exploredVolume region min corner");
+        requireFinite(region.max(), "exploredVolume region max corner");
+        Eigen::Vector3i lo, hi;
+        if (region.isEmpty() || !grid::centreRange(region, invRes_, lo, hi))
+            return 0.0;
+        const double voxel = std::pow(params_.resolution, 3);
+        const Eigen::Vector3i glo = lo - originCell_, ghi = hi - originCell_;
+        std::size_t count = 0;
+        if (inGrid(glo) && inGrid(ghi))
+        {
+            for (int z = glo.z(); z <= ghi.z(); ++z)
+                for (int y = glo.y(); y <= ghi.y(); ++y)
+                {
+                    const std::uint8_t *row = &grid_[linear(Eigen::Vector3i(glo.x(), y, z))];
+                    for (int x = 0; x <= ghi.x() - glo.x(); ++x)
+                        count += row[x] != std::uint8_t(VoxelState::Unknown);
+                }
+            return double(count) * voxel;
+        }
+        // Region leaves the mirror: count the octree's leaves voxel by voxel.
+        const Eigen::Vector3i koff = Eigen::Vector3i::Constant(grid::kKeyOffset);
+        const Eigen::Vector3i kmin = (lo + koff).cwiseMax(0);
+        const Eigen::Vector3i kmax = (hi + koff).cwiseMin(2 * grid::kKeyOffset - 1);
+        if ((kmin.array() > kmax.array()).any())
+            return 0.0;
+        const unsigned depth = tree_->getTreeDepth();
+        for (auto it = tree_->begin_leafs_bbx(grid::toKey(kmin), grid::toKey(kmax)),
+                  end = tree_->end_leafs_bbx();
+             it != end; ++it)
+        {
+            const int side = 1 << (depth - it.getDepth());
+            const Eigen::Vector3i k0 = grid::fromKey(it.getIndexKey());
+            const Eigen::Vector3i a = k0.cwiseMax(kmin);
+            const Eigen::Vector3i b = (k0 + Eigen::Vector3i::Constant(side - 1)).cwiseMin(kmax);
+            if ((a.array() <= b.array()).all())
+                count += std::size_t((b - a + Eigen::Vector3i::Ones()).cast<long long>().prod());
+        }
+        return double(count) * voxel;
+    }
+
+    Box3 OccupancyMap::knownBounds() const
+    {
+        if (!tree_->getRoot())
+            return Box3();
+        Vec3 lo, hi;
+        tree_->getMetricMin(lo.x(), lo.y(), lo.z());
+        tree_->getMetricMax(hi.x(), hi.y(), hi.z());
+        return Box3(lo, hi);
+    }
+
+    double OccupancyMap::distance(const Vec3 &p) const
+    {
+        requireFinite(p, "distance query point");
+        Eigen::Vector3i idx;
+        if (!edt_ || !toIndex(p, idx))
+            return params_.maxDistance;
+        const float d = edt_->getDistance(grid::toKey(originKey_ + idx));
+        if (d < 0.0f)  // DynamicEDTOctomap's "outside the map" value
+            return params_.maxDistance;
+        return std::min(double(d), params_.maxDistance);
+    }
+
+    Vec3 OccupancyMap::distanceGradient(const Vec3 &p) const
+    {
+        requireFinite(p, "distance gradient query point");
+        const double h = params_.resolution;
+        Vec3 g;
+        for (int i = 0; i < 3; ++i)
+        {
+            const Vec3 e = Vec3::Unit(i) * h;
+            g[i] = (distance(p + e) - distance(p - e)) / (2.0 * h);
+        }
+        return g;
+    }
+}  // namespace hire

@@ -1,0 +1,289 @@
+#define BOOST_TEST_MODULE MapInsertion
+#include <boost/test/unit_test.hpp>
+
+#include <cmath>
+#include <limits>
+
+#include "map/MapTestUtil.h"
+
+using namespace hire;
+using hire::test::MessageHas;
+using hire::test::Snapshot;
+
+namespace
+{
+    const double kNaN = std::numeric_limits<double>::quiet_NaN();
+    const double kWallX = 3.05;  // centre of the voxel layer [3.0, 3.1): no point on a boundary
+    const Vec3 kCamera(0.0, 0.0, 1.5);
+
+    MapParams wallParams()
+    {
+        MapParams p;
+        p.bounds = Box3(Vec3(-1, -4, -1), Vec3(6, 4, 4));
+        return p;
+    }
+
+    /// Camera at kCamera looking along +x.
+    Eigen::Isometry3d cameraPose()
+    {
+        return bodyPose(kCamera, 0.0) * opticalToBody();
+    }
+
+    /// World point of pixel (u, v) at z-depth d for cameraPose(), written out by hand.
+    Vec3 pixelPoint(const CameraIntrinsics &k, int u, int v, double d)
+    {
+        const double xo = (u + 0.5 - k.cx) / k.fx * d, yo = (v + 0.5 - k.cy) / k.fy * d;
+        return kCamera + Vec3(d, -xo, -yo);
+    }
+
+    /// OctoMap's own reference update for a set of end points (computeUpdate, no max range).
+    void reference(const std::vector<Vec3> &pts, octomap::KeySet &freeCells,
+                   octomap::KeySet &occCells)
+    {
+        octomap::OcTree ref(0.1);
+        octomap::Pointcloud cloud;
+        for (const Vec3 &p : pts)
+            cloud.push_back(float(p.x()), float(p.y()), float(p.z()));
+        const octomap::point3d o(float(kCamera.x()), float(kCamera.y()), float(kCamera.z()));
+        ref.computeUpdate(cloud, o, freeCells, occCells, -1.0);
+    }
+
+    /// Set equality (OctoMap's tr1 KeySet has no operator==).
+    bool same(const octomap::KeySet &a, const octomap::KeySet &b)
+    {
+        if (a.size() != b.size())
+            return false;
+        for (const auto &k : a)
+            if (!b.count(k))
+                return false;
+        return true;
+    }
+
+    /// Keys of all known voxels of the map's octree, by state (pruned leaves expanded).
+    void knownKeys(const OccupancyMap &m, octomap::KeySet &freeCells, octomap::KeySet &occCells)
+    {
+        const auto &t = m.octree();
+        for (auto it = t.begin_leafs(), end = t.end_leafs(); it != end; ++it)
+        {
+            const int side = 1 << (t.getTreeDepth() - it.getDepth());
+            const octomap::OcTreeKey k0 = it.getIndexKey();
+            octomap::KeySet &out = t.isNodeOccupied(*it) ? occCells : freeCells;
+            for (int dz = 0; dz < side; ++dz)
+                for (int dy = 0; dy < side; ++dy)
+                    for (int dx = 0; dx < side; ++dx)
+                        out.insert(octomap::OcTreeKey(octomap::key_type(k0[0] + dx),
+                                                      octomap::key_type(k0[1] + dy),
+                                                      octomap::key_type(k0[2] + dz)));
+        }
+    }
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(wall_takes_two_hits_and_matches_octomap_reference)
+{
+    const CameraIntrinsics k = CameraIntrinsics::fromFov(32, 24, 86.0, 57.0);
+    DepthImage img(k.width, k.height, float(kWallX));
+    std::vector<Vec3> pts;
+    for (int v = 0; v < k.height; ++v)
+        for (int u = 0; u < k.width; ++u)
+            pts.push_back(pixelPoint(k, u, v, kWallX));
+    octomap::KeySet refFree, refOcc;
+    reference(pts, refFree, refOcc);
+    // analytic expectation: the rays end in the wall layer x in [3.0, 3.1); oblique rays may
+    // cross a few layer cells before their end cell, nothing lies beyond the layer
+    const octomap::key_type wallKey = octomap::key_type(32768 + 30);
+    for (const auto &key : refOcc)
+        BOOST_REQUIRE_EQUAL(key[0], wallKey);
+    for (const auto &key : refFree)
+        BOOST_REQUIRE_LE(key[0], wallKey);
+    BOOST_REQUIRE_GT(refOcc.size(), 300u);
+
+    OccupancyMap map(wallParams());
+    map.insertDepthImage(img, k, cameraPose(), 0.1, 5.0);
+    octomap::KeySet gotFree, gotOcc;
+    knownKeys(map, gotFree, gotOcc);
+    // one hit: p = 0.7 < 0.8, so the wall is known but not yet occupied
+    BOOST_CHECK(gotOcc.empty());
+    octomap::KeySet all = refFree;
+    all.insert(refOcc.begin(), refOcc.end());
+    BOOST_CHECK(same(gotFree, all));
+    BOOST_CHECK_EQUAL(map.knownVoxelCount(), all.size());
+    BOOST_CHECK(map.state(Vec3(kWallX, 0, 1.5)) == VoxelState::Free);
+
+    map.insertDepthImage(img, k, cameraPose(), 0.1, 5.0);
+    gotFree.clear();
+    gotOcc.clear();
+    knownKeys(map, gotFree, gotOcc);
+    BOOST_CHECK(same(gotOcc, refOcc));
+    BOOST_CHECK(same(gotFree, refFree));
+    BOOST_CHECK(map.state(Vec3(kWallX, 0, 1.5)) == VoxelState::Occupied);
+    BOOST_CHECK(map.state(Vec3(2.0, 0, 1.5)) == VoxelState::Free);
+    BOOST_CHECK(map.state(Vec3(3.5, 0, 1.5)) == VoxelState::Unknown);  // behind the wall
+    BOOST_CHECK_EQUAL(test::mirrorMismatches(map), 0u);
+}
+
+BOOST_AUTO_TEST_CASE(no_return_and_far_pixels_clear_up_to_max_range_only)
+{
+    const CameraIntrinsics k = CameraIntrinsics::fromFov(16, 12, 86.0, 57.0);
+    DepthImage img(k.width, k.height, 0.0f);  // no return anywhere...
+    for (int u = 0; u < k.width; ++u)
+        img.at(u, 0) = std::numeric_limits<float>::infinity();
+    img.at(3, 3) = 9.0f;  // ...or beyond maxRange
+    img.at(4, 4) = std::nanf("");
+    const double maxRange = 2.0;
+    std::vector<Vec3> ends;
+    for (int v = 0; v < k.height; ++v)
+        for (int u = 0; u < k.width; ++u)
+            ends.push_back(pixelPoint(k, u, v, maxRange));
+    // clearing rays mark every cell up to (not including) their end cell, nothing occupied
+    octomap::KeySet refFree;
+    octomap::OcTree ref(0.1);
+    octomap::KeyRay ray;
+    for (const Vec3 &e : ends)
+    {
+        BOOST_REQUIRE(ref.computeRayKeys(octomap::point3d(0, 0, 1.5),
+                                         octomap::point3d(float(e.x()), float(e.y()), float(e.z())),
+                                         ray));
+        refFree.insert(ray.begin(), ray.end());
+    }
+
+    OccupancyMap map(wallParams());
+    map.insertDepthImage(img, k, cameraPose(), 0.1, maxRange);
+    octomap::KeySet gotFree, gotOcc;
+    knownKeys(map, gotFree, gotOcc);
+    BOOST_CHECK(gotOcc.empty());
+    BOOST_CHECK(same(gotFree, refFree));
+    BOOST_CHECK(map.state(Vec3(1.5, 0, 1.5)) == VoxelState::Free);
+    BOOST_CHECK(map.state(Vec3(2.2, 0, 1.5)) == VoxelState::Unknown);
+}
+
+BOOST_AUTO_TEST_CASE(pixels_closer_than_min_range_are_ignored)
+{
+    const CameraIntrinsics k = CameraIntrinsics::fromFov(16, 12, 86.0, 57.0);
+    DepthImage img(k.width, k.height, 0.25f);
+    OccupancyMap map(wallParams());
+    map.insertDepthImage(img, k, cameraPose(), 0.3, 5.0);
+    BOOST_CHECK_EQUAL(map.knownVoxelCount(), 0u);
+    BOOST_CHECK_EQUAL(map.octree().size(), 0u);
+    BOOST_CHECK(map.takeChanges().empty());
+}
+
+BOOST_AUTO_TEST_CASE(point_cloud_equals_depth_image_of_the_same_points)
+{
+    const CameraIntrinsics k = CameraIntrinsics::fromFov(24, 16, 86.0, 57.0);
+    DepthImage img(k.width, k.height);
+    std::vector<Vec3> pts;
+    std::mt19937_64 rng(3);
+    std::uniform_real_distribution<double> depth(1.0, 4.0);
+    for (int v = 0; v < k.height; ++v)
+        for (int u = 0; u < k.width; ++u)
+        {
+            const double d = (u * 7 + v * 3) % 11 == 0 ? 7.0 : depth(rng);  // some beyond range
+            img.at(u, v) = float(d);
+            pts.push_back(pixelPoint(k, u, v, d));
+        }
+    OccupancyMap a(wallParams()), b(wallParams());
+    a.insertDepthImage(img, k, cameraPose(), 0.1, 5.0);
+    a.insertDepthImage(img, k, cameraPose(), 0.1, 5.0);
+    std::vector<Vec3> cloud;
+    for (const Vec3 &p : pts)
+    {
+        // the depth image bounds z-depth; hand the cloud only points within its range
+        if ((p - kCamera).x() <= 5.0)
+            cloud.push_back(p);
+    }
+    b.insertPointCloud(cloud, kCamera, 100.0);
+    b.insertPointCloud(cloud, kCamera, 100.0);
+    BOOST_CHECK_GT(a.knownVoxelCount(), 1000u);
+    // far pixels only clear in a; the hit cells must agree exactly and b's free cells are a's
+    octomap::KeySet fa, oa, fb, ob;
+    knownKeys(a, fa, oa);
+    knownKeys(b, fb, ob);
+    BOOST_CHECK_GT(oa.size(), 100u);
+    BOOST_CHECK(same(oa, ob));
+    BOOST_CHECK_GT(fa.size(), fb.size());
+    std::size_t missing = 0;
+    for (const auto &key : fb)
+        missing += fa.count(key) == 0;
+    BOOST_CHECK_EQUAL(missing, 0u);
+
+    // points beyond maxRange only clear: nothing occupied 3 m away
+    OccupancyMap c(wallParams());
+    c.insertPointCloud({Vec3(4.0, 0, 1.5)}, kCamera, 3.0);
+    c.insertPointCloud({Vec3(4.0, 0, 1.5)}, kCamera, 3.0);
+    BOOST_CHECK(c.state(Vec3(2.5, 0, 1.5)) == VoxelState::Free);
+    BOOST_CHECK(c.state(Vec3(4.0, 0, 1.5)) == VoxelState::Unknown);
+    BOOST_CHECK(c.state(Vec3(3.05, 0, 1.5)) == VoxelState::Unknown);
+}
+
+BOOST_AUTO_TEST_CASE(mirror_stays_equal_to_octree_under_random_insertions)
+{
+    MapParams p = wallParams();
+    p.bounds = Box3(Vec3(-2, -2, 0), Vec3(2, 2, 2));  // rays leave the mirror too
+    OccupancyMap map(p);
+    test::fillRandom(map, 11, 10);
+    const CameraIntrinsics k = CameraIntrinsics::fromFov(20, 14, 86.0, 57.0);
+    std::mt19937_64 rng(5);
+    std::uniform_real_distribution<double> d(0.2, 6.0), yaw(-M_PI, M_PI), pos(-1.5, 1.5);
+    for (int i = 0; i < 12; ++i)
+    {
+        DepthImage img(k.width, k.height);
+        for (float &x : img.depth)
+            x = float(d(rng));
+        map.insertDepthImage(
+            img, k, bodyPose(Vec3(pos(rng), pos(rng), 1.0), yaw(rng)) * opticalToBody(), 0.3, 4.0);
+        BOOST_REQUIRE_EQUAL(test::mirrorMismatches(map), 0u);
+    }
+}
+
+BOOST_AUTO_TEST_CASE(bad_depth_inputs_throw_and_leave_the_map_unchanged)
+{
+    OccupancyMap map(wallParams());
+    const CameraIntrinsics k = CameraIntrinsics::fromFov(16, 12, 86.0, 57.0);
+    DepthImage img(k.width, k.height, 2.0f);
+    map.insertDepthImage(img, k, cameraPose(), 0.1, 5.0);
+    const Snapshot before(map);
+    BOOST_REQUIRE_GT(before.known, 0u);
+
+    Eigen::Isometry3d nanPose = cameraPose();
+    nanPose.translation().x() = kNaN;
+    BOOST_CHECK_EXCEPTION(map.insertDepthImage(img, k, nanPose, 0.1, 5.0), InvalidInput,
+                          MessageHas{"T_world_optical"});
+    Eigen::Isometry3d infPose = cameraPose();
+    infPose.linear()(0, 0) = std::numeric_limits<double>::infinity();
+    BOOST_CHECK_EXCEPTION(map.insertDepthImage(img, k, infPose, 0.1, 5.0), InvalidInput,
+                          MessageHas{"T_world_optical"});
+    Eigen::Isometry3d scaled = cameraPose();
+    scaled.linear() *= 2.0;
+    BOOST_CHECK_EXCEPTION(map.insertDepthImage(img, k, scaled, 0.1, 5.0), InvalidInput,
+                          MessageHas{"rigid"});
+    DepthImage wrongSize(k.width + 1, k.height, 2.0f);
+    BOOST_CHECK_EXCEPTION(map.insertDepthImage(wrongSize, k, cameraPose(), 0.1, 5.0), InvalidInput,
+                          MessageHas{"intrinsics"});
+    DepthImage shortVec = img;
+    shortVec.depth.pop_back();
+    BOOST_CHECK_EXCEPTION(map.insertDepthImage(shortVec, k, cameraPose(), 0.1, 5.0), InvalidInput,
+                          MessageHas{"depth values"});
+    BOOST_CHECK_EXCEPTION(map.insertDepthImage(img, k, cameraPose(), 0.0, 5.0), InvalidInput,
+                          MessageHas{"minRange"});
+    BOOST_CHECK_EXCEPTION(map.insertDepthImage(img, k, cameraPose(), -1.0, 5.0), InvalidInput,
+                          MessageHas{"minRange"});
+    BOOST_CHECK_EXCEPTION(map.insertDepthImage(img, k, cameraPose(), 3.0, 2.0), InvalidInput,
+                          MessageHas{"maxRange"});
+    BOOST_CHECK_EXCEPTION(map.insertDepthImage(img, k, cameraPose(), 0.1, kNaN), InvalidInput,
+                          MessageHas{"finite"});
+    DepthImage negative = img;
+    negative.at(5, 6) = -1.0f;
+    BOOST_CHECK_EXCEPTION(map.insertDepthImage(negative, k, cameraPose(), 0.1, 5.0), InvalidInput,
+                          MessageHas{"(5, 6)"});
+    CameraIntrinsics badK = k;
+    badK.fx = 0.0;
+    BOOST_CHECK_EXCEPTION(map.insertDepthImage(img, badK, cameraPose(), 0.1, 5.0), InvalidInput,
+                          MessageHas{"focal"});
+    BOOST_CHECK_EXCEPTION(map.insertPointCloud({Vec3(1, 0, 1), Vec3(kNaN, 0, 1)}, kCamera, 5.0),
+                          InvalidInput, MessageHas{"point 1"});
+    BOOST_CHECK_EXCEPTION(map.insertPointCloud({Vec3(1, 0, 1)}, Vec3(0, kNaN, 0), 5.0),
+                          InvalidInput, MessageHas{"origin"});
+    BOOST_CHECK_EXCEPTION(map.insertPointCloud({Vec3(1, 0, 1)}, kCamera, 0.0), InvalidInput,
+                          MessageHas{"maxRange"});
+    BOOST_CHECK(Snapshot(map) == before);
+}
