@@ -15,6 +15,13 @@ namespace octomap
 
 namespace hire::sim
 {
+    class StaticScene;   // hire/sim/StaticScene.h
+    struct SceneParams;  // hire/sim/StaticScene.h
+    namespace detail
+    {
+        class SceneCache;  // src/sim/WorldGeometry.cpp
+    }
+
     /// A static box with an arbitrary orientation (SDF walls are rotated about z).
     struct OrientedBox
     {
@@ -98,6 +105,43 @@ namespace hire::sim
 
         /// The people as a detector with perfect perception would report them at time t.
         DynamicObstacles peopleAt(double t) const;
+
+        /// Distance from an axis-aligned box (center, half extents) to static geometry at time t
+        /// (0 when colliding); +infinity when nothing is within maxDistance (may be +infinity).
+        double distanceStatic(const Vec3 &center, const Vec3 &halfExtents, double t,
+                              double maxDistance) const;
+
+        /// The static geometry in force at time t with its acceleration structures (one
+        /// immutable scene per event epoch, shared by every query until the next event).
+        std::shared_ptr<const StaticScene> sceneAt(double t) const;
+
+        /// Builds the acceleration structures of every event epoch from the current members
+        /// (default SceneParams when none are given). Queries build them lazily when needed and
+        /// rebuild by themselves when a container is replaced, grows or shrinks, or when
+        /// groundTruth, floor or unknownIsObstacle change; after editing a box, cylinder or
+        /// event IN PLACE, call prepare() again. Not to be called concurrently with queries;
+        /// the queries themselves are thread-safe. Throws InvalidInput for bad geometry or an
+        /// event naming an unknown box, leaving the previous structures in place.
+        void prepare();
+        void prepare(const SceneParams &params);
+
+      private:
+        /// Owner of the acceleration structures; a copied World starts with an empty cache and
+        /// builds its own on first use.
+        class SceneCacheHandle
+        {
+          public:
+            SceneCacheHandle();
+            ~SceneCacheHandle();
+            SceneCacheHandle(const SceneCacheHandle &other);
+            SceneCacheHandle &operator=(const SceneCacheHandle &other);
+            detail::SceneCache &get() const { return *cache_; }
+
+          private:
+            std::unique_ptr<detail::SceneCache> cache_;
+        };
+        SceneCacheHandle cache_;
+        const StaticScene &scene(double t) const;
     };
 }  // namespace hire::sim
 
