@@ -81,6 +81,8 @@ namespace hire::sim
         Box3 bounds;                  ///< exploration bounds (m)
         Vec3 start{0, 0, 1};          ///< take-off pose position
         double startYaw{0.0};
+        /// Why the start differs from the requested one (empty when it was free); tools print it.
+        std::string startNote;
         bool floor{true};
         std::vector<OrientedBox> boxes;
         std::vector<Cylinder> cylinders;

@@ -1,0 +1,102 @@
+// hire_world W [--seed N] [--start X,Y,Z] [--resolution R] [--export-bt FILE]
+// Prints a JSON summary of a world (DESIGN.md §6): bounds, start (+note), static primitives,
+// people, reachable free volume of the ground truth; optionally exports the ground truth as .bt.
+// Exit codes: 0 ok, 1 export failed, 2 bad input.
+
+#include <CLI/CLI.hpp>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "hire/sim/GroundTruth.h"
+#include "hire/sim/WorldLoader.h"
+
+namespace
+{
+    nlohmann::json toJson(const hire::Vec3 &v)
+    {
+        return nlohmann::json::array({v.x(), v.y(), v.z()});
+    }
+}  // namespace
+
+int main(int argc, char **argv)
+{
+    CLI::App app{"Summarise a HIRE simulator world as JSON (built-in name, .world, .bt or .yaml)"};
+    std::string spec, exportPath;
+    hire::sim::WorldOptions opt;
+    hire::sim::GroundTruthParams gt;
+    std::vector<double> start, size;
+    app.add_option("world", spec, "corridor | office | maze | file.world | file.bt | file.yaml")
+        ->required();
+    app.add_option("--seed", opt.seed, "seed of the procedural worlds");
+    app.add_option("--start", start, "take-off position X,Y,Z (m)")->delimiter(',')->expected(3);
+    app.add_option("--size", size, "procedural world size X,Y,HEIGHT (m)")
+        ->delimiter(',')
+        ->expected(3);
+    app.add_option("--takeoff-height", opt.takeoffHeight, "take-off height (m)");
+    app.add_option("--resolution", gt.resolution, "ground-truth voxel size (m)");
+    app.add_flag("!--unknown-free", opt.unknownIsObstacle,
+                 "OctoMap worlds: unknown voxels are free");
+    app.add_option("--export-bt", exportPath, "write the ground truth as an OctoMap .bt file");
+    try
+    {
+        app.parse(argc, argv);
+    }
+    catch (const CLI::CallForHelp &e)
+    {
+        return app.exit(e);
+    }
+    catch (const CLI::ParseError &e)
+    {
+        std::cerr << "hire_world: " << e.what() << "\n";
+        return 2;
+    }
+    try
+    {
+        if (!start.empty())
+            opt.start = hire::Vec3(start[0], start[1], start[2]);
+        if (!size.empty())
+            opt.size = hire::Vec3(size[0], size[1], size[2]);
+        const hire::sim::World world = hire::sim::loadWorld(spec, opt);
+        if (!world.startNote.empty())
+            std::cerr << "hire_world: note: " << world.startNote << "\n";
+        const hire::sim::GroundTruth truth(world, gt);
+
+        nlohmann::json j;
+        j["name"] = world.name;
+        j["world"] = spec;
+        j["seed"] = opt.seed;
+        j["bounds"] = {{"min", toJson(world.bounds.min())}, {"max", toJson(world.bounds.max())}};
+        j["start"] = {
+            {"position", toJson(world.start)}, {"yaw", world.startYaw}, {"note", world.startNote}};
+        j["floor"] = world.floor;
+        j["ground_truth_octree"] = bool(world.groundTruth);
+        j["counts"] = {{"boxes", world.boxes.size()},
+                       {"cylinders", world.cylinders.size()},
+                       {"people", world.people.size()},
+                       {"events", world.events.size()}};
+        nlohmann::json speeds = nlohmann::json::array();
+        for (const auto &p : world.people)
+            speeds.push_back(p.speed);
+        j["people_speeds_mps"] = speeds;
+        j["reachable"] = {{"resolution_m", truth.resolution()},
+                          {"free_volume_m3", truth.reachableVolume()},
+                          {"voxels", truth.reachableCount()},
+                          {"occupied_voxels", truth.occupiedCount()}};
+        if (!exportPath.empty())
+        {
+            if (!truth.exportBt(exportPath))
+            {
+                std::cerr << "hire_world: cannot write '" << exportPath << "'\n";
+                return 1;
+            }
+            j["exported_bt"] = exportPath;
+        }
+        std::cout << j.dump(2) << "\n";
+    }
+    catch (const hire::InvalidInput &e)
+    {
+        std::cerr << "hire_world: " << e.what() << "\n";
+        return 2;
+    }
+    return 0;
+}

@@ -1,0 +1,107 @@
+#ifndef HIRE_SIM_GROUND_TRUTH_H
+#define HIRE_SIM_GROUND_TRUTH_H
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "hire/map/OccupancyMap.h"
+#include "hire/sim/World.h"
+
+namespace hire::sim
+{
+    /// Parameters of the ground truth.
+    struct GroundTruthParams
+    {
+        /// Voxel edge (m), range [0.01, 2]. Default 0.1 m, the map resolution (paper Table I).
+        double resolution{0.1};
+        /// The static geometry is taken at this simulated time (s), range [0, 1e9]. Default 0.
+        double time{0.0};
+        /// Throws InvalidInput naming the bad field.
+        void validate() const;
+    };
+
+    /**
+     * What "explored" is measured against (DESIGN.md §6, summary.json `coverage`): the free
+     * voxels inside the world's bounds that are reachable from the start, by a 6-connected flood
+     * fill over voxel centres that are not inside static geometry (World::isOccupied at
+     * params.time). Voxels sit on OctoMap's grid (centres at (k + 1/2) * resolution), so an
+     * OccupancyMap of the same resolution is index-aligned with it and coverage() is a tight
+     * loop of array lookups over run-length rows of reachable voxels.
+     */
+    class GroundTruth
+    {
+      public:
+        /// Throws InvalidInput for bad parameters, a grid over 2^32 voxels, or a start outside
+        /// the bounds or inside static geometry.
+        explicit GroundTruth(const World &world,
+                             const GroundTruthParams &params = GroundTruthParams());
+
+        double resolution() const { return res_; }
+        /// Voxels per axis of the grid over the world's bounds.
+        Eigen::Vector3i gridSize() const { return size_; }
+        /// Centre of grid voxel idx (0 <= idx < gridSize()).
+        Vec3 voxelCenter(const Eigen::Vector3i &idx) const
+        {
+            return ((idx + kmin_).cast<double>().array() + 0.5).matrix() * res_;
+        }
+
+        /// Grid index of the voxel containing p; false when p is outside the grid (or not finite).
+        bool toIndex(const Vec3 &p, Eigen::Vector3i &idx) const;
+
+        /// Number and volume (m^3) of reachable free voxels.
+        std::size_t reachableCount() const { return reachableCount_; }
+        double reachableVolume() const { return double(reachableCount_) * res_ * res_ * res_; }
+        /// Voxels inside static geometry (whether reachable or not).
+        std::size_t occupiedCount() const { return occupiedCount_; }
+        /// True when p lies in a reachable free voxel.
+        bool isReachable(const Vec3 &p) const;
+        /// True when p lies in a voxel whose centre is inside static geometry.
+        bool isOccupied(const Vec3 &p) const;
+
+        /// Reachable free voxels the map knows (state Free or Occupied).
+        std::size_t knownReachableCount(const OccupancyMap &map) const;
+        /// knownReachableCount / reachableCount, in [0, 1].
+        double coverage(const OccupancyMap &map) const;
+        /// knownReachableCount * resolution^3 (m^3).
+        double exploredVolume(const OccupancyMap &map) const;
+
+        /// Writes the ground truth as an OctoMap binary: occupied = static geometry, free = every
+        /// other voxel in bounds (octomap::OcTree::writeBinary). False when writing fails.
+        bool exportBt(const std::string &path) const;
+
+      private:
+        /// A row of consecutive reachable voxels along x.
+        struct Run
+        {
+            std::int32_t x0, y, z, length;
+        };
+        std::size_t linear(int x, int y, int z) const
+        {
+            return (std::size_t(z) * std::size_t(size_.y()) + std::size_t(y)) *
+                       std::size_t(size_.x()) +
+                   std::size_t(x);
+        }
+        static bool bit(const std::vector<std::uint64_t> &b, std::size_t i)
+        {
+            return (b[i >> 6] >> (i & 63)) & 1u;
+        }
+        static void set(std::vector<std::uint64_t> &b, std::size_t i)
+        {
+            b[i >> 6] |= std::uint64_t(1) << (i & 63);
+        }
+        void classify(const World &world, double time);
+        void floodFill(const Vec3 &start);
+
+        double res_;
+        Eigen::Vector3i kmin_;  ///< OctoMap-grid integer coordinate of voxel (0, 0, 0)
+        Eigen::Vector3i size_;
+        std::vector<std::uint64_t> occupied_;   ///< bitset over the grid
+        std::vector<std::uint64_t> reachable_;  ///< bitset over the grid
+        std::vector<Run> runs_;
+        std::size_t reachableCount_{0};
+        std::size_t occupiedCount_{0};
+    };
+}  // namespace hire::sim
+
+#endif

@@ -1,0 +1,232 @@
+// Ground truth for coverage (DESIGN.md §6): reachable free voxels of a world by flood fill.
+
+#include "hire/sim/GroundTruth.h"
+
+#include <octomap/OcTree.h>
+
+#include <cmath>
+#include <limits>
+
+namespace hire::sim
+{
+    void GroundTruthParams::validate() const
+    {
+        requireInRange(resolution, 0.01, 2.0, "GroundTruthParams::resolution");
+        requireInRange(time, 0.0, 1e9, "GroundTruthParams::time");
+    }
+
+    GroundTruth::GroundTruth(const World &world, const GroundTruthParams &params)
+    {
+        params.validate();
+        requireFinite(world.bounds.min(), "GroundTruth: world bounds");
+        requireFinite(world.bounds.max(), "GroundTruth: world bounds");
+        res_ = params.resolution;
+        // Voxels whose centres (k + 1/2) * res lie inside the bounds.
+        const double eps = 1e-9;
+        const Eigen::Vector3d lo = (world.bounds.min() / res_).array() - 0.5 - eps;
+        const Eigen::Vector3d hi = (world.bounds.max() / res_).array() - 0.5 + eps;
+        kmin_ = lo.array().ceil().cast<int>();
+        size_ = (hi.array().floor().cast<int>() - kmin_.array() + 1).max(0);
+        if ((size_.array() <= 0).any())
+            throw InvalidInput("GroundTruth: the bounds of world '" + world.name +
+                               "' hold no voxel centre");
+        const double total = double(size_.x()) * size_.y() * size_.z();
+        if (total >= double(std::numeric_limits<std::uint32_t>::max()))
+            throw InvalidInput("GroundTruth: grid of " + std::to_string(total) +
+                               " voxels is too large");
+        const std::size_t words = (std::size_t(total) + 63) / 64;
+        occupied_.assign(words, 0);
+        reachable_.assign(words, 0);
+        classify(world, params.time);
+        floodFill(world.start);
+    }
+
+    void GroundTruth::classify(const World &world, double time)
+    {
+        // World::isOccupied is exact but loops over all primitives; only voxels inside a
+        // primitive's axis-aligned bounds (or below the floor, or anywhere when an octree is the
+        // truth) can be occupied, so only those are asked.
+        const std::size_t n = std::size_t(size_.x()) * size_.y() * size_.z();
+        std::vector<char> candidate(world.groundTruth ? 0 : n, 0);
+        const auto mark = [&](const Vec3 &lo, const Vec3 &hi)
+        {
+            const Eigen::Vector3i a =
+                (((lo / res_).array() - 0.5 - 1e-6).ceil().cast<int>() - kmin_.array()).max(0);
+            const Eigen::Vector3i b =
+                (((hi / res_).array() - 0.5 + 1e-6).floor().cast<int>() - kmin_.array())
+                    .min(size_.array() - 1);
+            for (int z = a.z(); z <= b.z(); ++z)
+                for (int y = a.y(); y <= b.y(); ++y)
+                    for (int x = a.x(); x <= b.x(); ++x)
+                        candidate[linear(x, y, z)] = 1;
+        };
+        if (!world.groundTruth)
+        {
+            for (const auto &box : world.boxesAt(time))
+            {
+                const Vec3 half = 0.5 * (box.rotation.cwiseAbs() * box.size);
+                mark(box.center - half, box.center + half);
+            }
+            for (const auto &c : world.cylinders)
+            {
+                const Vec3 half(c.radius, c.radius, 0.5 * c.height);
+                mark(c.center - half, c.center + half);
+            }
+            if (world.floor)
+                mark(world.bounds.min(), Vec3(world.bounds.max().x(), world.bounds.max().y(), 0.0));
+        }
+        for (int z = 0; z < size_.z(); ++z)
+            for (int y = 0; y < size_.y(); ++y)
+                for (int x = 0; x < size_.x(); ++x)
+                {
+                    const std::size_t i = linear(x, y, z);
+                    if ((world.groundTruth || candidate[i]) &&
+                        world.isOccupied(voxelCenter(Eigen::Vector3i(x, y, z)), time))
+                    {
+                        set(occupied_, i);
+                        ++occupiedCount_;
+                    }
+                }
+    }
+
+    void GroundTruth::floodFill(const Vec3 &start)
+    {
+        Eigen::Vector3i s;
+        if (!toIndex(start, s))
+            throw InvalidInput("GroundTruth: start is outside the world bounds");
+        const std::size_t first = linear(s.x(), s.y(), s.z());
+        if (bit(occupied_, first))
+            throw InvalidInput("GroundTruth: start is inside static geometry");
+        std::vector<std::uint32_t> queue{std::uint32_t(first)};
+        set(reachable_, first);
+        const std::size_t sx = std::size_t(size_.x()), sxy = sx * std::size_t(size_.y());
+        for (std::size_t head = 0; head < queue.size(); ++head)
+        {
+            const std::size_t i = queue[head];
+            const int x = int(i % sx), y = int((i / sx) % std::size_t(size_.y())), z = int(i / sxy);
+            const auto visit = [&](bool inside, std::size_t j)
+            {
+                if (inside && !bit(occupied_, j) && !bit(reachable_, j))
+                {
+                    set(reachable_, j);
+                    queue.push_back(std::uint32_t(j));
+                }
+            };
+            visit(x > 0, i - 1);
+            visit(x + 1 < size_.x(), i + 1);
+            visit(y > 0, i - sx);
+            visit(y + 1 < size_.y(), i + sx);
+            visit(z > 0, i - sxy);
+            visit(z + 1 < size_.z(), i + sxy);
+        }
+        reachableCount_ = queue.size();
+        for (int z = 0; z < size_.z(); ++z)
+            for (int y = 0; y < size_.y(); ++y)
+                for (int x = 0; x < size_.x();)
+                {
+                    if (!bit(reachable_, linear(x, y, z)))
+                    {
+                        ++x;
+                        continue;
+                    }
+                    int x1 = x;
+                    while (x1 + 1 < size_.x() && bit(reachable_, linear(x1 + 1, y, z)))
+                        ++x1;
+                    runs_.push_back(Run{x, y, z, x1 - x + 1});
+                    x = x1 + 1;
+                }
+    }
+
+    bool GroundTruth::toIndex(const Vec3 &p, Eigen::Vector3i &idx) const
+    {
+        if (!p.allFinite())
+            return false;
+        idx = (p / res_).array().floor().cast<int>().matrix() - kmin_;
+        return (idx.array() >= 0).all() && (idx.array() < size_.array()).all();
+    }
+
+    bool GroundTruth::isReachable(const Vec3 &p) const
+    {
+        Eigen::Vector3i i;
+        return toIndex(p, i) && bit(reachable_, linear(i.x(), i.y(), i.z()));
+    }
+
+    bool GroundTruth::isOccupied(const Vec3 &p) const
+    {
+        Eigen::Vector3i i;
+        return toIndex(p, i) && bit(occupied_, linear(i.x(), i.y(), i.z()));
+    }
+
+    std::size_t GroundTruth::knownReachableCount(const OccupancyMap &map) const
+    {
+        std::size_t known = 0;
+        // Offset from our grid to the map's dense grid when both share OctoMap's voxel grid.
+        bool aligned = std::abs(map.resolution() - res_) <= 1e-9 * res_;
+        Eigen::Vector3i offset = Eigen::Vector3i::Zero();
+        if (aligned)
+        {
+            aligned = false;
+            for (const Run &r : runs_)
+            {
+                const Eigen::Vector3i mine(r.x0, r.y, r.z);
+                const Vec3 c = voxelCenter(mine);
+                Eigen::Vector3i theirs;
+                if (map.toIndex(c, theirs) && (map.indexCenter(theirs) - c).norm() < 1e-6 * res_)
+                {
+                    offset = theirs - mine;
+                    aligned = true;
+                    break;
+                }
+            }
+        }
+        const Eigen::Vector3i mapSize = map.gridSize();
+        for (const Run &r : runs_)
+        {
+            int inLo = r.x0,
+                inHi = r.x0 - 1;  // [inLo, inHi]: the part of the run inside the map grid
+            const int my = r.y + offset.y(), mz = r.z + offset.z();
+            if (aligned && my >= 0 && my < mapSize.y() && mz >= 0 && mz < mapSize.z())
+            {
+                inLo = std::max(r.x0, -offset.x());
+                inHi = std::min(r.x0 + r.length - 1, mapSize.x() - 1 - offset.x());
+            }
+            for (int x = inLo; x <= inHi; ++x)
+                known +=
+                    map.stateAt(Eigen::Vector3i(x + offset.x(), my, mz)) != VoxelState::Unknown;
+            for (int x = r.x0; x < r.x0 + r.length; ++x)
+                if (x < inLo || x > inHi)
+                    known +=
+                        map.state(voxelCenter(Eigen::Vector3i(x, r.y, r.z))) != VoxelState::Unknown;
+        }
+        return known;
+    }
+
+    double GroundTruth::coverage(const OccupancyMap &map) const
+    {
+        return reachableCount_ ? double(knownReachableCount(map)) / double(reachableCount_) : 0.0;
+    }
+
+    double GroundTruth::exploredVolume(const OccupancyMap &map) const
+    {
+        return double(knownReachableCount(map)) * res_ * res_ * res_;
+    }
+
+    bool GroundTruth::exportBt(const std::string &path) const
+    {
+        octomap::OcTree tree(res_);
+        const float occupied = tree.getClampingThresMaxLog(), free = tree.getClampingThresMinLog();
+        for (int z = 0; z < size_.z(); ++z)
+            for (int y = 0; y < size_.y(); ++y)
+                for (int x = 0; x < size_.x(); ++x)
+                {
+                    const Vec3 c = voxelCenter(Eigen::Vector3i(x, y, z));
+                    octomap::OcTreeKey key;
+                    if (!tree.coordToKeyChecked(c.x(), c.y(), c.z(), key))
+                        return false;
+                    tree.setNodeValue(key, bit(occupied_, linear(x, y, z)) ? occupied : free, true);
+                }
+        tree.updateInnerOccupancy();
+        tree.prune();
+        return tree.writeBinary(path);
+    }
+}  // namespace hire::sim

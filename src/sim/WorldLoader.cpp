@@ -1,0 +1,195 @@
+// The one entry point for worlds (DESIGN.md §6: W = built-in name, .world, .bt or YAML file),
+// OctoMap ground-truth worlds, and the start pose (free for the paper's robot box, Table I).
+
+#include "hire/sim/WorldLoader.h"
+
+#include <octomap/OcTree.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "hire/sim/ProceduralWorlds.h"
+#include "hire/sim/SdfLoader.h"
+#include "hire/sim/YamlWorld.h"
+
+namespace hire::sim
+{
+    namespace
+    {
+        /// Throws InvalidInput unless lo < value <= hi.
+        void requireOpenClosed(double value, double lo, double hi, const std::string &what)
+        {
+            if (!(value > lo && value <= hi))
+                throw InvalidInput(what + " must be in (" + std::to_string(lo) + ", " +
+                                   std::to_string(hi) + "], got " + std::to_string(value));
+        }
+
+        std::string lowerExtension(const std::string &spec)
+        {
+            std::string ext = std::filesystem::path(spec).extension().string();
+            std::transform(ext.begin(), ext.end(), ext.begin(),
+                           [](unsigned char c) { return char(std::tolower(c)); });
+            return ext;
+        }
+
+        std::string format(const Vec3 &v)
+        {
+            char buf[96];
+            std::snprintf(buf, sizeof buf, "(%.2f, %.2f, %.2f)", v.x(), v.y(), v.z());
+            return buf;
+        }
+    }  // namespace
+
+    void WorldOptions::validate() const
+    {
+        if (size)
+        {
+            requireFinite(*size, "WorldOptions::size");
+            if (!(size->minCoeff() > 0.0))
+                throw InvalidInput("WorldOptions::size must be > 0 on every axis");
+        }
+        requireOpenClosed(takeoffHeight, 0.0, 20.0, "WorldOptions::takeoffHeight");
+        if (start)
+            requireFinite(*start, "WorldOptions::start");
+        requireFinite(robotSize, "WorldOptions::robotSize");
+        for (int i = 0; i < 3; ++i)
+            requireOpenClosed(robotSize[i], 0.0, 5.0, "WorldOptions::robotSize");
+        requireOpenClosed(startSearchStep, 0.0, 1.0, "WorldOptions::startSearchStep");
+        requireOpenClosed(startSearchRadius, 0.0, 100.0, "WorldOptions::startSearchRadius");
+    }
+
+    void requireNonEmpty(const World &world, const std::string &what)
+    {
+        if (world.bounds.isEmpty() || !world.bounds.min().allFinite() ||
+            !world.bounds.max().allFinite() || !(world.bounds.sizes().array() > 0.0).all())
+            throw InvalidInput(what + ": empty or non-finite bounds");
+        if (world.boxes.empty() && world.cylinders.empty() && !world.groundTruth)
+            throw InvalidInput(what + ": no static geometry (boxes, cylinders or octree)");
+    }
+
+    World loadOctomapWorld(const std::string &path, const WorldOptions &opt)
+    {
+        opt.validate();
+        const std::string where = "OctoMap world '" + path + "'";
+        if (!std::ifstream(path).good())
+            throw InvalidInput(where + ": file not found or unreadable");
+        auto tree = std::make_shared<octomap::OcTree>(0.1);  // the file sets the resolution
+        if (!tree->readBinary(path))
+            throw InvalidInput(where + ": not a valid OctoMap binary (.bt) file");
+        if (tree->size() == 0)
+            throw InvalidInput(where + ": the octree is empty");
+        World w;
+        w.name = std::filesystem::path(path).stem().string();
+        double x0, y0, z0, x1, y1, z1;
+        tree->getMetricMin(x0, y0, z0);
+        tree->getMetricMax(x1, y1, z1);
+        w.bounds = Box3(Vec3(x0, y0, z0), Vec3(x1, y1, z1));
+        w.floor = false;  // the tree holds the floor where it was mapped
+        w.unknownIsObstacle = opt.unknownIsObstacle;
+        w.groundTruth = tree;
+        w.start = Vec3(0.0, 0.0, opt.takeoffHeight);
+        requireNonEmpty(w, where);
+        return w;
+    }
+
+    World loadWorld(const std::string &spec, const WorldOptions &opt)
+    {
+        opt.validate();
+        World w;
+        const std::string ext = lowerExtension(spec);
+        if (isBuiltinWorld(spec))
+            w = makeBuiltinWorld(spec, opt);
+        else if (ext == ".world" || ext == ".sdf")
+            w = loadSdfWorld(spec, opt);
+        else if (ext == ".bt")
+            w = loadOctomapWorld(spec, opt);
+        else if (ext == ".yaml" || ext == ".yml")
+            w = loadYamlWorld(spec, opt);
+        else if (ext.empty() && !std::filesystem::exists(spec))
+            throw InvalidInput("unknown built-in world '" + spec +
+                               "' (known: corridor, office, maze)");
+        else
+            throw InvalidInput("world '" + spec + "': unsupported file type '" + ext +
+                               "' (expected .world, .sdf, .bt, .yaml or .yml)");
+        placeStart(w, opt);
+        return w;
+    }
+
+    void placeStart(World &world, const WorldOptions &opt)
+    {
+        opt.validate();
+        const Vec3 want = opt.start ? *opt.start : world.start;
+        requireFinite(want, "start");
+        const Vec3 half = 0.5 * opt.robotSize;
+        const Box3 inner(world.bounds.min() + half, world.bounds.max() - half);
+        const auto freeAt = [&](const Vec3 &p)
+        { return inner.contains(p) && !world.collidesStatic(p, half, 0.0); };
+        if (freeAt(want))
+        {
+            world.start = want;
+            world.startNote.clear();
+            return;
+        }
+        // Breadth-first over 6-connected shells of the grid around `want`; a shell at BFS depth L
+        // is at least L / sqrt(3) steps away, so the search stops once that exceeds the best hit.
+        const double step = opt.startSearchStep;
+        const int R = int(std::ceil(opt.startSearchRadius / step));
+        const int side = 2 * R + 1;
+        std::vector<char> seen(std::size_t(side) * side * side, 0);
+        const auto key = [&](const Eigen::Vector3i &o)
+        {
+            return (std::size_t(o.z() + R) * side + std::size_t(o.y() + R)) * side +
+                   std::size_t(o.x() + R);
+        };
+        std::vector<Eigen::Vector3i> layer{Eigen::Vector3i::Zero()}, next;
+        seen[key(layer[0])] = 1;
+        double best2 = std::numeric_limits<double>::infinity();
+        Vec3 best = want;
+        const Eigen::Vector3i dirs[6] = {{1, 0, 0},  {-1, 0, 0}, {0, 1, 0},
+                                         {0, -1, 0}, {0, 0, 1},  {0, 0, -1}};
+        for (int depth = 0; !layer.empty(); ++depth)
+        {
+            if (double(depth) / std::sqrt(3.0) * step > std::sqrt(best2))
+                break;
+            next.clear();
+            for (const auto &o : layer)
+            {
+                const double d2 = o.cast<double>().squaredNorm() * step * step;
+                const Vec3 p = want + step * o.cast<double>();
+                if (d2 < best2 && freeAt(p))
+                {
+                    best2 = d2;
+                    best = p;
+                }
+                for (const auto &d : dirs)
+                {
+                    const Eigen::Vector3i n = o + d;
+                    if (n.cwiseAbs().maxCoeff() > R ||
+                        double(n.squaredNorm()) * step * step >
+                            opt.startSearchRadius * opt.startSearchRadius)
+                        continue;
+                    if (!seen[key(n)])
+                    {
+                        seen[key(n)] = 1;
+                        next.push_back(n);
+                    }
+                }
+            }
+            layer.swap(next);
+        }
+        const std::string why =
+            inner.contains(want) ? "intersects static geometry" : "leaves the bounds";
+        if (!std::isfinite(best2))
+            throw InvalidInput("world '" + world.name + "': start " + format(want) +
+                               ": the robot box " + why + " and no free point lies within " +
+                               std::to_string(opt.startSearchRadius) + " m");
+        char dist[32];
+        std::snprintf(dist, sizeof dist, "%.2f", std::sqrt(best2));
+        world.startNote = "start " + format(want) + ": the robot box " + why + " (robot box " +
+                          format(opt.robotSize) + " m); moved " + dist + " m to " + format(best);
+        world.start = best;
+    }
+}  // namespace hire::sim

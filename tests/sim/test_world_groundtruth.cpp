@@ -1,0 +1,181 @@
+#define BOOST_TEST_MODULE WorldGroundTruth
+#include <boost/test/unit_test.hpp>
+
+#include <octomap/OcTree.h>
+
+#include <filesystem>
+
+#include "hire/map/OccupancyMap.h"
+#include "hire/sim/GroundTruth.h"
+#include "hire/sim/WorldLoader.h"
+#include "hire/sim/YamlWorld.h"
+
+namespace fs = std::filesystem;
+using hire::Box3;
+using hire::OccupancyMap;
+using hire::Vec3;
+using hire::VoxelState;
+using hire::sim::GroundTruth;
+using hire::sim::World;
+
+namespace
+{
+    /// A 2 x 2 x 1 m room split by a wall at x in [1.0, 1.2]; the start is in the west half.
+    World splitRoom(const std::string &extra = "")
+    {
+        World w = hire::sim::parseYamlWorld(
+            "bounds: {min: [0, 0, 0], max: [2, 2, 1]}\n"
+            "start: {position: [0.5, 1, 0.5]}\n"
+            "boxes:\n"
+            "  - {name: wall, center: [1.1, 1, 0.5], size: [0.2, 2, 1]}\n" +
+                extra,
+            "split.yaml");
+        return w;
+    }
+
+    /// Reference count of reachable voxels the map knows, by point queries.
+    std::size_t slowKnown(const GroundTruth &gt, const OccupancyMap &map)
+    {
+        std::size_t known = 0;
+        const Eigen::Vector3i n = gt.gridSize();
+        for (int z = 0; z < n.z(); ++z)
+            for (int y = 0; y < n.y(); ++y)
+                for (int x = 0; x < n.x(); ++x)
+                {
+                    const Vec3 c = gt.voxelCenter(Eigen::Vector3i(x, y, z));
+                    known += gt.isReachable(c) && map.state(c) != VoxelState::Unknown;
+                }
+        return known;
+    }
+
+    OccupancyMap *newMap(const Box3 &bounds, double resolution)
+    {
+        hire::MapParams p;
+        p.bounds = bounds;
+        p.resolution = resolution;
+        p.distanceField = false;
+        return new OccupancyMap(p);
+    }
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(counts_match_the_geometry)
+{
+    const World w = splitRoom();
+    const GroundTruth gt(w);
+    BOOST_TEST((gt.gridSize() - Eigen::Vector3i(20, 20, 10)).norm() == 0);
+    BOOST_TEST(gt.occupiedCount() == 2u * 20u * 10u);    // x centres 1.05 and 1.15
+    BOOST_TEST(gt.reachableCount() == 10u * 20u * 10u);  // the west half only
+    BOOST_TEST(std::abs(gt.reachableVolume() - 2.0) < 1e-9);
+    BOOST_TEST(gt.isReachable(Vec3(0.3, 0.3, 0.3)));
+    BOOST_TEST(!gt.isReachable(Vec3(1.5, 1.0, 0.5)));  // free but sealed off
+    BOOST_TEST(!gt.isOccupied(Vec3(1.5, 1.0, 0.5)));
+    BOOST_TEST(gt.isOccupied(Vec3(1.1, 1.0, 0.5)));
+    BOOST_TEST(!gt.isReachable(Vec3(5, 5, 5)));
+    // A door in the wall joins both halves: 20 x 20 x 10 minus the wall's remaining voxels.
+    World door = splitRoom();
+    door.boxes[0] = door.boxes[0];
+    door.boxes.push_back(door.boxes[0]);
+    door.boxes[0].center = Vec3(1.1, 0.5, 0.5);
+    door.boxes[0].size = Vec3(0.2, 1.0, 1.0);  // y in [0, 1]
+    door.boxes[1].center = Vec3(1.1, 1.75, 0.5);
+    door.boxes[1].size = Vec3(0.2, 0.5, 1.0);  // y in [1.5, 2]: door y in [1, 1.5]
+    const GroundTruth open(door);
+    BOOST_TEST(open.occupiedCount() == 2u * 15u * 10u);
+    BOOST_TEST(open.reachableCount() == 20u * 20u * 10u - 2u * 15u * 10u);
+    // Start in the wall: an error, not a silent zero.
+    World bad = splitRoom();
+    bad.start = Vec3(1.1, 1, 0.5);
+    BOOST_CHECK_THROW(GroundTruth{bad}, hire::InvalidInput);
+    hire::sim::GroundTruthParams p;
+    p.resolution = 0.0;
+    BOOST_CHECK_THROW(GroundTruth(w, p), hire::InvalidInput);
+}
+
+BOOST_AUTO_TEST_CASE(events_before_the_time_count)
+{
+    const World w = splitRoom("events: [{time: 5, kind: remove, target: wall}]\n");
+    hire::sim::GroundTruthParams p;
+    BOOST_TEST(GroundTruth(w, p).reachableCount() == 2000u);
+    p.time = 6.0;
+    BOOST_TEST(GroundTruth(w, p).reachableCount() == 4000u);
+}
+
+BOOST_AUTO_TEST_CASE(coverage_of_a_map)
+{
+    const World w = splitRoom();
+    const GroundTruth gt(w);
+    std::unique_ptr<OccupancyMap> map(newMap(w.bounds, 0.1));
+    BOOST_TEST(gt.coverage(*map) == 0.0);
+    // Half of the reachable west half known (x in [0, 0.5]), plus the sealed east half.
+    map->setBox(Box3(Vec3(0.02, 0.02, 0.02), Vec3(0.48, 1.98, 0.98)), VoxelState::Free);
+    map->setBox(Box3(Vec3(1.22, 0.02, 0.02), Vec3(1.98, 1.98, 0.98)), VoxelState::Free);
+    BOOST_TEST(gt.knownReachableCount(*map) == slowKnown(gt, *map));
+    BOOST_TEST(std::abs(gt.coverage(*map) - 0.5) < 1e-12);
+    BOOST_TEST(std::abs(gt.exploredVolume(*map) - 1.0) < 1e-9);
+    map->setBox(Box3(Vec3(0.52, 0.02, 0.02), Vec3(0.98, 0.98, 0.98)), VoxelState::Occupied);
+    BOOST_TEST(gt.knownReachableCount(*map) == slowKnown(gt, *map));
+    BOOST_TEST(std::abs(gt.coverage(*map) - 0.75) < 1e-12);
+
+    // A map covering only part of the world and a map of another resolution agree with the
+    // point-query reference too.
+    std::unique_ptr<OccupancyMap> part(newMap(Box3(Vec3(0, 0, 0), Vec3(0.6, 2, 1)), 0.1));
+    part->setBox(Box3(Vec3(0.02, 0.02, 0.02), Vec3(0.98, 1.98, 0.98)), VoxelState::Free);
+    BOOST_TEST(gt.knownReachableCount(*part) == slowKnown(gt, *part));
+    BOOST_TEST(gt.knownReachableCount(*part) > 0u);
+    std::unique_ptr<OccupancyMap> coarse(newMap(w.bounds, 0.2));
+    coarse->setBox(Box3(Vec3(0.02, 0.02, 0.02), Vec3(0.58, 1.98, 0.98)), VoxelState::Free);
+    BOOST_TEST(gt.knownReachableCount(*coarse) == slowKnown(gt, *coarse));
+    BOOST_TEST(gt.coverage(*coarse) > 0.5);
+}
+
+BOOST_AUTO_TEST_CASE(export_as_octomap)
+{
+    const World w = splitRoom();
+    const GroundTruth gt(w);
+    const fs::path dir = fs::temp_directory_path() / "hire_test_world_gt";
+    fs::create_directories(dir);
+    const std::string path = (dir / "split.bt").string();
+    BOOST_REQUIRE(gt.exportBt(path));
+    octomap::OcTree tree(0.1);
+    BOOST_REQUIRE(tree.readBinary(path));
+    BOOST_TEST(tree.getResolution() == 0.1);
+    std::size_t checked = 0;
+    const Eigen::Vector3i n = gt.gridSize();
+    for (int z = 0; z < n.z(); z += 3)
+        for (int y = 0; y < n.y(); y += 3)
+            for (int x = 0; x < n.x(); ++x)
+            {
+                const Vec3 c = gt.voxelCenter(Eigen::Vector3i(x, y, z));
+                const octomap::OcTreeNode *node = tree.search(c.x(), c.y(), c.z());
+                BOOST_REQUIRE(node);
+                BOOST_TEST(tree.isNodeOccupied(node) == gt.isOccupied(c));
+                ++checked;
+            }
+    BOOST_TEST(checked == 4u * 7u * 20u);
+    BOOST_TEST(!tree.search(2.5, 1.0, 0.5));  // outside the bounds: unknown
+    // As a world again, the export gives the same reachable volume.
+    const World back = hire::sim::loadWorld(path,
+                                            []
+                                            {
+                                                hire::sim::WorldOptions o;
+                                                o.start = Vec3(0.5, 1, 0.5);
+                                                return o;
+                                            }());
+    BOOST_TEST(GroundTruth(back).reachableCount() == gt.reachableCount());
+    BOOST_TEST(!gt.exportBt("/nonexistent/dir/x.bt"));
+}
+
+BOOST_AUTO_TEST_CASE(large_maze_ground_truth)
+{
+    const World maze = hire::sim::loadWorld("maze");
+    const GroundTruth gt(maze);
+    const Eigen::Vector3i n = gt.gridSize();
+    BOOST_TEST(double(n.x()) * n.y() * n.z() == 4.0e6);  // 400 x 400 x 25 voxels
+    BOOST_TEST(gt.reachableCount() + gt.occupiedCount() ==
+               4000000u);  // perfect maze: all free is reachable
+    std::unique_ptr<OccupancyMap> map(newMap(maze.bounds, 0.1));
+    map->setBox(Box3(Vec3(0.01, 0.01, 0.01), Vec3(20.01, 39.99, 2.49)), VoxelState::Free);
+    const double c = gt.coverage(*map);
+    BOOST_TEST(c > 0.4);
+    BOOST_TEST(c < 0.6);
+}
