@@ -1,0 +1,73 @@
+#ifndef HIRE_SIM_COLLISION_MONITOR_H
+#define HIRE_SIM_COLLISION_MONITOR_H
+
+#include <limits>
+
+#include "hire/sim/World.h"
+
+namespace hire::sim
+{
+    /// Tunables of the collision accounting.
+    struct CollisionMonitorParams
+    {
+        /// Static clearance is computed exactly up to this distance (m), range (0, 100]; farther
+        /// geometry counts as "clear" (+infinity). Well above DESIGN.md §4's 0.5 m thresholds.
+        double staticClearanceHorizon{5.0};
+
+        /// Throws InvalidInput naming the first field out of range.
+        void validate() const;
+    };
+
+    /**
+     * Safety accounting of an episode (DESIGN.md §6 summary keys collisions_static,
+     * collisions_dynamic, min_clearance_dynamic_m): called once per simulation step with the
+     * robot's axis-aligned collision box (paper Table I: 0.5 x 0.5 x 0.3 m). A collision EVENT
+     * is a transition from not colliding to colliding, counted separately for static geometry
+     * and for people (exact box-box overlap of interiors). Clearances are exact distances
+     * between the robot box and the nearest person box / static solid (0 while colliding),
+     * +infinity until something is seen (no people, nothing within the static horizon).
+     */
+    class CollisionMonitor
+    {
+      public:
+        /// Throws InvalidInput for out-of-range parameters.
+        explicit CollisionMonitor(const CollisionMonitorParams &params = CollisionMonitorParams());
+
+        /// Accounts for the robot box at time t. Throws InvalidInput for non-finite input or
+        /// negative half extents (the counters are unchanged then).
+        void check(const World &world, double t, const Vec3 &position,
+                   const Vec3 &robotHalfExtents);
+
+        int staticCollisions() const { return staticCollisions_; }
+        int dynamicCollisions() const { return dynamicCollisions_; }
+        double minClearanceStatic() const { return minStatic_; }
+        double minClearanceDynamic() const { return minDynamic_; }
+        /// Clearances at the last check.
+        double clearanceStatic() const { return lastStatic_; }
+        double clearanceDynamic() const { return lastDynamic_; }
+        /// The robot box overlapped static geometry / a person / either at the last check.
+        bool inStaticCollision() const { return inStatic_; }
+        bool inDynamicCollision() const { return inDynamic_; }
+        bool inCollision() const { return inStatic_ || inDynamic_; }
+        /// Number of checks so far.
+        long checks() const { return checks_; }
+
+        /// Back to the initial state (no collisions, infinite clearances).
+        void reset();
+
+      private:
+        static constexpr double kInf = std::numeric_limits<double>::infinity();
+        CollisionMonitorParams params_;
+        int staticCollisions_{0};
+        int dynamicCollisions_{0};
+        double minStatic_{kInf};
+        double minDynamic_{kInf};
+        double lastStatic_{kInf};
+        double lastDynamic_{kInf};
+        bool inStatic_{false};
+        bool inDynamic_{false};
+        long checks_{0};
+    };
+}  // namespace hire::sim
+
+#endif

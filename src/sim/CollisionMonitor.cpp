@@ -1,0 +1,66 @@
+#include "hire/sim/CollisionMonitor.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "hire/sim/GeometryQueries.h"
+
+namespace hire::sim
+{
+    void CollisionMonitorParams::validate() const
+    {
+        if (!(staticClearanceHorizon > 0.0 && staticClearanceHorizon <= 100.0))
+            throw InvalidInput(
+                "collision monitor staticClearanceHorizon must be in (0, 100] m, got " +
+                std::to_string(staticClearanceHorizon));
+    }
+
+    CollisionMonitor::CollisionMonitor(const CollisionMonitorParams &params) : params_(params)
+    {
+        params_.validate();
+    }
+
+    void CollisionMonitor::reset()
+    {
+        const CollisionMonitorParams p = params_;
+        *this = CollisionMonitor(p);
+    }
+
+    void CollisionMonitor::check(const World &world, double t, const Vec3 &position,
+                                 const Vec3 &robotHalfExtents)
+    {
+        if (!std::isfinite(t))
+            throw InvalidInput("collision monitor: time must be finite");
+        requireFinite(position, "collision monitor robot position");
+        requireFinite(robotHalfExtents, "collision monitor robot half extents");
+        if (!(robotHalfExtents.array() >= 0.0).all())
+            throw InvalidInput("collision monitor robot half extents must be non-negative");
+        const Box3 robot(position - robotHalfExtents, position + robotHalfExtents);
+
+        // Compute everything first so that a throw leaves the counters unchanged.
+        const bool inStatic = world.collidesStatic(position, robotHalfExtents, t);
+        const double clearStatic = inStatic ? 0.0
+                                            : world.distanceStatic(position, robotHalfExtents, t,
+                                                                   params_.staticClearanceHorizon);
+        bool inDynamic = false;
+        double clearDynamic = kInf;
+        for (const Person &p : world.people)
+        {
+            const Box3 box = p.boxAt(t);
+            inDynamic = inDynamic || geom::overlaps(robot, box);
+            clearDynamic = std::min(clearDynamic, geom::distance(robot, box));
+        }
+
+        if (inStatic && !inStatic_)
+            ++staticCollisions_;
+        if (inDynamic && !inDynamic_)
+            ++dynamicCollisions_;
+        inStatic_ = inStatic;
+        inDynamic_ = inDynamic;
+        lastStatic_ = clearStatic;
+        lastDynamic_ = clearDynamic;
+        minStatic_ = std::min(minStatic_, clearStatic);
+        minDynamic_ = std::min(minDynamic_, clearDynamic);
+        ++checks_;
+    }
+}  // namespace hire::sim

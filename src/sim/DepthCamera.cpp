@@ -1,0 +1,255 @@
+#include "hire/sim/DepthCamera.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+
+#include "hire/sim/GeometryQueries.h"
+#include "hire/sim/StaticScene.h"
+
+namespace hire::sim
+{
+    namespace
+    {
+        constexpr double kInf = std::numeric_limits<double>::infinity();
+        /// Depth (m) of the plane that clips primitives before projection. Any positive value
+        /// gives the same images: primitives reaching in front of it are tested on every pixel.
+        constexpr double kNearPlane = 0.01;
+        /// Relative inflation of the near region, so that touching counts as reaching into it.
+        constexpr double kNearInflation = 1.01;
+        /// Pixels added around each projected rectangle against rounding at its border.
+        constexpr int kRectMargin = 1;
+
+        struct Rect
+        {
+            int u0{0}, u1{-1}, v0{0}, v1{-1};
+            bool empty() const { return u1 < u0 || v1 < v0; }
+        };
+
+        /// One frame being rendered: the pose, the z-buffer (z-depth per pixel, +inf = none).
+        class Frame
+        {
+          public:
+            Frame(const CameraIntrinsics &k, const std::vector<double> &xn,
+                  const std::vector<double> &yn, const std::vector<double> &tMax, double range,
+                  const Eigen::Isometry3d &T_world_optical)
+                : k_(k),
+                  xn_(xn),
+                  yn_(yn),
+                  tMax_(tMax),
+                  range_(range),
+                  r_(T_world_optical.linear()),
+                  o_(T_world_optical.translation()),
+                  buf_(tMax.size(), kInf)
+            {
+                const double ax = std::max(std::abs(xn.front()), std::abs(xn.back()));
+                const double ay = std::max(std::abs(yn.front()), std::abs(yn.back()));
+                const double n = kNearPlane * kNearInflation;
+                nearRegion_ = Box3(Vec3(-n * ax, -n * ay, -n), Vec3(n * ax, n * ay, n));
+            }
+
+            /// World-frame ray direction of pixel (u, v) with unit optical z component, so the
+            /// ray parameter is the z-depth.
+            Vec3 ray(int u, int v) const
+            {
+                return r_.col(2) + yn_[std::size_t(v)] * r_.col(1) +
+                       xn_[std::size_t(u)] * r_.col(0);
+            }
+
+            /// Pixels whose rays can hit the box: its projection after near-plane clipping.
+            Rect project(const geom::Obb &b) const
+            {
+                Rect all{0, k_.width - 1, 0, k_.height - 1};
+                if (b.bounds().exteriorDistance(o_) > range_)
+                    return Rect();
+                geom::Obb opt = b;  // the box in the optical frame
+                opt.center = r_.transpose() * (b.center - o_);
+                opt.rotation = r_.transpose() * b.rotation;
+                if (geom::overlaps(nearRegion_, opt))
+                    return all;  // hits closer than the near plane are possible: test every ray
+                std::array<Vec3, 8> c;
+                for (int i = 0; i < 8; ++i)
+                    c[std::size_t(i)] = opt.corner(i);
+                double umin = kInf, umax = -kInf, vmin = kInf, vmax = -kInf;
+                auto add = [&](const Vec3 &p)
+                {
+                    const double u = k_.fx * p.x() / p.z() + k_.cx,
+                                 v = k_.fy * p.y() / p.z() + k_.cy;
+                    umin = std::min(umin, u);
+                    umax = std::max(umax, u);
+                    vmin = std::min(vmin, v);
+                    vmax = std::max(vmax, v);
+                };
+                for (const Vec3 &p : c)
+                    if (p.z() >= kNearPlane)
+                        add(p);
+                for (int i = 0; i < 8; ++i)
+                    for (int a = 0; a < 3; ++a)
+                    {
+                        const int j = i | (1 << a);
+                        if (j == i)
+                            continue;
+                        const Vec3 &p = c[std::size_t(i)], &q = c[std::size_t(j)];
+                        if ((p.z() - kNearPlane) * (q.z() - kNearPlane) < 0.0)
+                            add(p + (kNearPlane - p.z()) / (q.z() - p.z()) * (q - p));
+                    }
+                if (umin > umax)
+                    return Rect();  // entirely behind the near plane and out of the near region
+                auto lo = [](double x, int n)
+                { return int(std::clamp(std::ceil(x - 0.5) - kRectMargin, 0.0, double(n))); };
+                auto hi = [](double x, int n)
+                { return int(std::clamp(std::floor(x - 0.5) + kRectMargin, -1.0, double(n - 1))); };
+                return Rect{lo(umin, k_.width), hi(umax, k_.width), lo(vmin, k_.height),
+                            hi(vmax, k_.height)};
+            }
+
+            void keep(int u, int v, double t)
+            {
+                const std::size_t i = std::size_t(v) * std::size_t(k_.width) + std::size_t(u);
+                if (t < buf_[i] && t <= tMax_[i])
+                    buf_[i] = t;
+            }
+
+            void drawBox(const geom::Obb &b)
+            {
+                const Rect rect = project(b);
+                if (rect.empty())
+                    return;
+                // Rays in the box frame: origin ob, direction m * (xn, yn, 1).
+                const Eigen::Matrix3d m = b.rotation.transpose() * r_;
+                const Vec3 ob = b.rotation.transpose() * (o_ - b.center);
+                const Box3 local(-b.half, b.half);
+                for (int v = rect.v0; v <= rect.v1; ++v)
+                {
+                    const Vec3 base = m.col(2) + yn_[std::size_t(v)] * m.col(1);
+                    for (int u = rect.u0; u <= rect.u1; ++u)
+                    {
+                        double t;
+                        if (geom::rayAabb(ob, base + xn_[std::size_t(u)] * m.col(0), local, t))
+                            keep(u, v, t);
+                    }
+                }
+            }
+
+            void drawCylinder(const geom::UprightCylinder &c)
+            {
+                const Rect rect = project(geom::Obb::fromAligned(c.bounds()));
+                for (int v = rect.v0; v <= rect.v1; ++v)
+                    for (int u = rect.u0; u <= rect.u1; ++u)
+                    {
+                        double t;
+                        if (geom::rayCylinder(o_, ray(u, v), c, t))
+                            keep(u, v, t);
+                    }
+            }
+
+            void drawFloor()
+            {
+                for (int v = 0; v < k_.height; ++v)
+                    for (int u = 0; u < k_.width; ++u)
+                    {
+                        double t;
+                        if (geom::rayFloor(o_, ray(u, v), t))
+                            keep(u, v, t);
+                    }
+            }
+
+            /// Voxel traversal per pixel, no farther than the nearest hit found so far.
+            void traceVoxels(const VoxelObstacleGrid &g)
+            {
+                for (int v = 0; v < k_.height; ++v)
+                    for (int u = 0; u < k_.width; ++u)
+                    {
+                        const std::size_t i =
+                            std::size_t(v) * std::size_t(k_.width) + std::size_t(u);
+                        const Vec3 d = ray(u, v);
+                        const double n = d.norm();
+                        const double s = g.raycast(o_, d / n, std::min(buf_[i], tMax_[i]) * n);
+                        if (std::isfinite(s))
+                            keep(u, v, s / n);
+                    }
+            }
+
+            const std::vector<double> &buffer() const { return buf_; }
+
+          private:
+            const CameraIntrinsics &k_;
+            const std::vector<double> &xn_, &yn_, &tMax_;
+            double range_;
+            Eigen::Matrix3d r_;  ///< world_R_optical
+            Vec3 o_;
+            std::vector<double> buf_;
+            Box3 nearRegion_;  ///< optical frame box holding every ray point with z < kNearPlane
+        };
+    }  // namespace
+
+    void DepthCameraParams::validate() const
+    {
+        if (width < 1 || width > 640)
+            throw InvalidInput("depth camera width must be in [1, 640], got " +
+                               std::to_string(width));
+        if (height < 1 || height > 480)
+            throw InvalidInput("depth camera height must be in [1, 480], got " +
+                               std::to_string(height));
+        requireInRange(hfovDeg, 1.0, 179.0, "depth camera hfovDeg");
+        requireInRange(vfovDeg, 1.0, 179.0, "depth camera vfovDeg");
+        if (!(range > 0.0 && range <= 100.0))
+            throw InvalidInput("depth camera range must be in (0, 100] m, got " +
+                               std::to_string(range));
+        if (!(rateHz > 0.0 && rateHz <= 1000.0))
+            throw InvalidInput("depth camera rateHz must be in (0, 1000], got " +
+                               std::to_string(rateHz));
+        requireInRange(noiseStd, 0.0, 1.0, "depth camera noiseStd (m)");
+    }
+
+    DepthCamera::DepthCamera(const DepthCameraParams &params) : params_(params), rng_(params.seed)
+    {
+        params_.validate();
+        intrinsics_ = CameraIntrinsics::fromFov(params_.width, params_.height, params_.hfovDeg,
+                                                params_.vfovDeg);
+        for (int u = 0; u < params_.width; ++u)
+            xn_.push_back((u + 0.5 - intrinsics_.cx) / intrinsics_.fx);
+        for (int v = 0; v < params_.height; ++v)
+            yn_.push_back((v + 0.5 - intrinsics_.cy) / intrinsics_.fy);
+        for (int v = 0; v < params_.height; ++v)
+            for (int u = 0; u < params_.width; ++u)
+                tMax_.push_back(params_.range /
+                                Vec3(xn_[std::size_t(u)], yn_[std::size_t(v)], 1.0).norm());
+    }
+
+    DepthImage DepthCamera::render(const World &world, double t,
+                                   const Eigen::Isometry3d &T_world_body)
+    {
+        if (!std::isfinite(t))
+            throw InvalidInput("depth camera: time must be finite");
+        if (!T_world_body.matrix().allFinite())
+            throw InvalidInput("depth camera: body pose must be finite");
+        const std::shared_ptr<const StaticScene> scene = world.sceneAt(t);
+        Frame frame(intrinsics_, xn_, yn_, tMax_, params_.range, T_world_body * opticalToBody());
+        if (scene->hasFloor())
+            frame.drawFloor();
+        for (const geom::Obb &b : scene->boxes())
+            frame.drawBox(b);
+        for (const geom::UprightCylinder &c : scene->cylinders())
+            frame.drawCylinder(c);
+        for (const Person &p : world.people)
+            frame.drawBox(geom::Obb::fromAligned(p.boxAt(t)));
+        if (scene->voxels())
+            frame.traceVoxels(*scene->voxels());
+
+        DepthImage image(params_.width, params_.height, 0.0f);
+        std::normal_distribution<double> noise(0.0, params_.noiseStd);
+        const std::vector<double> &buf = frame.buffer();
+        for (std::size_t i = 0; i < buf.size(); ++i)
+        {
+            if (!std::isfinite(buf[i]) || buf[i] <= 0.0)
+                continue;  // no return (a camera inside a solid sees nothing either)
+            double z = buf[i];
+            if (params_.noiseStd > 0.0)
+                z += noise(rng_);
+            image.depth[i] = z > 0.0 ? float(z) : 0.0f;
+        }
+        return image;
+    }
+}  // namespace hire::sim

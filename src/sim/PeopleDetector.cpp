@@ -1,0 +1,77 @@
+#include "hire/sim/PeopleDetector.h"
+
+#include <cmath>
+
+namespace hire::sim
+{
+    void PeopleDetectorParams::validate() const
+    {
+        if (!(range > 0.0 && range <= 100.0))
+            throw InvalidInput("people detector range must be in (0, 100] m, got " +
+                               std::to_string(range));
+        requireInRange(hfovDeg, 1.0, 179.0, "people detector hfovDeg");
+        requireInRange(vfovDeg, 1.0, 179.0, "people detector vfovDeg");
+        requireInRange(positionNoiseStd, 0.0, 10.0, "people detector positionNoiseStd (m)");
+        requireInRange(velocityNoiseStd, 0.0, 10.0, "people detector velocityNoiseStd (m/s)");
+        requireInRange(latency, 0.0, 10.0, "people detector latency (s)");
+    }
+
+    PeopleDetector::PeopleDetector(const PeopleDetectorParams &params)
+        : params_(params), rng_(params.seed)
+    {
+        params_.validate();
+        tanHalfH_ = std::tan(0.5 * params_.hfovDeg * M_PI / 180.0);
+        tanHalfV_ = std::tan(0.5 * params_.vfovDeg * M_PI / 180.0);
+    }
+
+    bool PeopleDetector::inView(const Vec3 &point, const Eigen::Isometry3d &T_world_body) const
+    {
+        // Body frame: x forward, y left, z up (the camera's optical axis is body x).
+        const Vec3 p = T_world_body.inverse() * point;
+        if (!(p.x() > 0.0) || p.norm() > params_.range)
+            return false;
+        return std::abs(p.y()) <= tanHalfH_ * p.x() && std::abs(p.z()) <= tanHalfV_ * p.x();
+    }
+
+    DynamicObstacles PeopleDetector::detect(const World &world, double t,
+                                            const Eigen::Isometry3d &T_world_body)
+    {
+        if (!std::isfinite(t))
+            throw InvalidInput("people detector: time must be finite");
+        if (!T_world_body.matrix().allFinite())
+            throw InvalidInput("people detector: body pose must be finite");
+        DynamicObstacles out;
+        const double stamp = t - params_.latency;
+        if (stamp < 0.0)
+            return out;
+        const Vec3 camera = T_world_body.translation();
+        std::normal_distribution<double> posNoise(0.0, params_.positionNoiseStd);
+        std::normal_distribution<double> velNoise(0.0, params_.velocityNoiseStd);
+        for (std::size_t i = 0; i < world.people.size(); ++i)
+        {
+            const Person &person = world.people[i];
+            const Vec3 centre = person.positionAt(stamp);
+            if (!inView(centre, T_world_body))
+                continue;
+            if (params_.occlusion)
+            {
+                const Vec3 ray = centre - camera;
+                const double dist = ray.norm();
+                if (dist > 0.0 && world.raycast(camera, ray / dist, dist, stamp, false) < dist)
+                    continue;
+            }
+            DynamicObstacle o;
+            o.id = int(i);
+            o.position = centre;
+            o.velocity = person.velocityAt(stamp);
+            o.size = person.size;
+            o.stamp = stamp;
+            if (params_.positionNoiseStd > 0.0)
+                o.position += Vec3(posNoise(rng_), posNoise(rng_), posNoise(rng_));
+            if (params_.velocityNoiseStd > 0.0)
+                o.velocity += Vec3(velNoise(rng_), velNoise(rng_), velNoise(rng_));
+            out.push_back(o);
+        }
+        return out;
+    }
+}  // namespace hire::sim
