@@ -37,7 +37,7 @@ namespace hire::trajectory
      */
     class TrapezoidPath
     {
-      public:
+    public:
         /// waypoints: at least 2 finite points (zero-length segments are allowed and skipped).
         /// startSpeed / endSpeed >= 0 are clipped to the limits. Throws InvalidInput on bad input.
         TrapezoidPath(const std::vector<Vec3> &waypoints, const TrapezoidParams &params,
@@ -55,7 +55,7 @@ namespace hire::trajectory
         Vec3 velocity(double t) const;
         Vec3 acceleration(double t) const;  ///< tangential part only
 
-      private:
+    private:
         struct Segment
         {
             Vec3 start;

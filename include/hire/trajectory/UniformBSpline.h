@@ -35,7 +35,7 @@ namespace hire::trajectory
      */
     class UniformBSpline
     {
-      public:
+    public:
         /// Number of control points one segment depends on (degree + 1).
         static constexpr int kSegmentPoints = 4;
 
@@ -103,7 +103,7 @@ namespace hire::trajectory
                                   double maxAcc = std::numeric_limits<double>::infinity(),
                                   std::vector<double> *waypointTimes = nullptr);
 
-      private:
+    private:
         static void validate(const Eigen::Matrix3Xd &controlPoints, double interval);
 
         Eigen::Matrix3Xd ctrl_;

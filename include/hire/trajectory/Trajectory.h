@@ -1,0 +1,69 @@
+#ifndef HIRE_TRAJECTORY_TRAJECTORY_H
+#define HIRE_TRAJECTORY_TRAJECTORY_H
+
+#include <optional>
+#include <vector>
+
+#include "hire/map/ReferenceState.h"
+#include "hire/map/Types.h"
+#include "hire/trajectory/TrapezoidPath.h"
+#include "hire/trajectory/UniformBSpline.h"
+#include "hire/trajectory/YawPlanner.h"
+
+namespace hire::trajectory
+{
+    /**
+     * The flight reference handed to the controller (paper IV-D): a position curve (the
+     * optimised B-spline, or the trapezoid-timed polyline fallback) plus a YawPlanner, started at
+     * an absolute time. Beyond the curve's end (while a final turn finishes) the position is
+     * held with zero velocity.
+     */
+    class Trajectory
+    {
+    public:
+        /// Empty trajectory; sample() throws until one is assigned.
+        Trajectory() = default;
+        Trajectory(UniformBSpline spline, YawPlanner yaw, double startTime = 0.0);
+        Trajectory(TrapezoidPath path, YawPlanner yaw, double startTime = 0.0);
+
+        /// B-spline trajectory whose yaw turns to yaws[k] by waypointTimes[k] (the optimiser's
+        /// OptimizationResult::waypointTimes); sizes must match.
+        static Trajectory fromSpline(const UniformBSpline &spline,
+                                     const std::vector<double> &waypointTimes,
+                                     const std::vector<double> &yaws, double startYaw,
+                                     double startTime, const YawParams &yawParams = YawParams());
+
+        /// Fallback for a plain waypoint path: trapezoid speed profile along the polyline
+        /// (stopping at corners unless params.cornerDistance > 0), yaw targets at the waypoints.
+        static Trajectory fromWaypoints(const std::vector<Vec3> &positions,
+                                        const std::vector<double> &yaws, double startYaw,
+                                        double startTime,
+                                        const TrapezoidParams &params = TrapezoidParams(),
+                                        const YawParams &yawParams = YawParams());
+
+        bool empty() const { return !spline_ && !path_; }
+        bool isSpline() const { return spline_.has_value(); }
+        /// The spline (throws InvalidInput when this is a polyline or empty trajectory).
+        const UniformBSpline &spline() const;
+        const YawPlanner &yawPlanner() const { return yaw_; }
+
+        double startTime() const { return startTime_; }
+        /// Length (s): the longer of the position curve and the yaw profile.
+        double duration() const;
+        double endTime() const { return startTime_ + duration(); }
+
+        /// Reference at local time t in [0, duration()] (clamped) since the start;
+        /// ReferenceState::time = startTime() + t. Throws InvalidInput for NaN t or when empty.
+        ReferenceState sample(double t) const;
+
+    private:
+        double curveDuration() const;
+
+        std::optional<UniformBSpline> spline_;
+        std::optional<TrapezoidPath> path_;
+        YawPlanner yaw_;
+        double startTime_{0.0};
+    };
+}  // namespace hire::trajectory
+
+#endif

@@ -1,0 +1,134 @@
+#include "hire/trajectory/PeopleCheck.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace hire::trajectory
+{
+    void PredictionParams::validate() const
+    {
+        requireInRange(horizon, 1e-9, 60.0, "PredictionParams::horizon");
+    }
+
+    void PeopleCheckParams::validate() const
+    {
+        for (int i = 0; i < 3; ++i)
+            requireInRange(robotHalfExtents[i], 1e-9, 10.0, "PeopleCheckParams::robotHalfExtents");
+        requireInRange(margin, 0.0, 10.0, "PeopleCheckParams::margin");
+        requireInRange(checkInterval, 1e-6, 1.0, "PeopleCheckParams::checkInterval");
+        prediction.validate();
+    }
+
+    void validateObstacles(const DynamicObstacles &people)
+    {
+        for (std::size_t i = 0; i < people.size(); ++i)
+        {
+            const DynamicObstacle &o = people[i];
+            const std::string name = "dynamic obstacle " + std::to_string(i);
+            requireFinite(o.position, name + " position");
+            requireFinite(o.velocity, name + " velocity");
+            requireFinite(o.size, name + " size");
+            if (!std::isfinite(o.stamp))
+                throw InvalidInput(name + " stamp must be finite");
+            if (!(o.size.minCoeff() > 0.0))
+                throw InvalidInput(name + " size must be positive in every axis");
+        }
+    }
+
+    double predictionAge(const DynamicObstacle &o, double t, const PredictionParams &p)
+    {
+        const double age = std::max(0.0, t - o.stamp);
+        if (age <= p.horizon)
+            return age;
+        return p.holdBeyondHorizon ? p.horizon : -1.0;
+    }
+
+    double signedDistanceToBox(const Vec3 &p, const Vec3 &centre, const Vec3 &halfExtents,
+                               Vec3 *grad)
+    {
+        const Vec3 rel = p - centre;
+        const Vec3 sign = rel.unaryExpr([](double x) { return x < 0.0 ? -1.0 : 1.0; });
+        const Vec3 q = rel.cwiseAbs() - halfExtents;  // per-axis excess over the faces
+        const Vec3 outside = q.cwiseMax(0.0);
+        const double outNorm = outside.norm();
+        if (outNorm > 0.0)
+        {
+            if (grad)
+                *grad = outside.cwiseProduct(sign) / outNorm;
+            return outNorm;
+        }
+        int axis = 0;
+        const double inside = q.maxCoeff(&axis);  // <= 0: depth to the nearest face
+        if (grad)
+        {
+            *grad = Vec3::Zero();
+            (*grad)[axis] = sign[axis];
+        }
+        return inside;
+    }
+
+    double signedDistanceToCylinder(const Vec3 &p, const Vec3 &centre, double radius,
+                                    double halfHeight, Vec3 *grad)
+    {
+        const Vec3 rel = p - centre;
+        const double rho = rel.head<2>().norm();
+        const Vec3 radial = rho > 0.0 ? Vec3(rel.x() / rho, rel.y() / rho, 0.0) : Vec3::UnitX();
+        const Vec3 vertical(0.0, 0.0, rel.z() < 0.0 ? -1.0 : 1.0);
+        const double dr = rho - radius, dz = std::abs(rel.z()) - halfHeight;
+        if (dr > 0.0 && dz > 0.0)  // beyond the rim
+        {
+            const double d = std::hypot(dr, dz);
+            if (grad)
+                *grad = (dr * radial + dz * vertical) / d;
+            return d;
+        }
+        if (grad)
+            *grad = dr >= dz ? radial : vertical;
+        return std::max(dr, dz);
+    }
+
+    bool checkAgainstPeople(const UniformBSpline &spline, double startTime,
+                            const DynamicObstacles &people, const PeopleCheckParams &params,
+                            double fromTime, PeopleConflict *conflict, double *minGap)
+    {
+        params.validate();
+        validateObstacles(people);
+        if (!std::isfinite(startTime) || std::isnan(fromTime))
+            throw InvalidInput("checkAgainstPeople: start time and from time must be finite");
+        if (spline.empty())
+            throw InvalidInput("checkAgainstPeople: empty spline");
+
+        double best = std::numeric_limits<double>::infinity();
+        const double end = spline.duration();
+        const double begin = std::clamp(fromTime, 0.0, end);
+        const int steps = static_cast<int>(std::ceil((end - begin) / params.checkInterval));
+        bool clear = true;
+        for (int k = 0; k <= steps && clear; ++k)
+        {
+            const double s = std::min(end, begin + k * params.checkInterval);
+            const Vec3 p = spline.position(s);
+            for (std::size_t i = 0; i < people.size(); ++i)
+            {
+                const DynamicObstacle &o = people[i];
+                const double tau = predictionAge(o, startTime + s, params.prediction);
+                if (tau < 0.0)
+                    continue;
+                const Vec3 c = o.position + o.velocity * tau;
+                const double gap =
+                    signedDistanceToBox(p, c, 0.5 * o.size + params.robotHalfExtents);
+                best = std::min(best, gap);
+                if (gap < params.margin)
+                {
+                    if (conflict)
+                        *conflict = PeopleConflict{s, o.id, i, gap};
+                    clear = false;
+                    break;
+                }
+            }
+        }
+        if (minGap)
+            *minGap = best;
+        return clear;
+    }
+}  // namespace hire::trajectory

@@ -1,0 +1,98 @@
+#include "hire/trajectory/Trajectory.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace hire::trajectory
+{
+    namespace
+    {
+        void requireFiniteTime(double t, const char *what)
+        {
+            if (!std::isfinite(t))
+                throw InvalidInput(std::string("Trajectory: ") + what + " must be finite");
+        }
+    }  // namespace
+
+    Trajectory::Trajectory(UniformBSpline spline, YawPlanner yaw, double startTime)
+        : yaw_(std::move(yaw)), startTime_(startTime)
+    {
+        requireFiniteTime(startTime, "start time");
+        if (spline.empty())
+            throw InvalidInput("Trajectory: empty spline");
+        spline_ = std::move(spline);
+    }
+
+    Trajectory::Trajectory(TrapezoidPath path, YawPlanner yaw, double startTime)
+        : path_(std::move(path)), yaw_(std::move(yaw)), startTime_(startTime)
+    {
+        requireFiniteTime(startTime, "start time");
+    }
+
+    Trajectory Trajectory::fromSpline(const UniformBSpline &spline,
+                                      const std::vector<double> &waypointTimes,
+                                      const std::vector<double> &yaws, double startYaw,
+                                      double startTime, const YawParams &yawParams)
+    {
+        return Trajectory(spline, YawPlanner(startYaw, waypointTimes, yaws, yawParams), startTime);
+    }
+
+    Trajectory Trajectory::fromWaypoints(const std::vector<Vec3> &positions,
+                                         const std::vector<double> &yaws, double startYaw,
+                                         double startTime, const TrapezoidParams &params,
+                                         const YawParams &yawParams)
+    {
+        if (positions.size() != yaws.size())
+            throw InvalidInput("Trajectory::fromWaypoints: " + std::to_string(yaws.size()) +
+                               " yaws for " + std::to_string(positions.size()) + " positions");
+        TrapezoidPath path(positions, params);
+        YawPlanner yaw(startYaw, path.waypointTimes(), yaws, yawParams);
+        return Trajectory(std::move(path), std::move(yaw), startTime);
+    }
+
+    const UniformBSpline &Trajectory::spline() const
+    {
+        if (!spline_)
+            throw InvalidInput("Trajectory: not a B-spline trajectory");
+        return *spline_;
+    }
+
+    double Trajectory::curveDuration() const
+    {
+        return spline_ ? spline_->duration() : (path_ ? path_->duration() : 0.0);
+    }
+
+    double Trajectory::duration() const
+    {
+        return std::max(curveDuration(), yaw_.duration());
+    }
+
+    ReferenceState Trajectory::sample(double t) const
+    {
+        if (empty())
+            throw InvalidInput("Trajectory: sampling an empty trajectory");
+        if (std::isnan(t))
+            throw InvalidInput("Trajectory: sample time is NaN");
+        t = std::clamp(t, 0.0, duration());
+        ReferenceState s;
+        s.time = startTime_ + t;
+        const double T = curveDuration();
+        const double tc = std::min(t, T);
+        const bool moving = t <= T;  // past the end: hold
+        if (spline_)
+        {
+            s.position = spline_->position(tc);
+            s.velocity = moving ? spline_->velocity(tc) : Vec3::Zero();
+            s.acceleration = moving ? spline_->acceleration(tc) : Vec3::Zero();
+        }
+        else
+        {
+            s.position = path_->position(tc);
+            s.velocity = moving ? path_->velocity(tc) : Vec3::Zero();
+            s.acceleration = moving ? path_->acceleration(tc) : Vec3::Zero();
+        }
+        s.yaw = yaw_.yaw(t);
+        s.yawRate = yaw_.yawRate(t);
+        return s;
+    }
+}  // namespace hire::trajectory

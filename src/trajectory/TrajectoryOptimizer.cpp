@@ -1,0 +1,434 @@
+#include "hire/trajectory/TrajectoryOptimizer.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include <LBFGS.h>
+
+namespace hire::trajectory
+{
+    namespace
+    {
+        /// Control points kept fixed: they carry the initial position, velocity and acceleration.
+        constexpr int kFixedPoints = 3;
+        /// Window (iterations) of the relative cost-decrease stopping test.
+        constexpr int kCostTestWindow = 3;
+
+        using Clock = std::chrono::steady_clock;
+
+        std::string fmt(double v)
+        {
+            char buf[32];
+            std::snprintf(buf, sizeof(buf), "%.2f", v);
+            return buf;
+        }
+
+        double elapsedMs(Clock::time_point start)
+        {
+            return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+        }
+
+        struct BudgetExceeded
+        {
+        };
+
+        /// Sets the fixed start triple so that p(0), v(0), a(0) equal the given state at the
+        /// spline's current interval (UniformBSpline::fit's boundary formulas).
+        void imposeStartState(UniformBSpline &spline, const Vec3 &p0, const Vec3 &v0,
+                              const Vec3 &a0)
+        {
+            const double h = spline.interval();
+            Eigen::Matrix3Xd ctrl = spline.controlPoints();
+            ctrl.col(0) = p0 + h * h * a0 / 3.0 - h * v0;
+            ctrl.col(1) = p0 - h * h * a0 / 6.0;
+            ctrl.col(2) = p0 + h * h * a0 / 3.0 + h * v0;
+            spline.setControlPoints(ctrl);
+        }
+
+        /// Cost J of the class comment on a full control-point matrix with a fixed dt.
+        struct CostModel
+        {
+            const OptimizerParams &p;
+            const TrajectoryProblem &problem;
+            double dt{1.0};
+            double duration{0.0};
+            /// Per waypoint k >= 1: first control point index and basis weights at its time.
+            std::vector<int> wpFirst;
+            std::vector<Eigen::Vector4d> wpWeights;
+
+            CostModel(const OptimizerParams &params, const TrajectoryProblem &prob,
+                      const UniformBSpline &spline, const std::vector<double> &waypointTimes)
+                : p(params), problem(prob), dt(spline.interval()), duration(spline.duration())
+            {
+                for (std::size_t k = 1; k < waypointTimes.size(); ++k)
+                {
+                    int first = 0;
+                    wpWeights.push_back(spline.basisWeights(waypointTimes[k], 0, &first));
+                    wpFirst.push_back(first);
+                }
+            }
+
+            double evaluate(const Eigen::Matrix3Xd &P, Eigen::Matrix3Xd &G) const
+            {
+                const int n = static_cast<int>(P.cols());
+                G.setZero(3, n);
+                double f = 0.0;
+                // Smoothness: third differences (jerk * dt^3).
+                for (int i = 0; i + 3 < n; ++i)
+                {
+                    const Vec3 j =
+                        P.col(i + 3) - 3.0 * P.col(i + 2) + 3.0 * P.col(i + 1) - P.col(i);
+                    f += p.weightSmoothness * j.squaredNorm();
+                    const Vec3 g = 2.0 * p.weightSmoothness * j;
+                    G.col(i + 3) += g;
+                    G.col(i + 2) -= 3.0 * g;
+                    G.col(i + 1) += 3.0 * g;
+                    G.col(i) -= g;
+                }
+                // Feasibility: hull velocities and accelerations over the limits, measured in
+                // control-point units (|V_i| dt, |A_i| dt^2) so that all terms are in m^2 and the
+                // problem stays well conditioned whatever dt is.
+                const double vLim = p.maxVel * dt, aLim = p.maxAcc * dt * dt;
+                for (int i = 0; i + 1 < n; ++i)
+                {
+                    const Vec3 d = P.col(i + 1) - P.col(i);
+                    const double nd = d.norm(), e = nd - vLim;
+                    if (e <= 0.0)
+                        continue;
+                    f += p.weightFeasibility * e * e;
+                    const Vec3 g = 2.0 * p.weightFeasibility * e * d / nd;
+                    G.col(i + 1) += g;
+                    G.col(i) -= g;
+                }
+                for (int i = 0; i + 2 < n; ++i)
+                {
+                    const Vec3 d = P.col(i + 2) - 2.0 * P.col(i + 1) + P.col(i);
+                    const double nd = d.norm(), e = nd - aLim;
+                    if (e <= 0.0)
+                        continue;
+                    f += p.weightFeasibility * e * e;
+                    const Vec3 g = 2.0 * p.weightFeasibility * e * d / nd;
+                    G.col(i + 2) += g;
+                    G.col(i + 1) -= 2.0 * g;
+                    G.col(i) += g;
+                }
+                // Static and dynamic clearance at the free control points.
+                const double horizon = p.people.prediction.horizon;
+                for (int i = kFixedPoints; i < n; ++i)
+                {
+                    const Vec3 pt = P.col(i);
+                    if (problem.distance && p.weightStatic > 0.0)
+                    {
+                        Vec3 g = Vec3::Zero();
+                        const double d = problem.distance(pt, &g);
+                        const double e = p.staticThreshold - d;
+                        if (e > 0.0)
+                        {
+                            f += p.weightStatic * e * e;
+                            G.col(i) -= 2.0 * p.weightStatic * e * g;
+                        }
+                    }
+                    if (p.weightDynamic <= 0.0)
+                        continue;
+                    const double t = problem.startTime + std::clamp((i - 1) * dt, 0.0, duration);
+                    for (const DynamicObstacle &o : problem.people)
+                    {
+                        const double tau = predictionAge(o, t, p.people.prediction);
+                        if (tau < 0.0)
+                            continue;
+                        const double thr =
+                            p.dynamicThreshold * (1.0 - p.dynamicThresholdTaper * tau / horizon);
+                        Vec3 g;
+                        const double d = signedDistanceToCylinder(pt, o.position + o.velocity * tau,
+                                                                  0.5 * o.size.head<2>().norm(),
+                                                                  0.5 * o.size.z(), &g);
+                        const double e = thr - d;
+                        if (e > 0.0)
+                        {
+                            f += p.weightDynamic * e * e;
+                            G.col(i) -= 2.0 * p.weightDynamic * e * g;
+                        }
+                    }
+                }
+                // Waypoint following (the last waypoint is the goal).
+                for (std::size_t k = 0; k < wpFirst.size(); ++k)
+                {
+                    const double w = k + 1 == wpFirst.size() ? p.weightGoal : p.weightWaypoint;
+                    if (w <= 0.0)
+                        continue;
+                    const Vec3 r =
+                        P.middleCols<4>(wpFirst[k]) * wpWeights[k] - problem.waypoints[k + 1];
+                    f += w * r.squaredNorm();
+                    for (int m = 0; m < 4; ++m)
+                        G.col(wpFirst[k] + m) += 2.0 * w * wpWeights[k][m] * r;
+                }
+                G.leftCols(std::min(kFixedPoints, n)).setZero();
+                return f;
+            }
+        };
+
+        /// LBFGS++ objective over the free control points; remembers the best point seen and
+        /// enforces the wall-clock budget.
+        struct Objective
+        {
+            Objective(const CostModel &m, const Eigen::Matrix3Xd &initial, Clock::time_point t0,
+                      double budget)
+                : model(m), P(initial), start(t0), budgetMs(budget)
+            {
+            }
+
+            const CostModel &model;
+            Eigen::Matrix3Xd P, G;
+            Clock::time_point start;
+            double budgetMs;
+            int evaluations{0}, improvements{0};
+            double best{std::numeric_limits<double>::infinity()};
+            Eigen::VectorXd bestX;
+
+            double operator()(const Eigen::VectorXd &x, Eigen::VectorXd &grad)
+            {
+                if (evaluations > 0 && elapsedMs(start) > budgetMs)
+                    throw BudgetExceeded{};
+                const int free = static_cast<int>(P.cols()) - kFixedPoints;
+                P.rightCols(free) = Eigen::Map<const Eigen::Matrix3Xd>(x.data(), 3, free);
+                const double f = model.evaluate(P, G);
+                grad = Eigen::Map<const Eigen::VectorXd>(G.rightCols(free).data(), 3 * free);
+                ++evaluations;
+                if (f < best)
+                {
+                    best = f;
+                    bestX = x;
+                    ++improvements;
+                }
+                return f;
+            }
+        };
+    }  // namespace
+
+    void OptimizerParams::validate() const
+    {
+        requireInRange(controlSpacing, 1e-6, 5.0, "OptimizerParams::controlSpacing");
+        requireInRange(maxVel, 1e-6, 20.0, "OptimizerParams::maxVel");
+        requireInRange(maxAcc, 1e-6, 50.0, "OptimizerParams::maxAcc");
+        const double maxW = 1e6;
+        requireInRange(weightSmoothness, 0.0, maxW, "OptimizerParams::weightSmoothness");
+        requireInRange(weightFeasibility, 0.0, maxW, "OptimizerParams::weightFeasibility");
+        requireInRange(weightStatic, 0.0, maxW, "OptimizerParams::weightStatic");
+        requireInRange(weightDynamic, 0.0, maxW, "OptimizerParams::weightDynamic");
+        requireInRange(weightWaypoint, 0.0, maxW, "OptimizerParams::weightWaypoint");
+        requireInRange(weightGoal, 0.0, maxW, "OptimizerParams::weightGoal");
+        requireInRange(staticThreshold, 1e-6, 5.0, "OptimizerParams::staticThreshold");
+        requireInRange(dynamicThreshold, 1e-6, 5.0, "OptimizerParams::dynamicThreshold");
+        requireInRange(dynamicThresholdTaper, 0.0, 1.0, "OptimizerParams::dynamicThresholdTaper");
+        requireInRange(staticHardMargin, 0.0, 5.0, "OptimizerParams::staticHardMargin");
+        requireInRange(goalTolerance, 1e-6, 5.0, "OptimizerParams::goalTolerance");
+        people.validate();
+        requireInRange(timeBudgetMs, 1e-6, 1e5, "OptimizerParams::timeBudgetMs");
+        requireInRange(maxIterations, 1, 100000, "OptimizerParams::maxIterations");
+        requireInRange(gradientTolerance, 1e-12, 1.0, "OptimizerParams::gradientTolerance");
+        requireInRange(relativeCostTolerance, 0.0, 1.0, "OptimizerParams::relativeCostTolerance");
+        requireInRange(memory, 1, 100, "OptimizerParams::memory");
+        requireInRange(maxRetimingRounds, 0, 10, "OptimizerParams::maxRetimingRounds");
+    }
+
+    TrajectoryOptimizer::TrajectoryOptimizer(const OptimizerParams &params)
+    {
+        setParams(params);
+    }
+
+    void TrajectoryOptimizer::setParams(const OptimizerParams &params)
+    {
+        params.validate();
+        params_ = params;
+    }
+
+    void TrajectoryOptimizer::validateProblem(const TrajectoryProblem &problem)
+    {
+        if (problem.waypoints.size() < 2)
+            throw InvalidInput("TrajectoryProblem needs at least 2 waypoints, got " +
+                               std::to_string(problem.waypoints.size()));
+        for (std::size_t i = 0; i < problem.waypoints.size(); ++i)
+            requireFinite(problem.waypoints[i], "TrajectoryProblem waypoint " + std::to_string(i));
+        requireFinite(problem.startVel, "TrajectoryProblem start velocity");
+        requireFinite(problem.startAcc, "TrajectoryProblem start acceleration");
+        requireFinite(problem.endVel, "TrajectoryProblem end velocity");
+        if (!std::isfinite(problem.startTime))
+            throw InvalidInput("TrajectoryProblem start time must be finite");
+        validateObstacles(problem.people);
+    }
+
+    OptimizationResult TrajectoryOptimizer::plan(const TrajectoryProblem &problem) const
+    {
+        validateProblem(problem);
+        std::vector<double> times;
+        UniformBSpline spline = UniformBSpline::fit(
+            problem.waypoints, problem.startVel, problem.startAcc, problem.endVel,
+            params_.controlSpacing, params_.maxVel, params_.maxAcc, &times);
+        return optimize(spline, times, problem);
+    }
+
+    double TrajectoryOptimizer::cost(const UniformBSpline &spline,
+                                     const std::vector<double> &waypointTimes,
+                                     const TrajectoryProblem &problem, Eigen::Matrix3Xd *grad) const
+    {
+        validateProblem(problem);
+        if (spline.empty() || waypointTimes.size() != problem.waypoints.size())
+            throw InvalidInput(
+                "TrajectoryOptimizer::cost: empty spline or one waypoint time per "
+                "waypoint expected");
+        const CostModel model(params_, problem, spline, waypointTimes);
+        Eigen::Matrix3Xd g;
+        const double f = model.evaluate(spline.controlPoints(), g);
+        if (grad)
+            *grad = g;
+        return f;
+    }
+
+    void TrajectoryOptimizer::solveRound(UniformBSpline &spline, const std::vector<double> &times,
+                                         const TrajectoryProblem &problem,
+                                         std::chrono::steady_clock::time_point start,
+                                         OptimizationResult *result) const
+    {
+        const CostModel model(params_, problem, spline, times);
+        const int free = spline.numControlPoints() - kFixedPoints;
+        Objective obj(model, spline.controlPoints(), start, params_.timeBudgetMs);
+        Eigen::VectorXd x = Eigen::Map<const Eigen::VectorXd>(
+            spline.controlPoints().rightCols(free).data(), 3 * free);
+
+        LBFGSpp::LBFGSParam<double> lp;
+        lp.m = params_.memory;
+        lp.epsilon = params_.gradientTolerance;
+        lp.epsilon_rel = 0.0;
+        lp.past = kCostTestWindow;
+        lp.delta = params_.relativeCostTolerance;
+        lp.max_iterations = params_.maxIterations;
+        lp.linesearch = LBFGSpp::LBFGS_LINESEARCH_BACKTRACKING_WOLFE;
+        LBFGSpp::LBFGSSolver<double, LBFGSpp::LineSearchBracketing> solver(lp);
+        double fx = 0.0;
+        try
+        {
+            result->iterations += solver.minimize(obj, x, fx);
+        }
+        catch (const BudgetExceeded &)
+        {
+            result->budgetExceeded = true;
+            result->iterations += obj.improvements;
+        }
+        catch (const std::exception &)
+        {
+            // Line-search breakdown (typically at a kink near the optimum): keep the best point.
+            result->iterations += obj.improvements;
+        }
+        result->evaluations += obj.evaluations;
+        if (obj.bestX.size() == x.size())
+        {
+            Eigen::Matrix3Xd ctrl = spline.controlPoints();
+            ctrl.rightCols(free) = Eigen::Map<const Eigen::Matrix3Xd>(obj.bestX.data(), 3, free);
+            spline.setControlPoints(ctrl);
+            result->cost = obj.best;
+        }
+    }
+
+    OptimizationResult TrajectoryOptimizer::optimize(const UniformBSpline &initial,
+                                                     const std::vector<double> &waypointTimes,
+                                                     const TrajectoryProblem &problem) const
+    {
+        const Clock::time_point start = Clock::now();
+        validateProblem(problem);
+        if (initial.empty())
+            throw InvalidInput("TrajectoryOptimizer::optimize: empty initial spline");
+        if (waypointTimes.size() != problem.waypoints.size())
+            throw InvalidInput(
+                "TrajectoryOptimizer::optimize: " + std::to_string(waypointTimes.size()) +
+                " waypoint times for " + std::to_string(problem.waypoints.size()) + " waypoints");
+        for (double t : waypointTimes)
+            if (!std::isfinite(t))
+                throw InvalidInput("TrajectoryOptimizer::optimize: waypoint time must be finite");
+
+        OptimizationResult result;
+        {
+            const CostModel model(params_, problem, initial, waypointTimes);
+            Eigen::Matrix3Xd g;
+            result.initialCost = model.evaluate(initial.controlPoints(), g);
+        }
+        // The start state the fixed triple encodes (kept exactly across re-timing rounds).
+        const Vec3 p0 = initial.position(0.0), v0 = initial.velocity(0.0);
+        const Vec3 a0 = initial.acceleration(0.0);
+
+        UniformBSpline spline = initial;
+        std::vector<double> times = waypointTimes;
+        for (int round = 0;; ++round)
+        {
+            solveRound(spline, times, problem, start, &result);
+            const double dt = spline.interval();
+            if (!spline.rescaleToLimits(params_.maxVel, params_.maxAcc))
+                break;
+            const double stretch = spline.interval() / dt;
+            for (double &t : times)
+                t *= stretch;
+            if (round >= params_.maxRetimingRounds || result.budgetExceeded)
+                break;  // keep the re-timed spline (start derivatives scaled by 1/stretch)
+            imposeStartState(spline, p0, v0, a0);  // at the new interval, then optimise again
+        }
+        result.waypointTimes = times;
+        result.reason = check(spline, problem, &result);
+        if (result.budgetExceeded && !result.reason.empty())
+            result.reason = "time budget exceeded; " + result.reason;
+        result.success = result.reason.empty();
+        result.spline = std::move(spline);
+        result.elapsedMs = elapsedMs(start);
+        return result;
+    }
+
+    std::string TrajectoryOptimizer::check(const UniformBSpline &spline,
+                                           const TrajectoryProblem &problem,
+                                           OptimizationResult *result) const
+    {
+        validateProblem(problem);
+        if (spline.empty())
+            throw InvalidInput("TrajectoryOptimizer::check: empty spline");
+        std::string reason;
+        const auto add = [&reason](const std::string &r)
+        { reason += (reason.empty() ? "" : "; ") + r; };
+
+        double minStatic = std::numeric_limits<double>::infinity();
+        if (problem.distance)
+        {
+            const double T = spline.duration(), step = params_.people.checkInterval;
+            const int steps = static_cast<int>(std::ceil(T / step));
+            bool reported = false;
+            for (int k = 0; k <= steps; ++k)
+            {
+                const double t = std::min(T, k * step);
+                const double d = problem.distance(spline.position(t), nullptr);
+                minStatic = std::min(minStatic, d);
+                if (d < params_.staticHardMargin && !reported)
+                {
+                    add("collides with static obstacle at t=" + fmt(t) + " s (clearance " + fmt(d) +
+                        " m < " + fmt(params_.staticHardMargin) + " m)");
+                    reported = true;
+                }
+            }
+        }
+        PeopleConflict conflict;
+        double gap = std::numeric_limits<double>::infinity();
+        if (!checkAgainstPeople(spline, problem.startTime, problem.people, params_.people, 0.0,
+                                &conflict, &gap))
+            add("person conflict at t=" + fmt(conflict.time) + " s with obstacle id " +
+                std::to_string(conflict.obstacleId) + " (box gap " + fmt(conflict.gap) + " m)");
+        const double goalError =
+            (spline.position(spline.duration()) - problem.waypoints.back()).norm();
+        if (goalError > params_.goalTolerance)
+            add("end misses the goal by " + fmt(goalError) + " m (goal blocked?)");
+        if (result)
+        {
+            result->minStaticClearance = minStatic;
+            result->minPeopleGap = gap;
+            result->goalError = goalError;
+        }
+        return reason;
+    }
+}  // namespace hire::trajectory

@@ -1,0 +1,142 @@
+#define BOOST_TEST_MODULE YawAndTrajectory
+#include <boost/test/unit_test.hpp>
+
+#include <cmath>
+#include <limits>
+
+#include "hire/trajectory/Trajectory.h"
+#include "hire/trajectory/YawPlanner.h"
+
+using hire::InvalidInput;
+using hire::ReferenceState;
+using hire::Vec3;
+using namespace hire::trajectory;
+
+namespace
+{
+    const double kPi = 3.14159265358979323846;
+    const double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+    /// |wrap(a - b)|: angular distance.
+    double angDist(double a, double b)
+    {
+        return std::abs(wrapAngle(a - b));
+    }
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(wrap_angle)
+{
+    BOOST_TEST(wrapAngle(0.0) == 0.0);
+    BOOST_TEST(wrapAngle(3 * kPi / 2) == -kPi / 2, boost::test_tools::tolerance(1e-12));
+    BOOST_TEST(wrapAngle(-3 * kPi / 2) == kPi / 2, boost::test_tools::tolerance(1e-12));
+    BOOST_TEST(wrapAngle(kPi) == -kPi, boost::test_tools::tolerance(1e-12));
+    BOOST_TEST(wrapAngle(7.0) == 7.0 - 2 * kPi, boost::test_tools::tolerance(1e-12));
+}
+
+BOOST_AUTO_TEST_CASE(yaw_respects_rate_and_reaches_targets)
+{
+    YawParams yp;
+    yp.maxYawRate = 0.8;
+    const std::vector<double> times{1.0, 3.0, 6.0, 12.0};
+    const std::vector<double> yaws{1.0, -2.5, 2.9, 0.0};
+    const YawPlanner yaw(0.2, times, yaws, yp);
+    BOOST_TEST(yaw.yaw(-1.0) == 0.2);
+    const double dt = 1e-3;
+    double prev = yaw.yaw(0.0);
+    for (double t = dt; t <= yaw.duration() + 1.0; t += dt)
+    {
+        const double y = yaw.yaw(t);
+        BOOST_TEST(std::abs(y - prev) <= yp.maxYawRate * dt + 1e-12);  // continuous, rate-limited
+        BOOST_TEST(std::abs(yaw.yawRate(t)) <= yp.maxYawRate + 1e-12);
+        prev = y;
+    }
+    // 0.2 -> 1.0 takes 1 s: starts at once and ends on time at t = 1
+    BOOST_TEST(angDist(yaw.yaw(1.0), 1.0) < 1e-9);
+    // 1.0 -> -2.5: the short way is +2.78 rad through pi (not -3.5 rad); it needs 3.48 s, so it
+    // cannot finish by t = 3 and ends late at t = 4.48
+    const double d2 = 2 * kPi - 3.5, end2 = 1.0 + d2 / 0.8;
+    BOOST_TEST(yaw.yawRate(2.0) == 0.8);
+    BOOST_TEST(angDist(yaw.yaw(end2), -2.5) < 1e-9);
+    BOOST_TEST(yaw.yaw(end2) > kPi);  // unwrapped: 3.78 rad, no jump to -2.5
+    // -2.5 -> 2.9 is 0.88 rad decreasing through pi; it starts just in time to end at t = 6
+    const double d3 = 2 * kPi - 5.4;
+    BOOST_TEST(yaw.yawRate(6.0 - d3 / 0.8 - 0.01) == 0.0);  // holding before the turn
+    BOOST_TEST(yaw.yawRate(6.0 - d3 / 0.8 + 0.01) == -0.8);
+    BOOST_TEST(angDist(yaw.yaw(6.0), 2.9) < 1e-9);
+    // 2.9 -> 0 (2.9 rad) ends exactly at t = 12
+    BOOST_TEST(yaw.yawRate(12.0 - 2.9 / 0.8 - 0.01) == 0.0);
+    BOOST_TEST(yaw.yawRate(12.0 - 2.9 / 0.8 + 0.01) == -0.8);
+    BOOST_TEST(yaw.duration() == 12.0, boost::test_tools::tolerance(1e-9));
+    BOOST_TEST(std::abs(yaw.yaw(12.0)) < 1e-9);
+    BOOST_TEST(std::abs(yaw.finalYaw()) < 1e-9);  // 0.2 + 0.8 + d2 - d3 - 2.9 = 0
+    // unwrapped: the output has accumulated the full signed turn, no 2 pi jumps
+    BOOST_TEST(std::abs(yaw.yaw(1e3) - yaw.finalYaw()) < 1e-12);
+}
+
+BOOST_AUTO_TEST_CASE(trajectory_from_spline_samples_spline_and_yaw)
+{
+    const std::vector<Vec3> wps{{0, 0, 1}, {2, 0, 1}, {2, 2, 1}};
+    std::vector<double> times;
+    const UniformBSpline s =
+        UniformBSpline::fit(wps, Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), 0.25, 1.0, 1.0, &times);
+    const std::vector<double> yaws{0.0, kPi / 2, kPi};  // heading, heading, a final look-back
+    const Trajectory traj = Trajectory::fromSpline(s, times, yaws, 0.0, 100.0);
+    BOOST_TEST(traj.isSpline());
+    BOOST_TEST(traj.startTime() == 100.0);
+    BOOST_TEST(traj.duration() >= s.duration());
+    for (double t = 0.0; t <= s.duration(); t += 0.1)
+    {
+        const ReferenceState r = traj.sample(t);
+        BOOST_TEST(r.time == 100.0 + t);
+        BOOST_TEST((r.position - s.position(t)).norm() < 1e-12);
+        BOOST_TEST((r.velocity - s.velocity(t)).norm() < 1e-12);
+        BOOST_TEST((r.acceleration - s.acceleration(t)).norm() < 1e-12);
+    }
+    const ReferenceState end = traj.sample(1e6);  // clamped, holding at the goal
+    BOOST_TEST((end.position - wps.back()).norm() < 1e-9);
+    BOOST_TEST(end.velocity.norm() < 1e-9);
+    BOOST_TEST(angDist(end.yaw, kPi) < 1e-9);
+    BOOST_TEST(end.yawRate == 0.0);
+}
+
+BOOST_AUTO_TEST_CASE(trajectory_fallback_from_waypoints)
+{
+    const std::vector<Vec3> wps{{0, 0, 1}, {1, 0, 1}, {1, 1, 1}};
+    const std::vector<double> yaws{0.0, kPi / 2, kPi / 2};
+    TrapezoidParams tp;  // stops at the corner
+    const Trajectory traj = Trajectory::fromWaypoints(wps, yaws, 0.0, 5.0, tp);
+    BOOST_TEST(!traj.isSpline());
+    BOOST_CHECK_THROW(traj.spline(), InvalidInput);
+    // each 1 m segment from rest to rest at 1 m/s^2: triangular, 2 s
+    BOOST_TEST(traj.duration() == 4.0, boost::test_tools::tolerance(1e-9));
+    const ReferenceState corner = traj.sample(2.0);
+    BOOST_TEST((corner.position - wps[1]).norm() < 1e-9);
+    BOOST_TEST(corner.velocity.norm() < 1e-9);
+    BOOST_TEST(angDist(corner.yaw, kPi / 2) < 1e-9);
+    for (double t = 0.0; t <= traj.duration(); t += 0.01)
+    {
+        const ReferenceState r = traj.sample(t);
+        BOOST_TEST(r.velocity.norm() <= tp.maxVel + 1e-9);
+        BOOST_TEST(std::abs(r.yawRate) <= YawParams().maxYawRate + 1e-12);
+    }
+    BOOST_TEST((traj.sample(traj.duration()).position - wps.back()).norm() < 1e-12);
+}
+
+BOOST_AUTO_TEST_CASE(bad_input_throws)
+{
+    BOOST_CHECK_THROW((void)YawPlanner(kNaN), InvalidInput);
+    BOOST_CHECK_THROW(YawPlanner(0.0, {1.0}, {0.0, 1.0}), InvalidInput);
+    BOOST_CHECK_THROW(YawPlanner(0.0, {2.0, 1.0}, {0.0, 1.0}), InvalidInput);
+    BOOST_CHECK_THROW(YawPlanner(0.0, {1.0}, {kNaN}), InvalidInput);
+    YawParams bad;
+    bad.maxYawRate = 0.0;
+    BOOST_CHECK_THROW(YawPlanner(0.0, {1.0}, {1.0}, bad), InvalidInput);
+    BOOST_CHECK_THROW(YawPlanner(0.0).yaw(kNaN), InvalidInput);
+    BOOST_CHECK_THROW(Trajectory().sample(0.0), InvalidInput);
+    BOOST_CHECK_THROW(Trajectory::fromWaypoints({{0, 0, 0}, {1, 0, 0}}, {0.0}, 0.0, 0.0),
+                      InvalidInput);
+    BOOST_CHECK_THROW(Trajectory::fromWaypoints({{0, 0, 0}}, {0.0}, 0.0, 0.0), InvalidInput);
+    const Trajectory t = Trajectory::fromWaypoints({{0, 0, 0}, {1, 0, 0}}, {0.0, 0.0}, 0.0, 0.0);
+    BOOST_CHECK_THROW(t.sample(kNaN), InvalidInput);
+    BOOST_CHECK_THROW(Trajectory(UniformBSpline(), YawPlanner(0.0)), InvalidInput);
+}
