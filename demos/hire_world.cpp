@@ -12,9 +12,9 @@
 
 namespace
 {
-    nlohmann::json toJson(const hire::Vec3 &v)
+    nlohmann::ordered_json toJson(const hire::Vec3 &v)
     {
-        return nlohmann::json::array({v.x(), v.y(), v.z()});
+        return nlohmann::ordered_json::array({v.x(), v.y(), v.z()});
     }
 }  // namespace
 
@@ -61,7 +61,7 @@ int main(int argc, char **argv)
             std::cerr << "hire_world: note: " << world.startNote << "\n";
         const hire::sim::GroundTruth truth(world, gt);
 
-        nlohmann::json j;
+        nlohmann::ordered_json j;
         j["name"] = world.name;
         j["world"] = spec;
         j["seed"] = opt.seed;
@@ -74,7 +74,7 @@ int main(int argc, char **argv)
                        {"cylinders", world.cylinders.size()},
                        {"people", world.people.size()},
                        {"events", world.events.size()}};
-        nlohmann::json speeds = nlohmann::json::array();
+        nlohmann::ordered_json speeds = nlohmann::ordered_json::array();
         for (const auto &p : world.people)
             speeds.push_back(p.speed);
         j["people_speeds_mps"] = speeds;

@@ -180,16 +180,22 @@ namespace hire::sim
             }
             layer.swap(next);
         }
-        const std::string why =
-            inner.contains(want) ? "intersects static geometry" : "leaves the bounds";
+        const bool collides = world.collidesStatic(want, half, 0.0);
+        const bool leaves = !inner.contains(want);
+        char box[64];
+        std::snprintf(box, sizeof box, "the %.2f x %.2f x %.2f m robot box ", opt.robotSize.x(),
+                      opt.robotSize.y(), opt.robotSize.z());
+        const std::string why = std::string(box) + (leaves ? "leaves the bounds" : "") +
+                                (leaves && collides ? " and " : "") +
+                                (collides ? "intersects static geometry" : "");
         if (!std::isfinite(best2))
-            throw InvalidInput("world '" + world.name + "': start " + format(want) +
-                               ": the robot box " + why + " and no free point lies within " +
+            throw InvalidInput("world '" + world.name + "': at start " + format(want) + " " + why +
+                               ", and no free point lies within " +
                                std::to_string(opt.startSearchRadius) + " m");
         char dist[32];
         std::snprintf(dist, sizeof dist, "%.2f", std::sqrt(best2));
-        world.startNote = "start " + format(want) + ": the robot box " + why + " (robot box " +
-                          format(opt.robotSize) + " m); moved " + dist + " m to " + format(best);
+        world.startNote =
+            "at start " + format(want) + " " + why + "; moved " + dist + " m to " + format(best);
         world.start = best;
     }
 }  // namespace hire::sim

@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include <octomap/OcTree.h>
+
 #include "hire/sim/SdfLoader.h"
 #include "hire/sim/WorldLoader.h"
 
@@ -238,6 +240,14 @@ BOOST_AUTO_TEST_CASE(bad_world_files)
     const std::string garbageBt = writeTemp("garbage.bt", "this is not an octree\n");
     e = errorOf([&] { hire::sim::loadWorld(garbageBt); });
     BOOST_TEST(e.find("garbage.bt") != std::string::npos, e);
+
+    e = errorOf([] { hire::sim::loadWorld("/nonexistent/map.bt"); });
+    BOOST_TEST(e.find("/nonexistent/map.bt") != std::string::npos, e);
+    octomap::OcTree empty(0.1);
+    const std::string emptyBt = writeTemp("empty.bt", "");
+    BOOST_REQUIRE(empty.writeBinary(emptyBt));
+    e = errorOf([&] { hire::sim::loadWorld(emptyBt); });
+    BOOST_TEST(e.find("empty") != std::string::npos, e);
 
     e = errorOf([] { hire::sim::loadWorld("castle"); });
     BOOST_TEST(e.find("unknown built-in world 'castle'") != std::string::npos, e);

@@ -1,0 +1,84 @@
+#define BOOST_TEST_MODULE WorldCli
+#include <boost/test/unit_test.hpp>
+
+#include <sys/wait.h>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+namespace fs = std::filesystem;
+
+namespace
+{
+    const fs::path kTool = fs::path(HIRE_BINARY_DIR) / "demos" / "hire_world";
+
+    /// Runs hire_world with the arguments; returns its exit code and standard output.
+    int run(const std::string &args, std::string &out)
+    {
+        const std::string command = kTool.string() + " " + args + " 2>/dev/null";
+        FILE *pipe = popen(command.c_str(), "r");
+        BOOST_REQUIRE(pipe);
+        char buf[4096];
+        out.clear();
+        while (std::size_t n = fread(buf, 1, sizeof buf, pipe))
+            out.append(buf, n);
+        const int status = pclose(pipe);
+        return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    }
+
+    bool haveTool()
+    {
+        if (fs::exists(kTool))
+            return true;
+        BOOST_TEST_MESSAGE("skipped: " << kTool
+                                       << " not built (cmake --build . --target hire_world)");
+        return false;
+    }
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(summary_of_the_shared_corridor)
+{
+    const fs::path world = fs::path(HIRE_SHARED_WORLDS) / "sdf" / "corridor_dynamic_9.world";
+    if (!haveTool())
+        return;
+    if (!fs::exists(world))
+    {
+        BOOST_TEST_MESSAGE("skipped: " << world << " not found (HIRE_SHARED_WORLDS)");
+        return;
+    }
+    std::string out;
+    BOOST_REQUIRE(run(world.string(), out) == 0);
+    const auto j = nlohmann::json::parse(out);
+    BOOST_TEST(j["name"].get<std::string>() == "corridor_dynamic_9");
+    BOOST_TEST(j["counts"]["boxes"].get<int>() == 13);
+    BOOST_TEST(j["counts"]["people"].get<int>() == 9);
+    BOOST_TEST(j["people_speeds_mps"].size() == 9u);
+    BOOST_TEST(j["people_speeds_mps"][0].get<double>() == 0.5);
+    BOOST_TEST(std::abs(j["bounds"]["max"][0].get<double>() - 40.575) < 1e-3);
+    BOOST_TEST(j["start"]["note"].get<std::string>().empty());
+    // 40.85 x 4.85 x 2.5 m inside the walls minus the nine boxes.
+    const double volume = j["reachable"]["free_volume_m3"].get<double>();
+    BOOST_TEST(volume > 440.0);
+    BOOST_TEST(volume < 495.0);
+}
+
+BOOST_AUTO_TEST_CASE(start_note_export_and_bad_input)
+{
+    if (!haveTool())
+        return;
+    std::string out;
+    const fs::path bt = fs::temp_directory_path() / "hire_test_world_cli_office.bt";
+    BOOST_REQUIRE(run("office --seed 4 --start 5,-9.95,1 --export-bt " + bt.string(), out) == 0);
+    const auto j = nlohmann::json::parse(out);
+    BOOST_TEST(!j["start"]["note"].get<std::string>().empty());
+    BOOST_TEST(fs::file_size(bt) > 0u);
+    std::string back;
+    BOOST_REQUIRE(run(bt.string() + " --start 1.15,0,1", back) == 0);
+    BOOST_TEST(nlohmann::json::parse(back)["reachable"]["voxels"] == j["reachable"]["voxels"]);
+    BOOST_TEST(run("castle", out) == 2);
+    BOOST_TEST(run("corridor --start 1,2", out) == 2);
+    BOOST_TEST(run("corridor --resolution -1", out) == 2);
+    BOOST_TEST(run("/nonexistent/world.yaml", out) == 2);
+    BOOST_TEST(run("", out) == 2);
+}
