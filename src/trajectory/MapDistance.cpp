@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "hire/map/Types.h"
+
 namespace hire::trajectory
 {
     DistanceFunction mapDistanceFunction(const OccupancyMap &map)
@@ -9,29 +11,31 @@ namespace hire::trajectory
         const OccupancyMap *m = &map;
         return [m](const Vec3 &p, Vec3 *grad)
         {
-            requireFinite(p, "distance query point");
+            if (!p.allFinite())
+                throw InvalidInput("map distance query point must be finite");
             const double res = m->resolution();
             const Vec3 u = p / res - Vec3::Constant(0.5);  // in voxel-centre units
             const Vec3 base = u.array().floor();
             const Vec3 f = u - base;
+            // Distances at the 8 surrounding voxel centres, c[ix][iy][iz].
+            double c[2][2][2];
+            for (int ix = 0; ix < 2; ++ix)
+                for (int iy = 0; iy < 2; ++iy)
+                    for (int iz = 0; iz < 2; ++iz)
+                        c[ix][iy][iz] =
+                            m->distance((base + Vec3(ix + 0.5, iy + 0.5, iz + 0.5)) * res);
+            const double wx[2] = {1.0 - f.x(), f.x()}, wy[2] = {1.0 - f.y(), f.y()};
+            const double wz[2] = {1.0 - f.z(), f.z()};
             double d = 0.0;
             Vec3 g = Vec3::Zero();
-            for (int c = 0; c < 8; ++c)
-            {
-                const Eigen::Vector3i bit((c >> 0) & 1, (c >> 1) & 1, (c >> 2) & 1);
-                const Vec3 corner = (base + bit.cast<double>() + Vec3::Constant(0.5)) * res;
-                const double dc = m->distance(corner);
-                Vec3 w, dw;  // per-axis weight and its derivative w.r.t. f
-                for (int a = 0; a < 3; ++a)
+            for (int a = 0; a < 2; ++a)
+                for (int b = 0; b < 2; ++b)
                 {
-                    w[a] = bit[a] ? f[a] : 1.0 - f[a];
-                    dw[a] = bit[a] ? 1.0 : -1.0;
+                    d += wx[a] * wy[b] * (wz[0] * c[a][b][0] + wz[1] * c[a][b][1]);
+                    g.x() += wy[a] * wz[b] * (c[1][a][b] - c[0][a][b]);
+                    g.y() += wx[a] * wz[b] * (c[a][1][b] - c[a][0][b]);
+                    g.z() += wx[a] * wy[b] * (c[a][b][1] - c[a][b][0]);
                 }
-                d += w.prod() * dc;
-                g.x() += dw.x() * w.y() * w.z() * dc;
-                g.y() += w.x() * dw.y() * w.z() * dc;
-                g.z() += w.x() * w.y() * dw.z() * dc;
-            }
             if (grad)
                 *grad = g / res;
             return d - 0.5 * res;  // centre-to-centre -> clearance from the voxel's face

@@ -8,12 +8,12 @@
 
 #include <LBFGS.h>
 
+#include "CostModel.h"
+
 namespace hire::trajectory
 {
     namespace
     {
-        /// Control points kept fixed: they carry the initial position, velocity and acceleration.
-        constexpr int kFixedPoints = 3;
         /// Window (iterations) of the relative cost-decrease stopping test.
         constexpr int kCostTestWindow = 3;
 
@@ -47,128 +47,6 @@ namespace hire::trajectory
             ctrl.col(2) = p0 + h * h * a0 / 3.0 + h * v0;
             spline.setControlPoints(ctrl);
         }
-
-        /// Cost J of the class comment on a full control-point matrix with a fixed dt.
-        struct CostModel
-        {
-            const OptimizerParams &p;
-            const TrajectoryProblem &problem;
-            double dt{1.0};
-            double duration{0.0};
-            /// Per waypoint k >= 1: first control point index and basis weights at its time.
-            std::vector<int> wpFirst;
-            std::vector<Eigen::Vector4d> wpWeights;
-
-            CostModel(const OptimizerParams &params, const TrajectoryProblem &prob,
-                      const UniformBSpline &spline, const std::vector<double> &waypointTimes)
-                : p(params), problem(prob), dt(spline.interval()), duration(spline.duration())
-            {
-                for (std::size_t k = 1; k < waypointTimes.size(); ++k)
-                {
-                    int first = 0;
-                    wpWeights.push_back(spline.basisWeights(waypointTimes[k], 0, &first));
-                    wpFirst.push_back(first);
-                }
-            }
-
-            double evaluate(const Eigen::Matrix3Xd &P, Eigen::Matrix3Xd &G) const
-            {
-                const int n = static_cast<int>(P.cols());
-                G.setZero(3, n);
-                double f = 0.0;
-                // Smoothness: third differences (jerk * dt^3).
-                for (int i = 0; i + 3 < n; ++i)
-                {
-                    const Vec3 j =
-                        P.col(i + 3) - 3.0 * P.col(i + 2) + 3.0 * P.col(i + 1) - P.col(i);
-                    f += p.weightSmoothness * j.squaredNorm();
-                    const Vec3 g = 2.0 * p.weightSmoothness * j;
-                    G.col(i + 3) += g;
-                    G.col(i + 2) -= 3.0 * g;
-                    G.col(i + 1) += 3.0 * g;
-                    G.col(i) -= g;
-                }
-                // Feasibility: hull velocities and accelerations over the limits, measured in
-                // control-point units (|V_i| dt, |A_i| dt^2) so that all terms are in m^2 and the
-                // problem stays well conditioned whatever dt is.
-                const double vLim = p.maxVel * dt, aLim = p.maxAcc * dt * dt;
-                for (int i = 0; i + 1 < n; ++i)
-                {
-                    const Vec3 d = P.col(i + 1) - P.col(i);
-                    const double nd = d.norm(), e = nd - vLim;
-                    if (e <= 0.0)
-                        continue;
-                    f += p.weightFeasibility * e * e;
-                    const Vec3 g = 2.0 * p.weightFeasibility * e * d / nd;
-                    G.col(i + 1) += g;
-                    G.col(i) -= g;
-                }
-                for (int i = 0; i + 2 < n; ++i)
-                {
-                    const Vec3 d = P.col(i + 2) - 2.0 * P.col(i + 1) + P.col(i);
-                    const double nd = d.norm(), e = nd - aLim;
-                    if (e <= 0.0)
-                        continue;
-                    f += p.weightFeasibility * e * e;
-                    const Vec3 g = 2.0 * p.weightFeasibility * e * d / nd;
-                    G.col(i + 2) += g;
-                    G.col(i + 1) -= 2.0 * g;
-                    G.col(i) += g;
-                }
-                // Static and dynamic clearance at the free control points.
-                const double horizon = p.people.prediction.horizon;
-                for (int i = kFixedPoints; i < n; ++i)
-                {
-                    const Vec3 pt = P.col(i);
-                    if (problem.distance && p.weightStatic > 0.0)
-                    {
-                        Vec3 g = Vec3::Zero();
-                        const double d = problem.distance(pt, &g);
-                        const double e = p.staticThreshold - d;
-                        if (e > 0.0)
-                        {
-                            f += p.weightStatic * e * e;
-                            G.col(i) -= 2.0 * p.weightStatic * e * g;
-                        }
-                    }
-                    if (p.weightDynamic <= 0.0)
-                        continue;
-                    const double t = problem.startTime + std::clamp((i - 1) * dt, 0.0, duration);
-                    for (const DynamicObstacle &o : problem.people)
-                    {
-                        const double tau = predictionAge(o, t, p.people.prediction);
-                        if (tau < 0.0)
-                            continue;
-                        const double thr =
-                            p.dynamicThreshold * (1.0 - p.dynamicThresholdTaper * tau / horizon);
-                        Vec3 g;
-                        const double d = signedDistanceToCylinder(pt, o.position + o.velocity * tau,
-                                                                  0.5 * o.size.head<2>().norm(),
-                                                                  0.5 * o.size.z(), &g);
-                        const double e = thr - d;
-                        if (e > 0.0)
-                        {
-                            f += p.weightDynamic * e * e;
-                            G.col(i) -= 2.0 * p.weightDynamic * e * g;
-                        }
-                    }
-                }
-                // Waypoint following (the last waypoint is the goal).
-                for (std::size_t k = 0; k < wpFirst.size(); ++k)
-                {
-                    const double w = k + 1 == wpFirst.size() ? p.weightGoal : p.weightWaypoint;
-                    if (w <= 0.0)
-                        continue;
-                    const Vec3 r =
-                        P.middleCols<4>(wpFirst[k]) * wpWeights[k] - problem.waypoints[k + 1];
-                    f += w * r.squaredNorm();
-                    for (int m = 0; m < 4; ++m)
-                        G.col(wpFirst[k] + m) += 2.0 * w * wpWeights[k][m] * r;
-                }
-                G.leftCols(std::min(kFixedPoints, n)).setZero();
-                return f;
-            }
-        };
 
         /// LBFGS++ objective over the free control points; remembers the best point seen and
         /// enforces the wall-clock budget.
@@ -405,7 +283,7 @@ namespace hire::trajectory
                 const double t = std::min(T, k * step);
                 const double d = problem.distance(spline.position(t), nullptr);
                 minStatic = std::min(minStatic, d);
-                if (d < params_.staticHardMargin && !reported)
+                if (!(d >= params_.staticHardMargin) && !reported)  // NaN counts as a collision
                 {
                     add("collides with static obstacle at t=" + fmt(t) + " s (clearance " + fmt(d) +
                         " m < " + fmt(params_.staticHardMargin) + " m)");

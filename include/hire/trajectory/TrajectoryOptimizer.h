@@ -87,9 +87,12 @@ namespace hire::trajectory
         bool success{false};                ///< all hard checks passed
         std::string reason;                 ///< why not (empty on success)
         bool budgetExceeded{false};         ///< the solver was stopped by timeBudgetMs
-        int iterations{0};   ///< L-BFGS iterations (estimated when the solver was interrupted)
-        int evaluations{0};  ///< cost evaluations
-        double initialCost{0.0}, cost{0.0};
+        /// L-BFGS iterations summed over the re-timing rounds (when a round is interrupted by
+        /// the budget or a line-search breakdown, its count is the number of improving steps).
+        int iterations{0};
+        int evaluations{0};       ///< cost evaluations
+        double initialCost{0.0};  ///< J of the initial spline
+        double cost{0.0};         ///< J at the end of the last solve (before a final re-timing)
         double minStaticClearance{0.0};  ///< along the final curve (+inf without distance field)
         double minPeopleGap{0.0};        ///< smallest robot-person box gap (+inf without people)
         double goalError{0.0};           ///< |p(T) - last waypoint| (m)
@@ -100,11 +103,11 @@ namespace hire::trajectory
      * Gradient-based B-spline optimisation (paper IV-D, after the "vision-aided" planner it
      * cites): L-BFGS (LBFGS++) on the control points of the fitted spline, the first three fixed
      * so the initial position, velocity and acceleration are kept. With P the control points,
-     * V_i = (P_{i+1}-P_i)/dt, A_i = (V_{i+1}-V_i)/dt and h(x) = max(0, x):
+     * and h(x) = max(0, x):
      *
      *   J = w_s sum_i |P_{i+3} - 3P_{i+2} + 3P_{i+1} - P_i|^2
-     *     + w_f sum_i (h(|P_{i+1} - P_i| - v_max dt)^2 + h(|P_{i+2} - 2P_{i+1} + P_i| - a_max
-     * dt^2)^2)
+     *     + w_f sum_i h(|P_{i+1} - P_i| - v_max dt)^2
+     *     + w_f sum_i h(|P_{i+2} - 2P_{i+1} + P_i| - a_max dt^2)^2
      *     + w_c sum_i h(c_s - d(P_i))^2
      *     + w_d sum_i sum_o h(c_d(tau) - sd_o(P_i, tau))^2
      *     + w_w sum_k |p(t_k) - W_k|^2  (+ w_g |p(T) - W_last|^2 for the goal)
