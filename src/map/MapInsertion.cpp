@@ -1,11 +1,13 @@
 // OccupancyMap sensor integration: depth images and point clouds (the map update that precedes
 // every planning iteration, paper Sec. IV), with OctoMap's ray casting and sensor model.
 #include <octomap/OcTree.h>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
 
 #include "MapGrid.h"
+#include "MapTree.h"
 #include "hire/map/OccupancyMap.h"
 
 namespace hire
@@ -33,18 +35,6 @@ namespace hire
                                    ") must be below maxRange (" + std::to_string(maxRange) + ")");
         }
 
-        /// One OctoMap update, skipped when OctoMap would ignore it anyway (voxel already at the
-        /// clamp in that direction); clamp is the voxel's cache entry or null outside the grid.
-        void updateVoxel(octomap::OcTree &tree, const octomap::OcTreeKey &key, bool occupied,
-                         std::uint8_t *clamp)
-        {
-            if (clamp && *clamp == (occupied ? grid::kClampHigh : grid::kClampLow))
-                return;
-            const octomap::OcTreeNode *node = tree.updateNode(key, occupied, false);
-            // without lazy evaluation the returned node (leaf or pruned ancestor) holds the value
-            if (clamp && node)
-                *clamp = grid::clampFlag(tree, node->getLogOdds());
-        }
     }  // namespace
 
     void OccupancyMap::insertDepthImage(const DepthImage &image, const CameraIntrinsics &k,
@@ -176,14 +166,27 @@ namespace hire
         for (const Vec3 &p : clears)
             traverse(p);
 
+        // One batched tree walk in octree order. Voxels already clamped in the update's
+        // direction are dropped here: OctoMap would leave them unchanged anyway.
+        std::vector<MapTree::Update> updates;
+        updates.reserve(free.size() + occupied.size() + outsideFree.size() + outsideOcc.size());
+        auto add = [&](const octomap::OcTreeKey &key, bool occ, std::uint8_t *clamp)
+        {
+            if (!clamp || *clamp != (occ ? grid::kClampHigh : grid::kClampLow))
+                updates.push_back({MapTree::mortonCode(key), key, occ, clamp});
+        };
         for (const KeyCell &c : free)
-            updateVoxel(*tree_, c.key, false, &clamp_[c.lin]);
-        for (const octomap::OcTreeKey &key : outsideFree)
-            updateVoxel(*tree_, key, false, nullptr);
+            add(c.key, false, &clamp_[c.lin]);
         for (const KeyCell &c : occupied)
-            updateVoxel(*tree_, c.key, true, &clamp_[c.lin]);
+            add(c.key, true, &clamp_[c.lin]);
+        for (const octomap::OcTreeKey &key : outsideFree)
+            add(key, false, nullptr);
         for (const octomap::OcTreeKey &key : outsideOcc)
-            updateVoxel(*tree_, key, true, nullptr);
+            add(key, true, nullptr);
+        std::sort(updates.begin(), updates.end(),
+                  [](const MapTree::Update &a, const MapTree::Update &b)
+                  { return a.morton < b.morton; });
+        mapTree_->applySorted(updates);
         syncChanges();
     }
 }  // namespace hire

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "MapGrid.h"
+#include "MapTree.h"
 #include "hire/map/OccupancyMap.h"
 
 namespace hire
@@ -130,7 +131,7 @@ namespace hire
             throw badFile(path, "node data holds " + std::to_string(count) +
                                     " nodes, header says " + std::to_string(size));
 
-        auto tree = std::make_unique<octomap::OcTree>(res);
+        auto tree = std::make_unique<MapTree>(res);
         grid::applySensorModel(*tree, params.sensor);
         std::istringstream body(data);
         if (!tree->readBinary(body))

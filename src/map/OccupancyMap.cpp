@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "MapGrid.h"
+#include "MapTree.h"
 
 namespace hire
 {
@@ -16,14 +17,17 @@ namespace hire
     {
         params.validate();
         initGrid();
-        tree_ = std::make_unique<octomap::OcTree>(params_.resolution);
+        auto tree = std::make_unique<MapTree>(params_.resolution);
+        mapTree_ = tree.get();
+        tree_ = std::move(tree);
         grid::applySensorModel(*tree_, params_.sensor);
         rebuildFromTree();
     }
 
-    OccupancyMap::OccupancyMap(const MapParams &params, std::unique_ptr<octomap::OcTree> tree)
-        : params_(params), tree_(std::move(tree))
+    OccupancyMap::OccupancyMap(const MapParams &params, std::unique_ptr<MapTree> tree)
+        : params_(params), mapTree_(tree.get())
     {
+        tree_ = std::move(tree);
         params.validate();
         initGrid();
         rebuildFromTree();

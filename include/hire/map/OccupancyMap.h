@@ -21,6 +21,8 @@ typedef DynamicEDTOctomapBase<octomap::OcTree> DynamicEDTOctomap;
 
 namespace hire
 {
+    class MapTree;  // the octomap::OcTree subclass the map owns (src/map/MapTree.h)
+
     /// State of one voxel of the occupancy map.
     enum class VoxelState : std::uint8_t
     {
@@ -87,7 +89,7 @@ namespace hire
      */
     class OccupancyMap
     {
-      public:
+    public:
         explicit OccupancyMap(const MapParams &params = MapParams());
         ~OccupancyMap();
         OccupancyMap(const OccupancyMap &) = delete;
@@ -163,13 +165,13 @@ namespace hire
             return VoxelState(grid_[linear(idx)]);
         }
 
-      private:
+    private:
         std::size_t linear(const Eigen::Vector3i &idx) const
         {
             return (std::size_t(idx.z()) * size_.y() + idx.y()) * size_.x() + idx.x();
         }
         /// Adopts an already filled octree (load()): builds mirror and distance field from it.
-        OccupancyMap(const MapParams &params, std::unique_ptr<octomap::OcTree> tree);
+        OccupancyMap(const MapParams &params, std::unique_ptr<MapTree> tree);
         /// Grid geometry (origin, size, keys) from params_; throws if the grid is too large.
         void initGrid();
         /// Fills mirror, clamp cache and known count from the whole octree, builds the distance
@@ -198,7 +200,8 @@ namespace hire
         void boxRange(const Vec3 &c, const Vec3 &h, Eigen::Vector3i &lo, Eigen::Vector3i &hi) const;
 
         MapParams params_;
-        std::unique_ptr<octomap::OcTree> tree_;
+        std::unique_ptr<octomap::OcTree> tree_;  ///< always a MapTree
+        MapTree *mapTree_{nullptr};              ///< tree_ as its concrete type
         std::unique_ptr<DynamicEDTOctomap> edt_;
         Vec3 origin_;                 ///< min corner of the dense grid (voxel-aligned)
         Eigen::Vector3i size_;        ///< voxels per axis

@@ -1,0 +1,104 @@
+#include "MapTree.h"
+
+#include "MapGrid.h"
+
+namespace hire
+{
+    std::uint64_t MapTree::mortonCode(const octomap::OcTreeKey &key)
+    {
+        // spread 16 bits to every third position
+        auto spread = [](std::uint64_t v)
+        {
+            v &= 0xffffULL;
+            v = (v | (v << 16)) & 0x0000ff0000ffULL;
+            v = (v | (v << 8)) & 0x00f00f00f00fULL;
+            v = (v | (v << 4)) & 0x0c30c30c30c3ULL;
+            v = (v | (v << 2)) & 0x249249249249ULL;
+            return v;
+        };
+        return spread(key[0]) | (spread(key[1]) << 1) | (spread(key[2]) << 2);
+    }
+
+    bool MapTree::aborts(const octomap::OcTreeNode *node, bool occupied) const
+    {
+        // OccupancyOcTreeBase::updateNode's early abort: no change once clamped
+        const float v = node->getLogOdds();
+        return occupied ? v >= clamping_thres_max : v <= clamping_thres_min;
+    }
+
+    void MapTree::applySorted(const std::vector<Update> &updates)
+    {
+        if (updates.empty())
+            return;
+        bool createdRoot = false;
+        if (!root)
+        {
+            root = new octomap::OcTreeNode();
+            ++tree_size;
+            createdRoot = true;
+        }
+        applyRecurs(root, createdRoot, 0, updates.data(), updates.data() + updates.size());
+    }
+
+    void MapTree::applyLeaf(octomap::OcTreeNode *node, bool justCreated, const Update &u)
+    {
+        if (!justCreated && aborts(node, u.occupied))
+            return;
+        const bool occBefore = isNodeOccupied(node);
+        updateNodeLogOdds(node, u.occupied ? prob_hit_log : prob_miss_log);
+        if (u.clamp)
+            *u.clamp = grid::clampFlag(*this, node->getLogOdds());
+        if (!use_change_detection)
+            return;
+        // the bookkeeping of OccupancyOcTreeBase::updateNodeRecurs
+        if (justCreated)
+            changed_keys.insert(std::make_pair(u.key, true));
+        else if (occBefore != isNodeOccupied(node))
+        {
+            auto it = changed_keys.find(u.key);
+            if (it == changed_keys.end())
+                changed_keys.insert(std::make_pair(u.key, false));
+            else if (!it->second)
+                changed_keys.erase(it);
+        }
+    }
+
+    void MapTree::applyRecurs(octomap::OcTreeNode *node, bool justCreated, unsigned depth,
+                              const Update *begin, const Update *end)
+    {
+        if (depth == tree_depth)
+        {
+            applyLeaf(node, justCreated, *begin);  // keys are distinct: one update per leaf
+            return;
+        }
+        if (!justCreated && !nodeHasChildren(node))
+        {
+            // A pruned leaf covering all these voxels: untouched if every update aborts on
+            // its value (updateNode would find it and stop), otherwise expanded.
+            bool all = true;
+            for (const Update *u = begin; u != end && all; ++u)
+                all = aborts(node, u->occupied);
+            if (all)
+                return;
+            expandNode(node);
+        }
+        const unsigned shift = 3 * (tree_depth - 1 - depth);
+        for (const Update *b = begin; b != end;)
+        {
+            const unsigned pos = unsigned(b->morton >> shift) & 7u;
+            const Update *e = b;
+            while (e != end && (unsigned(e->morton >> shift) & 7u) == pos)
+                ++e;
+            bool created = false;
+            if (!nodeChildExists(node, pos))
+            {
+                createNodeChild(node, pos);
+                created = true;
+            }
+            applyRecurs(getNodeChild(node, pos), created, depth + 1, b, e);
+            b = e;
+        }
+        if (!pruneNode(node))
+            node->updateOccupancyChildren();
+    }
+}  // namespace hire

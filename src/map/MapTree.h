@@ -1,0 +1,47 @@
+// The OcTree the map owns: an octomap::OcTree (so it reads, writes and is seen as one) with a
+// batched scan update. Sequential OcTree::updateNode() calls each descend 16 levels, search the
+// key first, and re-check pruning and inner occupancy at every level; one scan updates tens of
+// thousands of voxels that share most of those inner nodes. applySorted() walks the tree once in
+// octree (Morton) order instead and re-evaluates every inner node once, with exactly the
+// per-voxel semantics of updateNode(key, occupied, lazy_eval = false): clamped voxels are left
+// alone, pruned leaves are expanded, new voxels and occupancy flips are recorded for change
+// detection, and inner nodes are pruned when possible or given their children's maximum.
+#ifndef HIRE_SRC_MAP_MAP_TREE_H
+#define HIRE_SRC_MAP_MAP_TREE_H
+
+#include <octomap/OcTree.h>
+#include <cstdint>
+#include <vector>
+
+namespace hire
+{
+    class MapTree : public octomap::OcTree
+    {
+    public:
+        explicit MapTree(double resolution) : octomap::OcTree(resolution) {}
+
+        /// One voxel update of a scan.
+        struct Update
+        {
+            std::uint64_t morton;  ///< octree order of key (mortonCode)
+            octomap::OcTreeKey key;
+            bool occupied;        ///< hit (probHit) or pass-through (probMiss)
+            std::uint8_t *clamp;  ///< clamp cache entry of the voxel, or null
+        };
+
+        /// Interleaves the key bits (z y x, most significant level first): sorting by this code
+        /// orders keys as a depth-first walk of the octree.
+        static std::uint64_t mortonCode(const octomap::OcTreeKey &key);
+
+        /// Applies updates sorted by morton with distinct keys (see the file comment).
+        void applySorted(const std::vector<Update> &updates);
+
+    private:
+        void applyRecurs(octomap::OcTreeNode *node, bool justCreated, unsigned depth,
+                         const Update *begin, const Update *end);
+        void applyLeaf(octomap::OcTreeNode *node, bool justCreated, const Update &u);
+        bool aborts(const octomap::OcTreeNode *node, bool occupied) const;
+    };
+}  // namespace hire
+
+#endif
