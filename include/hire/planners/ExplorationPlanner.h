@@ -1,0 +1,47 @@
+#ifndef HIRE_PLANNERS_EXPLORATION_PLANNER_H
+#define HIRE_PLANNERS_EXPLORATION_PLANNER_H
+
+#include <vector>
+
+#include "hire/map/OccupancyMap.h"
+
+namespace hire::planners
+{
+    /// Wall-clock time (ms) of the paper's Table III components in one planning iteration.
+    struct ComponentTimes
+    {
+        double frontierMs{0};   ///< heuristic frontier detection (IV-A) or its baseline analogue
+        double roadmapMs{0};    ///< roadmap / tree construction (IV-B)
+        double pruneGainMs{0};  ///< node pruning and information update (IV-C)
+        double pathMs{0};       ///< path selection (IV-D; the trajectory is timed by the caller)
+    };
+
+    /**
+     * What the exploration loop needs from a planner beyond ompl::base::Planner: news of the map
+     * between iterations, the exploration-complete verdict, re-selection and per-component times.
+     * HIRE and every baseline implement it, so the loop and the benchmark treat them alike.
+     */
+    class ExplorationPlanner
+    {
+    public:
+        virtual ~ExplorationPlanner() = default;
+        /// Voxel changes since the last iteration (OccupancyMap::takeChanges()).
+        virtual void notifyMapChanges(const std::vector<VoxelChange> &changes) = 0;
+        /// Positions flown since the last iteration.
+        virtual void notifyFlownPath(const std::vector<Vec3> &positions) = 0;
+        /// True when the last iteration found nothing informative left to reach.
+        virtual bool explorationComplete() const = 0;
+        /// Selects another path avoiding the blocked points (e.g. people on waypoints); false if
+        /// none.
+        virtual bool reselect(const std::vector<Vec3> &blocked, double radius) = 0;
+        /// Component times of the last iteration.
+        virtual ComponentTimes componentTimes() const = 0;
+        /// Information gain (voxels) of the best view from p (any yaw), for the loop's
+        /// "goal no longer informative" check.
+        virtual double viewGain(const Vec3 &p) const = 0;
+        /// The gain threshold below which a view is uninformative.
+        virtual double minInformationGain() const = 0;
+    };
+}  // namespace hire::planners
+
+#endif

@@ -1,0 +1,155 @@
+#ifndef HIRE_PLANNERS_HIRE_HIRE_H
+#define HIRE_PLANNERS_HIRE_HIRE_H
+
+#include <ompl/base/Planner.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/util/RandomNumbers.h>
+#include <memory>
+#include <unordered_set>
+#include <vector>
+
+#include "hire/map/OccupancyMap.h"
+#include "hire/planners/ExplorationPlanner.h"
+#include "hire/planners/hire/FrontierDetector.h"
+#include "hire/planners/hire/InformationGain.h"
+#include "hire/planners/hire/PathSelector.h"
+#include "hire/planners/hire/Roadmap.h"
+
+namespace hire::planners
+{
+    /// Tunables of HIRE (DESIGN.md §4 defaults; each is also an OMPL planner parameter). The
+    /// path-selection ones (Alg. 2) are inherited from PathSelectionParams.
+    struct HIREParams : PathSelectionParams
+    {
+        int neighbours{15};             ///< k nearest for extension and connection, [1, 100]
+        double minNodeDistance{0.8};    ///< d_min (m), [0.05, 10]
+        double maxEdgeLength{1.5};      ///< d_max (m), [0.1, 20]
+        double extensionDistance{1.0};  ///< delta (m), [0.05, 20] (not in the paper; ours)
+        int frontierFailures{100};      ///< N_max frontier stage, [1, 100000]
+        int localFailures{200};         ///< N_max local stage, [1, 100000]
+        int globalFailures{100};        ///< N_max global stage, [1, 100000]
+        double localRegionXY{5.0};      ///< local sampling half side in x, y (m), [0.5, 100]
+        double localRegionZ{2.0};       ///< local sampling half side in z (m), [0.1, 100]
+        double gainUpdateRadius{1.0};   ///< IG update radius around the flown path (m), [0, 50]
+        bool heuristicSampling{true};   ///< frontier stage on (false = the hire-uniform ablation)
+        int seed{1};                    ///< planner random seed, [0, 2^31)
+        void validate() const;
+    };
+
+    /// What one solve() call did: the paper's Table III component times and counts.
+    struct HIREIterationStats : ComponentTimes
+    {
+        std::size_t frontiers{0}, added{0}, pruned{0}, gainsEvaluated{0}, candidates{0};
+        double bestGain{0}, bestScore{0};
+    };
+
+    /**
+     * Heuristic-based Incremental Probabilistic Roadmap Exploration (Xu et al., paper Sec. IV).
+     *
+     * One solve() is one planning iteration: heuristic frontier detection (IV-A), incremental
+     * roadmap construction (IV-B, Alg. 1), node pruning and information-gain update (IV-C), path
+     * selection by information-gain rate (IV-D, Alg. 2). The roadmap persists across solve() calls
+     * like OMPL's PRM; clear() empties it.
+     *
+     * Goals: with an InformativeViewGoal (or no goal) the planner explores: the solution is the
+     * path of best score S = sum_i IG(n_i, heading_i) / t_est, with a yaw per waypoint. With any
+     * GoalSampleableRegion (e.g. GoalState) the same roadmap answers a point-to-point query,
+     * growing with uniform samples until the goal connects or the termination condition fires.
+     *
+     * The owner of the map tells the planner what changed between iterations
+     * (notifyMapChanges, notifyFlownPath); the planner reads the map only.
+     */
+    class HIRE : public ompl::base::Planner, public ExplorationPlanner
+    {
+    public:
+        HIRE(const ompl::base::SpaceInformationPtr &si, std::shared_ptr<const OccupancyMap> map);
+        ~HIRE() override;
+
+        void setup() override;
+        void clear() override;
+        using ompl::base::Planner::solve;
+        ompl::base::PlannerStatus solve(
+            const ompl::base::PlannerTerminationCondition &ptc) override;
+        void getPlannerData(ompl::base::PlannerData &data) const override;
+
+        /// Voxel changes since the last iteration (OccupancyMap::takeChanges): newly occupied
+        /// voxels prune nodes and edges; changed voxels make nearby gains stale (IV-C).
+        void notifyMapChanges(const std::vector<VoxelChange> &changes) override;
+        /// Positions flown since the last iteration: nodes within gainUpdateRadius get their IG
+        /// re-evaluated (IV-C, "nodes close to the robot path").
+        void notifyFlownPath(const std::vector<Vec3> &positions) override;
+
+        /// Path re-selection (IV-D): selects again from the current roadmap, avoiding nodes within
+        /// radius of the blocked points; no collision checks. Adds the path to the problem
+        /// definition and returns true when one is found.
+        bool reselect(const std::vector<Vec3> &blocked, double radius) override;
+
+        /// True when the last exploration iteration found no informative reachable node.
+        bool explorationComplete() const override { return complete_; }
+        ComponentTimes componentTimes() const override { return stats_; }
+        double viewGain(const Vec3 &p) const override;
+        double minInformationGain() const override { return params_.minInformationGain; }
+        const HIREIterationStats &lastStats() const { return stats_; }
+        const Roadmap &roadmap() const { return roadmap_; }
+        const std::vector<FrontierRegion> &frontiers() const { return frontiers_; }
+        /// Roadmap nodes of the last selected path.
+        const std::vector<std::size_t> &lastPathNodes() const { return lastPath_; }
+
+        HIREParams &hireParams() { return params_; }
+        const HIREParams &hireParams() const { return params_; }
+        FrontierDetectorParams &frontierParams() { return frontierParams_; }
+        InformationGainParams &gainParams() { return gainParams_; }
+
+    private:
+        void declareParameters();
+        // IV-B, Alg. 1
+        std::size_t connectStart(const Vec3 &p);
+        void growRoadmap(const Vec3 &robot, const ompl::base::PlannerTerminationCondition &ptc);
+        bool tryInsert(const Vec3 &p);
+        void regionSampling(const Box3 &region, int maxFailures,
+                            const ompl::base::PlannerTerminationCondition &ptc);
+        void connectNewNodes(const ompl::base::PlannerTerminationCondition &ptc);
+        void connectNode(std::size_t i);
+        // IV-C
+        void pruneChanged();
+        void updateGains(const ompl::base::PlannerTerminationCondition &ptc);
+        void evaluateGain(std::size_t i);
+        // IV-D, Alg. 2
+        bool selectPath(std::size_t start, double startYaw,
+                        const std::unordered_set<std::size_t> &excluded);
+        void publishPath(const std::vector<std::size_t> &path, const std::vector<double> &yaws);
+        ompl::base::PlannerStatus solvePointToPoint(
+            const ompl::base::PlannerTerminationCondition &ptc);
+
+        bool isFree(const Vec3 &p) const;
+        bool isEdgeFree(const Vec3 &a, const Vec3 &b) const;
+        Vec3 uniformIn(const Box3 &box);
+
+        std::shared_ptr<const OccupancyMap> map_;
+        HIREParams params_;
+        FrontierDetectorParams frontierParams_;
+        InformationGainParams gainParams_;
+        std::unique_ptr<FrontierDetector> detector_;
+        std::unique_ptr<InformationGain> gain_;
+        ompl::RNG rng_;
+        Roadmap roadmap_;
+        std::vector<FrontierRegion> frontiers_;
+        std::vector<std::size_t> newNodes_;
+        std::vector<Vec3> newlyOccupied_;
+        std::vector<Vec3> flown_;
+        std::vector<unsigned> goalVisits_;
+        std::vector<std::size_t> lastPath_;
+        std::size_t startNode_{Roadmap::kNone};
+        double startYaw_{0.0};
+        double robotRadius_{0.0};  ///< half diagonal of the validity checker's box (m)
+        std::size_t iteration_{0};
+        bool complete_{false};
+        HIREIterationStats stats_;
+        ompl::base::State *scratchA_{nullptr};
+        ompl::base::State *scratchB_{nullptr};
+    };
+
+    using HIREPtr = std::shared_ptr<HIRE>;
+}  // namespace hire::planners
+
+#endif

@@ -1,0 +1,76 @@
+#ifndef HIRE_PLANNERS_HIRE_PATH_SELECTOR_H
+#define HIRE_PLANNERS_HIRE_PATH_SELECTOR_H
+
+#include <functional>
+#include <optional>
+#include <unordered_set>
+#include <vector>
+
+#include "hire/planners/hire/Roadmap.h"
+
+namespace hire::planners
+{
+    /// Tunables of Alg. 2 (DESIGN.md §4).
+    struct PathSelectionParams
+    {
+        double alpha{0.5};      ///< candidates while IG >= alpha * IG_max, [0, 1]
+        int maxCandidates{10};  ///< candidates scored, [1, 1000]
+        double minInformationGain{
+            50.0};                ///< IG (voxels) below which a node is no candidate, [0, 1e6]
+        double maxVelocity{1.0};  ///< t_est linear speed (m/s), [0.01, 20]
+        double maxYawRate{0.8};   ///< t_est yaw rate (rad/s), [0.01, 20]
+        double minPathTime{0.1};  ///< lower bound of t_est (s), [1e-3, 10]
+        int maxGainRefresh{30};   ///< stale candidates re-evaluated per selection, [0, 10000]
+        int maxGoalVisits{3};     ///< nodes reached this often as goals are retired, [1, 1000]
+    };
+
+    /// The path Alg. 2 chose: roadmap nodes from the start, a yaw per node, its score S.
+    struct SelectedPath
+    {
+        std::vector<std::size_t> nodes;
+        std::vector<double> yaws;
+        double score{0.0};
+    };
+
+    /**
+     * Path selection by information-gain rate (paper IV-D, Alg. 2): nodes leave the max-priority
+     * queue PQ_ig by best-yaw gain while IG >= alpha * IG_max; the shortest roadmap path to each
+     * is scored with S = sum_i IG(n_i, heading to n_{i+1}) / t_est (eq. 3; last node at its best
+     * yaw) and the best path wins. No collision checks: roadmap edges are collision-free.
+     */
+    class PathSelector
+    {
+    public:
+        /// Re-evaluates node i's gains if they are stale; returns true when it did (lazy refresh).
+        using RefreshFunction = std::function<bool(std::size_t)>;
+        /// IG of node i at yaw.
+        using GainAt = std::function<double(std::size_t, double)>;
+
+        explicit PathSelector(const PathSelectionParams &params = PathSelectionParams())
+            : params_(params)
+        {
+        }
+
+        /// Selects from start (robot yaw startYaw), never through or to excluded nodes.
+        /// goalVisits (indexed by node) retires over-visited goals. Fills the diagnostics.
+        std::optional<SelectedPath> select(const Roadmap &roadmap, std::size_t start,
+                                           double startYaw,
+                                           const std::unordered_set<std::size_t> &excluded,
+                                           const std::vector<unsigned> &goalVisits,
+                                           const GainAt &gainAt, const RefreshFunction &refresh);
+
+        /// Score S of a node path (yaws: heading per node, last at its best yaw).
+        double score(const Roadmap &roadmap, const std::vector<std::size_t> &path, double startYaw,
+                     const GainAt &gainAt, std::vector<double> &yaws) const;
+
+        int lastCandidates() const { return candidates_; }
+        double lastBestGain() const { return bestGain_; }
+
+    private:
+        PathSelectionParams params_;
+        int candidates_{0};
+        double bestGain_{0.0};
+    };
+}  // namespace hire::planners
+
+#endif

@@ -1,0 +1,115 @@
+// Paper Sec. IV-B, Alg. 1: heuristic incremental roadmap construction.
+#include "hire/planners/hire/FrontierValidStateSampler.h"
+#include "hire/planners/hire/HIRE.h"
+
+namespace hire::planners
+{
+    std::size_t HIRE::connectStart(const Vec3 &p)
+    {
+        // The robot's position joins the roadmap (ignoring d_min, as PRM adds its start state)
+        // unless a node connected to it already sits within half a voxel.
+        const std::size_t nn = roadmap_.nearest(p);
+        if (nn != Roadmap::kNone &&
+            (roadmap_.node(nn).position - p).norm() <= 0.5 * map_->resolution())
+            return nn;
+        if (!isFree(p))
+        {
+            // The robot stands where the map now says "not free" (e.g. unknown around it at
+            // take-off): fall back to the nearest node it can reach in a straight line.
+            for (std::size_t n : roadmap_.kNearest(p, std::size_t(params_.neighbours)))
+                if (isEdgeFree(p, roadmap_.node(n).position) ||
+                    (roadmap_.node(n).position - p).norm() < 1e-9)
+                    return n;
+            OMPL_WARN("%s: start position is not free and no roadmap node is reachable",
+                      getName().c_str());
+            return Roadmap::kNone;
+        }
+        const std::size_t s = roadmap_.addNode(p);
+        newNodes_.push_back(s);
+        return s;
+    }
+
+    bool HIRE::tryInsert(const Vec3 &p)
+    {
+        // Validity check of Alg. 1, lines 9-11: the node is free and d_min <= |n - nn| <= d_max.
+        if (!map_->bounds().contains(p) || !isFree(p))
+            return false;
+        const std::size_t nn = roadmap_.nearest(p);
+        if (nn != Roadmap::kNone)
+        {
+            const double d = (roadmap_.node(nn).position - p).norm();
+            if (d < params_.minNodeDistance || d > params_.maxEdgeLength)
+                return false;
+        }
+        newNodes_.push_back(roadmap_.addNode(p));
+        return true;
+    }
+
+    void HIRE::growRoadmap(const Vec3 &robot, const ompl::base::PlannerTerminationCondition &ptc)
+    {
+        // Heuristic stage (lines 5-13): weighted samples in the frontier circles; each of the k
+        // nearest nodes is extended toward the sample by delta. Deviation from the paper: every
+        // failed candidate counts toward N_max (the paper counts only spacing failures, which never
+        // ends when all extensions fall in occupied or unknown space).
+        if (!frontiers_.empty())
+        {
+            int failures = 0;
+            while (failures < params_.frontierFailures && !ptc)
+            {
+                const Vec3 target = FrontierValidStateSampler::samplePoint(frontiers_, rng_);
+                for (std::size_t n : roadmap_.kNearest(target, std::size_t(params_.neighbours)))
+                {
+                    const Vec3 from = roadmap_.node(n).position;
+                    const Vec3 dir = target - from;
+                    const double len = dir.norm();
+                    if (len < 1e-9)
+                        continue;
+                    const Vec3 ext = from + dir * (std::min(params_.extensionDistance, len) / len);
+                    if (!tryInsert(ext))
+                        ++failures;
+                }
+            }
+        }
+        // Local (line 14) and global (line 15) region sampling.
+        const Vec3 half(params_.localRegionXY, params_.localRegionXY, params_.localRegionZ);
+        Box3 local(robot - half, robot + half);
+        local = local.intersection(map_->bounds());
+        if (!local.isEmpty())
+            regionSampling(local, params_.localFailures, ptc);
+        regionSampling(map_->bounds(), params_.globalFailures, ptc);
+    }
+
+    void HIRE::regionSampling(const Box3 &region, int maxFailures,
+                              const ompl::base::PlannerTerminationCondition &ptc)
+    {
+        int failures = 0;
+        while (failures < maxFailures && !ptc)
+            if (!tryInsert(uniformIn(region)))
+                ++failures;
+    }
+
+    void HIRE::connectNewNodes(const ompl::base::PlannerTerminationCondition &ptc)
+    {
+        // Line 16: collision-free edges from each new node to its neighbourhood (k nearest within
+        // d_max).
+        for (std::size_t i : newNodes_)
+        {
+            if (ptc)
+                break;
+            connectNode(i);
+        }
+    }
+
+    void HIRE::connectNode(std::size_t i)
+    {
+        const Vec3 p = roadmap_.node(i).position;
+        for (std::size_t n : roadmap_.kNearest(p, std::size_t(params_.neighbours) + 1))
+        {
+            if (n == i || roadmap_.hasEdge(i, n))
+                continue;
+            const Vec3 q = roadmap_.node(n).position;
+            if ((q - p).norm() <= params_.maxEdgeLength && isEdgeFree(p, q))
+                roadmap_.addEdge(i, n);
+        }
+    }
+}  // namespace hire::planners

@@ -1,0 +1,95 @@
+#include "hire/planners/hire/PathSelector.h"
+
+#include <cmath>
+#include <queue>
+
+#include "hire/planners/hire/InformationGainRateObjective.h"
+
+namespace hire::planners
+{
+    double PathSelector::score(const Roadmap &roadmap, const std::vector<std::size_t> &path,
+                               double startYaw, const GainAt &gainAt,
+                               std::vector<double> &yaws) const
+    {
+        // Eq. 3; t from InformationGainRateObjective::segmentTime per segment, starting from the
+        // robot's current yaw.
+        yaws.resize(path.size());
+        double gain = 0.0;
+        double time = 0.0;
+        double yaw = startYaw;
+        for (std::size_t i = 0; i < path.size(); ++i)
+        {
+            const RoadmapNode &n = roadmap.node(path[i]);
+            double heading = n.bestYaw;
+            double length = 0.0;
+            if (i + 1 < path.size())
+            {
+                const Vec3 d = roadmap.node(path[i + 1]).position - n.position;
+                heading = std::atan2(d.y(), d.x());
+                length = d.norm();
+            }
+            yaws[i] = heading;
+            gain += gainAt(path[i], heading);
+            const double turn = std::abs(std::remainder(heading - yaw, 2.0 * M_PI));
+            time += InformationGainRateObjective::segmentTime(length, turn, params_.maxVelocity,
+                                                              params_.maxYawRate);
+            yaw = heading;
+        }
+        return gain / std::max(time, params_.minPathTime);
+    }
+
+    std::optional<SelectedPath> PathSelector::select(
+        const Roadmap &roadmap, std::size_t start, double startYaw,
+        const std::unordered_set<std::size_t> &excluded, const std::vector<unsigned> &goalVisits,
+        const GainAt &gainAt, const RefreshFunction &refresh)
+    {
+        std::vector<double> distance;
+        std::vector<std::size_t> predecessor;
+        roadmap.shortestPaths(start, distance, predecessor, &excluded);
+        auto eligible = [&](std::size_t i)
+        {
+            const RoadmapNode &n = roadmap.node(i);
+            return n.alive && std::isfinite(distance[i]) && !excluded.count(i) &&
+                   (i >= goalVisits.size() || goalVisits[i] < unsigned(params_.maxGoalVisits)) &&
+                   n.bestGain >= params_.minInformationGain;
+        };
+        using Entry = std::pair<double, std::size_t>;
+        std::priority_queue<Entry> pq;  // PQ_ig
+        for (std::size_t i = 0; i < roadmap.nodeCount(); ++i)
+            if (eligible(i))
+                pq.emplace(roadmap.node(i).bestGain, i);
+
+        double gainMax = -1.0;
+        int refreshed = 0;
+        candidates_ = 0;
+        std::optional<SelectedPath> best;
+        std::vector<double> yaws;
+        while (!pq.empty() && candidates_ < params_.maxCandidates)
+        {
+            const auto [g, i] = pq.top();
+            pq.pop();
+            // Lazy refresh (ours, beyond the paper's selective update): a stale gain is
+            // re-evaluated and the node re-queued, so chosen goals carry current gains.
+            if (refreshed < params_.maxGainRefresh && refresh && refresh(i))
+            {
+                ++refreshed;
+                if (eligible(i))
+                    pq.emplace(roadmap.node(i).bestGain, i);
+                continue;
+            }
+            if (gainMax < 0.0)
+                gainMax = g;
+            if (g < params_.alpha * gainMax)
+                break;
+            ++candidates_;
+            const std::vector<std::size_t> path = Roadmap::extractPath(start, i, predecessor);
+            if (path.empty())
+                continue;
+            const double s = score(roadmap, path, startYaw, gainAt, yaws);
+            if (!best || s > best->score)
+                best = SelectedPath{path, yaws, s};
+        }
+        bestGain_ = std::max(0.0, gainMax);
+        return best;
+    }
+}  // namespace hire::planners

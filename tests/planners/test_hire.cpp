@@ -1,0 +1,245 @@
+#define BOOST_TEST_MODULE HIRE
+#include <ompl/base/DiscreteMotionValidator.h>
+#include <ompl/base/PlannerData.h>
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/ScopedState.h>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/base/goals/GoalState.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <boost/test/unit_test.hpp>
+#include <chrono>
+
+#include "hire/planners/hire/FrontierValidStateSampler.h"
+#include "hire/planners/hire/HIRE.h"
+#include "hire/planners/hire/InformativeViewGoal.h"
+#include "hire/spaces/PositionYawStateSpace.h"
+#include "hire/validity/OctomapMotionValidator.h"
+
+using namespace hire;
+using planners::HIRE;
+using spaces::PositionYawStateSpace;
+namespace ob = ompl::base;
+
+namespace
+{
+    /// 14 x 6 x 3 m world: known free for x < 6 (with a pillar), unknown beyond.
+    struct World
+    {
+        explicit World(bool allKnown = false)
+        {
+            MapParams p;
+            p.bounds = Box3(Vec3(0, 0, 0), Vec3(14, 6, 3));
+            map = std::make_shared<OccupancyMap>(p);
+            map->setBox(Box3(Vec3(0, 0, 0), Vec3(allKnown ? 14 : 6, 6, 3)), VoxelState::Free);
+            map->setBox(Box3(Vec3(3, 2.5, 0), Vec3(3.5, 3.5, 3)), VoxelState::Occupied);
+            map->takeChanges();
+            space = std::make_shared<PositionYawStateSpace>(p.bounds);
+            si = std::make_shared<ob::SpaceInformation>(space);
+            checker = validity::installOctomapValidity(si, map);
+            si->setup();
+            planner = std::make_shared<HIRE>(si, map);
+            pdef = std::make_shared<ob::ProblemDefinition>(si);
+            setStart(Vec3(1, 1, 1.2), 0.0);
+            HIRE *h = planner.get();
+            pdef->setGoal(std::make_shared<planners::InformativeViewGoal>(
+                si,
+                [h](const ob::State *s) { return h->viewGain(PositionYawStateSpace::position(s)); },
+                50.0));
+            planner->setProblemDefinition(pdef);
+            planner->setup();
+        }
+        void setStart(const Vec3 &p, double yaw)
+        {
+            pdef->clearStartStates();
+            ob::ScopedState<PositionYawStateSpace> s(si);
+            PositionYawStateSpace::set(s.get(), p, yaw);
+            pdef->addStartState(s);
+        }
+        bool nodeFree(const Vec3 &p) const
+        {
+            ob::ScopedState<PositionYawStateSpace> s(si);
+            PositionYawStateSpace::set(s.get(), p, 0);
+            return si->isValid(s.get());
+        }
+        bool edgeFree(const Vec3 &a, const Vec3 &b) const
+        {
+            ob::ScopedState<PositionYawStateSpace> s(si), t(si);
+            PositionYawStateSpace::set(s.get(), a, 0);
+            PositionYawStateSpace::set(t.get(), b, 0);
+            return si->checkMotion(s.get(), t.get());
+        }
+        std::shared_ptr<OccupancyMap> map;
+        std::shared_ptr<PositionYawStateSpace> space;
+        ob::SpaceInformationPtr si;
+        std::shared_ptr<validity::OctomapValidityChecker> checker;
+        std::shared_ptr<HIRE> planner;
+        ob::ProblemDefinitionPtr pdef;
+    };
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(roadmap_stays_on_free_space_and_respects_spacing)
+{
+    World w;
+    for (int i = 0; i < 3; ++i)
+        BOOST_TEST(w.planner->solve(1.0) == ob::PlannerStatus::EXACT_SOLUTION);
+    const auto &rm = w.planner->roadmap();
+    const auto &params = w.planner->hireParams();
+    BOOST_TEST(rm.aliveCount() > 10u);
+    for (std::size_t i = 0; i < rm.nodeCount(); ++i)
+    {
+        if (!rm.node(i).alive)
+            continue;
+        BOOST_TEST(w.nodeFree(rm.node(i).position));
+        for (std::size_t j : rm.neighbours(i))
+        {
+            const double len = (rm.node(j).position - rm.node(i).position).norm();
+            BOOST_TEST(len <= params.maxEdgeLength + 1e-9);
+            BOOST_TEST(w.edgeFree(rm.node(i).position, rm.node(j).position));
+        }
+    }
+    // d_min between sampled nodes (node 0 is the start, added regardless of spacing).
+    for (std::size_t i = 1; i < rm.nodeCount(); ++i)
+        for (std::size_t j = i + 1; j < rm.nodeCount(); ++j)
+            BOOST_TEST((rm.node(i).position - rm.node(j).position).norm() >=
+                       params.minNodeDistance - 1e-9);
+}
+
+BOOST_AUTO_TEST_CASE(exploration_path_heads_for_the_unknown_and_carries_yaws)
+{
+    World w;
+    BOOST_TEST(w.planner->solve(1.0) == ob::PlannerStatus::EXACT_SOLUTION);
+    auto path =
+        std::dynamic_pointer_cast<ompl::geometric::PathGeometric>(w.pdef->getSolutionPath());
+    BOOST_REQUIRE(path);
+    BOOST_TEST(path->getStateCount() >= 1u);
+    const Vec3 goal = PositionYawStateSpace::position(path->getState(path->getStateCount() - 1));
+    // The best view looks into the unknown half (x > 6) from the known half.
+    BOOST_TEST(goal.x() > 2.0);
+    BOOST_TEST(w.planner->viewGain(goal) > 50.0);
+    BOOST_TEST(!w.planner->explorationComplete());
+}
+
+BOOST_AUTO_TEST_CASE(solve_clear_cycles_keep_working)
+{
+    World w;
+    BOOST_TEST(w.planner->solve(1.0) == ob::PlannerStatus::EXACT_SOLUTION);
+    const std::size_t first = w.planner->roadmap().nodeCount();
+    BOOST_TEST(w.planner->solve(1.0) == ob::PlannerStatus::EXACT_SOLUTION);
+    BOOST_TEST(w.planner->roadmap().nodeCount() >= first);  // the roadmap persists
+    w.planner->clear();
+    BOOST_TEST(w.planner->roadmap().nodeCount() == 0u);
+    BOOST_TEST(w.planner->solve(1.0) == ob::PlannerStatus::EXACT_SOLUTION);
+    ob::PlannerData data(w.si);
+    w.planner->getPlannerData(data);
+    BOOST_TEST(data.numVertices() == w.planner->roadmap().aliveCount());
+    BOOST_TEST(data.numEdges() == 2 * w.planner->roadmap().edgeCount());  // undirected -> both ways
+}
+
+BOOST_AUTO_TEST_CASE(pruning_removes_exactly_the_nodes_under_a_new_obstacle)
+{
+    World w;
+    for (int i = 0; i < 3; ++i)
+        w.planner->solve(1.0);
+    const auto &rm = w.planner->roadmap();
+    std::vector<std::size_t> before;
+    for (std::size_t i = 0; i < rm.nodeCount(); ++i)
+        if (rm.node(i).alive)
+            before.push_back(i);
+    // A table moved into the known part of the room.
+    w.map->setBox(Box3(Vec3(1.5, 3.5, 0), Vec3(3.0, 5.5, 1.5)), VoxelState::Occupied);
+    w.planner->notifyMapChanges(w.map->takeChanges());
+    w.planner->solve(1.0);
+    std::size_t expectGone = 0, gone = 0;
+    for (std::size_t i : before)
+    {
+        const bool freeNow = w.nodeFree(rm.node(i).position);
+        expectGone += !freeNow;
+        gone += !rm.node(i).alive;
+        BOOST_TEST(rm.node(i).alive == freeNow);
+    }
+    BOOST_TEST(expectGone > 0u);
+    BOOST_TEST(gone == expectGone);
+    for (auto [it, end] = boost::edges(rm.graph()); it != end; ++it)
+        BOOST_TEST(w.edgeFree(rm.node(boost::source(*it, rm.graph())).position,
+                              rm.node(boost::target(*it, rm.graph())).position));
+}
+
+BOOST_AUTO_TEST_CASE(point_to_point_query_on_a_known_map)
+{
+    World w(true);
+    auto goal = std::make_shared<ob::GoalState>(w.si);
+    ob::ScopedState<PositionYawStateSpace> g(w.si);
+    PositionYawStateSpace::set(g.get(), Vec3(12, 5, 1.5), 1.0);
+    goal->setState(g);
+    w.pdef->setGoal(goal);
+    BOOST_TEST(w.planner->solve(5.0) == ob::PlannerStatus::EXACT_SOLUTION);
+    auto path =
+        std::dynamic_pointer_cast<ompl::geometric::PathGeometric>(w.pdef->getSolutionPath());
+    BOOST_REQUIRE(path);
+    BOOST_TEST(path->check());
+    const Vec3 end = PositionYawStateSpace::position(path->getState(path->getStateCount() - 1));
+    BOOST_TEST((end - Vec3(12, 5, 1.5)).norm() < 1e-9);
+    for (std::size_t i = 1; i < path->getStateCount(); ++i)
+        BOOST_TEST(w.si->checkMotion(path->getState(i - 1), path->getState(i)));
+}
+
+BOOST_AUTO_TEST_CASE(never_valid_checker_returns_within_the_time_budget)
+{
+    World w(true);
+    w.si->setStateValidityChecker([](const ob::State *) { return false; });
+    w.si->setMotionValidator(std::make_shared<ob::DiscreteMotionValidator>(w.si));
+    w.si->setup();
+    for (bool pointToPoint : {false, true})
+    {
+        if (pointToPoint)
+        {
+            auto goal = std::make_shared<ob::GoalState>(w.si);
+            ob::ScopedState<PositionYawStateSpace> g(w.si);
+            PositionYawStateSpace::set(g.get(), Vec3(12, 5, 1.5), 0);
+            goal->setState(g);
+            w.pdef->setGoal(goal);
+        }
+        w.planner->clear();
+        const auto t0 = std::chrono::steady_clock::now();
+        const ob::PlannerStatus status = w.planner->solve(0.2);
+        const double s =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        BOOST_TEST(s < 0.25);
+        BOOST_TEST(status != ob::PlannerStatus::EXACT_SOLUTION);
+    }
+}
+
+BOOST_AUTO_TEST_CASE(parameters_have_ranges_and_refuse_bad_values)
+{
+    World w;
+    BOOST_TEST(w.planner->params().hasParam("alpha"));
+    BOOST_TEST(w.planner->params().hasParam("heuristic_sampling"));
+    BOOST_TEST(!w.planner->params()["min_node_distance"].getRangeSuggestion().empty());
+    BOOST_TEST(w.planner->params().setParam("alpha", "0.7"));
+    BOOST_TEST(w.planner->hireParams().alpha == 0.7);
+    BOOST_TEST(!w.planner->params().setParam("alpha", "1.5"));  // OMPL reports the setter's refusal
+    BOOST_TEST(!w.planner->params().setParam("max_edge_length", "0.5"));  // below d_min
+    BOOST_TEST(w.planner->hireParams().alpha == 0.7);                     // unchanged
+    BOOST_TEST(w.planner->hireParams().maxEdgeLength == 1.5);
+}
+
+BOOST_AUTO_TEST_CASE(frontier_sampler_draws_valid_states_inside_the_circles)
+{
+    World w(true);
+    auto regions = std::make_shared<std::vector<planners::FrontierRegion>>();
+    planners::FrontierRegion r;
+    r.center = Vec3(10, 3, 1.5);
+    r.radius = 1.0;
+    r.weight = 1.0;
+    regions->push_back(r);
+    planners::FrontierValidStateSampler sampler(w.si.get(), regions);
+    ob::ScopedState<PositionYawStateSpace> s(w.si);
+    for (int i = 0; i < 200; ++i)
+    {
+        BOOST_REQUIRE(sampler.sample(s.get()));
+        const Vec3 p = PositionYawStateSpace::position(s.get());
+        BOOST_TEST((p - r.center).head<2>().norm() <= 1.0 + 1e-9);
+        BOOST_TEST(std::abs(p.z() - 1.5) < 1e-9);
+        BOOST_TEST(w.si->isValid(s.get()));
+    }
+}
