@@ -30,7 +30,7 @@ namespace hire::sim
         /// One frame being rendered: the pose, the z-buffer (z-depth per pixel, +inf = none).
         class Frame
         {
-          public:
+        public:
             Frame(const CameraIntrinsics &k, const std::vector<double> &xn,
                   const std::vector<double> &yn, const std::vector<double> &tMax, double range,
                   const Eigen::Isometry3d &T_world_optical)
@@ -173,7 +173,7 @@ namespace hire::sim
 
             const std::vector<double> &buffer() const { return buf_; }
 
-          private:
+        private:
             const CameraIntrinsics &k_;
             const std::vector<double> &xn_, &yn_, &tMax_;
             double range_;

@@ -59,7 +59,7 @@ namespace hire::sim
         /// retired, not freed, so references handed out by concurrent readers stay valid.
         class SceneCache
         {
-          public:
+        public:
             std::mutex mutex;
             std::atomic<const SceneSet *> current{nullptr};
             std::vector<std::unique_ptr<const SceneSet>> owned;
