@@ -1,10 +1,12 @@
 #include "hire/planners/hire/Roadmap.h"
 
+// NearestNeighborsGNATNoThreadSafety.h uses std::cout without including <iostream>.
+#include <iostream>
+
 #include <ompl/datastructures/NearestNeighborsGNATNoThreadSafety.h>
 #include <boost/graph/dijkstra_shortest_paths.hpp>
 #include <boost/graph/filtered_graph.hpp>
 #include <functional>
-#include <iostream>  // NearestNeighborsGNATNoThreadSafety.h uses std::cout without including it
 
 namespace hire::planners
 {

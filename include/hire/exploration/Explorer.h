@@ -1,0 +1,124 @@
+#ifndef HIRE_EXPLORATION_EXPLORER_H
+#define HIRE_EXPLORATION_EXPLORER_H
+
+#include <ompl/base/Planner.h>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "hire/map/DynamicObstacle.h"
+#include "hire/map/OccupancyMap.h"
+#include "hire/map/ReferenceState.h"
+#include "hire/planners/ExplorationPlanner.h"
+#include "hire/trajectory/Trajectory.h"
+#include "hire/trajectory/TrajectoryOptimizer.h"
+#include "hire/validity/OctomapValidityChecker.h"
+
+namespace hire::exploration
+{
+    /// Tunables of the exploration loop (paper Sec. IV, main loop; DESIGN.md §1.6).
+    struct ExplorerParams
+    {
+        double depthMinRange{0.1};  ///< depth pixels closer are ignored (m), [0, 10]
+        double depthMaxRange{5.0};  ///< camera range (m), paper Table I, [0.1, 50]
+        double plannerTimeBudget{
+            0.5};                 ///< wall-clock budget of one planning iteration (s), [0.001, 60]
+        double maxVelocity{1.0};  ///< paper Table I (m/s), [0.01, 20]
+        double maxAcceleration{1.0};    ///< (m/s^2), [0.01, 50]
+        double maxYawRate{0.8};         ///< paper Table I (rad/s), [0.01, 20]
+        bool initialSpin{true};         ///< turn a full circle at take-off to build M_init
+        bool optimizeTrajectory{true};  ///< B-spline optimisation (else the polyline is flown)
+        trajectory::OptimizerParams
+            optimizer;            ///< B-spline optimiser (limits overwritten by the above)
+        double checkPeriod{0.1};  ///< period of trajectory-vs-map/people checks (s), [0.01, 10]
+        double informativeCheckPeriod{
+            1.0};              ///< period of "goal still informative" checks (s), [0.05, 60]
+        int completeAfter{3};  ///< consecutive empty iterations that end exploration, [1, 100]
+        double idleReplanPeriod{
+            0.5};  ///< wait between iterations that found no path (s), [0.01, 60]
+        Vec3 takeoffClearance{0.6, 0.6, 0.4};  ///< half extents cleared around the start (m)
+        void validate() const;
+    };
+
+    /// What happened in one planning iteration.
+    struct IterationRecord
+    {
+        double time{0};          ///< simulated mission time
+        double plannerMs{0};     ///< planner wall time
+        double trajectoryMs{0};  ///< trajectory generation wall time
+        bool spline{false};      ///< the optimised B-spline is flown (else the polyline)
+        planners::ComponentTimes components;
+        std::string status;  ///< OMPL planner status
+        std::string reason;  ///< why the loop replanned
+    };
+
+    /**
+     * The exploration loop, free of ROS and of the simulator: it is fed what a drone has (pose,
+     * depth images or point clouds, detected people, time), keeps the map, decides when to replan
+     * (goal reached, path blocked by the map, goal no longer informative), calls the planner for
+     * one iteration, turns the path into a time-parameterised reference within the speed limits and
+     * declares exploration complete when the planner finds nothing informative several times in a
+     * row.
+     */
+    class Explorer
+    {
+    public:
+        /// planner must implement planners::ExplorationPlanner and plan in si (whose validity
+        /// checker reads map).
+        Explorer(std::shared_ptr<OccupancyMap> map, ompl::base::SpaceInformationPtr si,
+                 ompl::base::PlannerPtr planner, ExplorerParams params = ExplorerParams());
+
+        /// Integrates a depth image taken from the body pose (forward camera at the body origin).
+        void integrateDepth(const DepthImage &image, const CameraIntrinsics &intrinsics,
+                            const Eigen::Isometry3d &T_world_body);
+        /// Integrates a point cloud measured from origin.
+        void integrateCloud(const std::vector<Vec3> &points, const Vec3 &origin);
+        /// People currently detected (replaces the previous list).
+        void setPeople(const DynamicObstacles &people) { people_ = people; }
+
+        /// Advances the loop to time t at the measured pose and velocity; returns the reference.
+        ReferenceState update(double t, const Vec3 &position, const Vec3 &velocity, double yaw);
+
+        bool complete() const { return complete_; }
+        const std::vector<IterationRecord> &iterations() const { return records_; }
+        const OccupancyMap &map() const { return *map_; }
+        const ompl::base::PlannerPtr &planner() const { return planner_; }
+        /// Waypoints of the path being flown.
+        const std::vector<Vec3> &currentPath() const { return path_; }
+
+    private:
+        ReferenceState hover(double t) const;
+        void replan(double t, const Vec3 &position, const Vec3 &velocity, double yaw,
+                    const std::string &reason);
+        bool pathBlocked(double t) const;
+        /// B-spline through the waypoints optimised against the map and the people (IV-D); the
+        /// time-parameterised polyline when optimisation is off or fails. Returns true for a
+        /// spline.
+        bool startTrajectory(double t, const std::vector<Vec3> &points,
+                             const std::vector<double> &yaws, double startYaw,
+                             const Vec3 &startVelocity);
+
+        std::shared_ptr<OccupancyMap> map_;
+        ompl::base::SpaceInformationPtr si_;
+        ompl::base::PlannerPtr planner_;
+        planners::ExplorationPlanner *exploration_;
+        ExplorerParams params_;
+        ompl::base::ProblemDefinitionPtr pdef_;
+        DynamicObstacles people_;
+
+        std::unique_ptr<trajectory::Trajectory> trajectory_;
+        trajectory::TrajectoryOptimizer optimizer_;
+        std::vector<Vec3> path_;
+        Vec3 goal_{Vec3::Zero()};
+        Vec3 hoverPosition_{Vec3::Zero()};
+        double hoverYaw_{0};
+        std::vector<Vec3> flown_;
+        double lastCheck_{-1e9}, lastInformativeCheck_{-1e9}, lastPlan_{-1e9};
+        bool started_{false};
+        bool complete_{false};
+        int emptyIterations_{0};
+        std::vector<IterationRecord> records_;
+    };
+}  // namespace hire::exploration
+
+#endif

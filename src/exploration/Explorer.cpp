@@ -1,0 +1,281 @@
+#include "hire/exploration/Explorer.h"
+
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <chrono>
+#include <cmath>
+
+#include "hire/planners/hire/InformativeViewGoal.h"
+#include "hire/spaces/PositionYawStateSpace.h"
+#include "hire/trajectory/MapDistance.h"
+
+namespace hire::exploration
+{
+    using spaces::PositionYawStateSpace;
+
+    void ExplorerParams::validate() const
+    {
+        requireInRange(depthMinRange, 0, 10, "explorer depth_min_range");
+        requireInRange(depthMaxRange, 0.1, 50, "explorer depth_max_range");
+        if (depthMinRange >= depthMaxRange)
+            throw InvalidInput("explorer depth_min_range must be below depth_max_range");
+        requireInRange(plannerTimeBudget, 0.001, 60, "explorer planner_time_budget");
+        requireInRange(maxVelocity, 0.01, 20, "explorer max_velocity");
+        requireInRange(maxAcceleration, 0.01, 50, "explorer max_acceleration");
+        requireInRange(maxYawRate, 0.01, 20, "explorer max_yaw_rate");
+        requireInRange(checkPeriod, 0.01, 10, "explorer check_period");
+        requireInRange(informativeCheckPeriod, 0.05, 60, "explorer informative_check_period");
+        requireInRange(completeAfter, 1, 100, "explorer complete_after");
+        requireInRange(idleReplanPeriod, 0.01, 60, "explorer idle_replan_period");
+        requireFinite(takeoffClearance, "explorer takeoff_clearance");
+    }
+
+    namespace
+    {
+        ExplorerParams withLimits(ExplorerParams p)
+        {
+            p.validate();
+            p.optimizer.maxVel = p.maxVelocity;
+            p.optimizer.maxAcc = p.maxAcceleration;
+            return p;
+        }
+    }  // namespace
+
+    Explorer::Explorer(std::shared_ptr<OccupancyMap> map, ompl::base::SpaceInformationPtr si,
+                       ompl::base::PlannerPtr planner, ExplorerParams params)
+        : map_(std::move(map)),
+          si_(std::move(si)),
+          planner_(std::move(planner)),
+          params_(withLimits(params)),
+          optimizer_(params_.optimizer)
+    {
+        if (!map_ || !si_ || !planner_)
+            throw InvalidInput("Explorer needs a map, space information and a planner");
+        exploration_ = dynamic_cast<planners::ExplorationPlanner *>(planner_.get());
+        if (exploration_ == nullptr)
+            throw InvalidInput("planner " + planner_->getName() +
+                               " does not implement ExplorationPlanner");
+        pdef_ = std::make_shared<ompl::base::ProblemDefinition>(si_);
+        auto *ep = exploration_;
+        pdef_->setGoal(std::make_shared<planners::InformativeViewGoal>(
+            si_,
+            [ep](const ompl::base::State *s)
+            { return ep->viewGain(PositionYawStateSpace::position(s)); },
+            exploration_->minInformationGain()));
+        planner_->setProblemDefinition(pdef_);
+        if (!planner_->isSetup())
+            planner_->setup();
+    }
+
+    void Explorer::integrateDepth(const DepthImage &image, const CameraIntrinsics &intrinsics,
+                                  const Eigen::Isometry3d &T_world_body)
+    {
+        map_->insertDepthImage(image, intrinsics, T_world_body * opticalToBody(),
+                               params_.depthMinRange, params_.depthMaxRange);
+    }
+
+    void Explorer::integrateCloud(const std::vector<Vec3> &points, const Vec3 &origin)
+    {
+        map_->insertPointCloud(points, origin, params_.depthMaxRange);
+    }
+
+    ReferenceState Explorer::hover(double t) const
+    {
+        ReferenceState r;
+        r.time = t;
+        r.position = hoverPosition_;
+        r.yaw = hoverYaw_;
+        return r;
+    }
+
+    ReferenceState Explorer::update(double t, const Vec3 &position, const Vec3 &velocity,
+                                    double yaw)
+    {
+        requireFinite(position, "robot position");
+        requireFinite(velocity, "robot velocity");
+        if (!std::isfinite(yaw) || !std::isfinite(t))
+            throw InvalidInput("robot yaw and time must be finite");
+        flown_.push_back(position);
+        if (!started_)
+        {
+            // M_init: the space the robot occupies at take-off is free (it stands there).
+            map_->setBox(
+                Box3(position - params_.takeoffClearance, position + params_.takeoffClearance),
+                VoxelState::Free);
+            started_ = true;
+            hoverPosition_ = position;
+            hoverYaw_ = yaw;
+            if (params_.initialSpin)
+            {
+                // A full turn on the spot, at the yaw-rate limit, in four quarter turns.
+                std::vector<Vec3> pts(5, position);
+                std::vector<double> yaws;
+                for (int k = 0; k <= 4; ++k)
+                    yaws.push_back(yaw + k * 0.5 * M_PI);
+                startTrajectory(t, pts, yaws, yaw, Vec3::Zero());
+                IterationRecord rec;
+                rec.time = t;
+                rec.status = "spin";
+                rec.reason = "take-off";
+                records_.push_back(rec);
+            }
+        }
+        if (complete_)
+            return hover(t);
+
+        std::string reason;
+        if (!trajectory_)
+        {
+            if (t - lastPlan_ >= params_.idleReplanPeriod)
+                reason = "no trajectory";
+        }
+        else if (t >= trajectory_->endTime())
+            reason = "goal reached";
+        else if (t - lastCheck_ >= params_.checkPeriod)
+        {
+            lastCheck_ = t;
+            if (pathBlocked(t))
+                reason = "path blocked";
+            else if (t - lastInformativeCheck_ >= params_.informativeCheckPeriod && !path_.empty())
+            {
+                lastInformativeCheck_ = t;
+                if (exploration_->viewGain(goal_) < exploration_->minInformationGain())
+                    reason = "goal no longer informative";
+            }
+        }
+        if (!reason.empty())
+            replan(t, position, velocity, yaw, reason);
+        if (!trajectory_)
+            return hover(t);
+        return trajectory_->sample(t - trajectory_->startTime());
+    }
+
+    bool Explorer::pathBlocked(double t) const
+    {
+        // The remaining part of the path must stay free in the current map (new obstacles seen).
+        if (path_.size() < 2 || !trajectory_)
+            return false;
+        const auto *checker = dynamic_cast<const validity::OctomapValidityChecker *>(
+            si_->getStateValidityChecker().get());
+        if (checker == nullptr)
+            return false;
+        const Vec3 here = trajectory_->sample(t - trajectory_->startTime()).position;
+        const Vec3 half = checker->box().halfExtents();
+        // Find the waypoint segment we are on: the first waypoint ahead of the nearest one.
+        std::size_t next = 1;
+        double best = 1e18;
+        for (std::size_t i = 0; i + 1 < path_.size(); ++i)
+        {
+            const double d = (path_[i] - here).norm();
+            if (d < best)
+            {
+                best = d;
+                next = i + 1;
+            }
+        }
+        if (!map_->isSegmentFree(here, path_[next], half, checker->unknownPolicy()))
+            return true;
+        for (std::size_t i = next; i + 1 < path_.size(); ++i)
+            if (!map_->isSegmentFree(path_[i], path_[i + 1], half, checker->unknownPolicy()))
+                return true;
+        return false;
+    }
+
+    void Explorer::replan(double t, const Vec3 &position, const Vec3 &velocity, double yaw,
+                          const std::string &reason)
+    {
+        IterationRecord rec;
+        lastPlan_ = t;
+        rec.time = t;
+        rec.reason = reason;
+        exploration_->notifyMapChanges(map_->takeChanges());
+        exploration_->notifyFlownPath(flown_);
+        flown_.clear();
+
+        pdef_->clearStartStates();
+        pdef_->clearSolutionPaths();
+        ompl::base::ScopedState<PositionYawStateSpace> start(si_);
+        PositionYawStateSpace::set(start.get(), position, yaw);
+        pdef_->addStartState(start);
+
+        const auto t0 = std::chrono::steady_clock::now();
+        const ompl::base::PlannerStatus status = planner_->solve(
+            ompl::base::timedPlannerTerminationCondition(params_.plannerTimeBudget));
+        rec.plannerMs =
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
+                .count();
+        rec.components = exploration_->componentTimes();
+        rec.status = status.asString();
+
+        hoverPosition_ = position;
+        hoverYaw_ = yaw;
+        trajectory_.reset();
+        path_.clear();
+        if (status == ompl::base::PlannerStatus::EXACT_SOLUTION && pdef_->getSolutionPath())
+        {
+            emptyIterations_ = 0;
+            const auto &path = *pdef_->getSolutionPath()->as<ompl::geometric::PathGeometric>();
+            std::vector<Vec3> pts;
+            std::vector<double> yaws;
+            pts.push_back(position);
+            yaws.push_back(yaw);
+            for (std::size_t i = 0; i < path.getStateCount(); ++i)
+            {
+                const Vec3 p = PositionYawStateSpace::position(path.getState(i));
+                if (i == 0 && (p - position).norm() < 1e-6)
+                {
+                    yaws.back() = PositionYawStateSpace::yaw(path.getState(i));
+                    continue;
+                }
+                pts.push_back(p);
+                yaws.push_back(PositionYawStateSpace::yaw(path.getState(i)));
+            }
+            const auto t1 = std::chrono::steady_clock::now();
+            rec.spline = startTrajectory(t, pts, yaws, yaw, velocity);
+            rec.trajectoryMs =
+                std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t1)
+                    .count();
+            path_ = pts;
+            goal_ = pts.back();
+            lastInformativeCheck_ = t;
+        }
+        else if (exploration_->explorationComplete() && ++emptyIterations_ >= params_.completeAfter)
+            complete_ = true;
+        records_.push_back(rec);
+    }
+
+    bool Explorer::startTrajectory(double t, const std::vector<Vec3> &points,
+                                   const std::vector<double> &yaws, double startYaw,
+                                   const Vec3 &startVelocity)
+    {
+        trajectory::YawParams yawParams;
+        yawParams.maxYawRate = params_.maxYawRate;
+        double length = 0.0;
+        for (std::size_t i = 1; i < points.size(); ++i)
+            length += (points[i] - points[i - 1]).norm();
+        if (params_.optimizeTrajectory && length > map_->resolution())
+        {
+            trajectory::TrajectoryProblem problem;
+            problem.waypoints = points;
+            problem.startVel = startVelocity;
+            problem.startTime = t;
+            problem.distance = trajectory::mapDistanceFunction(*map_);
+            problem.people = people_;
+            const trajectory::OptimizationResult result = optimizer_.plan(problem);
+            if (result.success)
+            {
+                trajectory_ =
+                    std::make_unique<trajectory::Trajectory>(trajectory::Trajectory::fromSpline(
+                        result.spline, result.waypointTimes, yaws, startYaw, t, yawParams));
+                return true;
+            }
+        }
+        trajectory::TrapezoidParams trapezoid;
+        trapezoid.maxVel = params_.maxVelocity;
+        trapezoid.maxAcc = params_.maxAcceleration;
+        trajectory_ = std::make_unique<trajectory::Trajectory>(
+            trajectory::Trajectory::fromWaypoints(points, yaws, startYaw, t, trapezoid, yawParams));
+        return false;
+    }
+}  // namespace hire::exploration
