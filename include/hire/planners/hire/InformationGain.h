@@ -1,0 +1,145 @@
+#ifndef HIRE_PLANNERS_HIRE_INFORMATION_GAIN_H
+#define HIRE_PLANNERS_HIRE_INFORMATION_GAIN_H
+
+#include <cstddef>
+#include <memory>
+#include <mutex>
+#include <utility>
+#include <vector>
+
+#include "hire/map/OccupancyMap.h"
+#include "hire/map/Types.h"
+
+namespace hire::planners
+{
+    /// Tunables of the information gain (paper IV-C; camera of paper Table I, DESIGN.md §4).
+    struct InformationGainParams
+    {
+        /// Number B of stored view directions; bin i looks at yaw i * 2 pi / B. Range [1, 4096].
+        /// DESIGN.md §4 default 32 (the authors hard-coded the divisor 32; here B is used
+        /// everywhere).
+        int yawBins{32};
+        /// Horizontal field of view of the pinhole camera (deg), range (0, 180). Paper Table I: 86.
+        double hfovDeg{86.0};
+        /// Vertical field of view of the pinhole camera (deg), range (0, 180). Paper Table I: 57.
+        double vfovDeg{57.0};
+        /// Sensor range (m): voxels whose centre is farther are not counted, range (0, 100].
+        /// Paper Table I: 5 m (the authors' code used an optimistic 2 m, 90 x 90 deg model).
+        double range{5.0};
+        /// Occlusion beam width (voxels), range [1, 8]. The view space is partitioned into
+        /// angular cells that are split whenever their width reaches this many voxels; every
+        /// voxel is tested against the central ray of its cell, so a shadow edge is placed to
+        /// within half this width. Measured (see the benchmark and test_information_gain): 2
+        /// keeps the count within ~2 % of the exact count at 1.2 entries per voxel; 1 costs 1.4x
+        /// the time for no measurable gain; 4 is 20 % faster and errs up to ~8 % behind clutter.
+        double beamWidthVoxels{2.0};
+        /// Throws InvalidInput naming the first bad field.
+        void validate() const;
+    };
+
+    /**
+     * IG(n, phi) at B yaw bins (paper IV-C: "we discrete the view angles to store the information
+     * gain and use interpolation to find the information gain at any angle").
+     */
+    class YawGains
+    {
+    public:
+        YawGains() = default;
+        /// Takes the per-bin values; bin i is at yaw i * 2 pi / values.size().
+        explicit YawGains(std::vector<double> values) : values_(std::move(values)) {}
+
+        const std::vector<double> &values() const { return values_; }
+        std::size_t bins() const { return values_.size(); }
+        double operator[](std::size_t i) const { return values_[i]; }
+
+        /// Linear interpolation between the two bins around yaw, circularly (any finite yaw, rad).
+        /// Returns 0 when there are no bins; throws InvalidInput for a non-finite yaw.
+        double at(double yaw) const { return interpolate(values_, yaw); }
+
+        /// (yaw in (-pi, pi], value) of the best bin; the first one on ties; (0, 0) when empty.
+        std::pair<double, double> best() const { return best(values_); }
+
+        /// at() and best() on a plain vector (the planner stores per-node gains as one).
+        static double interpolate(const std::vector<double> &values, double yaw);
+        static std::pair<double, double> best(const std::vector<double> &values);
+
+    private:
+        std::vector<double> values_;
+    };
+
+    /**
+     * Information gain of a camera view (paper IV-C, eq. 2):
+     *   IG(n, phi) = |{ v in V_unknown : v in sensorRange(n, phi) }|,
+     * the number of unknown voxels that the pinhole camera (hfov x vfov, range), mounted level
+     * on the UAV at n and facing yaw phi, would see.
+     *
+     * Model (the brief's choices, documented):
+     *  - a voxel is in view when its centre c satisfies, with d = c - n split into forward f,
+     *    left l and up u components: f > 0, |l| <= f tan(hfov/2), |u| <= f tan(vfov/2) and
+     *    |d| <= range;
+     *  - it is visible when the segment from n to c crosses no occupied voxel. Unknown and free
+     *    voxels do not occlude: unknown space is what the view is meant to reveal, and treating
+     *    it as opaque would make every unexplored region look worthless from outside;
+     *  - voxels outside the map's dense grid (bounds()) are not counted and do not occlude.
+     *
+     * Method of evaluate() (ours; exact frustum, approximate occlusion, every voxel read once):
+     *  - a table, built once per map resolution, lists every voxel offset that some yaw can see
+     *    with the yaw bins that see it. For a voxel at azimuth theta, horizontal distance rho
+     *    and height u, the bins seeing it are those with |phi_i - theta| <= min(hfov/2,
+     *    acos(|u| / (rho tan(vfov/2)))): the pinhole's vertical limit |u| <= f tan(vfov/2) with
+     *    f = rho cos(theta - phi) handled exactly. Each visible voxel adds +1/-1 to a circular
+     *    difference array, so all B bins cost O(1) per voxel;
+     *  - occlusion: azimuth x elevation cells, refined with distance so that a cell is never
+     *    wider than beamWidthVoxels, partition the view space; each cell's voxels are tested
+     *    against the voxels its central ray crosses (an occupied one hides the rest of the cell
+     *    and all its sub-cells, which the table skips in one jump);
+     *  - the camera sits at the centre of the voxel containing n (the table is relative to it).
+     * Measured agreement with bruteForce() (test_information_gain): within 3 % on open space, a
+     * wall, a half-explored room and random clutter for bins seeing >= 5 % of the maximum.
+     */
+    class InformationGain
+    {
+    public:
+        /// Validates params (throws InvalidInput naming the bad field).
+        explicit InformationGain(const InformationGainParams &params = InformationGainParams());
+        ~InformationGain();
+
+        const InformationGainParams &params() const { return params_; }
+
+        /// IG at every yaw bin for a camera at position (must be finite and inside the map's
+        /// grid, else InvalidInput). Thread-safe; the first call for a resolution builds the table.
+        YawGains evaluate(const OccupancyMap &map, const Vec3 &position) const;
+
+        /// Exact IG at one yaw: every voxel in range is tested against the pinhole frustum from
+        /// the exact position and walked to with an exact voxel traversal (slow; for tests).
+        std::size_t bruteForce(const OccupancyMap &map, const Vec3 &position, double yaw) const;
+
+        /// Builds the table for a resolution ahead of the first evaluate() (optional).
+        void prepare(double resolution) const;
+
+        /// Table entries for a resolution (builds it if needed): the work per evaluate() is at
+        /// most this many voxel reads.
+        std::size_t tableSize(double resolution) const;
+
+        /// Convenience forwards to YawGains (the planner stores gains as plain vectors).
+        double interpolate(const std::vector<double> &gains, double yaw) const
+        {
+            return YawGains::interpolate(gains, yaw);
+        }
+        std::pair<double, double> best(const std::vector<double> &gains) const
+        {
+            return YawGains::best(gains);
+        }
+
+        struct Table;  ///< the precomputed view table (InformationGain.cpp)
+
+    private:
+        std::shared_ptr<const Table> table(double resolution) const;
+
+        InformationGainParams params_;
+        mutable std::mutex mutex_;
+        mutable std::shared_ptr<const Table> table_;  ///< for the last resolution asked
+    };
+}  // namespace hire::planners
+
+#endif
