@@ -229,10 +229,17 @@ namespace hire::sim
         Frame frame(intrinsics_, xn_, yn_, tMax_, params_.range, T_world_body * opticalToBody());
         if (scene->hasFloor())
             frame.drawFloor();
-        for (const geom::Obb &b : scene->boxes())
-            frame.drawBox(b);
-        for (const geom::UprightCylinder &c : scene->cylinders())
-            frame.drawCylinder(c);
+        // Only primitives listed near the camera can be within range.
+        const Vec3 o = T_world_body.translation();
+        scene->candidates(
+            Box3(o - Vec3::Constant(params_.range), o + Vec3::Constant(params_.range)),
+            candidates_);
+        const std::size_t nb = scene->boxes().size();
+        for (const std::uint32_t item : candidates_)
+            if (item < nb)
+                frame.drawBox(scene->boxes()[item]);
+            else
+                frame.drawCylinder(scene->cylinders()[item - nb]);
         for (const Person &p : world.people)
             frame.drawBox(geom::Obb::fromAligned(p.boxAt(t)));
         if (scene->voxels())

@@ -117,6 +117,19 @@ namespace hire::sim
             }
     }
 
+    void StaticScene::candidates(const Box3 &region, std::vector<std::uint32_t> &items) const
+    {
+        items.clear();
+        forItemsIn(region.min().x(), region.min().y(), region.max().x(), region.max().y(),
+                   [&](std::uint32_t item)
+                   {
+                       items.push_back(item);
+                       return true;
+                   });
+        std::sort(items.begin(), items.end());
+        items.erase(std::unique(items.begin(), items.end()), items.end());
+    }
+
     double StaticScene::rayItem(std::uint32_t item, const Vec3 &o, const Vec3 &d) const
     {
         double s = kInf;

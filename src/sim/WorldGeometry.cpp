@@ -199,6 +199,10 @@ namespace hire::sim
         std::lock_guard<std::mutex> lock(cache.mutex);
         auto set = buildScenes(*this, params);  // throws before anything changes
         cache.params = std::make_unique<SceneParams>(params);
+        // No query runs concurrently with prepare(), so the sets retired by lazy rebuilds
+        // (kept alive for concurrent readers until now) can go.
+        cache.current.store(nullptr, std::memory_order_release);
+        cache.owned.clear();
         cache.owned.push_back(std::move(set));
         cache.current.store(cache.owned.back().get(), std::memory_order_release);
     }

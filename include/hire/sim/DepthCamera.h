@@ -41,7 +41,7 @@ namespace hire::sim
      */
     class DepthCamera
     {
-      public:
+    public:
         /// Throws InvalidInput for out-of-range parameters.
         explicit DepthCamera(const DepthCameraParams &params = DepthCameraParams());
 
@@ -54,13 +54,14 @@ namespace hire::sim
         /// reproducible. Throws InvalidInput for a non-finite time or pose.
         DepthImage render(const World &world, double t, const Eigen::Isometry3d &T_world_body);
 
-      private:
+    private:
         DepthCameraParams params_;
         CameraIntrinsics intrinsics_;
         std::vector<double> xn_;    ///< normalised image x of each column's pixel centre
         std::vector<double> yn_;    ///< normalised image y of each row's pixel centre
         std::vector<double> tMax_;  ///< per pixel: largest z-depth within range
         std::mt19937_64 rng_;
+        std::vector<std::uint32_t> candidates_;  ///< scratch: primitives near the camera
     };
 }  // namespace hire::sim
 

@@ -40,7 +40,7 @@ namespace hire::sim
      */
     class StaticScene
     {
-      public:
+    public:
         /// Validates and prepares the primitives; throws InvalidInput naming a bad primitive.
         StaticScene(std::vector<OrientedBox> boxes, const std::vector<Cylinder> &cylinders,
                     bool floor, std::shared_ptr<const VoxelObstacleGrid> voxels,
@@ -66,7 +66,12 @@ namespace hire::sim
         /// when nothing is within maxDistance (which may be +infinity).
         double distance(const Box3 &box, double maxDistance) const;
 
-      private:
+        /// Primitives listed in the index cells the x-y footprint of `region` touches, sorted and
+        /// unique: item i < boxes().size() is box i, otherwise cylinder i - boxes().size(). A
+        /// superset of the primitives whose bounds meet the region.
+        void candidates(const Box3 &region, std::vector<std::uint32_t> &items) const;
+
+    private:
         /// Calls f(item) for every primitive listed in the cells the x-y range touches (an item
         /// spanning several cells comes once per cell). f returns false to stop.
         template <typename F>
