@@ -19,10 +19,20 @@ namespace hire::grid
     /// Largest magnitude (cells) converted to int; anything beyond lies outside every tree.
     constexpr double kCellClamp = 1 << 30;
 
-    /// Clamp cache values (OccupancyMap::clamp_).
-    constexpr std::uint8_t kClampNone = 0;
-    constexpr std::uint8_t kClampLow = 1;
-    constexpr std::uint8_t kClampHigh = 2;
+    /// Clamp flag values and layout of OccupancyMap::cells_.
+    constexpr std::uint32_t kClampNone = 0;
+    constexpr std::uint32_t kClampLow = 1;
+    constexpr std::uint32_t kClampHigh = 2;
+    constexpr std::uint32_t kClampMask = 3;
+    constexpr std::uint32_t kOccupiedBit = 4;
+    constexpr unsigned kEpochShift = 3;
+    constexpr std::uint32_t kMaxEpoch = (1u << (32 - kEpochShift)) - 1;
+
+    /// Replaces the clamp flag of a cells_ word.
+    inline void setClamp(std::uint32_t &cell, std::uint32_t flag)
+    {
+        cell = (cell & ~kClampMask) | flag;
+    }
 
     inline octomap::OcTreeKey toKey(const Eigen::Vector3i &k)
     {
@@ -41,7 +51,7 @@ namespace hire::grid
     }
 
     /// Which clamp (if any) a log-odds value sits at.
-    inline std::uint8_t clampFlag(const octomap::OcTree &tree, float logOdds)
+    inline std::uint32_t clampFlag(const octomap::OcTree &tree, float logOdds)
     {
         if (logOdds >= tree.getClampingThresMaxLog())
             return kClampHigh;

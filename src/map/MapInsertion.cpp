@@ -8,6 +8,7 @@
 
 #include "MapGrid.h"
 #include "MapTree.h"
+#include "RayTrace.h"
 #include "hire/map/OccupancyMap.h"
 
 namespace hire
@@ -16,13 +17,6 @@ namespace hire
     {
         /// Largest deviation of R^T R from identity accepted for a camera pose.
         constexpr double kRigidTolerance = 1e-6;
-        constexpr std::size_t kOutside = std::numeric_limits<std::size_t>::max();
-
-        struct KeyCell
-        {
-            octomap::OcTreeKey key;
-            std::size_t lin;  ///< grid cell, kOutside when the voxel lies outside the mirror
-        };
 
         void requireRanges(double minRange, double maxRange)
         {
@@ -106,87 +100,88 @@ namespace hire
     void OccupancyMap::integrate(const Vec3 &origin, const std::vector<Vec3> &hits,
                                  const std::vector<Vec3> &clears)
     {
-        // Scan stamps: epoch_ marks "free this scan", epoch_ + 1 "occupied this scan".
-        if (epoch_ >= std::numeric_limits<std::uint32_t>::max() - 2)
+        if (epoch_ >= grid::kMaxEpoch)
         {
-            std::fill(stamp_.begin(), stamp_.end(), 0u);
+            for (std::uint32_t &c : cells_)
+                c &= grid::kClampMask;  // forget old scans, keep the clamp cache
             epoch_ = 0;
         }
-        epoch_ += 2;
-        const std::uint32_t freeMark = epoch_, occMark = epoch_ + 1;
+        ++epoch_;
+        const std::uint32_t freeTag = epoch_ << grid::kEpochShift;
+        const std::uint32_t occTag = freeTag | grid::kOccupiedBit;
+        ScanBuffers &buf = *scan_;
+        buf.updates.clear();
+        buf.outsideOcc.clear();
+        buf.outsideFree.clear();
 
-        auto cellOf = [this](const octomap::OcTreeKey &key)
+        // A voxel already clamped in the update's direction is dropped: OctoMap would leave it
+        // unchanged (OccupancyOcTreeBase::updateNode's early abort).
+        auto add = [&](const octomap::OcTreeKey &key, bool occ, std::uint32_t *cell)
         {
-            const Eigen::Vector3i idx = keyToIndex(grid::fromKey(key));
-            return inGrid(idx) ? linear(idx) : kOutside;
+            if ((*cell & grid::kClampMask) != (occ ? grid::kClampHigh : grid::kClampLow))
+                buf.updates.push_back({MapTree::mortonCode(key), key, occ, cell});
         };
+        const grid::GridFrame frame{originKey_, size_};
 
-        std::vector<KeyCell> occupied, free;
-        octomap::KeySet outsideOcc, outsideFree;  // voxels beyond the mirror: hashed
+        // End cells first: within one scan a voxel that ends some ray is occupied even when
+        // other rays pass through it (as OccupancyOcTreeBase::computeUpdate decides).
         for (const Vec3 &p : hits)
         {
             octomap::OcTreeKey key;
             if (!tree_->coordToKeyChecked(grid::toPoint(p), key))
                 continue;
-            const std::size_t lin = cellOf(key);
-            if (lin == kOutside)
-                outsideOcc.insert(key);
-            else if (stamp_[lin] != occMark)
+            const Eigen::Vector3i idx = keyToIndex(grid::fromKey(key));
+            if (!inGrid(idx))
             {
-                stamp_[lin] = occMark;
-                occupied.push_back({key, lin});
+                buf.outsideOcc.push_back({MapTree::mortonCode(key), key, true, nullptr});
+                continue;
+            }
+            std::uint32_t &cell = cells_[linear(idx)];
+            if ((cell & ~grid::kClampMask) != occTag)
+            {
+                cell = occTag | (cell & grid::kClampMask);
+                add(key, true, &cell);
             }
         }
-
-        // OctoMap's 3-D DDA, as in OccupancyOcTreeBase::computeUpdate: the origin cell and every
-        // cell up to (not including) the end cell are observed free.
-        const octomap::point3d o = grid::toPoint(origin);
-        octomap::KeyRay ray;
-        auto traverse = [&](const Vec3 &end)
+        // Then every cell from the origin up to (not including) each ray's end cell is free.
+        auto visitFree = [&](const octomap::OcTreeKey &key, std::size_t lin)
         {
-            if (!tree_->computeRayKeys(o, grid::toPoint(end), ray))
-                return;
-            for (const octomap::OcTreeKey &key : ray)
+            if (lin == grid::kOutsideGrid)
             {
-                const std::size_t lin = cellOf(key);
-                if (lin == kOutside)
-                {
-                    if (!outsideOcc.count(key))
-                        outsideFree.insert(key);
-                }
-                else if (stamp_[lin] < freeMark)  // not yet seen in this scan
-                {
-                    stamp_[lin] = freeMark;
-                    free.push_back({key, lin});
-                }
+                buf.outsideFree.push_back({MapTree::mortonCode(key), key, false, nullptr});
+                return;
+            }
+            std::uint32_t &cell = cells_[lin];
+            if ((cell >> grid::kEpochShift) != epoch_)  // not yet seen in this scan
+            {
+                cell = freeTag | (cell & grid::kClampMask);
+                add(key, false, &cell);
             }
         };
+        const octomap::point3d o = grid::toPoint(origin);
         for (const Vec3 &p : hits)
-            traverse(p);
+            grid::traceRay(*tree_, o, grid::toPoint(p), frame, visitFree);
         for (const Vec3 &p : clears)
-            traverse(p);
+            grid::traceRay(*tree_, o, grid::toPoint(p), frame, visitFree);
 
-        // One batched tree walk in octree order. Voxels already clamped in the update's
-        // direction are dropped here: OctoMap would leave them unchanged anyway.
-        std::vector<MapTree::Update> updates;
-        updates.reserve(free.size() + occupied.size() + outsideFree.size() + outsideOcc.size());
-        auto add = [&](const octomap::OcTreeKey &key, bool occ, std::uint8_t *clamp)
+        // Voxels beyond the grid have no cell words: deduplicate them by sorting.
+        auto byMorton = [](const MapTree::Update &a, const MapTree::Update &b)
+        { return a.morton < b.morton; };
+        auto sameKey = [](const MapTree::Update &a, const MapTree::Update &b)
+        { return a.morton == b.morton; };
+        for (auto *v : {&buf.outsideOcc, &buf.outsideFree})
         {
-            if (!clamp || *clamp != (occ ? grid::kClampHigh : grid::kClampLow))
-                updates.push_back({MapTree::mortonCode(key), key, occ, clamp});
-        };
-        for (const KeyCell &c : free)
-            add(c.key, false, &clamp_[c.lin]);
-        for (const KeyCell &c : occupied)
-            add(c.key, true, &clamp_[c.lin]);
-        for (const octomap::OcTreeKey &key : outsideFree)
-            add(key, false, nullptr);
-        for (const octomap::OcTreeKey &key : outsideOcc)
-            add(key, true, nullptr);
-        std::sort(updates.begin(), updates.end(),
-                  [](const MapTree::Update &a, const MapTree::Update &b)
-                  { return a.morton < b.morton; });
-        mapTree_->applySorted(updates);
+            std::sort(v->begin(), v->end(), byMorton);
+            v->erase(std::unique(v->begin(), v->end(), sameKey), v->end());
+        }
+        for (const MapTree::Update &u : buf.outsideFree)
+            if (!std::binary_search(buf.outsideOcc.begin(), buf.outsideOcc.end(), u, byMorton))
+                buf.updates.push_back(u);
+        buf.updates.insert(buf.updates.end(), buf.outsideOcc.begin(), buf.outsideOcc.end());
+
+        // One batched tree walk in octree order.
+        std::sort(buf.updates.begin(), buf.updates.end(), byMorton);
+        mapTree_->applySorted(buf.updates);
         syncChanges();
     }
 }  // namespace hire

@@ -46,8 +46,8 @@ namespace hire
             return;
         const bool occBefore = isNodeOccupied(node);
         updateNodeLogOdds(node, u.occupied ? prob_hit_log : prob_miss_log);
-        if (u.clamp)
-            *u.clamp = grid::clampFlag(*this, node->getLogOdds());
+        if (u.cell)
+            grid::setClamp(*u.cell, grid::clampFlag(*this, node->getLogOdds()));
         if (!use_change_detection)
             return;
         // the bookkeeping of OccupancyOcTreeBase::updateNodeRecurs

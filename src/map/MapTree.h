@@ -26,7 +26,7 @@ namespace hire
             std::uint64_t morton;  ///< octree order of key (mortonCode)
             octomap::OcTreeKey key;
             bool occupied;        ///< hit (probHit) or pass-through (probMiss)
-            std::uint8_t *clamp;  ///< clamp cache entry of the voxel, or null
+            std::uint32_t *cell;  ///< the voxel's OccupancyMap::cells_ word, or null
         };
 
         /// Interleaves the key bits (z y x, most significant level first): sorting by this code
@@ -41,6 +41,14 @@ namespace hire
                          const Update *begin, const Update *end);
         void applyLeaf(octomap::OcTreeNode *node, bool justCreated, const Update &u);
         bool aborts(const octomap::OcTreeNode *node, bool occupied) const;
+    };
+
+    /// Scratch space of OccupancyMap::integrate(), kept between scans to avoid reallocation.
+    struct ScanBuffers
+    {
+        std::vector<MapTree::Update> updates;
+        /// voxels beyond the dense grid (no stamps there): collected, then sorted and deduplicated
+        std::vector<MapTree::Update> outsideOcc, outsideFree;
     };
 }  // namespace hire
 

@@ -59,9 +59,9 @@ namespace hire
     {
         const std::size_t n = std::size_t(size_.x()) * size_.y() * size_.z();
         grid_.assign(n, std::uint8_t(VoxelState::Unknown));
-        clamp_.assign(n, grid::kClampNone);
-        stamp_.assign(n, 0u);
+        cells_.assign(n, grid::kClampNone);
         epoch_ = 0;
+        scan_ = std::make_unique<ScanBuffers>();
         knownCount_ = 0;
         pending_.clear();
 
@@ -79,14 +79,14 @@ namespace hire
                                            .cwiseMin(size_ - Eigen::Vector3i::Ones());
             const VoxelState s =
                 tree_->isNodeOccupied(*it) ? VoxelState::Occupied : VoxelState::Free;
-            const std::uint8_t c = grid::clampFlag(*tree_, it->getLogOdds());
+            const std::uint32_t c = grid::clampFlag(*tree_, it->getLogOdds());
             for (int z = lo.z(); z <= hi.z(); ++z)
                 for (int y = lo.y(); y <= hi.y(); ++y)
                     for (int x = lo.x(); x <= hi.x(); ++x)
                     {
                         const std::size_t lin = linear(Eigen::Vector3i(x, y, z));
                         grid_[lin] = std::uint8_t(s);
-                        clamp_[lin] = c;
+                        cells_[lin] = c;
                         ++knownCount_;
                     }
         }
@@ -101,7 +101,7 @@ namespace hire
             edt_ = std::make_unique<DynamicEDTOctomap>(float(params_.maxDistance), tree_.get(),
                                                        grid::toPoint(cmin), grid::toPoint(cmax),
                                                        params_.unknownAsOccupiedInDistance);
-            edt_->update();  // computes the initial field (the constructor only copies occupancy)
+            edt_->update(false);  // the initial field (the constructor only copies occupancy)
         }
     }
 
@@ -136,8 +136,9 @@ namespace hire
                                                                : VoxelState::Free;
             setGrid(linear(idx), s);
         }
+        // Squared cell distances only: the square root is taken per query in distance().
         if (edt_)
-            edt_->update();
+            edt_->update(false);
         else
             tree_->resetChangeDetection();
     }
@@ -180,7 +181,8 @@ namespace hire
                     const octomap::OcTreeNode *node = tree_->setNodeValue(k, value, true);
                     const Eigen::Vector3i idx = keyToIndex(key);
                     if (node && inGrid(idx))
-                        clamp_[linear(idx)] = grid::clampFlag(*tree_, node->getLogOdds());
+                        grid::setClamp(cells_[linear(idx)],
+                                       grid::clampFlag(*tree_, node->getLogOdds()));
                 }
         if (state != VoxelState::Unknown)
         {
@@ -209,7 +211,7 @@ namespace hire
             if (inGrid(idx))
             {
                 setGrid(linear(idx), VoxelState::Unknown);
-                clamp_[linear(idx)] = grid::kClampNone;
+                grid::setClamp(cells_[linear(idx)], grid::kClampNone);
             }
         }
         tree_->resetChangeDetection();
@@ -323,10 +325,10 @@ namespace hire
         Eigen::Vector3i idx;
         if (!edt_ || !toIndex(p, idx))
             return params_.maxDistance;
-        const float d = edt_->getDistance(grid::toKey(originKey_ + idx));
-        if (d < 0.0f)  // DynamicEDTOctomap's "outside the map" value
+        const int sq = edt_->getSquaredDistanceInCells(grid::toPoint(indexCenter(idx)));
+        if (sq < 0)  // DynamicEDTOctomap's "outside the map" value
             return params_.maxDistance;
-        return std::min(double(d), params_.maxDistance);
+        return std::min(std::sqrt(double(sq)) * params_.resolution, params_.maxDistance);
     }
 
     Vec3 OccupancyMap::distanceGradient(const Vec3 &p) const

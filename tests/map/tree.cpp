@@ -6,6 +6,7 @@
 #include <random>
 
 #include "../src/map/MapTree.h"
+#include "../src/map/RayTrace.h"
 #include "map/MapTestUtil.h"
 
 using hire::MapTree;
@@ -104,4 +105,69 @@ BOOST_AUTO_TEST_CASE(batched_update_equals_sequential_update_node)
     for (auto it = batch.begin_leafs(), end = batch.end_leafs(); it != end; ++it)
         pruned += it.getDepth() < batch.getTreeDepth();
     BOOST_CHECK_GT(pruned, 0);
+}
+
+BOOST_AUTO_TEST_CASE(trace_ray_visits_exactly_the_keys_of_compute_ray_keys)
+{
+    octomap::OcTree tree(0.1);
+    std::mt19937_64 rng(3);
+    std::uniform_real_distribution<float> u(-20.0f, 20.0f), s(-1.0f, 1.0f);
+    std::uniform_int_distribution<int> cell(-100, 100);
+    octomap::KeyRay ray;
+    std::size_t total = 0, inGrid = 0;
+    // a grid covering part of the rays' space, [-5, 5) x [-4, 6) x [0, 3) m
+    const hire::grid::GridFrame frame{Eigen::Vector3i(32768 - 50, 32768 - 40, 32768),
+                                      Eigen::Vector3i(100, 100, 30)};
+    for (int i = 0; i < 20000; ++i)
+    {
+        octomap::point3d a(u(rng), u(rng), u(rng)), b;
+        switch (i % 5)
+        {
+            case 0:  // random
+                b = octomap::point3d(u(rng), u(rng), u(rng));
+                break;
+            case 1:  // along an axis
+                b = a;
+                b(i % 3) += s(rng) * 5.0f;
+                break;
+            case 2:  // on voxel boundaries and centres
+                a = octomap::point3d(cell(rng) * 0.1f, cell(rng) * 0.1f, cell(rng) * 0.05f);
+                b = octomap::point3d(cell(rng) * 0.1f, cell(rng) * 0.05f, cell(rng) * 0.1f);
+                break;
+            case 3:  // short
+                b = a + octomap::point3d(s(rng), s(rng), s(rng)) * 0.15f;
+                break;
+            default:  // beyond the tree (3276.8 m) or degenerate
+                b = i % 10 == 4 ? octomap::point3d(4000.0f, 0.0f, 0.0f) : a;
+        }
+        std::vector<octomap::OcTreeKey> got;
+        const bool okGot = hire::grid::traceRay(
+            tree, a, b, frame,
+            [&](const octomap::OcTreeKey &k, std::size_t lin)
+            {
+                got.push_back(k);
+                // the linear index tracked along the ray is the key's cell in the frame
+                const Eigen::Vector3i idx = Eigen::Vector3i(k[0], k[1], k[2]) - frame.originKey;
+                const bool in =
+                    (idx.array() >= 0).all() && (idx.array() < frame.size.array()).all();
+                const std::size_t expect =
+                    in ? std::size_t((idx.z() * frame.size.y() + idx.y()) * frame.size.x() +
+                                     idx.x())
+                       : hire::grid::kOutsideGrid;
+                BOOST_REQUIRE_EQUAL(lin, expect);
+                inGrid += in;
+            });
+        const bool okRef = tree.computeRayKeys(a, b, ray);
+        BOOST_REQUIRE_EQUAL(okGot, okRef);
+        if (!okRef)
+            continue;
+        const std::vector<octomap::OcTreeKey> ref(ray.begin(), ray.end());
+        BOOST_REQUIRE_EQUAL(got.size(), ref.size());
+        for (std::size_t j = 0; j < ref.size(); ++j)
+            BOOST_REQUIRE(got[j] == ref[j]);
+        total += ref.size();
+    }
+    BOOST_CHECK_GT(total, 100000u);
+    BOOST_CHECK_GT(inGrid, 10000u);
+    BOOST_CHECK_LT(inGrid, total);
 }

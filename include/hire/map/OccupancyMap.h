@@ -21,7 +21,8 @@ typedef DynamicEDTOctomapBase<octomap::OcTree> DynamicEDTOctomap;
 
 namespace hire
 {
-    class MapTree;  // the octomap::OcTree subclass the map owns (src/map/MapTree.h)
+    class MapTree;       // the octomap::OcTree subclass the map owns (src/map/MapTree.h)
+    struct ScanBuffers;  // insertion scratch space (src/map/MapTree.h)
 
     /// State of one voxel of the occupancy map.
     enum class VoxelState : std::uint8_t
@@ -209,12 +210,13 @@ namespace hire
         Eigen::Vector3i originCell_;  ///< global cell index (floor(x / res)) of grid cell 0
         Eigen::Vector3i originKey_;   ///< octree key of grid cell 0
         std::vector<std::uint8_t> grid_;
-        /// Per grid cell: 1 when its log-odds sits at the lower clamp, 2 at the upper clamp, else
-        /// 0 — lets insertion skip the updates OctoMap would ignore without searching the tree.
-        std::vector<std::uint8_t> clamp_;
-        /// Per grid cell: scan stamp used to visit every voxel once per scan (insertion only).
-        std::vector<std::uint32_t> stamp_;
+        /// Per grid cell, for insertion: bits 0-1 the clamp its log-odds sits at (0 none, 1
+        /// lower, 2 upper) so that updates OctoMap would ignore are skipped without a tree
+        /// search; bit 2 "occupied in the current scan"; bits 3-31 the last scan (epoch_) that
+        /// visited the cell, so each voxel is updated once per scan. One word: one cache miss.
+        std::vector<std::uint32_t> cells_;
         std::uint32_t epoch_{0};
+        std::unique_ptr<ScanBuffers> scan_;
         std::size_t knownCount_{0};
         /// linear index -> state at the time changes were last taken
         std::unordered_map<std::size_t, VoxelState> pending_;
