@@ -153,31 +153,19 @@ namespace hire::exploration
 
     bool Explorer::pathBlocked(double t) const
     {
-        // The remaining part of the path must stay free in the current map (new obstacles seen).
-        if (path_.size() < 2 || !trajectory_)
+        // The rest of the trajectory, sampled at the map resolution, must keep the robot box off
+        // voxels now known occupied. Unknown voxels do not block here: the roadmap already kept
+        // the path in known free space, and a smoothed corner may graze unknown cells.
+        if (!trajectory_)
             return false;
         const auto *checker = dynamic_cast<const validity::OctomapValidityChecker *>(
             si_->getStateValidityChecker().get());
         if (checker == nullptr)
             return false;
-        const Vec3 here = trajectory_->sample(t - trajectory_->startTime()).position;
         const Vec3 half = checker->box().halfExtents();
-        // Find the waypoint segment we are on: the first waypoint ahead of the nearest one.
-        std::size_t next = 1;
-        double best = 1e18;
-        for (std::size_t i = 0; i + 1 < path_.size(); ++i)
-        {
-            const double d = (path_[i] - here).norm();
-            if (d < best)
-            {
-                best = d;
-                next = i + 1;
-            }
-        }
-        if (!map_->isSegmentFree(here, path_[next], half, checker->unknownPolicy()))
-            return true;
-        for (std::size_t i = next; i + 1 < path_.size(); ++i)
-            if (!map_->isSegmentFree(path_[i], path_[i + 1], half, checker->unknownPolicy()))
+        const double dt = map_->resolution() / params_.maxVelocity;
+        for (double tau = t - trajectory_->startTime(); tau <= trajectory_->duration(); tau += dt)
+            if (!map_->isBoxFree(trajectory_->sample(tau).position, half, UnknownPolicy::Free))
                 return true;
         return false;
     }
@@ -230,6 +218,11 @@ namespace hire::exploration
                 }
                 pts.push_back(p);
                 yaws.push_back(PositionYawStateSpace::yaw(path.getState(i)));
+            }
+            if (pts.size() == 1)  // the best view is where the robot is: turn on the spot
+            {
+                pts.push_back(position);
+                yaws.push_back(yaws.back());
             }
             const auto t1 = std::chrono::steady_clock::now();
             rec.spline = startTrajectory(t, pts, yaws, yaw, velocity);

@@ -40,7 +40,11 @@ namespace hire::spaces
     {
         auto *st = s->as<StateType>();
         st->setPosition(p);
-        st->setYaw(std::remainder(yaw, 2.0 * M_PI));
+        // SO(2) bounds are [-pi, pi): remainder() can return +pi.
+        double y = std::remainder(yaw, 2.0 * M_PI);
+        if (y >= M_PI)
+            y -= 2.0 * M_PI;
+        st->setYaw(y);
     }
 
     ompl::base::State *PositionYawStateSpace::allocState() const
@@ -62,7 +66,7 @@ namespace hire::spaces
         static constexpr double kProjectionCellsPerSide = 20.0;
         class XYProjection : public ompl::base::ProjectionEvaluator
         {
-          public:
+        public:
             explicit XYProjection(const ompl::base::StateSpace *space) : ProjectionEvaluator(space)
             {
             }

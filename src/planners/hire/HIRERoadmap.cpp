@@ -14,14 +14,14 @@ namespace hire::planners
             return nn;
         if (!isFree(p))
         {
-            // The robot stands where the map now says "not free" (e.g. unknown around it at
-            // take-off): fall back to the nearest node it can reach in a straight line.
-            for (std::size_t n : roadmap_.kNearest(p, std::size_t(params_.neighbours)))
-                if (isEdgeFree(p, roadmap_.node(n).position) ||
-                    (roadmap_.node(n).position - p).norm() < 1e-9)
-                    return n;
-            OMPL_WARN("%s: start position is not free and no roadmap node is reachable",
-                      getName().c_str());
+            // The robot stands where the map says "not free" (unknown voxels around it, or it
+            // drifted close to an obstacle): it plans from the nearest node within one edge
+            // length, which the trajectory reaches first.
+            if (nn != Roadmap::kNone &&
+                (roadmap_.node(nn).position - p).norm() <= params_.maxEdgeLength)
+                return nn;
+            OMPL_WARN("%s: start position is not free and no roadmap node is within %g m",
+                      getName().c_str(), params_.maxEdgeLength);
             return Roadmap::kNone;
         }
         const std::size_t s = roadmap_.addNode(p);

@@ -1,0 +1,109 @@
+// hire_explore: runs one exploration episode in the headless simulator (DESIGN.md §6).
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+#include <unistd.h>
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <iostream>
+
+#include "hire/episode/Episode.h"
+#include "hire/planners/PlannerFactory.h"
+
+namespace
+{
+    hire::Vec3 parseVec3(const std::string &s, const std::string &what)
+    {
+        double x, y, z;
+        char tail;
+        if (std::sscanf(s.c_str(), "%lf,%lf,%lf%c", &x, &y, &z, &tail) != 3)
+            throw hire::InvalidInput(what + " must be X,Y,Z (got '" + s + "')");
+        return hire::Vec3(x, y, z);
+    }
+}  // namespace
+
+int main(int argc, char **argv)
+{
+    CLI::App app{
+        "HIRE exploration episode: explores a world in the headless simulator and writes "
+        "summary.json, "
+        "map.bt, trajectory.csv, progress.csv and pictures."};
+    hire::episode::EpisodeConfig cfg;
+    std::string start, plannerNames;
+    for (const auto &n : hire::planners::explorationPlannerNames())
+        plannerNames += (plannerNames.empty() ? "" : ", ") + n;
+    bool quiet = false;
+    app.add_option("--world", cfg.world,
+                   "built-in world (corridor, office, maze), SDF .world, OctoMap .bt or YAML world")
+        ->capture_default_str();
+    app.add_option("--planner", cfg.planner, "exploration planner: " + plannerNames)
+        ->capture_default_str();
+    app.add_option("--seed", cfg.seed, "random seed (world generator and planner)")
+        ->capture_default_str();
+    app.add_option("--start", start, "take-off position X,Y,Z (default: the world's)");
+    app.add_option("--out", cfg.outDir, "output directory")->capture_default_str();
+    app.add_option("--time-limit", cfg.timeLimit, "simulated mission time limit (s)")
+        ->capture_default_str();
+    app.add_option("--planner-budget", cfg.explorer.plannerTimeBudget,
+                   "wall-clock budget per planning iteration (s)")
+        ->capture_default_str();
+    app.add_option("--picture-every", cfg.pictureEvery,
+                   "write a picture every S simulated seconds (0: end only)")
+        ->capture_default_str();
+    app.add_flag(
+        "--no-pictures", [&](std::int64_t) { cfg.pictures = false; }, "write no pictures");
+    app.add_flag("--quiet", quiet, "print only the summary");
+    std::vector<std::string> params;
+    app.add_option("--param", params, "planner parameter NAME=VALUE (repeatable), e.g. alpha=0.6");
+    CLI11_PARSE(app, argc, argv);
+
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    try
+    {
+        ompl::RNG::setSeed(std::uint_fast32_t(cfg.seed));
+        if (!start.empty())
+            cfg.start = parseVec3(start, "--start");
+        for (const std::string &p : params)
+        {
+            const auto eq = p.find('=');
+            if (eq == std::string::npos)
+                throw hire::InvalidInput("--param must be NAME=VALUE (got '" + p + "')");
+            cfg.plannerParams.emplace_back(p.substr(0, eq), p.substr(eq + 1));
+        }
+        const bool tty = isatty(fileno(stderr)) != 0;
+        double lastPrint = -1e9;
+        auto progress = [&](const hire::episode::ProgressSample &s, double limit)
+        {
+            if (quiet)
+                return;
+            if (tty)
+            {
+                const int width = 30;
+                const int filled = int(width * std::min(1.0, s.coverage));
+                std::fprintf(stderr,
+                             "\r[%.*s%*s] coverage %5.1f%%  sim %6.1f s / %.0f s  flown %6.1f m",
+                             filled, "##############################", width - filled, "",
+                             100 * s.coverage, s.time, limit, s.trajectoryLength);
+            }
+            else if (s.time - lastPrint >= 30.0)
+            {
+                lastPrint = s.time;
+                std::fprintf(stderr, "t=%.0f s coverage=%.3f flown=%.1f m\n", s.time, s.coverage,
+                             s.trajectoryLength);
+            }
+        };
+        const hire::episode::EpisodeResult r = hire::episode::runEpisode(cfg, progress);
+        if (tty && !quiet)
+            std::fprintf(stderr, "\n");
+        std::cout << r.summary.dump(2) << std::endl;
+        if (!cfg.outDir.empty() && !quiet)
+            std::cerr << "wrote " << cfg.outDir
+                      << "/{summary.json,map.bt,trajectory.csv,progress.csv"
+                      << (cfg.pictures ? ",map.png,coverage.png" : "") << "}" << std::endl;
+        return 0;
+    }
+    catch (const hire::InvalidInput &e)
+    {
+        std::cerr << "hire_explore: " << e.what() << std::endl;
+        return 2;
+    }
+}

@@ -1,0 +1,67 @@
+#ifndef HIRE_EPISODE_EPISODE_H
+#define HIRE_EPISODE_EPISODE_H
+
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "hire/exploration/Explorer.h"
+#include "hire/map/OccupancyMap.h"
+#include "hire/sim/Simulator.h"
+#include "hire/sim/WorldLoader.h"
+
+namespace hire::episode
+{
+    /// One exploration episode as `hire_explore` runs it (DESIGN.md §6): world, planner, seed,
+    /// the parameters of every layer, and where to write.
+    struct EpisodeConfig
+    {
+        std::string world{"corridor"};
+        std::string planner{"hire"};
+        int seed{1};
+        std::optional<Vec3> start;
+        double timeLimit{1800.0};    ///< simulated seconds, (0, 1e6]
+        double controlPeriod{0.05};  ///< exploration loop period (s), [dt, 1]
+        double progressPeriod{1.0};  ///< coverage sampling period (s), [0.1, 600]
+        double pictureEvery{0.0};    ///< picture period (s); 0 = only at the end
+        std::string outDir;          ///< empty: write nothing
+        bool pictures{true};
+        MapParams map;  ///< bounds are taken from the world
+        validity::CollisionBox robot;
+        UnknownPolicy unknown{UnknownPolicy::Occupied};
+        exploration::ExplorerParams explorer;
+        sim::SimulatorParams simulator;
+        sim::WorldOptions worldOptions;
+        /// Planner parameters by OMPL name (ompl::base::ParamSet), applied after allocation.
+        std::vector<std::pair<std::string, std::string>> plannerParams;
+        void validate() const;
+    };
+
+    /// A sample of the mission's progress over simulated time (the exploration-rate curves).
+    struct ProgressSample
+    {
+        double time{0};
+        double coverage{0};
+        double exploredVolume{0};
+        double trajectoryLength{0};
+    };
+
+    struct EpisodeResult
+    {
+        nlohmann::json summary;  ///< the summary.json contract
+        std::vector<ProgressSample> progress;
+    };
+
+    /// Called at every progress sample (for progress bars).
+    using ProgressCallback = std::function<void(const ProgressSample &, double timeLimit)>;
+
+    /// Runs one episode in the simulator and, when outDir is set, writes summary.json, map.bt,
+    /// trajectory.csv, progress.csv and pictures there. Throws InvalidInput for bad configuration
+    /// or world files.
+    EpisodeResult runEpisode(const EpisodeConfig &config,
+                             const ProgressCallback &onProgress = nullptr);
+}  // namespace hire::episode
+
+#endif

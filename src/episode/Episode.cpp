@@ -1,0 +1,245 @@
+#include "hire/episode/Episode.h"
+
+#include <ompl/base/SpaceInformation.h>
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <opencv2/imgcodecs.hpp>
+
+#include "hire/episode/Pictures.h"
+#include "hire/planners/PlannerFactory.h"
+#include "hire/sim/GroundTruth.h"
+#include "hire/spaces/PositionYawStateSpace.h"
+#include "hire/validity/OctomapMotionValidator.h"
+
+namespace hire::episode
+{
+    void EpisodeConfig::validate() const
+    {
+        requireInRange(timeLimit, 1e-3, 1e6, "time limit (s)");
+        requireInRange(controlPeriod, simulator.dt, 1.0, "control period (s)");
+        requireInRange(progressPeriod, 0.1, 600, "progress period (s)");
+        requireInRange(pictureEvery, 0.0, 1e6, "picture period (s)");
+        requireInRange(seed, 0, 2147483647.0, "seed");
+        if (start)
+            requireFinite(*start, "start");
+        map.sensor.validate();
+        robot.validate();
+        explorer.validate();
+        simulator.validate();
+        worldOptions.validate();
+    }
+
+    namespace
+    {
+        double percentile(std::vector<double> v, double q)
+        {
+            if (v.empty())
+                return 0.0;
+            std::sort(v.begin(), v.end());
+            const std::size_t k =
+                std::min(v.size() - 1, std::size_t(q * double(v.size() - 1) + 0.5));
+            return v[k];
+        }
+
+        void writePicture(const std::string &path, const OccupancyMap &map,
+                          const exploration::Explorer &ex, const std::vector<Vec3> &flown,
+                          const DynamicObstacles &people, double height)
+        {
+            PictureLayers layers;
+            layers.sliceHeight = height;
+            layers.hire = dynamic_cast<const planners::HIRE *>(ex.planner().get());
+            layers.planned = ex.currentPath();
+            layers.flown = flown;
+            layers.people = people;
+            cv::imwrite(path, drawTopDown(map, layers));
+        }
+    }  // namespace
+
+    EpisodeResult runEpisode(const EpisodeConfig &cfg, const ProgressCallback &onProgress)
+    {
+        cfg.validate();
+        const auto wall0 = std::chrono::steady_clock::now();
+        sim::WorldOptions wopt = cfg.worldOptions;
+        wopt.seed = std::uint64_t(cfg.seed);
+        wopt.robotSize = cfg.robot.size;
+        if (cfg.start)
+            wopt.start = cfg.start;
+        sim::World world = sim::loadWorld(cfg.world, wopt);
+        sim::GroundTruthParams gtp;
+        gtp.resolution = cfg.map.resolution;
+        const sim::GroundTruth truth(world, gtp);
+
+        MapParams mp = cfg.map;
+        mp.bounds = world.bounds;
+        auto map = std::make_shared<OccupancyMap>(mp);
+        auto space = std::make_shared<spaces::PositionYawStateSpace>(world.bounds);
+        auto si = std::make_shared<ompl::base::SpaceInformation>(space);
+        validity::installOctomapValidity(si, map, cfg.robot, cfg.unknown);
+        si->setup();
+        ompl::base::PlannerPtr planner =
+            planners::makeExplorationPlanner(cfg.planner, si, map, cfg.seed);
+        for (const auto &[key, value] : cfg.plannerParams)
+            if (!planner->params().setParam(key, value))
+                throw InvalidInput("planner parameter " + key + " = " + value +
+                                   " refused (unknown or out of range)");
+        exploration::Explorer explorer(map, si, planner, cfg.explorer);
+
+        sim::SimulatorParams sp = cfg.simulator;
+        sp.robotHalfExtents = cfg.robot.halfExtents();
+        sim::Simulator simulator(world, sp);
+
+        EpisodeResult result;
+        std::vector<Vec3> flown{simulator.uav().position()};
+        std::vector<std::array<double, 8>> samples;  // t, x, y, z, yaw, vx, vy, vz
+        const double thresholds[3] = {0.5, 0.9, 0.95};
+        std::optional<double> reached[3];
+        ReferenceState ref;
+        ref.position = simulator.uav().position();
+        ref.yaw = simulator.uav().yaw();
+        double nextControl = 0.0, nextProgress = 0.0, nextPicture = cfg.pictureEvery;
+        int picture = 0;
+        const bool write = !cfg.outDir.empty();
+        if (write)
+            std::filesystem::create_directories(cfg.outDir);
+        auto sampleProgress = [&]()
+        {
+            ProgressSample s{simulator.time(), truth.coverage(*map),
+                             map->exploredVolume(world.bounds), simulator.uav().flownLength()};
+            for (int k = 0; k < 3; ++k)
+                if (!reached[k] && s.coverage >= thresholds[k])
+                    reached[k] = s.time;
+            result.progress.push_back(s);
+            if (onProgress)
+                onProgress(s, cfg.timeLimit);
+        };
+
+        while (simulator.time() < cfg.timeLimit && !explorer.complete())
+        {
+            const double t = simulator.time();
+            if (simulator.cameraDue())
+            {
+                const DepthImage depth = simulator.renderDepth();
+                explorer.setPeople(simulator.detectPeople());
+                explorer.integrateDepth(depth, simulator.camera().intrinsics(), simulator.pose());
+            }
+            if (t >= nextControl - 1e-9)
+            {
+                nextControl += cfg.controlPeriod;
+                const auto &uav = simulator.uav();
+                ref = explorer.update(t, uav.position(), uav.velocity(), uav.yaw());
+                const Vec3 v = uav.velocity();
+                samples.push_back({t, uav.position().x(), uav.position().y(), uav.position().z(),
+                                   uav.yaw(), v.x(), v.y(), v.z()});
+                if ((uav.position() - flown.back()).norm() > 0.05)
+                    flown.push_back(uav.position());
+            }
+            if (t >= nextProgress - 1e-9)
+            {
+                nextProgress += cfg.progressPeriod;
+                sampleProgress();
+            }
+            if (write && cfg.pictures && cfg.pictureEvery > 0 && t >= nextPicture)
+            {
+                nextPicture += cfg.pictureEvery;
+                char name[64];
+                std::snprintf(name, sizeof name, "/map_%04d.png", picture++);
+                writePicture(cfg.outDir + name, *map, explorer, flown, world.peopleAt(t),
+                             simulator.uav().position().z());
+            }
+            simulator.step(ref);
+        }
+        sampleProgress();
+
+        std::vector<double> plannerMs, frontier, roadmap, pruneIg, pathTraj;
+        int splines = 0, plans = 0;
+        nlohmann::json reasons = nlohmann::json::object(), statuses = nlohmann::json::object();
+        for (const auto &r : explorer.iterations())
+        {
+            reasons[r.reason] = reasons.value(r.reason, 0) + 1;
+            statuses[r.status] = statuses.value(r.status, 0) + 1;
+            if (r.status == "spin")
+                continue;
+            plannerMs.push_back(r.plannerMs);
+            frontier.push_back(r.components.frontierMs);
+            roadmap.push_back(r.components.roadmapMs);
+            pruneIg.push_back(r.components.pruneGainMs);
+            pathTraj.push_back(r.components.pathMs + r.trajectoryMs);
+            if (r.trajectoryMs > 0 || r.spline)
+            {
+                ++plans;
+                splines += r.spline;
+            }
+        }
+        const ProgressSample &last = result.progress.back();
+        nlohmann::json &j = result.summary;
+        j["world"] = cfg.world;
+        j["planner"] = cfg.planner;
+        j["seed"] = cfg.seed;
+        j["completed"] = explorer.complete();
+        j["coverage"] = last.coverage;
+        j["explored_volume_m3"] = last.exploredVolume;
+        j["reachable_volume_m3"] = truth.reachableVolume();
+        j["exploration_time_s"] = simulator.time();
+        j["trajectory_length_m"] = simulator.uav().flownLength();
+        j["collisions_static"] = simulator.monitor().staticCollisions();
+        j["collisions_dynamic"] = simulator.monitor().dynamicCollisions();
+        j["min_clearance_dynamic_m"] =
+            world.people.empty() ? nlohmann::json(nullptr)
+                                 : nlohmann::json(simulator.monitor().minClearanceDynamic());
+        j["min_clearance_static_m"] = simulator.monitor().minClearanceStatic();
+        j["planner_iterations"] = plannerMs.size();
+        j["planner_time_ms"] = {{"median", percentile(plannerMs, 0.5)},
+                                {"p95", percentile(plannerMs, 0.95)},
+                                {"max", percentile(plannerMs, 1.0)}};
+        j["component_time_ms"] = {{"frontier", percentile(frontier, 0.5)},
+                                  {"roadmap", percentile(roadmap, 0.5)},
+                                  {"prune_ig", percentile(pruneIg, 0.5)},
+                                  {"path_traj", percentile(pathTraj, 0.5)}};
+        nlohmann::json ttc;
+        for (int k = 0; k < 3; ++k)
+        {
+            char key[16];
+            std::snprintf(key, sizeof key, "%.2g", thresholds[k]);
+            ttc[key] = reached[k] ? nlohmann::json(*reached[k]) : nlohmann::json(nullptr);
+        }
+        j["time_to_coverage_s"] = ttc;
+        j["replan_reasons"] = reasons;
+        j["planner_statuses"] = statuses;
+        j["spline_fraction"] = plans > 0 ? double(splines) / plans : 0.0;
+        j["start"] = {world.start.x(), world.start.y(), world.start.z()};
+        j["start_note"] = world.startNote;
+        const double wall =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+        j["wall_time_s"] = wall;
+        j["real_time_factor"] = wall > 0 ? simulator.time() / wall : 0.0;
+
+        if (write)
+        {
+            std::ofstream(cfg.outDir + "/summary.json") << j.dump(2) << "\n";
+            map->save(cfg.outDir + "/map.bt");
+            std::ofstream traj(cfg.outDir + "/trajectory.csv");
+            traj << "t,x,y,z,yaw,vx,vy,vz\n";
+            for (const auto &s : samples)
+                traj << s[0] << ',' << s[1] << ',' << s[2] << ',' << s[3] << ',' << s[4] << ','
+                     << s[5] << ',' << s[6] << ',' << s[7] << '\n';
+            std::ofstream prog(cfg.outDir + "/progress.csv");
+            prog << "time_s,coverage,explored_volume_m3,trajectory_length_m\n";
+            std::vector<std::pair<double, double>> tc;
+            for (const auto &p : result.progress)
+            {
+                prog << p.time << ',' << p.coverage << ',' << p.exploredVolume << ','
+                     << p.trajectoryLength << '\n';
+                tc.emplace_back(p.time, p.coverage);
+            }
+            if (cfg.pictures)
+            {
+                writePicture(cfg.outDir + "/map.png", *map, explorer, flown,
+                             world.peopleAt(simulator.time()), world.start.z());
+                cv::imwrite(cfg.outDir + "/coverage.png", drawCoverageChart(tc));
+            }
+        }
+        return result;
+    }
+}  // namespace hire::episode
