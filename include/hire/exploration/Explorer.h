@@ -28,8 +28,19 @@ namespace hire::exploration
         double maxYawRate{0.8};         ///< paper Table I (rad/s), [0.01, 20]
         bool initialSpin{true};         ///< turn a full circle at take-off to build M_init
         bool optimizeTrajectory{true};  ///< B-spline optimisation (else the polyline is flown)
-        trajectory::OptimizerParams
-            optimizer;            ///< B-spline optimiser (limits overwritten by the above)
+        /// B-spline optimiser. Its velocity / acceleration limits are overwritten by the above; its
+        /// hard static margin defaults to kStaticHardMargin.
+        trajectory::OptimizerParams optimizer{defaultOptimizer()};
+
+        /// Minimum distance (m) of the trajectory from mapped obstacles: the 0.25 m half width of
+        /// the robot box (paper Table I) plus 0.15 m for voxelisation and tracking error.
+        static constexpr double kStaticHardMargin = 0.4;
+        static trajectory::OptimizerParams defaultOptimizer()
+        {
+            trajectory::OptimizerParams p;
+            p.staticHardMargin = kStaticHardMargin;
+            return p;
+        }
         double checkPeriod{0.1};  ///< period of trajectory-vs-map/people checks (s), [0.01, 10]
         double informativeCheckPeriod{
             1.0};              ///< period of "goal still informative" checks (s), [0.05, 60]
