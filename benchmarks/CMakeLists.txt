@@ -1,4 +1,5 @@
 # Google Benchmark micro-benchmarks: benchmarks/<module>_*.cpp links hire_<module> (+ sim for worlds).
+find_package(benchmark REQUIRED)  # provides benchmark::benchmark
 file(GLOB _files CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
 foreach(_f ${_files})
   get_filename_component(_n ${_f} NAME_WE)
