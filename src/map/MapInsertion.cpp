@@ -128,7 +128,8 @@ namespace hire
         for (const Vec3 &p : hits)
         {
             octomap::OcTreeKey key;
-            if (!tree_->coordToKeyChecked(grid::toPoint(p), key))
+            const octomap::point3d q = grid::toPoint(p);
+            if (!grid::withinTree(*tree_, q) || !tree_->coordToKeyChecked(q, key))
                 continue;
             const Eigen::Vector3i idx = keyToIndex(grid::fromKey(key));
             if (!inGrid(idx))

@@ -10,6 +10,8 @@ namespace hire
     {
         /// OctoMap keys are 16 bit: cells -2^15 .. 2^15 - 1 around the origin per axis.
         constexpr double kOctreeHalfCells = 32768.0;
+        /// Voxels an axis may gain beyond extent / resolution: a partial voxel at each end.
+        constexpr double kPartialVoxels = 2.0;
         /// Largest accepted MapParams::maxGridVoxels.
         constexpr std::size_t kGridVoxelLimit = std::size_t(1) << 31;
 
@@ -62,7 +64,8 @@ namespace hire
         if (!((bounds.min().array() >= -limit).all() && (bounds.max().array() <= limit).all()))
             throw InvalidInput("MapParams::bounds must lie within +/-" + std::to_string(limit) +
                                " m, the octree's reach at this resolution");
-        const Eigen::Array3d cells = ((bounds.max() - bounds.min()) / resolution).array() + 2.0;
+        const Eigen::Array3d cells =
+            ((bounds.max() - bounds.min()) / resolution).array() + kPartialVoxels;
         if (cells.prod() > double(maxGridVoxels))
             throw InvalidInput("MapParams::bounds cover about " + std::to_string(cells.prod()) +
                                " voxels, more than MapParams::maxGridVoxels (" +

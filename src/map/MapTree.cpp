@@ -19,11 +19,13 @@ namespace hire
         return spread(key[0]) | (spread(key[1]) << 1) | (spread(key[2]) << 2);
     }
 
-    bool MapTree::aborts(const octomap::OcTreeNode *node, bool occupied) const
+    bool MapTree::aborts(const octomap::OcTreeNode *node, const Update &u) const
     {
-        // OccupancyOcTreeBase::updateNode's early abort: no change once clamped
         const float v = node->getLogOdds();
-        return occupied ? v >= clamping_thres_max : v <= clamping_thres_min;
+        if (u.set)
+            return v == u.value;
+        // OccupancyOcTreeBase::updateNode's early abort: no change once clamped
+        return u.occupied ? v >= clamping_thres_max : v <= clamping_thres_min;
     }
 
     void MapTree::applySorted(const std::vector<Update> &updates)
@@ -42,10 +44,13 @@ namespace hire
 
     void MapTree::applyLeaf(octomap::OcTreeNode *node, bool justCreated, const Update &u)
     {
-        if (!justCreated && aborts(node, u.occupied))
+        if (!justCreated && !u.set && aborts(node, u))
             return;
         const bool occBefore = isNodeOccupied(node);
-        updateNodeLogOdds(node, u.occupied ? prob_hit_log : prob_miss_log);
+        if (u.set)
+            node->setLogOdds(u.value);
+        else
+            updateNodeLogOdds(node, u.occupied ? prob_hit_log : prob_miss_log);
         if (u.cell)
             grid::setClamp(*u.cell, grid::clampFlag(*this, node->getLogOdds()));
         if (!use_change_detection)
@@ -73,11 +78,12 @@ namespace hire
         }
         if (!justCreated && !nodeHasChildren(node))
         {
-            // A pruned leaf covering all these voxels: untouched if every update aborts on
-            // its value (updateNode would find it and stop), otherwise expanded.
+            // A pruned leaf covering all these voxels: untouched if no update can change its
+            // value (updateNode would find it and stop; setNodeValue would expand, set the same
+            // value and prune again), otherwise expanded.
             bool all = true;
             for (const Update *u = begin; u != end && all; ++u)
-                all = aborts(node, u->occupied);
+                all = aborts(node, *u);
             if (all)
                 return;
             expandNode(node);

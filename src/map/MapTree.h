@@ -1,11 +1,12 @@
 // The OcTree the map owns: an octomap::OcTree (so it reads, writes and is seen as one) with a
-// batched scan update. Sequential OcTree::updateNode() calls each descend 16 levels, search the
-// key first, and re-check pruning and inner occupancy at every level; one scan updates tens of
-// thousands of voxels that share most of those inner nodes. applySorted() walks the tree once in
-// octree (Morton) order instead and re-evaluates every inner node once, with exactly the
-// per-voxel semantics of updateNode(key, occupied, lazy_eval = false): clamped voxels are left
-// alone, pruned leaves are expanded, new voxels and occupancy flips are recorded for change
-// detection, and inner nodes are pruned when possible or given their children's maximum.
+// batched update. Sequential OcTree::updateNode() calls each descend 16 levels, search the key
+// first, and re-check pruning and inner occupancy at every level; one scan updates tens of
+// thousands of voxels that share most of those inner nodes. applySorted() walks the tree once
+// in octree (Morton) order instead and re-evaluates every inner node once, with exactly the
+// per-voxel semantics of updateNode(key, occupied, lazy_eval = false), or of setNodeValue for
+// "set" updates: clamped voxels are left alone, pruned leaves are expanded, new voxels and
+// occupancy flips are recorded for change detection, and inner nodes are pruned when possible
+// or given their children's maximum.
 #ifndef HIRE_SRC_MAP_MAP_TREE_H
 #define HIRE_SRC_MAP_MAP_TREE_H
 
@@ -20,13 +21,15 @@ namespace hire
     public:
         explicit MapTree(double resolution) : octomap::OcTree(resolution) {}
 
-        /// One voxel update of a scan.
+        /// One voxel update: a scan's hit or pass-through, or a set (setBox).
         struct Update
         {
             std::uint64_t morton;  ///< octree order of key (mortonCode)
             octomap::OcTreeKey key;
             bool occupied;        ///< hit (probHit) or pass-through (probMiss)
             std::uint32_t *cell;  ///< the voxel's OccupancyMap::cells_ word, or null
+            bool set{false};      ///< set the log-odds to value instead (setNodeValue)
+            float value{0.0f};    ///< log-odds for set, within the clamping thresholds
         };
 
         /// Interleaves the key bits (z y x, most significant level first): sorting by this code
@@ -40,7 +43,8 @@ namespace hire
         void applyRecurs(octomap::OcTreeNode *node, bool justCreated, unsigned depth,
                          const Update *begin, const Update *end);
         void applyLeaf(octomap::OcTreeNode *node, bool justCreated, const Update &u);
-        bool aborts(const octomap::OcTreeNode *node, bool occupied) const;
+        /// True when the update cannot change a voxel holding node's value.
+        bool aborts(const octomap::OcTreeNode *node, const Update &u) const;
     };
 
     /// Scratch space of OccupancyMap::integrate(), kept between scans to avoid reallocation.

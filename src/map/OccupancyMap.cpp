@@ -13,6 +13,12 @@
 
 namespace hire
 {
+    namespace
+    {
+        /// Voxels per batched tree walk in setBox (bounds its scratch memory to ~10 MB).
+        constexpr std::size_t kSetBoxChunk = std::size_t(1) << 18;
+    }  // namespace
+
     OccupancyMap::OccupancyMap(const MapParams &params) : params_(params)
     {
         params.validate();
@@ -162,59 +168,55 @@ namespace hire
         if (span.prod() > double(params_.maxGridVoxels))
             throw InvalidInput("setBox box covers more than MapParams::maxGridVoxels voxels");
 
+        // Batched walks (MapTree) in chunks of bounded memory, instead of a setNodeValue per
+        // voxel and a pass over the whole tree for the inner nodes.
+        const bool unknown = state == VoxelState::Unknown;
+        // For unknown: OctoMap records no change when a node is deleted and DynamicEDTOctomap
+        // would search a deleted key, so the known voxels first take the state the distance
+        // field gives unknown space, it absorbs that, then they are deleted and the mirror is
+        // fixed by hand.
+        const bool interimOcc =
+            unknown ? params_.unknownAsOccupiedInDistance : state == VoxelState::Occupied;
+        const float value =
+            interimOcc ? tree_->getClampingThresMaxLog() : tree_->getClampingThresMinLog();
+        std::vector<MapTree::Update> ups;
+        auto flush = [&]()
+        {
+            std::sort(ups.begin(), ups.end(),
+                      [](const auto &a, const auto &b) { return a.morton < b.morton; });
+            mapTree_->applySorted(ups);
+            syncChanges();
+            for (const MapTree::Update &u : ups)
+            {
+                if (!unknown)
+                    break;
+                grid::deleteVoxel(*tree_, u.key);
+                if (u.cell)
+                {
+                    setGrid(std::size_t(u.cell - cells_.data()), VoxelState::Unknown);
+                    grid::setClamp(*u.cell, grid::kClampNone);
+                }
+            }
+            ups.clear();
+        };
         const Eigen::Vector3i koff = Eigen::Vector3i::Constant(grid::kKeyOffset);
-        const float value = state == VoxelState::Occupied ? tree_->getClampingThresMaxLog()
-                                                          : tree_->getClampingThresMinLog();
-        std::vector<Eigen::Vector3i> existing;  // keys of known voxels, for deletion
         for (int z = lo.z(); z <= hi.z(); ++z)
             for (int y = lo.y(); y <= hi.y(); ++y)
                 for (int x = lo.x(); x <= hi.x(); ++x)
                 {
                     const Eigen::Vector3i key = Eigen::Vector3i(x, y, z) + koff;
                     const octomap::OcTreeKey k = grid::toKey(key);
-                    if (state == VoxelState::Unknown)
-                    {
-                        if (tree_->search(k))
-                            existing.push_back(key);
-                        continue;
-                    }
-                    const octomap::OcTreeNode *node = tree_->setNodeValue(k, value, true);
+                    if (unknown && !tree_->search(k))
+                        continue;  // unknown already
                     const Eigen::Vector3i idx = keyToIndex(key);
-                    if (node && inGrid(idx))
-                        grid::setClamp(cells_[linear(idx)],
-                                       grid::clampFlag(*tree_, node->getLogOdds()));
+                    std::uint32_t *cell = inGrid(idx) ? &cells_[linear(idx)] : nullptr;
+                    ups.push_back({MapTree::mortonCode(k), k, false, cell, true, value});
+                    if (ups.size() >= kSetBoxChunk)
+                        flush();
                 }
-        if (state != VoxelState::Unknown)
-        {
-            tree_->updateInnerOccupancy();
-            syncChanges();
-            return;
-        }
-        if (existing.empty())
-            return;
-        // OctoMap records no change when a node is deleted and DynamicEDTOctomap would search a
-        // deleted key, so first move the voxels to the state the distance field gives unknown
-        // space, let it absorb that, then delete them and fix the mirror by hand.
-        if (edt_)
-        {
-            const float v = params_.unknownAsOccupiedInDistance ? tree_->getClampingThresMaxLog()
-                                                                : tree_->getClampingThresMinLog();
-            for (const auto &key : existing)
-                tree_->setNodeValue(grid::toKey(key), v, true);
-            tree_->updateInnerOccupancy();
-            syncChanges();
-        }
-        for (const auto &key : existing)
-        {
-            grid::deleteVoxel(*tree_, grid::toKey(key));
-            const Eigen::Vector3i idx = keyToIndex(key);
-            if (inGrid(idx))
-            {
-                setGrid(linear(idx), VoxelState::Unknown);
-                grid::setClamp(cells_[linear(idx)], grid::kClampNone);
-            }
-        }
-        tree_->resetChangeDetection();
+        flush();
+        if (unknown)
+            tree_->resetChangeDetection();  // deletions are not tracked; nothing else pending
     }
 
     std::vector<VoxelChange> OccupancyMap::takeChanges()

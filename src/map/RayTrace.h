@@ -16,6 +16,14 @@ namespace hire::grid
     /// Marks "outside the dense grid" in place of a linear index.
     constexpr std::size_t kOutsideGrid = std::numeric_limits<std::size_t>::max();
 
+    /// True when p lies inside the tree's addressable cube (checked before OctoMap converts it
+    /// to a key: its (int) cast of far-away coordinates would overflow).
+    inline bool withinTree(const octomap::OcTree &tree, const octomap::point3d &p)
+    {
+        const double limit = 32768.0 * tree.getResolution();
+        return std::fabs(p.x()) < limit && std::fabs(p.y()) < limit && std::fabs(p.z()) < limit;
+    }
+
     /// A dense grid of size cells whose cell 0 has octree key originKey, x fastest.
     struct GridFrame
     {
@@ -32,7 +40,8 @@ namespace hire::grid
                   const octomap::point3d &end, const GridFrame &g, Visit &&visit)
     {
         octomap::OcTreeKey kOrigin, kEnd;
-        if (!tree.coordToKeyChecked(origin, kOrigin) || !tree.coordToKeyChecked(end, kEnd))
+        if (!withinTree(tree, origin) || !withinTree(tree, end) ||
+            !tree.coordToKeyChecked(origin, kOrigin) || !tree.coordToKeyChecked(end, kEnd))
             return false;
         if (kOrigin == kEnd)
             return true;

@@ -82,14 +82,25 @@ BOOST_AUTO_TEST_CASE(batched_update_equals_sequential_update_node)
                                        octomap::key_type(coord(rng)));
             // mixed rounds, then saturating misses (clamp, prune), hits (expand), misses again
             const bool occ = round < 20 ? hit(rng) : (round >= 28 && round < 32);
-            unique[MapTree::mortonCode(k)] = {MapTree::mortonCode(k), k, occ, nullptr};
+            MapTree::Update u{MapTree::mortonCode(k), k, occ, nullptr};
+            if (round % 4 == 1 && round < 32 && i % 3 == 0)  // some rounds also set (setBox)
+            {
+                u.set = true;
+                u.value = i % 2 ? seq.getClampingThresMinLog() : seq.getClampingThresMaxLog();
+            }
+            unique[u.morton] = u;
         }
         std::vector<MapTree::Update> ups;
         for (const auto &e : unique)
             ups.push_back(e.second);
         std::shuffle(ups.begin(), ups.end(), rng);
         for (const auto &u : ups)  // OctoMap's order does not matter: keys are distinct
-            seq.updateNode(u.key, u.occupied, false);
+        {
+            if (u.set)
+                seq.setNodeValue(u.key, u.value, false);
+            else
+                seq.updateNode(u.key, u.occupied, false);
+        }
         std::sort(ups.begin(), ups.end(),
                   [](const auto &a, const auto &b) { return a.morton < b.morton; });
         batch.applySorted(ups);
@@ -138,7 +149,7 @@ BOOST_AUTO_TEST_CASE(trace_ray_visits_exactly_the_keys_of_compute_ray_keys)
                 b = a + octomap::point3d(s(rng), s(rng), s(rng)) * 0.15f;
                 break;
             default:  // beyond the tree (3276.8 m) or degenerate
-                b = i % 10 == 4 ? octomap::point3d(4000.0f, 0.0f, 0.0f) : a;
+                b = i % 1000 == 4 ? octomap::point3d(4000.0f, 0.0f, 0.0f) : a;  // OctoMap warns
         }
         std::vector<octomap::OcTreeKey> got;
         const bool okGot = hire::grid::traceRay(

@@ -56,7 +56,9 @@ namespace hire
         double resolution{0.1};  ///< voxel edge (m), range (0, 10]
         SensorModel sensor;
         /// Region of interest: covered by the dense state mirror and the distance field. Must be a
-        /// finite, non-empty box. Outside it, queries fall back to the octree.
+        /// finite box with min < max on every axis, inside the octree's reach (+/-32768 voxels).
+        /// The mirror ("the grid") holds every voxel that overlaps it (bounds that are multiples
+        /// of the resolution are matched exactly); state() falls back to the octree outside it.
         Box3 bounds{Vec3(-10, -10, 0), Vec3(10, 10, 3)};
         bool distanceField{true};                 ///< maintain the Euclidean distance field
         double maxDistance{2.0};                  ///< distance field saturation (m), range (0, 20]
@@ -101,33 +103,51 @@ namespace hire
         const Box3 &bounds() const { return params_.bounds; }
 
         /// Integrates a depth image taken from T_world_optical (optical frame: x right, y down,
-        /// z forward). Pixels with depth in [minRange, maxRange] mark their end voxel occupied
-        /// and the ray free; pixels with no return or beyond maxRange clear free space up to
-        /// maxRange along their ray; pixels closer than minRange are ignored.
+        /// z forward). Pixel (u, v) with z-depth d is the optical point ((u + 0.5 - cx) / fx * d,
+        /// (v + 0.5 - cy) / fy * d, d). Pixels with d in [minRange, maxRange] mark their end voxel
+        /// occupied and the voxels the ray crosses before it free; pixels with no return (0, NaN,
+        /// infinity) or d > maxRange clear the voxels up to the point at z-depth maxRange on their
+        /// ray; pixels closer than minRange are ignored. The ray casting is OctoMap's
+        /// (computeRayKeys); a voxel that ends any ray of the image counts as a hit only, and each
+        /// voxel is updated once per image. Throws InvalidInput (map unchanged) for a non-finite
+        /// or non-rigid pose, invalid intrinsics, an image or depth vector whose size does not
+        /// match them, a negative depth, or ranges not satisfying 0 < minRange < maxRange.
         void insertDepthImage(const DepthImage &image, const CameraIntrinsics &intrinsics,
                               const Eigen::Isometry3d &T_world_optical, double minRange,
                               double maxRange);
 
-        /// Integrates a point cloud measured from origin; points beyond maxRange only clear.
+        /// Integrates a point cloud measured from origin (same rules as insertDepthImage, with
+        /// Euclidean range): points within maxRange are hits, points beyond it clear their ray up
+        /// to maxRange. Throws InvalidInput for a non-finite origin or point, or maxRange <= 0.
         void insertPointCloud(const std::vector<Vec3> &points, const Vec3 &origin, double maxRange);
 
-        /// Sets the voxels inside box to the given state with clamped certainty (for building
-        /// maps by hand: tests, loading ground truth, scripted scenarios).
+        /// Sets the voxels whose centre lies in the closed box to the given state with clamped
+        /// certainty, or deletes them for Unknown (for building maps by hand: tests, ground
+        /// truth, scripted scenarios). Works inside and outside bounds(); mirror, change set and
+        /// distance field follow. Throws InvalidInput for a non-finite or empty box, one beyond
+        /// the octree or larger than MapParams::maxGridVoxels, or an invalid state.
         void setBox(const Box3 &box, VoxelState state);
 
-        /// State of the voxel containing p.
+        /// State of the voxel containing p (the voxel of index floor(p / resolution)): from the
+        /// mirror inside the grid, else from the octree. Throws InvalidInput for non-finite p.
         VoxelState state(const Vec3 &p) const;
 
-        /// True when every voxel overlapping the box center +/- halfExtents is free (unknown ones
-        /// per policy). Voxels outside bounds() are treated as unknown.
+        /// True when every voxel overlapping the closed box center +/- halfExtents is free
+        /// (unknown ones per policy). Voxel k of an axis is the half-open cell [k r, (k + 1) r), so
+        /// the overlapping voxels are floor((c - h) / r) ... floor((c + h) / r) on every axis:
+        /// exactly the voxels that contain some point of the box. Voxels outside the grid are
+        /// unknown. Throws InvalidInput for non-finite input or negative half extents.
         bool isBoxFree(const Vec3 &center, const Vec3 &halfExtents, UnknownPolicy policy) const;
 
-        /// True when the box swept from a to b is free: the box is checked at steps no longer than
-        /// the resolution, so no voxel between is skipped.
+        /// True when the box swept from a to b is free: every voxel that the box overlaps (as in
+        /// isBoxFree) at some t in [0, 1] while its centre moves from a to b is checked, exactly,
+        /// by following the box faces across voxel boundaries (only the new slab of voxels is
+        /// checked at each crossing), so no voxel between steps is skipped, corners included.
         bool isSegmentFree(const Vec3 &a, const Vec3 &b, const Vec3 &halfExtents,
                            UnknownPolicy policy) const;
 
-        /// Volume (m^3) of known (free or occupied) voxels inside region.
+        /// Volume (m^3) of known (free or occupied) voxels whose centre lies in the closed region
+        /// (from the mirror when region's voxels are inside the grid, else from the octree).
         double exploredVolume(const Box3 &region) const;
 
         /// Number of known voxels inside bounds().
@@ -136,14 +156,18 @@ namespace hire
         /// Axis-aligned bounds of all known voxels (empty box if nothing is known).
         Box3 knownBounds() const;
 
-        /// Voxels whose state changed since the last call, and resets the change set.
+        /// Grid voxels whose state differs from their state at the last call (a voxel that
+        /// changed and changed back is not reported), in grid order; resets the change set.
+        /// Voxels outside the grid are not tracked. A loaded map starts with an empty set.
         std::vector<VoxelChange> takeChanges();
 
-        /// Distance (m) from p to the nearest occupied voxel, saturated at maxDistance; returns
-        /// maxDistance when the field is disabled or p is outside bounds().
+        /// Distance (m) from the centre of p's voxel to the centre of the nearest occupied voxel
+        /// of the grid (unknown ones too with unknownAsOccupiedInDistance), saturated at
+        /// maxDistance; maxDistance when the field is disabled or p is outside the grid.
         double distance(const Vec3 &p) const;
 
-        /// Gradient of distance() by central differences at the map resolution.
+        /// Gradient of distance() by central differences at the map resolution:
+        /// (distance(p + r e_i) - distance(p - r e_i)) / 2r.
         Vec3 distanceGradient(const Vec3 &p) const;
 
         /// Saves the octree as an OctoMap binary (.bt) file; throws InvalidInput on I/O failure.
@@ -151,15 +175,18 @@ namespace hire
 
         /// Loads a .bt file. Resolution comes from the file; when params.bounds is empty
         /// (Box3()) the bounds of the file's tree are used. Throws InvalidInput naming the file
-        /// when it is missing or not a valid OctoMap.
+        /// when it is missing or not a valid OctoMap binary tree: the header and the node stream
+        /// are checked before OctoMap parses them, so corrupt or truncated files are rejected.
         static std::unique_ptr<OccupancyMap> load(const std::string &path, MapParams params);
 
         /// The underlying octree (read-only).
         const octomap::OcTree &octree() const { return *tree_; }
 
-        /// Dense-grid helpers over bounds().
+        /// Dense-grid helpers over bounds(): cell idx is the octree voxel of key origin + idx.
         Eigen::Vector3i gridSize() const { return size_; }
+        /// Grid cell of p (OctoMap's key arithmetic); false outside the grid or for non-finite p.
         bool toIndex(const Vec3 &p, Eigen::Vector3i &idx) const;
+        /// Centre of grid cell idx (equals octree keyToCoord of its key).
         Vec3 indexCenter(const Eigen::Vector3i &idx) const;
         VoxelState stateAt(const Eigen::Vector3i &idx) const
         {
