@@ -121,7 +121,7 @@ namespace hire::episode
             if (simulator.cameraDue())
             {
                 const DepthImage depth = simulator.renderDepth();
-                explorer.setPeople(simulator.detectPeople());
+                explorer.setPeople(simulator.detectPeople(), t);
                 explorer.integrateDepth(depth, simulator.camera().intrinsics(), simulator.pose());
             }
             if (t >= nextControl - 1e-9)

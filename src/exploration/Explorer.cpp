@@ -8,7 +8,6 @@
 
 #include "hire/planners/hire/InformativeViewGoal.h"
 #include "hire/spaces/PositionYawStateSpace.h"
-#include "hire/trajectory/MapDistance.h"
 
 namespace hire::exploration
 {
@@ -29,6 +28,8 @@ namespace hire::exploration
         requireInRange(completeAfter, 1, 100, "explorer complete_after");
         requireInRange(idleReplanPeriod, 0.01, 60, "explorer idle_replan_period");
         requireFinite(takeoffClearance, "explorer takeoff_clearance");
+        requireInRange(maxReselections, 0, 100, "explorer max_reselections");
+        people.validate();
     }
 
     namespace
@@ -48,7 +49,8 @@ namespace hire::exploration
           si_(std::move(si)),
           planner_(std::move(planner)),
           params_(withLimits(params)),
-          optimizer_(params_.optimizer)
+          optimizer_(params_.optimizer),
+          tracker_(params_.people)
     {
         if (!map_ || !si_ || !planner_)
             throw InvalidInput("Explorer needs a map, space information and a planner");
@@ -135,7 +137,9 @@ namespace hire::exploration
         else if (t - lastCheck_ >= params_.checkPeriod)
         {
             lastCheck_ = t;
-            if (pathBlocked(t))
+            if (tracker_.conflicts(*trajectory_, t))
+                reason = "person conflict";
+            else if (pathBlocked(t))
                 reason = "path blocked";
             else if (t - lastInformativeCheck_ >= params_.informativeCheckPeriod && !path_.empty())
             {
@@ -149,25 +153,6 @@ namespace hire::exploration
         if (!trajectory_)
             return hover(t);
         return trajectory_->sample(t - trajectory_->startTime());
-    }
-
-    bool Explorer::pathBlocked(double t) const
-    {
-        // The rest of the trajectory, sampled at the map resolution, must keep the robot box off
-        // voxels now known occupied. Unknown voxels do not block here: the roadmap already kept
-        // the path in known free space, and a smoothed corner may graze unknown cells.
-        if (!trajectory_)
-            return false;
-        const auto *checker = dynamic_cast<const validity::OctomapValidityChecker *>(
-            si_->getStateValidityChecker().get());
-        if (checker == nullptr)
-            return false;
-        const Vec3 half = checker->box().halfExtents();
-        const double dt = map_->resolution() / params_.maxVelocity;
-        for (double tau = t - trajectory_->startTime(); tau <= trajectory_->duration(); tau += dt)
-            if (!map_->isBoxFree(trajectory_->sample(tau).position, half, UnknownPolicy::Free))
-                return true;
-        return false;
     }
 
     void Explorer::replan(double t, const Vec3 &position, const Vec3 &velocity, double yaw,
@@ -200,75 +185,38 @@ namespace hire::exploration
         hoverYaw_ = yaw;
         trajectory_.reset();
         path_.clear();
-        if (status == ompl::base::PlannerStatus::EXACT_SOLUTION && pdef_->getSolutionPath())
-        {
+        bool solved =
+            status == ompl::base::PlannerStatus::EXACT_SOLUTION && pdef_->getSolutionPath();
+        if (solved)
             emptyIterations_ = 0;
-            const auto &path = *pdef_->getSolutionPath()->as<ompl::geometric::PathGeometric>();
-            std::vector<Vec3> pts;
-            std::vector<double> yaws;
-            pts.push_back(position);
-            yaws.push_back(yaw);
-            for (std::size_t i = 0; i < path.getStateCount(); ++i)
-            {
-                const Vec3 p = PositionYawStateSpace::position(path.getState(i));
-                if (i == 0 && (p - position).norm() < 1e-6)
-                {
-                    yaws.back() = PositionYawStateSpace::yaw(path.getState(i));
-                    continue;
-                }
-                pts.push_back(p);
-                yaws.push_back(PositionYawStateSpace::yaw(path.getState(i)));
-            }
-            if (pts.size() == 1)  // the best view is where the robot is: turn on the spot
-            {
-                pts.push_back(position);
-                yaws.push_back(yaws.back());
-            }
-            const auto t1 = std::chrono::steady_clock::now();
-            rec.spline = startTrajectory(t, pts, yaws, yaw, velocity);
-            rec.trajectoryMs =
-                std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t1)
-                    .count();
-            path_ = pts;
-            goal_ = pts.back();
-            lastInformativeCheck_ = t;
-        }
         else if (exploration_->explorationComplete() && ++emptyIterations_ >= params_.completeAfter)
             complete_ = true;
-        records_.push_back(rec);
-    }
-
-    bool Explorer::startTrajectory(double t, const std::vector<Vec3> &points,
-                                   const std::vector<double> &yaws, double startYaw,
-                                   const Vec3 &startVelocity)
-    {
-        trajectory::YawParams yawParams;
-        yawParams.maxYawRate = params_.maxYawRate;
-        double length = 0.0;
-        for (std::size_t i = 1; i < points.size(); ++i)
-            length += (points[i] - points[i - 1]).norm();
-        if (params_.optimizeTrajectory && length > map_->resolution())
+        // IV-D: when people block the trajectory, re-select another roadmap path (no collision
+        // checks needed) rather than stopping; hover when nothing is feasible.
+        const auto t1 = std::chrono::steady_clock::now();
+        for (int attempt = 0; solved && attempt <= params_.maxReselections; ++attempt)
         {
-            trajectory::TrajectoryProblem problem;
-            problem.waypoints = points;
-            problem.startVel = startVelocity;
-            problem.startTime = t;
-            problem.distance = trajectory::mapDistanceFunction(*map_);
-            problem.people = people_;
-            const trajectory::OptimizationResult result = optimizer_.plan(problem);
-            if (result.success)
+            std::vector<Vec3> pts;
+            std::vector<double> yaws;
+            solutionWaypoints(position, yaw, pts, yaws);
+            const TrajectoryKind kind = startTrajectory(t, pts, yaws, yaw, velocity);
+            if (kind != TrajectoryKind::Failed)
             {
-                trajectory_ =
-                    std::make_unique<trajectory::Trajectory>(trajectory::Trajectory::fromSpline(
-                        result.spline, result.waypointTimes, yaws, startYaw, t, yawParams));
-                return true;
+                rec.spline = kind == TrajectoryKind::Spline;
+                path_ = pts;
+                goal_ = pts.back();
+                lastInformativeCheck_ = t;
+                break;
             }
+            ++rec.reselections;
+            pdef_->clearSolutionPaths();
+            solved = exploration_->reselect(tracker_.blockedPoints(t),
+                                            tracker_.params().blockedRadius) &&
+                     pdef_->getSolutionPath();
         }
-        trajectory::TrapezoidParams trapezoid;
-        trapezoid.maxVel = params_.maxVelocity;
-        trapezoid.maxAcc = params_.maxAcceleration;
-        trajectory_ = std::make_unique<trajectory::Trajectory>(
-            trajectory::Trajectory::fromWaypoints(points, yaws, startYaw, t, trapezoid, yawParams));
-        return false;
+        rec.trajectoryMs =
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t1)
+                .count();
+        records_.push_back(rec);
     }
 }  // namespace hire::exploration

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "hire/exploration/PeopleTracker.h"
 #include "hire/map/DynamicObstacle.h"
 #include "hire/map/OccupancyMap.h"
 #include "hire/map/ReferenceState.h"
@@ -43,7 +44,9 @@ namespace hire::exploration
         }
         double checkPeriod{0.1};  ///< period of trajectory-vs-map/people checks (s), [0.01, 10]
         double informativeCheckPeriod{
-            1.0};              ///< period of "goal still informative" checks (s), [0.05, 60]
+            1.0};                ///< period of "goal still informative" checks (s), [0.05, 60]
+        int maxReselections{5};  ///< path re-selections when people block the trajectory, [0, 100]
+        PeopleTrackerParams people;  ///< dynamic module: tracks, prediction, hard people check
         int completeAfter{3};  ///< consecutive empty iterations that end exploration, [1, 100]
         double idleReplanPeriod{
             0.5};  ///< wait between iterations that found no path (s), [0.01, 60]
@@ -57,6 +60,7 @@ namespace hire::exploration
         double time{0};          ///< simulated mission time
         double plannerMs{0};     ///< planner wall time
         double trajectoryMs{0};  ///< trajectory generation wall time
+        int reselections{0};     ///< path re-selections because people blocked the trajectory
         bool spline{false};      ///< the optimised B-spline is flown (else the polyline)
         planners::ComponentTimes components;
         std::string status;  ///< OMPL planner status
@@ -85,7 +89,9 @@ namespace hire::exploration
         /// Integrates a point cloud measured from origin.
         void integrateCloud(const std::vector<Vec3> &points, const Vec3 &origin);
         /// People currently detected (replaces the previous list).
-        void setPeople(const DynamicObstacles &people) { people_ = people; }
+        void setPeople(const DynamicObstacles &people, double now) { tracker_.update(people, now); }
+        /// The dynamic module's people tracks.
+        const PeopleTracker &people() const { return tracker_; }
 
         /// Advances the loop to time t at the measured pose and velocity; returns the reference.
         ReferenceState update(double t, const Vec3 &position, const Vec3 &velocity, double yaw);
@@ -102,12 +108,21 @@ namespace hire::exploration
         void replan(double t, const Vec3 &position, const Vec3 &velocity, double yaw,
                     const std::string &reason);
         bool pathBlocked(double t) const;
+        enum class TrajectoryKind
+        {
+            Spline,    ///< the optimised B-spline
+            Polyline,  ///< the time-parameterised waypoint path (optimisation off or failed)
+            Failed     ///< nothing safe from the people (no trajectory set)
+        };
         /// B-spline through the waypoints optimised against the map and the people (IV-D); the
-        /// time-parameterised polyline when optimisation is off or fails. Returns true for a
-        /// spline.
-        bool startTrajectory(double t, const std::vector<Vec3> &points,
-                             const std::vector<double> &yaws, double startYaw,
-                             const Vec3 &startVelocity);
+        /// time-parameterised polyline when optimisation is off or fails and the polyline is clear
+        /// of the people; Failed (and no trajectory) otherwise.
+        TrajectoryKind startTrajectory(double t, const std::vector<Vec3> &points,
+                                       const std::vector<double> &yaws, double startYaw,
+                                       const Vec3 &startVelocity);
+        /// The planner's solution path as waypoints from the robot position, with yaws.
+        void solutionWaypoints(const Vec3 &position, double yaw, std::vector<Vec3> &pts,
+                               std::vector<double> &yaws) const;
 
         std::shared_ptr<OccupancyMap> map_;
         ompl::base::SpaceInformationPtr si_;
@@ -115,10 +130,10 @@ namespace hire::exploration
         planners::ExplorationPlanner *exploration_;
         ExplorerParams params_;
         ompl::base::ProblemDefinitionPtr pdef_;
-        DynamicObstacles people_;
 
         std::unique_ptr<trajectory::Trajectory> trajectory_;
         trajectory::TrajectoryOptimizer optimizer_;
+        PeopleTracker tracker_;
         std::vector<Vec3> path_;
         Vec3 goal_{Vec3::Zero()};
         Vec3 hoverPosition_{Vec3::Zero()};

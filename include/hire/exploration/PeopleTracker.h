@@ -1,0 +1,60 @@
+#ifndef HIRE_EXPLORATION_PEOPLE_TRACKER_H
+#define HIRE_EXPLORATION_PEOPLE_TRACKER_H
+
+#include <vector>
+
+#include "hire/map/DynamicObstacle.h"
+#include "hire/trajectory/PeopleCheck.h"
+#include "hire/trajectory/Trajectory.h"
+
+namespace hire::exploration
+{
+    /// Tunables of the dynamic-obstacle side of the loop (paper IV-D, "dynamic module").
+    struct PeopleTrackerParams
+    {
+        double trackTimeout{2.0};  ///< a track unseen this long is dropped (s), [0, 60]
+        double blockedStep{
+            0.5};  ///< spacing of predicted points that block waypoints (s), [0.05, 10]
+        double blockedRadius{
+            0.9};  ///< roadmap nodes this close to a blocked point are avoided (m), [0, 10]
+        double mapMaskMargin{
+            0.3};  ///< depth points this close to a person box are not mapped (m), [0, 2]
+        trajectory::PeopleCheckParams
+            check;  ///< robot box, margin and prediction of the hard check
+        void validate() const;
+    };
+
+    /**
+     * Keeps the people an onboard detector reports (by track id, dropping stale tracks), predicts
+     * them at constant velocity, and answers the loop's safety questions: does the remaining
+     * trajectory conflict with someone, which points are blocked (for path re-selection), which
+     * depth points belong to a person (so people never become map obstacles).
+     */
+    class PeopleTracker
+    {
+    public:
+        explicit PeopleTracker(const PeopleTrackerParams &params = PeopleTrackerParams());
+
+        /// Merges detections (stamped) into the tracks; drops tracks older than trackTimeout at
+        /// now.
+        void update(const DynamicObstacles &detections, double now);
+        const DynamicObstacles &people() const { return people_; }
+        bool empty() const { return people_.empty(); }
+
+        /// True when the trajectory from absolute time t on comes closer to a predicted person box
+        /// than the check margin.
+        bool conflicts(const trajectory::Trajectory &trajectory, double t) const;
+        /// Current and predicted positions (every blockedStep over the prediction horizon).
+        std::vector<Vec3> blockedPoints(double t) const;
+        /// True when p lies within mapMaskMargin of a tracked person's box at time t.
+        bool isOnPerson(const Vec3 &p, double t) const;
+
+        const PeopleTrackerParams &params() const { return params_; }
+
+    private:
+        PeopleTrackerParams params_;
+        DynamicObstacles people_;
+    };
+}  // namespace hire::exploration
+
+#endif

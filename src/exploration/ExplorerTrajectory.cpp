@@ -1,0 +1,92 @@
+// The exploration loop's trajectory side (paper IV-D): waypoints from the planner's path, the
+// optimised B-spline or the polyline fallback, and the checks of the remaining trajectory.
+#include <ompl/geometric/PathGeometric.h>
+
+#include "hire/exploration/Explorer.h"
+#include "hire/spaces/PositionYawStateSpace.h"
+#include "hire/trajectory/MapDistance.h"
+
+namespace hire::exploration
+{
+    using spaces::PositionYawStateSpace;
+
+    void Explorer::solutionWaypoints(const Vec3 &position, double yaw, std::vector<Vec3> &pts,
+                                     std::vector<double> &yaws) const
+    {
+        const auto &path = *pdef_->getSolutionPath()->as<ompl::geometric::PathGeometric>();
+        pts.assign(1, position);
+        yaws.assign(1, yaw);
+        for (std::size_t i = 0; i < path.getStateCount(); ++i)
+        {
+            const Vec3 p = PositionYawStateSpace::position(path.getState(i));
+            if (i == 0 && (p - position).norm() < 1e-6)
+            {
+                yaws.back() = PositionYawStateSpace::yaw(path.getState(i));
+                continue;
+            }
+            pts.push_back(p);
+            yaws.push_back(PositionYawStateSpace::yaw(path.getState(i)));
+        }
+        if (pts.size() == 1)  // the best view is where the robot is: turn on the spot
+        {
+            pts.push_back(position);
+            yaws.push_back(yaws.back());
+        }
+    }
+
+    Explorer::TrajectoryKind Explorer::startTrajectory(double t, const std::vector<Vec3> &points,
+                                                       const std::vector<double> &yaws,
+                                                       double startYaw, const Vec3 &startVelocity)
+    {
+        trajectory::YawParams yawParams;
+        yawParams.maxYawRate = params_.maxYawRate;
+        double length = 0.0;
+        for (std::size_t i = 1; i < points.size(); ++i)
+            length += (points[i] - points[i - 1]).norm();
+        if (params_.optimizeTrajectory && length > map_->resolution())
+        {
+            trajectory::TrajectoryProblem problem;
+            problem.waypoints = points;
+            problem.startVel = startVelocity;
+            problem.startTime = t;
+            problem.distance = trajectory::mapDistanceFunction(*map_);
+            problem.people = tracker_.people();
+            const trajectory::OptimizationResult result = optimizer_.plan(problem);
+            if (result.success)
+            {
+                trajectory_ =
+                    std::make_unique<trajectory::Trajectory>(trajectory::Trajectory::fromSpline(
+                        result.spline, result.waypointTimes, yaws, startYaw, t, yawParams));
+                return TrajectoryKind::Spline;
+            }
+        }
+        trajectory::TrapezoidParams trapezoid;
+        trapezoid.maxVel = params_.maxVelocity;
+        trapezoid.maxAcc = params_.maxAcceleration;
+        trajectory_ = std::make_unique<trajectory::Trajectory>(
+            trajectory::Trajectory::fromWaypoints(points, yaws, startYaw, t, trapezoid, yawParams));
+        if (tracker_.conflicts(*trajectory_, t))
+        {
+            trajectory_.reset();
+            return TrajectoryKind::Failed;
+        }
+        return TrajectoryKind::Polyline;
+    }
+
+    bool Explorer::pathBlocked(double t) const
+    {
+        // The rest of the trajectory, sampled at the map resolution, must keep the robot box off
+        // voxels now known occupied. Unknown voxels do not block here: the roadmap already kept
+        // the path in known free space, and a smoothed corner may graze unknown cells.
+        const auto *checker = dynamic_cast<const validity::OctomapValidityChecker *>(
+            si_->getStateValidityChecker().get());
+        if (!trajectory_ || checker == nullptr)
+            return false;
+        const Vec3 half = checker->box().halfExtents();
+        const double dt = map_->resolution() / params_.maxVelocity;
+        for (double tau = t - trajectory_->startTime(); tau <= trajectory_->duration(); tau += dt)
+            if (!map_->isBoxFree(trajectory_->sample(tau).position, half, UnknownPolicy::Free))
+                return true;
+        return false;
+    }
+}  // namespace hire::exploration
