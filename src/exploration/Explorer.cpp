@@ -29,6 +29,10 @@ namespace hire::exploration
         requireInRange(idleReplanPeriod, 0.01, 60, "explorer idle_replan_period");
         requireFinite(takeoffClearance, "explorer takeoff_clearance");
         requireInRange(maxReselections, 0, 100, "explorer max_reselections");
+        requireInRange(stallVolume, 0, 1e3, "explorer stall_volume (m^3)");
+        requireInRange(stallRadius, 0, 20, "explorer stall_radius (m)");
+        requireInRange(stallFraction, 0, 1, "explorer stall_fraction");
+        requireInRange(stallGoals, 1, 1000, "explorer stall_goals");
         people.validate();
     }
 
@@ -162,6 +166,28 @@ namespace hire::exploration
         lastPlan_ = t;
         rec.time = t;
         rec.reason = reason;
+        // A goal reached whose view added almost nothing: retire views around it; several in a row
+        // mean what is left unknown cannot be observed (exploration complete).
+        if (reason == "goal reached" && !path_.empty())
+        {
+            const double gained =
+                (double(map_->knownVoxelCount()) - double(knownAtTrajectoryStart_)) *
+                std::pow(map_->resolution(), 3);
+            if (gained < std::max(params_.stallVolume, params_.stallFraction * goalGain_))
+            {
+                exploration_->retireViewsNear(goal_, params_.stallRadius);
+                if (++stalledGoals_ >= params_.stallGoals)
+                {
+                    complete_ = true;
+                    rec.status = "stalled";
+                    records_.push_back(rec);
+                    return;
+                }
+            }
+            else
+                stalledGoals_ = 0;
+        }
+        knownAtTrajectoryStart_ = map_->knownVoxelCount();
         exploration_->notifyMapChanges(map_->takeChanges());
         exploration_->notifyFlownPath(flown_);
         flown_.clear();
@@ -205,6 +231,7 @@ namespace hire::exploration
                 rec.spline = kind == TrajectoryKind::Spline;
                 path_ = pts;
                 goal_ = pts.back();
+                goalGain_ = exploration_->viewGain(goal_) * std::pow(map_->resolution(), 3);
                 lastInformativeCheck_ = t;
                 break;
             }

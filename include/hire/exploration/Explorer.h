@@ -47,6 +47,13 @@ namespace hire::exploration
             1.0};                ///< period of "goal still informative" checks (s), [0.05, 60]
         int maxReselections{5};  ///< path re-selections when people block the trajectory, [0, 100]
         PeopleTrackerParams people;  ///< dynamic module: tracks, prediction, hard people check
+        double stallFraction{
+            0.25};  ///< ... or less than this fraction of the goal's predicted gain, [0, 1]
+        double stallVolume{
+            0.3};  ///< a goal whose view adds less known volume (m^3) is unproductive, [0, 1e3]
+        double stallRadius{
+            2.0};           ///< views this close to an unproductive goal are retired (m), [0, 20]
+        int stallGoals{4};  ///< consecutive unproductive goals that end exploration, [1, 1000]
         int completeAfter{3};  ///< consecutive empty iterations that end exploration, [1, 100]
         double idleReplanPeriod{
             0.5};  ///< wait between iterations that found no path (s), [0.01, 60]
@@ -143,6 +150,9 @@ namespace hire::exploration
         bool started_{false};
         bool complete_{false};
         int emptyIterations_{0};
+        int stalledGoals_{0};
+        std::size_t knownAtTrajectoryStart_{0};
+        double goalGain_{0.0};  ///< predicted gain (m^3) of the goal being flown to
         std::vector<IterationRecord> records_;
     };
 }  // namespace hire::exploration

@@ -41,6 +41,10 @@ namespace hire::planners
         virtual double viewGain(const Vec3 &p) const = 0;
         /// The gain threshold below which a view is uninformative.
         virtual double minInformationGain() const = 0;
+        /// Views near p proved unproductive (the robot looked and the map hardly grew, e.g. the
+        /// predicted unknown voxels lie inside an obstacle whose surface the map has not closed):
+        /// the planner should not choose goals within radius of p again. Default: ignored.
+        virtual void retireViewsNear(const Vec3 & /*p*/, double /*radius*/) {}
     };
 }  // namespace hire::planners
 

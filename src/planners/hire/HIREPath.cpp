@@ -55,6 +55,13 @@ namespace hire::planners
         pdef_->addSolutionPath(out, false, 0.0, getName());
     }
 
+    void HIRE::retireViewsNear(const Vec3 &p, double radius)
+    {
+        goalVisits_.resize(roadmap_.nodeCount(), 0);
+        for (std::size_t n : roadmap_.withinRadius(p, radius))
+            goalVisits_[n] = unsigned(params_.maxGoalVisits);
+    }
+
     bool HIRE::reselect(const std::vector<Vec3> &blocked, double radius)
     {
         if (startNode_ == Roadmap::kNone)

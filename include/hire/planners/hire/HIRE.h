@@ -89,6 +89,7 @@ namespace hire::planners
         ComponentTimes componentTimes() const override { return stats_; }
         double viewGain(const Vec3 &p) const override;
         double minInformationGain() const override { return params_.minInformationGain; }
+        void retireViewsNear(const Vec3 &p, double radius) override;
         const HIREIterationStats &lastStats() const { return stats_; }
         const Roadmap &roadmap() const { return roadmap_; }
         const std::vector<FrontierRegion> &frontiers() const { return frontiers_; }
