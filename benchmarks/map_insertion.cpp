@@ -51,12 +51,14 @@ namespace
         state.counters["changes_per_frame"] = double(changes) / double(state.iterations());
     }
 
-    void revisit(benchmark::State &state, int width, int height, bool distanceField)
+    void revisit(benchmark::State &state, int width, int height, bool distanceField,
+                 double maxDistance = MapParams().maxDistance)
     {
         const CameraIntrinsics k = camera(width, height);
         const auto frames = bench::RoomScene().frames(k, kFrames, 1);
         MapParams p;
         p.distanceField = distanceField;
+        p.maxDistance = maxDistance;
         OccupancyMap map(p);
         for (const auto &f : frames)
             insert(map, k, f);
@@ -106,6 +108,11 @@ namespace
     {
         revisit(s, 96, 64, false);
     }
+    /// The distance field's cost grows with its range: the same with 1 m instead of 2 m.
+    void BM_Insert96x64RevisitMaxDistance1m(benchmark::State &s)
+    {
+        revisit(s, 96, 64, true, 1.0);
+    }
     void BM_Insert96x64Cold(benchmark::State &s)
     {
         cold(s, 96, 64);
@@ -128,6 +135,7 @@ BENCHMARK(BM_Insert96x64Explore)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_Insert96x64ExploreNoDistanceField)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_Insert96x64Revisit)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Insert96x64RevisitNoDistanceField)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Insert96x64RevisitMaxDistance1m)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Insert96x64Cold)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Insert640x480Explore)->Unit(benchmark::kMillisecond)->MinTime(5.0);
 BENCHMARK(BM_Insert640x480Revisit)->Unit(benchmark::kMillisecond);
