@@ -1,0 +1,181 @@
+// hire_benchmark: the exploration benchmark (DESIGN.md §6). Runs planners x worlds x seeds 1..N,
+// each episode a hire_explore child process, and writes OMPL-format logs, the SQLite database
+// (ompl_benchmark_statistics), exploration-rate plots and a Markdown report.
+#include <CLI/CLI.hpp>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "hire/episode/BenchmarkResults.h"
+#include "hire/episode/BenchmarkSweep.h"
+#include "hire/planners/PlannerFactory.h"
+
+namespace fs = std::filesystem;
+using namespace hire::episode;
+
+namespace
+{
+    std::string clock(double s)
+    {
+        char buf[32];
+        const long t = std::lround(std::max(0.0, s));
+        if (t >= 3600)
+            std::snprintf(buf, sizeof buf, "%ldh%02ldm", t / 3600, (t % 3600) / 60);
+        else
+            std::snprintf(buf, sizeof buf, "%ldm%02lds", t / 60, t % 60);
+        return buf;
+    }
+
+    /// "coverage 0.97, complete" from an episode's summary.json, or why there is none.
+    std::string episodeNote(const fs::path &dir, const ProcessResult &r)
+    {
+        std::ifstream in(dir / "summary.json");
+        const nlohmann::json s = nlohmann::json::parse(in, nullptr, false);
+        if (!in || s.is_discarded() || !s.is_object())
+            return "no summary (" + r.describe() + ", see " + (dir / "hire_explore.err").string() +
+                   ")";
+        char buf[160];
+        std::snprintf(buf, sizeof buf, "coverage %.3f, %s, %.0f s simulated, %.1f m",
+                      s.value("coverage", 0.0),
+                      s.value("completed", false) ? "complete" : "time limit",
+                      s.value("exploration_time_s", 0.0), s.value("trajectory_length_m", 0.0));
+        return buf;
+    }
+
+    void checkPlanners(const std::vector<std::string> &planners)
+    {
+        const auto known = hire::planners::explorationPlannerNames();
+        for (const std::string &p : planners)
+            if (std::find(known.begin(), known.end(), p) == known.end())
+            {
+                std::string list;
+                for (const auto &k : known)
+                    list += (list.empty() ? "" : ", ") + k;
+                throw hire::InvalidInput("unknown planner '" + p + "' (known: " + list + ")");
+            }
+    }
+
+    int buildAndPrint(const std::string &outDir, const ResultsParams &rp)
+    {
+        const ResultsOutcome out = buildResults(outDir, rp);
+        for (const std::string &l : out.logs)
+            std::cout << "log      " << l << "\n";
+        if (!out.database.empty())
+            std::cout << "database " << out.database << "\n";
+        if (out.plotted)
+            std::cout << "report   " << (fs::path(outDir) / "report.md").string() << "\n";
+        for (const std::string &m : out.messages)
+            std::cout << "note     " << m << "\n";
+        return 0;
+    }
+}  // namespace
+
+int main(int argc, char **argv)
+{
+    CLI::App app{
+        "HIRE exploration benchmark: runs planners x worlds x seeds 1..N as hire_explore child "
+        "processes into DIR/episodes/<world>/<planner>/seed_<k>/, then writes one OMPL benchmark "
+        "log per world (DIR/<world>.log), DIR/results.db (ompl_benchmark_statistics, for Planner "
+        "Arena), DIR/exploration_rate_<world>.png and DIR/report.md."};
+    SweepParams sp;
+    sp.worlds = {"corridor"};
+    sp.planners = hire::planners::explorationPlannerNames();
+    std::string outDir, shard = "0/1", exploreBinary, plotScript;
+    double budget = 0.0;
+    bool merge = false, noReport = false;
+    std::vector<std::string> sources;
+    ResultsParams rp;
+    app.add_option("--worlds", sp.worlds, "comma-separated worlds (built-in name or file)")
+        ->delimiter(',')
+        ->capture_default_str();
+    app.add_option("--planners", sp.planners, "comma-separated exploration planners")
+        ->delimiter(',')
+        ->capture_default_str();
+    app.add_option("--runs", sp.runs, "runs per planner and world (seeds 1..N)")
+        ->capture_default_str();
+    app.add_option("--out", outDir, "output directory")->required();
+    app.add_option("--jobs", sp.jobs, "episodes run in parallel processes")->capture_default_str();
+    app.add_option("--shard", shard,
+                   "run only episodes k with k mod N == I (I/N, 0-based; canonical order world, "
+                   "seed, planner)")
+        ->capture_default_str();
+    app.add_option("--time-limit", sp.timeLimit, "simulated time limit per episode (s)")
+        ->capture_default_str();
+    app.add_option("--planner-budget", budget,
+                   "wall-clock budget per planning iteration (s); default: hire_explore's");
+    app.add_option("--memory-limit", sp.limits.memoryMb,
+                   "address-space limit per episode process (MiB); 0 = none")
+        ->capture_default_str();
+    app.add_option("--solved-coverage", rp.log.solvedCoverage,
+                   "coverage a completed run needs to count as solved")
+        ->capture_default_str();
+    app.add_flag("--rerun", sp.rerun, "run episodes again even when a finished folder matches");
+    app.add_flag("--no-report", noReport, "run the episodes only (no logs, database, report)");
+    app.add_option("--explore-binary", exploreBinary, "hire_explore (default: next to this tool)");
+    app.add_option("--plot-script", plotScript, "scripts/plot_benchmark.py (default: found)");
+    app.add_flag("--merge", merge,
+                 "copy the episode folders of the SOURCE output directories into --out and "
+                 "(re)build logs, database, plots and report there; no episode is run");
+    app.add_option("sources", sources, "merge: output directories of shards");
+    CLI11_PARSE(app, argc, argv);
+
+    try
+    {
+        const std::string self = currentExecutable();
+        rp.plotScript = plotScript.empty() ? findPlotScript(self) : plotScript;
+        if (merge)
+        {
+            fs::create_directories(outDir);
+            const std::size_t n = mergeEpisodeFolders(sources, outDir);
+            std::cout << "merged " << n << " episode folders into " << outDir << "\n";
+            return buildAndPrint(outDir, rp);
+        }
+        if (!sources.empty())
+            throw hire::InvalidInput("positional arguments are only for --merge");
+        checkPlanners(sp.planners);
+        sp.shard = Shard::parse(shard);
+        if (app.count("--planner-budget") > 0)
+            sp.plannerBudget = budget;
+        if (exploreBinary.empty())
+            exploreBinary = (fs::path(self).parent_path() / "hire_explore").string();
+        const std::size_t total = shardEpisodes(enumerateEpisodes(sp), sp.shard).size();
+        std::cout << "hire_benchmark: " << total << " episodes (" << sp.worlds.size()
+                  << " worlds x " << sp.planners.size() << " planners x " << sp.runs
+                  << " seeds, shard " << shard << "), " << sp.jobs << " parallel, machine "
+                  << cpuDescription() << std::endl;
+        const SweepOutcome done = runSweep(
+            sp, exploreBinary, outDir,
+            [&](const SweepProgress &p, const EpisodeSpec &e, const ProcessResult &r, bool reused)
+            {
+                const fs::path dir = fs::path(outDir) / e.relativeDir();
+                std::printf("[%zu/%zu] %s %s seed %d: %s%s | mean %.0f s/episode, ETA %s\n", p.done,
+                            p.total, e.worldTag.c_str(), e.planner.c_str(), e.seed,
+                            reused ? "reused, " : "", episodeNote(dir, r).c_str(), p.meanWallS,
+                            clock(p.etaS).c_str());
+                std::fflush(stdout);
+            });
+        std::cout << "ran " << done.run << " episodes (" << done.failed << " failed), reused "
+                  << done.reused << ", wall " << clock(done.wallTimeS) << std::endl;
+        if (noReport || sp.shard.count > 1)
+        {
+            std::cout << "no report for " << (noReport ? "--no-report" : "a shard")
+                      << "; build it with: hire_benchmark --merge --out DIR " << outDir
+                      << " [other shard dirs]\n";
+            return 0;
+        }
+        return buildAndPrint(outDir, rp);
+    }
+    catch (const hire::InvalidInput &e)
+    {
+        std::cerr << "hire_benchmark: " << e.what() << std::endl;
+        return 2;
+    }
+    catch (const std::filesystem::filesystem_error &e)
+    {
+        std::cerr << "hire_benchmark: " << e.what() << std::endl;
+        return 2;
+    }
+}

@@ -1,0 +1,355 @@
+#!/usr/bin/python3
+"""Exploration-rate plots and the Markdown report of a hire_benchmark output directory.
+
+Usage: /usr/bin/python3 scripts/plot_benchmark.py DIR [--solved-coverage 0.95] [--grid-step 1.0]
+
+Reads the episode folders DIR/episodes/<world>/<planner>/seed_<k>/ (run.json, summary.json,
+progress.csv) that hire_benchmark leaves and writes
+  DIR/exploration_rate_<world>.png  mean coverage vs simulated time with a one-standard-deviation
+                                    band per planner (paper Fig. 5); every run is resampled to a
+                                    common time grid, holding its last value after it ends;
+  DIR/report.md                     paper Table II (trajectory length, exploration time) and
+                                    Table III (planner component times) for our runs beside the
+                                    paper's numbers, coverage >= threshold counts, collisions,
+                                    and whether HIRE beats every baseline.
+Debian's /usr/bin/python3 carries matplotlib; another python3 first on PATH may not.
+"""
+import argparse
+import csv
+import json
+import math
+import os
+import platform
+import sqlite3
+import sys
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+HIRE = "hire"
+ABLATIONS = {"hire-uniform"}  # HIRE without the heuristic frontier stage (not a baseline)
+COMPONENTS = ["frontier", "roadmap", "prune_ig", "path_traj"]
+COMPONENT_NAMES = {
+    "frontier": "Heuristic frontier detection",
+    "roadmap": "Incremental roadmap construction",
+    "prune_ig": "Node pruning & info. update",
+    "path_traj": "Path selection & traj. generation",
+}
+# Paper Table II: (trajectory length m, std), (exploration time s, std), 10 runs each.
+PAPER_TABLE2 = {
+    "corridor": {"GBP2": ((265.2, 20.2), (301.2, 14.9)), "TARE": ((233.8, 17.8), (289.6, 23.7)),
+                 "HIRE": ((192.8, 16.5), (244.8, 28.5))},
+    "office": {"GBP2": ((366.7, 30.6), (486.3, 34.6)), "TARE": ((312.3, 29.9), (406.1, 38.6)),
+               "HIRE": ((231.9, 24.9), (310.8, 32.6))},
+    "maze": {"GBP2": ((1132.2, 50.5), (1426.8, 70.3)), "TARE": ((701.3, 35.5), (912.8, 52.3)),
+             "HIRE": ((427.4, 40.2), (712.3, 46.3))},
+}
+# Paper Table III, NVIDIA Orin NX (ms).
+PAPER_TABLE3 = {"frontier": 3.25, "roadmap": 25.50, "prune_ig": 10.50, "path_traj": 37.75}
+MAZE_MARGIN = 0.20  # the brief: HIRE >= 20 % better than the best baseline on the maze
+
+
+def load_episodes(root):
+    episodes = []
+    for run_file in sorted((root / "episodes").glob("*/*/seed_*/run.json")):
+        folder = run_file.parent
+        run = json.loads(run_file.read_text())
+        summary = None
+        if (folder / "summary.json").exists():
+            summary = json.loads((folder / "summary.json").read_text())
+        progress = []
+        if (folder / "progress.csv").exists():
+            with open(folder / "progress.csv") as f:
+                for row in csv.DictReader(f):
+                    progress.append((float(row["time_s"]), float(row["coverage"])))
+        crashed = run["exit_code"] != 0 or run["signal"] != 0 or summary is None
+        episodes.append({"tag": run["world_tag"], "world": run["world"],
+                         "planner": run["planner"], "seed": run["seed"], "run": run,
+                         "summary": summary, "progress": progress, "crashed": crashed})
+    return episodes
+
+
+def paper_world(tag):
+    t = tag.lower()
+    if "corridor" in t:
+        return "corridor"
+    if "office" in t or "floorplan" in t:
+        return "office"
+    if "maze" in t:
+        return "maze"
+    return None
+
+
+def mean_std(values):
+    if not values:
+        return None
+    a = np.asarray(values, dtype=float)
+    return float(a.mean()), float(a.std(ddof=1)) if len(a) > 1 else 0.0
+
+
+def fmt(ms, digits=1):
+    if ms is None:
+        return "n/a"
+    return f"{ms[0]:.{digits}f} ± {ms[1]:.{digits}f}"
+
+
+def planner_order(planners):
+    def key(p):
+        return (0 if p == HIRE else 1 if p in ABLATIONS else 2, p)
+    return sorted(planners, key=key)
+
+
+def resample(progress, grid):
+    """Coverage on grid, holding the first value before and the last value after the run."""
+    t = np.array([p[0] for p in progress])
+    c = np.array([p[1] for p in progress])
+    idx = np.searchsorted(t, grid, side="right") - 1
+    return c[np.clip(idx, 0, len(c) - 1)]
+
+
+def plot_world(root, tag, eps, step):
+    runs = [e for e in eps if e["progress"]]
+    if not runs:
+        return None
+    end = max(e["progress"][-1][0] for e in runs)
+    grid = np.arange(0.0, end + step, step)
+    fig, ax = plt.subplots(figsize=(7, 4.2))
+    for planner in planner_order({e["planner"] for e in runs}):
+        curves = np.array([resample(e["progress"], grid) for e in runs if e["planner"] == planner])
+        mean = curves.mean(axis=0)
+        std = curves.std(axis=0, ddof=1) if len(curves) > 1 else np.zeros_like(mean)
+        line, = ax.plot(grid, 100 * mean, label=f"{planner} (n={len(curves)})")
+        ax.fill_between(grid, 100 * np.clip(mean - std, 0, 1), 100 * np.clip(mean + std, 0, 1),
+                        color=line.get_color(), alpha=0.2, linewidth=0)
+    ax.set_xlabel("simulated time (s)")
+    ax.set_ylabel("coverage of reachable free volume (%)")
+    ax.set_title(f"Exploration rate: {tag} (mean ± 1 std)")
+    ax.set_ylim(0, 100)
+    ax.set_xlim(0, grid[-1])
+    ax.grid(alpha=0.3)
+    ax.legend(loc="lower right")
+    fig.tight_layout()
+    path = root / f"exploration_rate_{tag}.png"
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+    return path
+
+
+def machine():
+    model, cores = "unknown CPU", 0
+    try:
+        for line in open("/proc/cpuinfo"):
+            if line.startswith("processor"):
+                cores += 1
+            elif line.startswith("model name") and model == "unknown CPU":
+                model = line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return f"{model}, {cores} logical cores, {platform.system()} {platform.release()}"
+
+
+def db_check(root):
+    db = root / "results.db"
+    if not db.exists():
+        return ["results.db: not built (ompl_benchmark_statistics missing or failed)."]
+    con = sqlite3.connect(db)
+    lines = []
+    for name, runs in con.execute("SELECT e.name, COUNT(r.id) FROM experiments e "
+                                  "LEFT JOIN runs r ON r.experimentid = e.id GROUP BY e.id"):
+        lines.append(f"results.db: experiment `{name}` holds {runs} runs.")
+    best = con.execute("SELECT p.name, b.avg_solved, b.avg_total_time FROM bestPlannerConfigs b "
+                       "JOIN plannerConfigs p ON p.id = b.plannerid").fetchall()
+    for name, solved, t in best:
+        tt = "n/a" if t is None else f"{t:.1f} s"
+        lines.append(f"bestPlannerConfigs: `{name}` solved {100 * solved:.0f} %, mean time {tt}.")
+    con.close()
+    return lines
+
+
+def verdict(by_world, worlds):
+    """Plain statements: is HIRE's mean time and length below every baseline's everywhere?"""
+    out = []
+    all_planners = {p for w in worlds for p in by_world[w]}
+    baselines = sorted(all_planners - {HIRE} - ABLATIONS)
+    if HIRE not in all_planners:
+        return ["HIRE (`hire`) is not in this sweep: no comparison."]
+    if not baselines:
+        out.append("No baseline planner (e.g. nbvp, frontier, tour) is in this sweep, so whether "
+                   "HIRE beats every baseline **cannot be decided from these runs**.")
+    ok_all, notes = True, []
+    for w in worlds:
+        stats = by_world[w]
+        if HIRE not in stats:
+            ok_all = False
+            notes.append(f"{w}: no HIRE runs")
+            continue
+        for b in baselines:
+            if b not in stats:
+                ok_all = False
+                notes.append(f"{w}: no {b} runs")
+                continue
+            for key, unit in (("time", "s"), ("length", "m")):
+                h, o = stats[HIRE][key], stats[b][key]
+                if h is None or o is None:
+                    ok_all = False
+                    continue
+                if not h[0] < o[0]:
+                    ok_all = False
+                    notes.append(f"{w}: HIRE mean {key} {h[0]:.1f} {unit} is not below "
+                                 f"{b}'s {o[0]:.1f} {unit}")
+    if baselines:
+        out.append("HIRE's mean exploration time and trajectory length are lower than every "
+                   f"baseline's ({', '.join(baselines)}) on every world: "
+                   f"**{'yes' if ok_all else 'no'}**." + ("" if not notes else " " + "; ".join(notes) + "."))
+        mazes = [w for w in worlds if paper_world(w) == "maze"]
+        if not mazes:
+            out.append("No maze world in this sweep: the >= 20 % margin on the maze is not tested.")
+        for w in mazes:
+            stats = by_world[w]
+            for key in ("time", "length"):
+                vals = [(stats[b][key][0], b) for b in baselines if b in stats and stats[b][key]]
+                if HIRE not in stats or not stats[HIRE][key] or not vals:
+                    out.append(f"{w}: the maze margin on {key} cannot be computed.")
+                    continue
+                best, name = min(vals)
+                gain = 1 - stats[HIRE][key][0] / best
+                out.append(f"{w}: HIRE's mean {key} is {100 * gain:.1f} % "
+                           f"{'below' if gain >= 0 else 'above'} the best baseline ({name}); "
+                           f">= 20 %: **{'yes' if gain >= MAZE_MARGIN else 'no'}**.")
+    for a in sorted(all_planners & ABLATIONS):
+        parts = []
+        for w in worlds:
+            s = by_world[w]
+            if HIRE in s and a in s and s[HIRE]["time"] and s[a]["time"]:
+                parts.append(f"{w}: time {s[HIRE]['time'][0]:.1f} vs {s[a]['time'][0]:.1f} s, "
+                             f"length {s[HIRE]['length'][0]:.1f} vs {s[a]['length'][0]:.1f} m")
+        out.append(f"Ablation `{a}` (HIRE without heuristic frontier sampling), HIRE vs ablation "
+                   "means: " + ("; ".join(parts) if parts else "no common world") + ".")
+    return out
+
+
+def report(root, episodes, solved_cov, plots):
+    worlds = sorted({e["tag"] for e in episodes})
+    by_world, lines = {}, []
+    first = episodes[0]["run"]["settings"]
+    hosts = sorted({f'{e["run"].get("host", "?")}: {e["run"].get("cpu", "?")}' for e in episodes})
+    lines += ["# HIRE exploration benchmark", "",
+              f"Machine running this report: {machine()}.  ",
+              "Episodes ran on: " + "; ".join(hosts) + ".  ",
+              f"Settings: simulated time limit {first['time_limit_s']} s per episode, planner "
+              "budget per iteration " + (f"{first['planner_budget_s']} s" if first['planner_budget_s']
+                                         else "hire_explore's default") + ". "
+              f"A run is solved when the planner declared exploration complete and coverage "
+              f">= {solved_cov}. Times are simulated mission seconds; the simulator does not "
+              "wait for the planner, whose wall-clock cost is Table III.", ""]
+    for w in worlds:
+        eps = [e for e in episodes if e["tag"] == w]
+        by_world[w] = {}
+        for p in planner_order({e["planner"] for e in eps}):
+            mine = [e for e in eps if e["planner"] == p]
+            ok = [e for e in mine if not e["crashed"]]
+            solved = [e for e in ok if e["summary"]["completed"] and e["summary"]["coverage"] >= solved_cov]
+            by_world[w][p] = {
+                "n": len(mine), "ok": ok, "solved": solved, "crashed": len(mine) - len(ok),
+                "length": mean_std([e["summary"]["trajectory_length_m"] for e in ok]),
+                "time": mean_std([e["summary"]["exploration_time_s"] for e in ok]),
+                "slength": mean_std([e["summary"]["trajectory_length_m"] for e in solved]),
+                "stime": mean_std([e["summary"]["exploration_time_s"] for e in solved]),
+            }
+    lines += ["## Table II: trajectory length and exploration time (mean ± std)", "",
+              "All finished runs (a run stopped by the time limit counts with the limit); "
+              "solved runs only in the last two columns.", "",
+              "| World | Planner | Runs | Traj. length (m) | Expl. time (s) | Solved | "
+              "Length, solved (m) | Time, solved (s) |", "|---|---|---|---|---|---|---|---|"]
+    for w in worlds:
+        for p, s in by_world[w].items():
+            lines.append(f"| {w} | {p} | {len(s['ok'])} of {s['n']} | {fmt(s['length'])} | "
+                         f"{fmt(s['time'])} | {len(s['solved'])} | {fmt(s['slength'])} | "
+                         f"{fmt(s['stime'])} |")
+        pw = paper_world(w)
+        if pw:
+            for name, (length, time) in PAPER_TABLE2[pw].items():
+                lines.append(f"| {w} (paper: {pw}) | {name} (paper, Gazebo) | 10 | {fmt(length)} | "
+                             f"{fmt(time)} | | | |")
+    lines += ["", "Paper rows are Table II of the paper (their Gazebo worlds, 10 runs each); our "
+              "worlds are this project's, comparable in kind and scale, not identical geometry.", ""]
+    lines += ["## Table III: planner component time (ms, median over runs of per-run medians)", "",
+              "Wall-clock on the machine above (the paper's numbers: NVIDIA Orin NX). Sum = sum of "
+              "the component medians, as the paper's total row.", "",
+              "| World | Planner | " + " | ".join(COMPONENT_NAMES[c] for c in COMPONENTS) +
+              " | Sum | Iteration median |", "|---" * (len(COMPONENTS) + 4) + "|"]
+    for w in worlds:
+        for p, s in by_world[w].items():
+            meds = [float(np.median([e["summary"]["component_time_ms"][c] for e in s["ok"]]))
+                    if s["ok"] else float("nan") for c in COMPONENTS]
+            it = float(np.median([e["summary"]["planner_time_ms"]["median"] for e in s["ok"]])) \
+                if s["ok"] else float("nan")
+            lines.append(f"| {w} | {p} | " + " | ".join(f"{m:.2f}" for m in meds) +
+                         f" | {sum(meds):.2f} | {it:.2f} |")
+    lines.append("| paper (Orin NX) | HIRE | " + " | ".join(f"{PAPER_TABLE3[c]:.2f}" for c in COMPONENTS)
+                 + f" | {sum(PAPER_TABLE3.values()):.2f} | |")
+    lines += ["", f"## Coverage >= {solved_cov}", "",
+              "| World | Planner | Coverage >= threshold | Mean coverage | Not reached (seed: why) |",
+              "|---|---|---|---|---|"]
+    for w in worlds:
+        for p, s in by_world[w].items():
+            eps = [e for e in episodes if e["tag"] == w and e["planner"] == p]
+            reached, why = 0, []
+            for e in eps:
+                if e["crashed"]:
+                    why.append(f"{e['seed']}: crashed ({e['run'].get('result', '?')})")
+                    continue
+                c = e["summary"]["coverage"]
+                if c >= solved_cov:
+                    reached += 1
+                elif e["summary"]["completed"]:
+                    why.append(f"{e['seed']}: declared complete at {c:.3f}")
+                else:
+                    why.append(f"{e['seed']}: time limit at {c:.3f}")
+            cov = mean_std([e["summary"]["coverage"] for e in s["ok"]])
+            lines.append(f"| {w} | {p} | {reached} of {len(eps)} | {fmt(cov, 3)} | "
+                         f"{'; '.join(why) or '-'} |")
+    lines += ["", "## Collisions", "", "| World | Planner | Static | Dynamic | Runs with any |",
+              "|---|---|---|---|---|"]
+    for w in worlds:
+        for p, s in by_world[w].items():
+            st = sum(e["summary"]["collisions_static"] for e in s["ok"])
+            dy = sum(e["summary"]["collisions_dynamic"] for e in s["ok"])
+            anyc = sum(1 for e in s["ok"] if e["summary"]["collisions_static"] +
+                       e["summary"]["collisions_dynamic"] > 0)
+            lines.append(f"| {w} | {p} | {st} | {dy} | {anyc} of {len(s['ok'])} |")
+    lines += ["", "## Verdict", ""] + ["- " + v for v in verdict(by_world, worlds)]
+    lines += ["", "## Files", ""] + [f"- ![{p.stem}]({p.name})" for p in plots] + \
+             ["- OMPL logs: " + ", ".join(f"`{w}.log`" for w in worlds) +
+              "; database `results.db` (Planner Arena: plannerarena.org, or `ompl_benchmark_statistics`).", ""]
+    lines += ["- " + l for l in db_check(root)] + [""]
+    (root / "report.md").write_text("\n".join(lines))
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("dir", type=Path)
+    ap.add_argument("--solved-coverage", type=float, default=0.95)
+    ap.add_argument("--grid-step", type=float, default=1.0, help="resampling step (simulated s)")
+    a = ap.parse_args()
+    if not (0 <= a.solved_coverage <= 1) or not (a.grid_step > 0 and math.isfinite(a.grid_step)):
+        sys.exit("plot_benchmark.py: --solved-coverage must be in [0, 1], --grid-step > 0")
+    episodes = load_episodes(a.dir)
+    if not episodes:
+        sys.exit(f"plot_benchmark.py: no episodes under {a.dir}/episodes")
+    plots = []
+    for w in sorted({e["tag"] for e in episodes}):
+        p = plot_world(a.dir, w, [e for e in episodes if e["tag"] == w], a.grid_step)
+        if p:
+            plots.append(p)
+            print(f"wrote {p}")
+    report(a.dir, episodes, a.solved_coverage, plots)
+    print(f"wrote {a.dir / 'report.md'}")
+
+
+if __name__ == "__main__":
+    main()

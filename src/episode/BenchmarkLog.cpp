@@ -1,0 +1,440 @@
+#include "hire/episode/BenchmarkLog.h"
+
+#include <ompl/config.h>
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <ctime>
+#include <iomanip>
+#include <ostream>
+#include <set>
+#include <sstream>
+
+#include "hire/map/Types.h"
+
+namespace hire::episode
+{
+    namespace
+    {
+        /// Numbers as the log stores them: 12 significant digits, "nan"/"inf" for the rest
+        /// (ompl_benchmark_statistics turns those into NULL).
+        std::string formatReal(double v)
+        {
+            if (std::isnan(v))
+                return "nan";
+            if (std::isinf(v))
+                return "inf";
+            std::ostringstream os;
+            os << std::setprecision(12) << v;
+            return os.str();
+        }
+
+        std::string sanitize(const std::string &key)
+        {
+            std::string s = key;
+            for (char &c : s)
+                if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_'))
+                    c = '_';
+            return s;
+        }
+
+        void requireSafe(const std::string &value, const char *forbidden, const std::string &what)
+        {
+            if (value.find('\n') != std::string::npos ||
+                (forbidden != nullptr && value.find(forbidden) != std::string::npos))
+                throw InvalidInput(what + " '" + value + "' would break the OMPL log format");
+        }
+
+        void requireTyped(const std::string &nameAndType, const std::string &what)
+        {
+            const auto space = nameAndType.rfind(' ');
+            if (space == std::string::npos || space == 0 || space + 1 == nameAndType.size())
+                throw InvalidInput(what + " '" + nameAndType + "' must be '<name> <SQL type>'");
+            requireSafe(nameAndType, nullptr, what);
+        }
+
+        void writeBlockText(std::ostream &out, const std::string &text, const std::string &what)
+        {
+            std::istringstream lines(text);
+            std::string line;
+            while (std::getline(lines, line))
+                if (line.rfind("|>>>", 0) == 0)
+                    throw InvalidInput(what + " has a line starting with |>>>");
+            out << "<<<|\n" << text;
+            if (!text.empty() && text.back() != '\n')
+                out << '\n';
+            out << "|>>>\n";
+        }
+
+        void flattenInto(const nlohmann::json &v, const std::string &key, LogRunProperties &out)
+        {
+            switch (v.type())
+            {
+                case nlohmann::json::value_t::object:
+                    for (const auto &item : v.items())
+                        flattenInto(
+                            item.value(),
+                            key.empty() ? sanitize(item.key()) : key + "_" + sanitize(item.key()),
+                            out);
+                    break;
+                case nlohmann::json::value_t::array:
+                    for (std::size_t i = 0; i < v.size(); ++i)
+                        flattenInto(v[i], key + "_" + std::to_string(i), out);
+                    break;
+                case nlohmann::json::value_t::boolean:
+                    out[key + " BOOLEAN"] = v.get<bool>() ? "1" : "0";
+                    break;
+                case nlohmann::json::value_t::number_integer:
+                case nlohmann::json::value_t::number_unsigned:
+                    out[key + " INTEGER"] = v.dump();
+                    break;
+                case nlohmann::json::value_t::number_float:
+                    out[key + " REAL"] = formatReal(v.get<double>());
+                    break;
+                case nlohmann::json::value_t::null:
+                    out[key + " REAL"] = "";
+                    break;
+                default:  // strings and binary: names, notes
+                    break;
+            }
+        }
+
+        int typeRank(const std::string &type)
+        {
+            return type == "BOOLEAN" ? 0 : type == "INTEGER" ? 1 : 2;
+        }
+
+        std::pair<std::string, std::string> splitKey(const std::string &key)
+        {
+            const auto space = key.rfind(' ');
+            return {key.substr(0, space), key.substr(space + 1)};
+        }
+
+        /// One type per property name over all runs of the log (a column of the runs table has
+        /// one type; OMPL's parser adds it once): BOOLEAN < INTEGER < REAL.
+        void unifyTypes(std::vector<LogPlannerBlock> &blocks)
+        {
+            std::map<std::string, std::string> typeOf;
+            for (const auto &b : blocks)
+                for (const auto &run : b.runs)
+                    for (const auto &kv : run)
+                    {
+                        const auto [name, type] = splitKey(kv.first);
+                        if (kv.second.empty())
+                            continue;  // a null must not decide the type of its column
+                        auto it = typeOf.find(name);
+                        if (it == typeOf.end())
+                            typeOf[name] = type;
+                        else if (typeRank(type) > typeRank(it->second))
+                            it->second = type;
+                    }
+            for (auto &b : blocks)
+                for (auto &run : b.runs)
+                {
+                    LogRunProperties fixed;
+                    for (const auto &kv : run)
+                    {
+                        const std::string name = splitKey(kv.first).first;
+                        const auto it = typeOf.find(name);
+                        fixed[name + " " + (it == typeOf.end() ? "REAL" : it->second)] = kv.second;
+                    }
+                    run = std::move(fixed);
+                }
+        }
+
+        std::string settingText(const nlohmann::json &settings, const char *key)
+        {
+            const nlohmann::json v = settings.value(key, nlohmann::json(nullptr));
+            return v.is_number() ? formatReal(v.get<double>()) : std::string("default");
+        }
+    }  // namespace
+
+    void writeOmplLog(std::ostream &out, const ExperimentLog &log)
+    {
+        requireSafe(log.version, nullptr, "version line");
+        if (log.name.empty() || log.name.find_first_of(" \t\n") != std::string::npos)
+            throw InvalidInput("experiment name '" + log.name + "' must be one word");
+        if (log.host.empty() || log.host.find_first_of(" \t\n") != std::string::npos)
+            throw InvalidInput("host '" + log.host + "' must be one word");
+        out << log.version << "\n";
+        out << "Experiment " << log.name << "\n";
+        out << log.properties.size() << " experiment properties\n";
+        for (const auto &[key, value] : log.properties)
+        {
+            requireTyped(key, "experiment property");
+            requireSafe(value, " = ", "experiment property value");
+            out << key << " = " << value << "\n";
+        }
+        out << "Running on " << log.host << "\n";
+        requireSafe(log.date, nullptr, "date");
+        out << "Starting at " << log.date << "\n";
+        writeBlockText(out, log.setup, "setup text");
+        writeBlockText(out, log.cpuInfo, "CPU information");
+        requireSafe(log.seed, " ", "seed");
+        out << log.seed << " is the random seed\n";
+        out << formatReal(log.timeLimit) << " seconds per run\n";
+        out << formatReal(log.memoryLimit) << " MB per run\n";
+        out << log.runCount << " runs per planner\n";
+        out << formatReal(log.totalTime) << " seconds spent to collect the data\n";
+        out << log.enums.size() << (log.enums.size() == 1 ? " enum type\n" : " enum types\n");
+        for (const auto &[name, values] : log.enums)
+        {
+            out << name;
+            for (const std::string &v : values)
+            {
+                requireSafe(v, "|", "enum value");
+                out << '|' << v;
+            }
+            out << "\n";
+        }
+        out << log.planners.size() << " planners\n";
+        for (const LogPlannerBlock &p : log.planners)
+        {
+            requireSafe(p.name, nullptr, "planner name");
+            out << p.name << "\n";
+            std::vector<std::pair<std::string, std::string>> common = p.common;
+            std::sort(common.begin(), common.end());
+            out << common.size() << " common properties\n";
+            for (const auto &[key, value] : common)
+            {
+                requireSafe(key + value, nullptr, "common property");
+                out << key << " = " << value << "\n";
+            }
+            std::set<std::string> names;
+            for (const auto &run : p.runs)
+                for (const auto &kv : run)
+                {
+                    requireTyped(kv.first, "run property");
+                    requireSafe(kv.second, "; ", "run property value");
+                    names.insert(kv.first);
+                }
+            out << names.size() << " properties for each run\n";
+            for (const std::string &n : names)
+                out << n << "\n";
+            out << p.runs.size() << " runs\n";
+            for (const auto &run : p.runs)
+            {
+                for (const std::string &n : names)
+                {
+                    const auto it = run.find(n);
+                    if (it != run.end())
+                        out << it->second;
+                    out << "; ";
+                }
+                out << "\n";
+            }
+            if (!p.progress.empty())
+            {
+                if (p.progress.size() != p.runs.size())
+                    throw InvalidInput("planner " + p.name + ": progress rows for " +
+                                       std::to_string(p.progress.size()) + " runs, " +
+                                       std::to_string(p.runs.size()) + " runs");
+                out << p.progressProperties.size() << " progress properties for each run\n";
+                for (const std::string &n : p.progressProperties)
+                {
+                    requireTyped(n, "progress property");
+                    out << n << "\n";
+                }
+                out << p.progress.size() << " runs\n";
+                for (const auto &run : p.progress)
+                {
+                    for (const auto &sample : run)
+                    {
+                        if (sample.size() != p.progressProperties.size())
+                            throw InvalidInput("planner " + p.name +
+                                               ": progress sample of the wrong width");
+                        for (const std::string &v : sample)
+                        {
+                            if (v.find_first_of(",;\n") != std::string::npos)
+                                throw InvalidInput("progress value '" + v + "' has , or ;");
+                            out << v << ',';
+                        }
+                        out << ';';
+                    }
+                    out << "\n";
+                }
+            }
+            out << ".\n";
+        }
+    }
+
+    void LogParams::validate() const
+    {
+        requireInRange(solvedCoverage, 0.0, 1.0, "solved coverage threshold");
+    }
+
+    LogRunProperties flattenSummary(const nlohmann::json &summary)
+    {
+        if (!summary.is_object())
+            throw InvalidInput("summary must be a JSON object");
+        LogRunProperties out;
+        flattenInto(summary, "", out);
+        return out;
+    }
+
+    ompl::base::PlannerStatus::StatusType episodeStatus(const EpisodeRecord &e,
+                                                        const LogParams &params)
+    {
+        using S = ompl::base::PlannerStatus;
+        if (e.crashed())
+            return S::CRASH;
+        const bool completed = e.summary->value("completed", false);
+        if (!completed)
+            return S::TIMEOUT;
+        return e.summary->value("coverage", 0.0) >= params.solvedCoverage ? S::EXACT_SOLUTION
+                                                                          : S::APPROXIMATE_SOLUTION;
+    }
+
+    ExperimentLog buildWorldLog(const std::vector<EpisodeRecord> &episodes, const LogParams &params)
+    {
+        params.validate();
+        if (episodes.empty())
+            throw InvalidInput("no episodes to log");
+        const EpisodeRecord &first = episodes.front();
+        std::set<std::string> hosts, cpus;
+        std::vector<std::string> plannerOrder;
+        std::map<std::string, std::vector<const EpisodeRecord *>> byPlanner;
+        double started = first.startedUnix, total = 0.0;
+        int minSeed = first.spec.seed, crashed = 0;
+        for (const EpisodeRecord &e : episodes)
+        {
+            if (e.spec.worldTag != first.spec.worldTag || e.spec.world != first.spec.world)
+                throw InvalidInput("episodes of several worlds in one log: " + first.folder +
+                                   " and " + e.folder);
+            if (e.settings != first.settings)
+                throw InvalidInput("episodes " + first.folder + " and " + e.folder +
+                                   " ran with different settings (" + first.settings.dump() +
+                                   " vs " + e.settings.dump() + "); rerun or remove one");
+            if (byPlanner.find(e.spec.planner) == byPlanner.end())
+                plannerOrder.push_back(e.spec.planner);
+            byPlanner[e.spec.planner].push_back(&e);
+            hosts.insert(e.host.empty() ? "UNKNOWN" : e.host);
+            if (!e.cpu.empty())
+                cpus.insert(e.cpu);
+            started = std::min(started, e.startedUnix);
+            total += e.process.wallTimeS;
+            minSeed = std::min(minSeed, e.spec.seed);
+            crashed += e.crashed();
+        }
+
+        ExperimentLog log;
+        // Debian's ompl/config.h leaves OMPL_VERSION empty; the numeric macros are reliable.
+        log.version = "OMPL version " + std::to_string(OMPL_MAJOR_VERSION) + "." +
+                      std::to_string(OMPL_MINOR_VERSION) + "." + std::to_string(OMPL_PATCH_VERSION);
+        log.name = "hire-exploration-" + first.spec.worldTag;
+        for (const std::string &h : hosts)
+            log.host += (log.host.empty() ? "" : ",") + h;
+        const std::time_t t0 = std::time_t(started);
+        std::ostringstream date;
+        date << std::put_time(std::localtime(&t0), "%F %T");
+        log.date = date.str();
+        for (const std::string &c : cpus)
+            log.cpuInfo += c + "\n";
+        log.seed = std::to_string(minSeed);
+        log.timeLimit = first.settings.value("time_limit_s", 0.0);
+        log.memoryLimit = first.settings.value("memory_limit_mb", 0.0);
+        log.totalTime = total;
+        log.properties = {{"world VARCHAR(1024)", first.spec.world},
+                          {"world_tag VARCHAR(256)", first.spec.worldTag},
+                          {"solved_coverage REAL", formatReal(params.solvedCoverage)},
+                          {"episodes INTEGER", std::to_string(episodes.size())},
+                          {"crashed_episodes INTEGER", std::to_string(crashed)}};
+        std::vector<std::string> statusNames;
+        for (int i = 0; i < ompl::base::PlannerStatus::TYPE_COUNT; ++i)
+            statusNames.push_back(
+                ompl::base::PlannerStatus(ompl::base::PlannerStatus::StatusType(i)).asString());
+        log.enums = {{"status", statusNames}};
+
+        std::ostringstream setup;
+        setup
+            << "HIRE exploration benchmark (hire_benchmark): one run = one hire_explore episode.\n"
+            << "world: " << first.spec.world << " (tag " << first.spec.worldTag << ")\n"
+            << "planners:";
+        for (const std::string &p : plannerOrder)
+            setup << ' ' << p;
+        setup << "\nseeds: world generator and planner seed of each run (run property seed)\n"
+              << "time = exploration_time_s, the simulated mission time (s); wall-clock cost is "
+                 "wall_time_s and planner_time_ms_*\n"
+              << "solved = planner declared exploration complete and coverage >= "
+              << formatReal(params.solvedCoverage) << "\n"
+              << "status: Exact solution = solved; Approximate solution = complete below the "
+                 "coverage threshold; Timeout = time limit reached first; Crash = hire_explore "
+                 "failed (exit_code, exit_signal)\n"
+              << "memory = peak resident memory of the episode process (MiB)\n"
+              << "progress: coverage, explored_volume_m3, trajectory_length_m over simulated time\n"
+              << "settings: " << first.settings.dump() << "\n"
+              << "example command:";
+        for (const std::string &a : first.command)
+            setup << ' ' << a;
+        setup << "\n";
+        log.setup = setup.str();
+
+        const std::vector<std::string> progressNames{"coverage REAL", "explored_volume_m3 REAL",
+                                                     "time REAL", "trajectory_length_m REAL"};
+        for (const std::string &name : plannerOrder)
+        {
+            LogPlannerBlock block;
+            block.name = name;
+            block.common = {{"planner", name},
+                            {"time_limit_s", settingText(first.settings, "time_limit_s")},
+                            {"planner_budget_s", settingText(first.settings, "planner_budget_s")},
+                            {"memory_limit_mb", settingText(first.settings, "memory_limit_mb")},
+                            {"solved_coverage", formatReal(params.solvedCoverage)}};
+            block.progressProperties = progressNames;
+            for (const EpisodeRecord *e : byPlanner[name])
+            {
+                LogRunProperties run;
+                if (e->summary)
+                    run = flattenSummary(*e->summary);
+                const auto status = episodeStatus(*e, params);
+                const auto [time, solved] =
+                    e->crashed() ? std::pair<std::string, bool>{"", false}
+                                 : std::pair<std::string, bool>{
+                                       formatReal(e->summary->value("exploration_time_s", NAN)),
+                                       status == ompl::base::PlannerStatus::EXACT_SOLUTION};
+                for (const char *own : {"time", "solved", "status", "memory", "seed", "exit_code",
+                                        "exit_signal", "process_wall_time_s"})
+                    for (const char *type : {" REAL", " INTEGER", " BOOLEAN", " ENUM"})
+                        run.erase(own + std::string(type));
+                run["time REAL"] = time;
+                run["solved BOOLEAN"] = solved ? "1" : "0";
+                run["status ENUM"] = std::to_string(int(status));
+                run["memory REAL"] = formatReal(e->process.maxRssMb);
+                run["seed INTEGER"] = std::to_string(e->spec.seed);
+                run["exit_code INTEGER"] = std::to_string(e->process.exitCode);
+                run["exit_signal INTEGER"] = std::to_string(e->process.signal);
+                run["process_wall_time_s REAL"] = formatReal(e->process.wallTimeS);
+                block.runs.push_back(std::move(run));
+
+                std::vector<std::vector<std::string>> samples;
+                for (std::size_t k = 0; k < e->progress.size(); ++k)
+                {
+                    const ProgressSample &s = e->progress[k];
+                    // progress rows are keyed by (run, time): keep the last of equal times
+                    if (k + 1 < e->progress.size() && e->progress[k + 1].time == s.time)
+                        continue;
+                    samples.push_back({formatReal(s.coverage), formatReal(s.exploredVolume),
+                                       formatReal(s.time), formatReal(s.trajectoryLength)});
+                }
+                block.progress.push_back(std::move(samples));
+            }
+            log.runCount = std::max(log.runCount, int(block.runs.size()));
+            log.planners.push_back(std::move(block));
+        }
+        unifyTypes(log.planners);
+        // Count maps list only non-zero keys: a run without one counted zero of it.
+        std::set<std::string> all;
+        for (const auto &b : log.planners)
+            for (const auto &run : b.runs)
+                for (const auto &kv : run)
+                    all.insert(kv.first);
+        for (auto &b : log.planners)
+            for (std::size_t r = 0; r < b.runs.size(); ++r)
+                for (const std::string &key : all)
+                    for (const std::string &prefix : params.zeroFilledPrefixes)
+                        if (key.rfind(prefix, 0) == 0 && !b.runs[r].count(key) &&
+                            !byPlanner[b.name][r]->crashed())
+                            b.runs[r][key] = "0";
+        return log;
+    }
+}  // namespace hire::episode

@@ -1,0 +1,322 @@
+#include "hire/episode/BenchmarkSweep.h"
+
+#include <algorithm>
+#include <cctype>
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+#include <deque>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+
+#include "hire/map/Types.h"
+
+namespace fs = std::filesystem;
+
+namespace hire::episode
+{
+    namespace
+    {
+        bool safeName(const std::string &s)
+        {
+            return !s.empty() && std::all_of(s.begin(), s.end(),
+                                             [](unsigned char c)
+                                             { return std::isalnum(c) || c == '_' || c == '-'; });
+        }
+
+        std::string readFile(const fs::path &p)
+        {
+            std::ifstream in(p);
+            std::stringstream ss;
+            ss << in.rdbuf();
+            return ss.str();
+        }
+
+        /// The settings that make two runs of one episode comparable.
+        nlohmann::json settingsJson(const SweepParams &params)
+        {
+            return {
+                {"time_limit_s", params.timeLimit},
+                {"planner_budget_s", params.plannerBudget ? nlohmann::json(*params.plannerBudget)
+                                                          : nlohmann::json(nullptr)},
+                {"memory_limit_mb", params.limits.memoryMb}};
+        }
+
+        /// True when dir holds a successful run of episode with these settings.
+        bool reusable(const fs::path &dir, const EpisodeSpec &e, const SweepParams &params)
+        {
+            const fs::path runFile = dir / "run.json", summary = dir / "summary.json";
+            if (!fs::exists(runFile) || !fs::exists(summary))
+                return false;
+            const nlohmann::json run = nlohmann::json::parse(readFile(runFile), nullptr, false);
+            if (run.is_discarded() || !run.is_object())
+                return false;
+            const nlohmann::json s = settingsJson(params);
+            return run.value("exit_code", -1) == 0 && run.value("signal", -1) == 0 &&
+                   run.value("world", "") == e.world && run.value("planner", "") == e.planner &&
+                   run.value("seed", -1) == e.seed && run.value("settings", nlohmann::json()) == s;
+        }
+
+        void writeRunJson(const fs::path &dir, const EpisodeSpec &e, const SweepParams &params,
+                          const std::vector<std::string> &command, const ProcessResult &r,
+                          std::time_t started)
+        {
+            nlohmann::json j;
+            j["world"] = e.world;
+            j["world_tag"] = e.worldTag;
+            j["planner"] = e.planner;
+            j["seed"] = e.seed;
+            j["settings"] = settingsJson(params);
+            j["exit_code"] = r.exitCode;
+            j["signal"] = r.signal;
+            j["result"] = r.describe();
+            j["wall_time_s"] = r.wallTimeS;
+            j["max_rss_mb"] = r.maxRssMb;
+            j["started_unix"] = double(started);
+            j["host"] = hostName();
+            j["cpu"] = cpuDescription();
+            j["command"] = command;
+            std::ofstream(dir / "run.json") << j.dump(2) << "\n";
+        }
+    }  // namespace
+
+    std::string EpisodeSpec::relativeDir() const
+    {
+        return "episodes/" + worldTag + "/" + planner + "/seed_" + std::to_string(seed);
+    }
+
+    Shard Shard::parse(const std::string &text)
+    {
+        Shard s;
+        char tail = 0;
+        if (std::sscanf(text.c_str(), "%d/%d%c", &s.index, &s.count, &tail) != 2)
+            throw InvalidInput("shard must be I/N with 0 <= I < N (got '" + text + "')");
+        s.validate();
+        return s;
+    }
+
+    void Shard::validate() const
+    {
+        requireInRange(count, 1, 100000, "shard count N");
+        requireInRange(index, 0, count - 1, "shard index I (0-based, below N)");
+    }
+
+    void SweepParams::validate() const
+    {
+        if (worlds.empty())
+            throw InvalidInput("the sweep needs at least one world");
+        if (planners.empty())
+            throw InvalidInput("the sweep needs at least one planner");
+        std::set<std::string> seen;
+        for (const std::string &p : planners)
+        {
+            if (!safeName(p))
+                throw InvalidInput("planner name '" + p + "' must be letters, digits, '_' or '-'");
+            if (!seen.insert(p).second)
+                throw InvalidInput("planner '" + p + "' listed twice");
+        }
+        requireInRange(runs, 1, 100000, "runs per planner and world");
+        requireInRange(timeLimit, 1e-3, 1e6, "time limit (simulated s)");
+        if (plannerBudget)
+            requireInRange(*plannerBudget, 1e-3, 60, "planner budget (s)");
+        requireInRange(jobs, 1, 1024, "parallel jobs");
+        shard.validate();
+        limits.validate();
+    }
+
+    std::string worldTag(const std::string &world)
+    {
+        if (world.empty())
+            throw InvalidInput("empty world name");
+        std::string tag = fs::path(world).stem().string();
+        if (tag.empty())
+            tag = world;
+        for (char &c : tag)
+            if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-'))
+                c = '_';
+        return tag;
+    }
+
+    std::vector<EpisodeSpec> enumerateEpisodes(const SweepParams &params)
+    {
+        params.validate();
+        std::map<std::string, std::string> tags;
+        std::vector<EpisodeSpec> all;
+        for (const std::string &w : params.worlds)
+        {
+            const std::string tag = worldTag(w);
+            const auto [it, fresh] = tags.emplace(tag, w);
+            if (!fresh)
+                throw InvalidInput("worlds '" + it->second + "' and '" + w +
+                                   "' have the same tag '" + tag + "'");
+            for (int seed = 1; seed <= params.runs; ++seed)
+                for (const std::string &p : params.planners)
+                    all.push_back({w, tag, p, seed});
+        }
+        return all;
+    }
+
+    std::vector<EpisodeSpec> shardEpisodes(const std::vector<EpisodeSpec> &all, const Shard &shard)
+    {
+        shard.validate();
+        std::vector<EpisodeSpec> mine;
+        for (std::size_t k = 0; k < all.size(); ++k)
+            if (shard.contains(k))
+                mine.push_back(all[k]);
+        return mine;
+    }
+
+    std::vector<std::string> exploreCommand(const std::string &exploreBinary,
+                                            const SweepParams &params, const EpisodeSpec &e,
+                                            const std::string &dir)
+    {
+        auto num = [](double v)
+        {
+            std::ostringstream os;
+            os.precision(17);
+            os << v;
+            return os.str();
+        };
+        std::vector<std::string> cmd{exploreBinary,
+                                     "--world",
+                                     e.world,
+                                     "--planner",
+                                     e.planner,
+                                     "--seed",
+                                     std::to_string(e.seed),
+                                     "--out",
+                                     dir,
+                                     "--time-limit",
+                                     num(params.timeLimit),
+                                     "--quiet"};
+        if (params.plannerBudget)
+        {
+            cmd.push_back("--planner-budget");
+            cmd.push_back(num(*params.plannerBudget));
+        }
+        return cmd;
+    }
+
+    SweepOutcome runSweep(const SweepParams &params, const std::string &exploreBinary,
+                          const std::string &outDir, const SweepCallback &onEpisode)
+    {
+        const std::vector<EpisodeSpec> mine =
+            shardEpisodes(enumerateEpisodes(params), params.shard);
+        if (!isExecutable(exploreBinary))
+            throw InvalidInput("hire_explore binary '" + exploreBinary + "' is not executable");
+        const auto wall0 = std::chrono::steady_clock::now();
+        SweepOutcome outcome;
+        SweepProgress progress;
+        progress.total = mine.size();
+        double wallSum = 0.0;
+        auto report = [&](const EpisodeSpec &e, const ProcessResult &r, bool reused)
+        {
+            ++progress.done;
+            const std::size_t remaining = progress.total - progress.done;
+            const std::size_t ran = outcome.run;
+            progress.meanWallS = ran > 0 ? wallSum / double(ran) : 0.0;
+            const std::size_t lanes = std::max<std::size_t>(
+                1, std::min<std::size_t>(std::size_t(params.jobs), remaining));
+            progress.etaS = progress.meanWallS * double(remaining) / double(lanes);
+            if (onEpisode)
+                onEpisode(progress, e, r, reused);
+        };
+
+        std::deque<EpisodeSpec> queue;
+        for (const EpisodeSpec &e : mine)
+        {
+            const fs::path dir = fs::path(outDir) / e.relativeDir();
+            if (!params.rerun && reusable(dir, e, params))
+            {
+                ++outcome.reused;
+                ++progress.reused;
+                report(e, ProcessResult{0, 0, 0.0, 0.0}, true);
+            }
+            else
+                queue.push_back(e);
+        }
+
+        struct Running
+        {
+            EpisodeSpec episode;
+            std::vector<std::string> command;
+            std::time_t started;
+        };
+        std::map<pid_t, Running> running;
+        ProcessPool pool;
+        while (!queue.empty() || !running.empty())
+        {
+            while (!queue.empty() && int(running.size()) < params.jobs)
+            {
+                const EpisodeSpec e = queue.front();
+                queue.pop_front();
+                const fs::path dir = fs::path(outDir) / e.relativeDir();
+                fs::create_directories(dir);
+                // A stale result must never survive a failed rerun.
+                for (const char *stale : {"run.json", "summary.json", "progress.csv"})
+                    fs::remove(dir / stale);
+                const std::vector<std::string> cmd =
+                    exploreCommand(exploreBinary, params, e, dir.string());
+                const pid_t pid = pool.start(cmd, (dir / "hire_explore.out").string(),
+                                             (dir / "hire_explore.err").string(), params.limits);
+                running.emplace(pid, Running{e, cmd, std::time(nullptr)});
+            }
+            const auto [pid, result] = pool.waitAny();
+            const auto it = running.find(pid);
+            const Running done = it->second;
+            running.erase(it);
+            const fs::path dir = fs::path(outDir) / done.episode.relativeDir();
+            writeRunJson(dir, done.episode, params, done.command, result, done.started);
+            ++outcome.run;
+            wallSum += result.wallTimeS;
+            if (!result.ok())
+            {
+                ++outcome.failed;
+                ++progress.failed;
+            }
+            report(done.episode, result, false);
+        }
+        outcome.wallTimeS =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+        return outcome;
+    }
+
+    std::size_t mergeEpisodeFolders(const std::vector<std::string> &sources,
+                                    const std::string &outDir)
+    {
+        const fs::path dest = fs::weakly_canonical(fs::path(outDir));
+        std::size_t copied = 0;
+        for (const std::string &src : sources)
+        {
+            const fs::path root = fs::weakly_canonical(fs::path(src));
+            if (!fs::is_directory(root / "episodes"))
+                throw InvalidInput("merge source '" + src + "' has no episodes/ folder");
+            if (root == dest)
+                continue;
+            for (const auto &entry : fs::recursive_directory_iterator(root / "episodes"))
+            {
+                if (!entry.is_regular_file() || entry.path().filename() != "run.json")
+                    continue;
+                const fs::path folder = entry.path().parent_path();
+                const fs::path target = dest / fs::relative(folder, root);
+                if (fs::exists(target / "run.json"))
+                {
+                    if (readFile(target / "run.json") == readFile(entry.path()))
+                        continue;
+                    throw InvalidInput("episode " + fs::relative(folder, root).string() +
+                                       " is in several sources with different results (" + src +
+                                       ")");
+                }
+                fs::create_directories(target);
+                fs::copy(folder, target,
+                         fs::copy_options::recursive | fs::copy_options::overwrite_existing);
+                ++copied;
+            }
+        }
+        return copied;
+    }
+}  // namespace hire::episode
