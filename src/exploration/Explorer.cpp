@@ -75,10 +75,32 @@ namespace hire::exploration
     }
 
     void Explorer::integrateDepth(const DepthImage &image, const CameraIntrinsics &intrinsics,
-                                  const Eigen::Isometry3d &T_world_body)
+                                  const Eigen::Isometry3d &T_world_body, double t)
     {
-        map_->insertDepthImage(image, intrinsics, T_world_body * opticalToBody(),
-                               params_.depthMinRange, params_.depthMaxRange);
+        const Eigen::Isometry3d T_world_optical = T_world_body * opticalToBody();
+        if (!tracker_.empty() && params_.depthMinRange > 0.0 && image.width == intrinsics.width &&
+            image.height == intrinsics.height &&
+            image.depth.size() == std::size_t(image.width) * image.height)
+        {
+            DepthImage masked = image;
+            const float ignored = float(0.5 * params_.depthMinRange);
+            for (int v = 0; v < image.height; ++v)
+                for (int u = 0; u < image.width; ++u)
+                {
+                    const float d = image.at(u, v);
+                    if (!(d > 0.0f) || !std::isfinite(d))
+                        continue;
+                    const Vec3 q((u + 0.5 - intrinsics.cx) / intrinsics.fx * d,
+                                 (v + 0.5 - intrinsics.cy) / intrinsics.fy * d, d);
+                    if (tracker_.isOnPerson(T_world_optical * q, t))
+                        masked.at(u, v) = ignored;
+                }
+            map_->insertDepthImage(masked, intrinsics, T_world_optical, params_.depthMinRange,
+                                   params_.depthMaxRange);
+            return;
+        }
+        map_->insertDepthImage(image, intrinsics, T_world_optical, params_.depthMinRange,
+                               params_.depthMaxRange);
     }
 
     void Explorer::integrateCloud(const std::vector<Vec3> &points, const Vec3 &origin)

@@ -90,9 +90,11 @@ namespace hire::exploration
         Explorer(std::shared_ptr<OccupancyMap> map, ompl::base::SpaceInformationPtr si,
                  ompl::base::PlannerPtr planner, ExplorerParams params = ExplorerParams());
 
-        /// Integrates a depth image taken from the body pose (forward camera at the body origin).
+        /// Integrates a depth image taken at time t from the body pose (forward camera at the body
+        /// origin). Pixels that land on a tracked person are left out (treated as closer than the
+        /// minimum range), so people never become map obstacles nor prune the roadmap (IV-C/D).
         void integrateDepth(const DepthImage &image, const CameraIntrinsics &intrinsics,
-                            const Eigen::Isometry3d &T_world_body);
+                            const Eigen::Isometry3d &T_world_body, double t);
         /// Integrates a point cloud measured from origin.
         void integrateCloud(const std::vector<Vec3> &points, const Vec3 &origin);
         /// People currently detected (replaces the previous list).
