@@ -1,5 +1,5 @@
 # Command-line tools (installed) and examples.
-foreach(_tool hire_world hire_explore hire_benchmark)
+foreach(_tool hire_world hire_explore hire_benchmark hire_roadmap_benchmark)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${_tool}.cpp")
     add_executable(${_tool} ${_tool}.cpp)
     target_compile_options(${_tool} PRIVATE ${HIRE_WARNINGS})
