@@ -34,6 +34,7 @@ namespace hire::exploration
         requireInRange(stallFraction, 0, 1, "explorer stall_fraction");
         requireInRange(stallGoals, 1, 1000, "explorer stall_goals");
         people.validate();
+        enclosed.validate();
     }
 
     namespace
@@ -54,7 +55,8 @@ namespace hire::exploration
           planner_(std::move(planner)),
           params_(withLimits(params)),
           optimizer_(params_.optimizer),
-          tracker_(params_.people)
+          tracker_(params_.people),
+          enclosed_(params_.enclosed)
     {
         if (!map_ || !si_ || !planner_)
             throw InvalidInput("Explorer needs a map, space information and a planner");
@@ -208,6 +210,11 @@ namespace hire::exploration
             }
             else
                 stalledGoals_ = 0;
+        }
+        if (t - lastEnclosed_ >= params_.enclosed.period)
+        {
+            lastEnclosed_ = t;
+            enclosed_.apply(*map_);
         }
         knownAtTrajectoryStart_ = map_->knownVoxelCount();
         exploration_->notifyMapChanges(map_->takeChanges());

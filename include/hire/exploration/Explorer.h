@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "hire/exploration/EnclosedUnknownFilter.h"
 #include "hire/exploration/PeopleTracker.h"
 #include "hire/map/DynamicObstacle.h"
 #include "hire/map/OccupancyMap.h"
@@ -36,17 +37,23 @@ namespace hire::exploration
         /// Minimum distance (m) of the trajectory from mapped obstacles: the 0.25 m half width of
         /// the robot box (paper Table I) plus 0.15 m for voxelisation and tracking error.
         static constexpr double kStaticHardMargin = 0.4;
+        static constexpr double kOptimizerBudgetMs = 50.0;
         static trajectory::OptimizerParams defaultOptimizer()
         {
             trajectory::OptimizerParams p;
             p.staticHardMargin = kStaticHardMargin;
+            // The iteration cap ends the optimisation; the wall-clock budget is only a safety net,
+            // generous so that a loaded machine does not change the mission (same seed, same run).
+            p.timeBudgetMs = kOptimizerBudgetMs;
             return p;
         }
         double checkPeriod{0.1};  ///< period of trajectory-vs-map/people checks (s), [0.01, 10]
         double informativeCheckPeriod{
             1.0};                ///< period of "goal still informative" checks (s), [0.05, 60]
         int maxReselections{5};  ///< path re-selections when people block the trajectory, [0, 100]
-        PeopleTrackerParams people;  ///< dynamic module: tracks, prediction, hard people check
+        PeopleTrackerParams people;
+        EnclosedUnknownParams enclosed;  ///< fills unknown space enclosed by observed surfaces ///<
+                                         ///< dynamic module: tracks, prediction, hard people check
         double stallFraction{
             0.25};  ///< ... or less than this fraction of the goal's predicted gain, [0, 1]
         double stallVolume{
@@ -143,6 +150,8 @@ namespace hire::exploration
         std::unique_ptr<trajectory::Trajectory> trajectory_;
         trajectory::TrajectoryOptimizer optimizer_;
         PeopleTracker tracker_;
+        EnclosedUnknownFilter enclosed_;
+        double lastEnclosed_{-1e9};
         std::vector<Vec3> path_;
         Vec3 goal_{Vec3::Zero()};
         Vec3 hoverPosition_{Vec3::Zero()};

@@ -1,0 +1,46 @@
+#ifndef HIRE_EXPLORATION_ENCLOSED_UNKNOWN_FILTER_H
+#define HIRE_EXPLORATION_ENCLOSED_UNKNOWN_FILTER_H
+
+#include <cstddef>
+
+#include "hire/map/OccupancyMap.h"
+
+namespace hire::exploration
+{
+    /// Tunables of the enclosed-unknown filter (ours; not in the paper).
+    struct EnclosedUnknownParams
+    {
+        bool enabled{true};
+        /// A component is enclosed when at least this fraction of its boundary faces are occupied
+        /// voxels, [0.5, 1].
+        double minOccupiedBoundary{0.75};
+        /// Largest component (m^3) that may be filled: a 1.8 x 1 x 2 m box holds 3.6 m^3; a small
+        /// unexplored room (>= 2 x 2 x 2.5 m) must never be filled, [0, 1e4].
+        double maxVolume{5.0};
+        double period{
+            10.0};  ///< simulated seconds between runs (it floods all unknown space), [0, 1e4]
+        void validate() const;
+    };
+
+    /**
+     * Unknown space that observed surfaces enclose is the inside of an obstacle: the camera stops
+     * at the surface and can never see it. OctoMap's sensor model leaves surface voxels hit at
+     * grazing angles below the occupancy threshold, so the information gain looks through these
+     * gaps and keeps rating views of box interiors as informative. This filter finds the
+     * 6-connected components of unknown voxels inside the map bounds whose boundary is mostly
+     * occupied and which are small (maxVolume) and marks them occupied.
+     */
+    class EnclosedUnknownFilter
+    {
+    public:
+        explicit EnclosedUnknownFilter(
+            const EnclosedUnknownParams &params = EnclosedUnknownParams());
+        /// Runs the filter; returns the number of voxels marked occupied.
+        std::size_t apply(OccupancyMap &map) const;
+
+    private:
+        EnclosedUnknownParams params_;
+    };
+}  // namespace hire::exploration
+
+#endif

@@ -1,0 +1,84 @@
+#include "hire/exploration/EnclosedUnknownFilter.h"
+
+#include <cmath>
+#include <vector>
+
+namespace hire::exploration
+{
+    void EnclosedUnknownParams::validate() const
+    {
+        requireInRange(minOccupiedBoundary, 0.5, 1.0, "enclosed unknown min_occupied_boundary");
+        requireInRange(maxVolume, 0.0, 1e4, "enclosed unknown max_volume (m^3)");
+        requireInRange(period, 0.0, 1e4, "enclosed unknown period (s)");
+    }
+
+    EnclosedUnknownFilter::EnclosedUnknownFilter(const EnclosedUnknownParams &params)
+        : params_(params)
+    {
+        params_.validate();
+    }
+
+    std::size_t EnclosedUnknownFilter::apply(OccupancyMap &map) const
+    {
+        if (!params_.enabled)
+            return 0;
+        const Eigen::Vector3i n = map.gridSize();
+        const std::size_t total = std::size_t(n.x()) * n.y() * n.z();
+        const double voxel = std::pow(map.resolution(), 3);
+        const std::size_t maxVoxels = std::size_t(params_.maxVolume / voxel);
+        auto lin = [&](const Eigen::Vector3i &i)
+        { return (std::size_t(i.z()) * n.y() + i.y()) * n.x() + i.x(); };
+        std::vector<std::uint8_t> seen(total, 0);
+        std::vector<Eigen::Vector3i> component, stack;
+        const Eigen::Vector3i steps[6] = {{1, 0, 0},  {-1, 0, 0}, {0, 1, 0},
+                                          {0, -1, 0}, {0, 0, 1},  {0, 0, -1}};
+        std::size_t filled = 0;
+        for (int z = 0; z < n.z(); ++z)
+            for (int y = 0; y < n.y(); ++y)
+                for (int x = 0; x < n.x(); ++x)
+                {
+                    const Eigen::Vector3i s(x, y, z);
+                    if (seen[lin(s)] || map.stateAt(s) != VoxelState::Unknown)
+                        continue;
+                    // Flood the component, counting its boundary faces by the neighbour's state.
+                    component.clear();
+                    stack.assign(1, s);
+                    seen[lin(s)] = 1;
+                    std::size_t occupied = 0, other = 0;
+                    while (!stack.empty())
+                    {
+                        const Eigen::Vector3i c = stack.back();
+                        stack.pop_back();
+                        component.push_back(c);
+                        for (const Eigen::Vector3i &d : steps)
+                        {
+                            const Eigen::Vector3i m = c + d;
+                            if ((m.array() < 0).any() || (m.array() >= n.array()).any())
+                                continue;  // the bounds (floor, ceiling) neither open nor close it
+                            const VoxelState st = map.stateAt(m);
+                            if (st == VoxelState::Unknown)
+                            {
+                                if (!seen[lin(m)])
+                                {
+                                    seen[lin(m)] = 1;
+                                    stack.push_back(m);
+                                }
+                            }
+                            else
+                                (st == VoxelState::Occupied ? occupied : other)++;
+                        }
+                    }
+                    if (component.size() > maxVoxels || occupied + other == 0 ||
+                        double(occupied) < params_.minOccupiedBoundary * double(occupied + other))
+                        continue;
+                    const Vec3 h = Vec3::Constant(0.25 * map.resolution());
+                    for (const Eigen::Vector3i &c : component)
+                    {
+                        const Vec3 p = map.indexCenter(c);
+                        map.setBox(Box3(p - h, p + h), VoxelState::Occupied);
+                    }
+                    filled += component.size();
+                }
+        return filled;
+    }
+}  // namespace hire::exploration

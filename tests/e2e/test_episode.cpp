@@ -1,0 +1,56 @@
+#define BOOST_TEST_MODULE Episode
+#include <boost/test/unit_test.hpp>
+
+#include "hire/episode/Episode.h"
+
+using namespace hire;
+
+namespace
+{
+    episode::EpisodeConfig smallCorridor(int seed)
+    {
+        episode::EpisodeConfig c;
+        c.world = "corridor";
+        c.seed = seed;
+        c.worldOptions.size = Vec3(16, 5, 2.5);
+        c.timeLimit = 400;
+        c.pictures = false;
+        return c;
+    }
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(hire_explores_a_small_corridor_completely_without_collisions)
+{
+    const episode::EpisodeResult r = episode::runEpisode(smallCorridor(1));
+    const auto &j = r.summary;
+    BOOST_TEST_MESSAGE(j.dump(2));
+    BOOST_TEST(j["completed"].get<bool>());
+    BOOST_TEST(j["coverage"].get<double>() >= 0.95);
+    BOOST_TEST(j["collisions_static"].get<int>() == 0);
+    BOOST_TEST(j["trajectory_length_m"].get<double>() > 10.0);
+    // Coverage never decreases by more than rounding (the map only learns in a static world).
+    for (std::size_t i = 1; i < r.progress.size(); ++i)
+        BOOST_TEST(r.progress[i].coverage >= r.progress[i - 1].coverage - 1e-3);
+}
+
+BOOST_AUTO_TEST_CASE(same_seed_same_mission)
+{
+    auto c = smallCorridor(2);
+    c.timeLimit = 60;
+    const auto a = episode::runEpisode(c).summary, b = episode::runEpisode(c).summary;
+    BOOST_TEST(a["coverage"].get<double>() == b["coverage"].get<double>());
+    BOOST_TEST(a["trajectory_length_m"].get<double>() == b["trajectory_length_m"].get<double>());
+}
+
+BOOST_AUTO_TEST_CASE(bad_configuration_is_refused)
+{
+    auto c = smallCorridor(1);
+    c.timeLimit = -5;
+    BOOST_CHECK_THROW(episode::runEpisode(c), InvalidInput);
+    c = smallCorridor(1);
+    c.world = "no-such-world";
+    BOOST_CHECK_THROW(episode::runEpisode(c), InvalidInput);
+    c = smallCorridor(1);
+    c.planner = "no-such-planner";
+    BOOST_CHECK_THROW(episode::runEpisode(c), InvalidInput);
+}
