@@ -1,11 +1,13 @@
 // Information gain (paper IV-C) per roadmap node: evaluate() at all 32 yaw bins, cycling over
 // 32 seeded node positions in the explored part of partly explored maps (corridor 40 x 5 x 2.5 m,
 // maze 40 x 40 x 2.5 m, explored by the simulator's depth images), plus the worst case (all
-// unknown, nothing occludes) and the one-off table build. BM_IG_Corridor/<w> varies
-// beamWidthVoxels and reports the measured error against bruteForce() as counters.
+// unknown, nothing occludes) and the one-off table build. BM_IG_Corridor/<10 w> varies
+// beamWidthVoxels = w; the map benchmarks report the measured error against bruteForce() as
+// counters.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <array>
 #include <map>
 #include <memory>
 #include <random>
@@ -130,47 +132,56 @@ namespace
         state.counters["table_entries"] = double(ig.tableSize(scene.map->resolution()));
     }
 
-    /// Error of evaluate() against bruteForce() over 8 nodes x 8 bins: mean |error| / exact
-    /// over all checked bins (sum of errors over sum of counts) and the worst bin seeing >= 5 %
-    /// of the largest one.
+    /// Error of evaluate() against bruteForce() over 16 nodes x 8 bins, as counters (%):
+    ///  - err_pct: sum over bins of |evaluate - exact| / sum of exact, exact at the true position;
+    ///  - err_centre_pct: the same against the exact count from the node's voxel centre, where
+    ///    evaluate() places the camera (the occlusion approximation alone);
+    ///  - worst_of_best_pct: the largest |evaluate - exact| of a bin relative to the node's best
+    ///    exact bin (what matters for ranking views).
     void accuracyCounters(benchmark::State &state, const Scene &scene, double beamWidth)
     {
-        static std::map<std::pair<const Scene *, double>, std::pair<double, double>> cache;
+        static std::map<std::pair<const Scene *, double>, std::array<double, 3>> cache;
         const auto key = std::make_pair(&scene, beamWidth);
-        if (const auto it = cache.find(key); it != cache.end())
+        if (cache.find(key) == cache.end())
         {
-            state.counters["mean_rel_err_pct"] = it->second.first;
-            state.counters["worst_rel_err_pct"] = it->second.second;
-            return;
-        }
-        InformationGainParams p;
-        p.beamWidthVoxels = beamWidth;
-        const InformationGain ig(p);
-        double errSum = 0.0, exactSum = 0.0, worst = 0.0;
-        for (std::size_t n = 0; n < 8; ++n)
-        {
-            const auto g = ig.evaluate(*scene.map, scene.nodes[n]);
-            std::vector<double> exact;
-            for (int b = 0; b < 32; b += 4)
-                exact.push_back(double(ig.bruteForce(*scene.map, scene.nodes[n], b * M_PI / 16)));
-            const double largest = *std::max_element(exact.begin(), exact.end());
-            for (std::size_t k = 0; k < exact.size(); ++k)
+            InformationGainParams p;
+            p.beamWidthVoxels = beamWidth;
+            const InformationGain ig(p);
+            double err = 0.0, errCentre = 0.0, exactSum = 0.0, centreSum = 0.0, worst = 0.0;
+            for (std::size_t n = 0; n < 16; ++n)
             {
-                const double e = std::abs(g[4 * k] - exact[k]);
-                errSum += e;
-                exactSum += exact[k];
-                if (exact[k] > 0 && exact[k] >= 0.05 * largest)
-                    worst = std::max(worst, e / exact[k]);
+                const Vec3 &q = scene.nodes[n];
+                Eigen::Vector3i idx;
+                scene.map->toIndex(q, idx);
+                const Vec3 centre = scene.map->indexCenter(idx);
+                const auto g = ig.evaluate(*scene.map, q);
+                std::vector<double> exact, atCentre;
+                for (int b = 0; b < 32; b += 4)
+                {
+                    exact.push_back(double(ig.bruteForce(*scene.map, q, b * M_PI / 16)));
+                    atCentre.push_back(double(ig.bruteForce(*scene.map, centre, b * M_PI / 16)));
+                }
+                const double best = std::max(1.0, *std::max_element(exact.begin(), exact.end()));
+                for (std::size_t k = 0; k < exact.size(); ++k)
+                {
+                    err += std::abs(g[4 * k] - exact[k]);
+                    errCentre += std::abs(g[4 * k] - atCentre[k]);
+                    exactSum += exact[k];
+                    centreSum += atCentre[k];
+                    worst = std::max(worst, std::abs(g[4 * k] - exact[k]) / best);
+                }
             }
+            cache[key] = {100.0 * err / std::max(1.0, exactSum),
+                          100.0 * errCentre / std::max(1.0, centreSum), 100.0 * worst};
         }
-        cache[key] = {100.0 * errSum / std::max(1.0, exactSum), 100.0 * worst};
-        state.counters["mean_rel_err_pct"] = cache[key].first;
-        state.counters["worst_rel_err_pct"] = cache[key].second;
+        state.counters["err_pct"] = cache[key][0];
+        state.counters["err_centre_pct"] = cache[key][1];
+        state.counters["worst_of_best_pct"] = cache[key][2];
     }
 
     void BM_IG_Corridor(benchmark::State &s)
     {
-        const double w = double(s.range(0));
+        const double w = double(s.range(0)) / 10.0;  // the argument is 10 x beamWidthVoxels
         evaluate(s, corridor(), w);
         accuracyCounters(s, corridor(), w);
     }
@@ -200,7 +211,7 @@ namespace
     }
 }  // namespace
 
-BENCHMARK(BM_IG_Corridor)->Arg(1)->Arg(2)->Arg(3)->Arg(4)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_IG_Corridor)->Arg(10)->Arg(15)->Arg(20)->Arg(30)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_IG_Maze40)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_IG_OpenUnknown)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_IG_TableBuild)->Unit(benchmark::kMillisecond)->Iterations(3);

@@ -141,8 +141,8 @@ BOOST_AUTO_TEST_CASE(wall_hides_the_unknown_region_behind_it)
     BOOST_TEST(open[0] > 1000.0);
     BOOST_TEST(open[16] == 0.0);  // facing away
     // The worst case of the occlusion approximation: every shadow edge is the door's, seen at
-    // 2 m; measured 6.5 % on the bin that sees the door at the edge of the field of view.
-    checkAgainstBruteForce(ig, *map, p, 2, 0.10);
+    // 2 m; measured 4.4 % on the bin that sees the door at the edge of the field of view.
+    checkAgainstBruteForce(ig, *map, p, 2, 0.07);
     // Without the wall the same view sees much more: the wall really occludes.
     map->setBox(Box3(Vec3(7.0, 0, 0), Vec3(7.2, 12, 3)), VoxelState::Free);
     BOOST_TEST(ig.evaluate(*map, p)[0] > 3.0 * open[0]);
@@ -257,6 +257,14 @@ BOOST_AUTO_TEST_CASE(results_are_deterministic_and_thread_safe)
     BOOST_TEST(tb == rb);
     BOOST_TEST(InformationGain().evaluate(*map, a).values() == ra);
     BOOST_TEST(ig.tableSize(0.1) > 100000u);
+    // The jitter seed changes the table (hence, slightly, the counts); the same seed repeats it.
+    InformationGainParams other;
+    other.seed = 2;
+    const std::vector<double> rc = InformationGain(other).evaluate(*map, a).values();
+    BOOST_TEST(rc != ra);
+    BOOST_TEST(InformationGain(other).evaluate(*map, a).values() == rc);
+    for (std::size_t i = 0; i < ra.size(); ++i)
+        BOOST_TEST(std::abs(rc[i] - ra[i]) <= 0.05 * std::max(ra[i], 100.0));
 }
 
 BOOST_AUTO_TEST_CASE(bad_parameters_and_inputs_throw)
@@ -275,6 +283,8 @@ BOOST_AUTO_TEST_CASE(bad_parameters_and_inputs_throw)
     BOOST_TEST(throwsNaming(make([](auto &p) { p.vfovDeg = NAN; }), "vfovDeg"));
     BOOST_TEST(throwsNaming(make([](auto &p) { p.range = 0; }), "range"));
     BOOST_TEST(throwsNaming(make([](auto &p) { p.beamWidthVoxels = 0.5; }), "beamWidthVoxels"));
+    BOOST_TEST(throwsNaming(make([](auto &p) { p.rayJitter = 0.6; }), "rayJitter"));
+    BOOST_TEST(throwsNaming(make([](auto &p) { p.rayJitter = NAN; }), "rayJitter"));
     BOOST_CHECK_NO_THROW(make([](auto &) {})());
 
     auto map = halfExploredRoom();

@@ -1,6 +1,7 @@
 #include "hire/planners/hire/FrontierDetector.h"
 
 #include <algorithm>
+#include <array>
 #include <cfloat>
 #include <cmath>
 #include <opencv2/features2d.hpp>
@@ -104,6 +105,8 @@ namespace hire::planners
         lut[int(VoxelState::Free)] = kFree;
         lut[int(VoxelState::Occupied)] = (unsigned char)params_.occupiedGrey;
         cv::Mat image(g.rows, g.cols, CV_8UC1);
+        // Per pixel column of the current image row: voxel counts by state (downsample > 1).
+        std::vector<std::array<int, 3>> counts(f > 1 ? std::size_t(g.cols) : 0);
         for (int r = 0; r < g.rows; ++r)
         {
             unsigned char *row = image.ptr<unsigned char>(r);
@@ -114,17 +117,18 @@ namespace hire::planners
                     row[x] = lut[int(map.stateAt(Eigen::Vector3i(x, by, iz)))];
                 continue;
             }
+            std::fill(counts.begin(), counts.end(), std::array<int, 3>{0, 0, 0});
+            for (int y = by * f; y < std::min(n.y(), by * f + f); ++y)
+                for (int c = 0; c < g.cols; ++c)
+                    for (int x = c * f; x < std::min(n.x(), c * f + f); ++x)
+                        ++counts[std::size_t(c)][int(map.stateAt(Eigen::Vector3i(x, y, iz)))];
             for (int c = 0; c < g.cols; ++c)
             {
-                int counts[3] = {0, 0, 0};
-                for (int y = by * f; y < std::min(n.y(), by * f + f); ++y)
-                    for (int x = c * f; x < std::min(n.x(), c * f + f); ++x)
-                        ++counts[int(map.stateAt(Eigen::Vector3i(x, y, iz)))];
-                const int total = counts[0] + counts[1] + counts[2];
-                const int unknown = counts[int(VoxelState::Unknown)];
-                row[c] = 2 * unknown > total                     ? kUnknown
-                         : counts[int(VoxelState::Occupied)] > 0 ? lut[int(VoxelState::Occupied)]
-                                                                 : kFree;
+                const std::array<int, 3> &k = counts[std::size_t(c)];
+                const int unknown = k[int(VoxelState::Unknown)];
+                row[c] = 2 * unknown > k[0] + k[1] + k[2]   ? kUnknown
+                         : k[int(VoxelState::Occupied)] > 0 ? lut[int(VoxelState::Occupied)]
+                                                            : kFree;
             }
         }
         const int b = params_.borderPixels;
@@ -138,8 +142,7 @@ namespace hire::planners
         return image;
     }
 
-    std::vector<FrontierRegion> FrontierDetector::blobs(const cv::Mat &image,
-                                                        const SliceGeometry &g, double z) const
+    cv::Ptr<cv::SimpleBlobDetector> FrontierDetector::makeBlobDetector(double pixelSize) const
     {
         cv::SimpleBlobDetector::Params p;
         p.minThreshold = kBinarizeThreshold;
@@ -149,7 +152,7 @@ namespace hire::planners
         p.filterByColor = true;
         p.blobColor = kUnknown;
         p.filterByArea = true;
-        p.minArea = float(params_.minBlobArea / (g.pixelSize * g.pixelSize));
+        p.minArea = float(params_.minBlobArea / (pixelSize * pixelSize));
         p.maxArea = FLT_MAX;
         p.filterByCircularity = false;
         p.filterByInertia = params_.filterByInertia;
@@ -158,9 +161,15 @@ namespace hire::planners
         p.filterByConvexity = true;
         p.minConvexity = float(params_.minConvexity);
         p.maxConvexity = FLT_MAX;
-        cv::Ptr<cv::SimpleBlobDetector> detector = cv::SimpleBlobDetector::create(p);
+        return cv::SimpleBlobDetector::create(p);
+    }
+
+    std::vector<FrontierRegion> FrontierDetector::blobs(const cv::Mat &image,
+                                                        const SliceGeometry &g, double z,
+                                                        cv::SimpleBlobDetector &detector) const
+    {
         std::vector<cv::KeyPoint> keypoints;
-        detector->detect(image, keypoints);
+        detector.detect(image, keypoints);
         std::vector<FrontierRegion> regions;
         regions.reserve(keypoints.size());
         for (const cv::KeyPoint &k : keypoints)
@@ -174,18 +183,20 @@ namespace hire::planners
     std::vector<FrontierRegion> FrontierDetector::detectSlice(const OccupancyMap &map,
                                                               double z) const
     {
-        return blobs(sliceImage(map, z), geometry(map), z);
+        const SliceGeometry g = geometry(map);
+        return blobs(sliceImage(map, z), g, z, *makeBlobDetector(g.pixelSize));
     }
 
     std::vector<FrontierRegion> FrontierDetector::detect(const OccupancyMap &map) const
     {
         const SliceGeometry g = geometry(map);
         const std::vector<double> heights = sliceHeights(map);
+        const cv::Ptr<cv::SimpleBlobDetector> detector = makeBlobDetector(g.pixelSize);
         std::vector<FrontierRegion> all;
         for (std::size_t k = 0; k < heights.size(); ++k)
         {
             const cv::Mat image = sliceImage(map, heights[k]);
-            std::vector<FrontierRegion> regions = blobs(image, g, heights[k]);
+            std::vector<FrontierRegion> regions = blobs(image, g, heights[k], *detector);
             if (!params_.debugDirectory.empty())
                 writeDebugImage(image, regions, g, k);
             all.insert(all.end(), regions.begin(), regions.end());

@@ -2,6 +2,7 @@
 #define HIRE_PLANNERS_HIRE_FRONTIER_DETECTOR_H
 
 #include <opencv2/core.hpp>
+#include <opencv2/features2d.hpp>
 #include <string>
 #include <vector>
 
@@ -118,9 +119,11 @@ namespace hire::planners
         SliceGeometry geometry(const OccupancyMap &map) const;
 
     private:
+        /// The configured detector (see the class comment) for pixels of the given size (m).
+        cv::Ptr<cv::SimpleBlobDetector> makeBlobDetector(double pixelSize) const;
         /// Runs the blob detector on a slice image and converts keypoints to regions at height z.
-        std::vector<FrontierRegion> blobs(const cv::Mat &image, const SliceGeometry &g,
-                                          double z) const;
+        std::vector<FrontierRegion> blobs(const cv::Mat &image, const SliceGeometry &g, double z,
+                                          cv::SimpleBlobDetector &detector) const;
         void writeDebugImage(const cv::Mat &image, const std::vector<FrontierRegion> &regions,
                              const SliceGeometry &g, std::size_t slice) const;
 

@@ -2,6 +2,7 @@
 #define HIRE_PLANNERS_HIRE_INFORMATION_GAIN_H
 
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <mutex>
 #include <utility>
@@ -23,16 +24,28 @@ namespace hire::planners
         double hfovDeg{86.0};
         /// Vertical field of view of the pinhole camera (deg), range (0, 180). Paper Table I: 57.
         double vfovDeg{57.0};
-        /// Sensor range (m): voxels whose centre is farther are not counted, range (0, 100].
+        /// Sensor range (m): voxels whose centre is farther are not counted, range (0, 100]; the
+        /// table also needs range / map resolution <= 126 (evaluate() throws otherwise).
         /// Paper Table I: 5 m (the authors' code used an optimistic 2 m, 90 x 90 deg model).
         double range{5.0};
         /// Occlusion beam width (voxels), range [1, 8]. The view space is partitioned into
         /// angular cells that are split whenever their width reaches this many voxels; every
-        /// voxel is tested against the central ray of its cell, so a shadow edge is placed to
-        /// within half this width. Measured (see the benchmark and test_information_gain): 2
-        /// keeps the count within ~2 % of the exact count at 1.2 entries per voxel; 1 costs 1.4x
-        /// the time for no measurable gain; 4 is 20 % faster and errs up to ~8 % behind clutter.
+        /// voxel is tested against the ray of its cell, so a shadow edge is placed to within
+        /// about this width. Measured on the benchmark corridor (depth-camera map, 0.1 m, 16
+        /// nodes x 8 bins against the exact count from the same voxel centre, rayJitter 0.5):
+        /// 1 -> 0.8 % error, 3.9 table entries per visible voxel; 1.5 -> 1.0 %, 2.0;
+        /// 2 -> 1.6 %, 1.5; 3 -> 2.6 %, 1.15. Time grows with the entries: 2 is the default,
+        /// 1.5 the choice when accuracy matters more (worst bin 6 % instead of 21 % of the
+        /// node's best bin: rays offset towards a wall seen at a grazing angle are stopped early).
         double beamWidthVoxels{2.0};
+        /// Anti-aliasing of the occlusion rays, range [0, 0.5]: each cell's ray passes through a
+        /// point drawn uniformly within +/- rayJitter cell widths of the cell's centre (0: the
+        /// centre). A regular ray lattice aliases with the regular hit patterns depth images
+        /// leave on grazed walls (every other voxel occupied); measured on the same corridor,
+        /// 0.5 lowers the error at beam width 2 from 3.1 % to 1.6 %.
+        double rayJitter{0.5};
+        /// Seed of the ray jitter: the table, hence every result, is the same for the same seed.
+        std::uint64_t seed{1};
         /// Throws InvalidInput naming the first bad field.
         void validate() const;
     };
@@ -73,14 +86,15 @@ namespace hire::planners
      * the number of unknown voxels that the pinhole camera (hfov x vfov, range), mounted level
      * on the UAV at n and facing yaw phi, would see.
      *
-     * Model (the brief's choices, documented):
+     * Model:
      *  - a voxel is in view when its centre c satisfies, with d = c - n split into forward f,
      *    left l and up u components: f > 0, |l| <= f tan(hfov/2), |u| <= f tan(vfov/2) and
      *    |d| <= range;
      *  - it is visible when the segment from n to c crosses no occupied voxel. Unknown and free
      *    voxels do not occlude: unknown space is what the view is meant to reveal, and treating
      *    it as opaque would make every unexplored region look worthless from outside;
-     *  - voxels outside the map's dense grid (bounds()) are not counted and do not occlude.
+     *  - voxels outside the map's dense grid (bounds()) are not counted (a segment between two
+     *    grid points never leaves the grid).
      *
      * Method of evaluate() (ours; exact frustum, approximate occlusion, every voxel read once):
      *  - a table, built once per map resolution, lists every voxel offset that some yaw can see
@@ -91,11 +105,20 @@ namespace hire::planners
      *    difference array, so all B bins cost O(1) per voxel;
      *  - occlusion: azimuth x elevation cells, refined with distance so that a cell is never
      *    wider than beamWidthVoxels, partition the view space; each cell's voxels are tested
-     *    against the voxels its central ray crosses (an occupied one hides the rest of the cell
-     *    and all its sub-cells, which the table skips in one jump);
-     *  - the camera sits at the centre of the voxel containing n (the table is relative to it).
-     * Measured agreement with bruteForce() (test_information_gain): within 3 % on open space, a
-     * wall, a half-explored room and random clutter for bins seeing >= 5 % of the maximum.
+     *    against the voxels its ray (through a seeded random point of the cell) crosses: an
+     *    occupied one hides the rest of the cell and all its sub-cells, which the table skips in
+     *    one jump;
+     *  - the camera sits at the centre of the voxel containing n (the table is relative to it),
+     *    and its own voxel is never counted.
+     * Measured agreement with bruteForce(), which uses the exact position (test_information_gain,
+     * hand-made maps, bins seeing >= 5 % of the best one): exact on open space and under the
+     * vertical limit; <= 1.4 % with random clutter and in a half-explored room from a voxel
+     * centre, 6.6 % off-centre (the snapping); 4.4 % on the bin that sees a 1 m door at the edge
+     * of its field of view. On depth-camera maps (bench_planners_information_gain): summed over
+     * bins 1.6 % in a corridor (plus 2.3 % from the snapping); in a well explored office or
+     * maze, where what is left unknown is mostly wall interiors seen through gaps at grazing
+     * angles, 13-14 % of small counts: there the exact count itself changes by up to 2x when the
+     * camera moves 3 cm.
      */
     class InformationGain
     {
@@ -117,8 +140,8 @@ namespace hire::planners
         /// Builds the table for a resolution ahead of the first evaluate() (optional).
         void prepare(double resolution) const;
 
-        /// Table entries for a resolution (builds it if needed): the work per evaluate() is at
-        /// most this many voxel reads.
+        /// Table entries for a resolution (builds it if needed): evaluate() reads at most this
+        /// many voxels (fewer where occupied voxels or the map bounds cut cells short).
         std::size_t tableSize(double resolution) const;
 
         /// Convenience forwards to YawGains (the planner stores gains as plain vectors).
