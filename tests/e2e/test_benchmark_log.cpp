@@ -9,8 +9,13 @@
 #include <sstream>
 
 #include "hire/episode/BenchmarkLog.h"
+#include "hire/episode/BenchmarkQueries.h"
 #include "hire/episode/BenchmarkResults.h"
 #include "hire/episode/BenchmarkSweep.h"
+#include "hire/spaces/PositionYawStateSpace.h"
+#include "hire/validity/OctomapMotionValidator.h"
+
+#include <ompl/base/ScopedState.h>
 
 namespace fs = std::filesystem;
 using namespace hire::episode;
@@ -359,4 +364,53 @@ BOOST_AUTO_TEST_CASE(malformed_episode_folders_throw)
     BOOST_CHECK_THROW(readEpisodeFolder(dir.path.string()), hire::InvalidInput);
     std::ofstream(dir.path / "summary.json") << "{\"completed\": 1}";
     BOOST_CHECK_THROW(readEpisodeFolder(dir.path.string()), hire::InvalidInput);
+}
+
+BOOST_AUTO_TEST_CASE(queries_stay_in_the_reachable_free_component)
+{
+    // Two free rooms separated by a 0.2 m band of unknown voxels (blocking): only the room of
+    // the origin is reachable.
+    hire::MapParams mp;
+    mp.bounds = hire::Box3(hire::Vec3(0, 0, 0), hire::Vec3(6, 4, 2));
+    auto map = std::make_shared<hire::OccupancyMap>(mp);
+    map->setBox(hire::Box3(hire::Vec3(0, 0, 0), hire::Vec3(2.9, 4, 2)), hire::VoxelState::Free);
+    map->setBox(hire::Box3(hire::Vec3(3.1, 0, 0), hire::Vec3(6, 4, 2)), hire::VoxelState::Free);
+    auto space = std::make_shared<hire::spaces::PositionYawStateSpace>(mp.bounds);
+    auto si = std::make_shared<ompl::base::SpaceInformation>(space);
+    hire::validity::installOctomapValidity(si, map);
+    si->setup();
+    QueryParams qp;
+    qp.count = 20;
+    qp.minDistance = 1.5;
+    const std::vector<hire::Vec3> reach = reachableFreePositions(si, hire::Vec3(1, 2, 1), qp);
+    BOOST_REQUIRE(reach.size() > 100u);
+    ompl::base::ScopedState<> st(space);
+    for (const hire::Vec3 &p : reach)
+    {
+        BOOST_TEST(p.x() < 2.9);
+        hire::spaces::PositionYawStateSpace::set(st.get(), p, 0.0);
+        BOOST_TEST(si->isValid(st.get()));
+    }
+    const auto q1 = makePointQueries(reach, qp), q2 = makePointQueries(reach, qp);
+    BOOST_REQUIRE(q1.size() == 20u);
+    for (std::size_t k = 0; k < q1.size(); ++k)
+    {
+        BOOST_TEST((q1[k].start - q1[k].goal).norm() >= 1.5);
+        BOOST_TEST(q1[k].start == q2[k].start);  // same seed, same queries
+        BOOST_TEST(q1[k].goalYaw == q2[k].goalYaw);
+    }
+    QueryParams other = qp;
+    other.seed = 2;
+    BOOST_TEST(!(makePointQueries(reach, other)[0].start == q1[0].start));
+
+    QueryParams tight = qp;
+    tight.originSearchRadius = 0.05;
+    BOOST_CHECK_THROW(reachableFreePositions(si, hire::Vec3(3.0, 2, 1), tight), hire::InvalidInput);
+    tight = qp;
+    tight.minDistance = 100;  // farther than the room allows
+    tight.attemptsPerQuery = 50;
+    BOOST_CHECK_THROW(makePointQueries(reach, tight), hire::InvalidInput);
+    tight = qp;
+    tight.gridStep = 2.0;
+    BOOST_CHECK_THROW(reachableFreePositions(si, hire::Vec3(1, 2, 1), tight), hire::InvalidInput);
 }
