@@ -73,6 +73,21 @@ def load_episodes(root):
     return episodes
 
 
+def num(e, *path):
+    """summary.json value at path as float; NaN when missing or null (e.g. never reached)."""
+    v = e["summary"]
+    for k in path:
+        if not isinstance(v, dict) or v.get(k) is None:
+            return float("nan")
+        v = v[k]
+    return float(v)
+
+
+def nanmedian(values):
+    a = np.asarray([v for v in values if not math.isnan(v)], dtype=float)
+    return float(np.median(a)) if len(a) else float("nan")
+
+
 def paper_world(tag):
     t = tag.lower()
     if "corridor" in t:
@@ -201,6 +216,10 @@ def verdict(by_world, worlds):
                     ok_all = False
                     notes.append(f"{w}: HIRE mean {key} {h[0]:.1f} {unit} is not below "
                                  f"{b}'s {o[0]:.1f} {unit}")
+    crashes = [f"{w} {p}: {s['crashed']} of {s['n']}" for w in worlds
+               for p, s in by_world[w].items() if s["crashed"]]
+    out.append("Means are over the runs that did not crash; runs stopped by the time limit count "
+               "with the limit. Crashed runs: " + ("; ".join(crashes) if crashes else "none") + ".")
     if baselines:
         out.append("HIRE's mean exploration time and trajectory length are lower than every "
                    f"baseline's ({', '.join(baselines)}) on every world: "
@@ -259,22 +278,27 @@ def report(root, episodes, solved_cov, plots):
                 "time": mean_std([e["summary"]["exploration_time_s"] for e in ok]),
                 "slength": mean_std([e["summary"]["trajectory_length_m"] for e in solved]),
                 "stime": mean_std([e["summary"]["exploration_time_s"] for e in solved]),
+                "t95": mean_std([num(e, "time_to_coverage_s", "0.95") for e in ok
+                                 if not math.isnan(num(e, "time_to_coverage_s", "0.95"))]),
             }
     lines += ["## Table II: trajectory length and exploration time (mean ± std)", "",
-              "All finished runs (a run stopped by the time limit counts with the limit); "
-              "solved runs only in the last two columns.", "",
+              "Expl. time is the simulated time at which the planner declared exploration "
+              "complete, or the time limit; means over all runs that did not crash, then over "
+              "solved runs only. The last column is the mean over runs that reached 95 % coverage "
+              "of the time they did (the exploration-rate view of Fig. 5).", "",
               "| World | Planner | Runs | Traj. length (m) | Expl. time (s) | Solved | "
-              "Length, solved (m) | Time, solved (s) |", "|---|---|---|---|---|---|---|---|"]
+              "Length, solved (m) | Time, solved (s) | Time to 95 % coverage (s) |",
+              "|---|---|---|---|---|---|---|---|---|"]
     for w in worlds:
         for p, s in by_world[w].items():
             lines.append(f"| {w} | {p} | {len(s['ok'])} of {s['n']} | {fmt(s['length'])} | "
                          f"{fmt(s['time'])} | {len(s['solved'])} | {fmt(s['slength'])} | "
-                         f"{fmt(s['stime'])} |")
+                         f"{fmt(s['stime'])} | {fmt(s['t95'])} |")
         pw = paper_world(w)
         if pw:
             for name, (length, time) in PAPER_TABLE2[pw].items():
                 lines.append(f"| {w} (paper: {pw}) | {name} (paper, Gazebo) | 10 | {fmt(length)} | "
-                             f"{fmt(time)} | | | |")
+                             f"{fmt(time)} | | | | |")
     lines += ["", "Paper rows are Table II of the paper (their Gazebo worlds, 10 runs each); our "
               "worlds are this project's, comparable in kind and scale, not identical geometry.", ""]
     lines += ["## Table III: planner component time (ms, median over runs of per-run medians)", "",
@@ -284,10 +308,9 @@ def report(root, episodes, solved_cov, plots):
               " | Sum | Iteration median |", "|---" * (len(COMPONENTS) + 4) + "|"]
     for w in worlds:
         for p, s in by_world[w].items():
-            meds = [float(np.median([e["summary"]["component_time_ms"][c] for e in s["ok"]]))
-                    if s["ok"] else float("nan") for c in COMPONENTS]
-            it = float(np.median([e["summary"]["planner_time_ms"]["median"] for e in s["ok"]])) \
-                if s["ok"] else float("nan")
+            meds = [nanmedian([num(e, "component_time_ms", c) for e in s["ok"]])
+                    for c in COMPONENTS]
+            it = nanmedian([num(e, "planner_time_ms", "median") for e in s["ok"]])
             lines.append(f"| {w} | {p} | " + " | ".join(f"{m:.2f}" for m in meds) +
                          f" | {sum(meds):.2f} | {it:.2f} |")
     lines.append("| paper (Orin NX) | HIRE | " + " | ".join(f"{PAPER_TABLE3[c]:.2f}" for c in COMPONENTS)
@@ -317,10 +340,10 @@ def report(root, episodes, solved_cov, plots):
               "|---|---|---|---|---|"]
     for w in worlds:
         for p, s in by_world[w].items():
-            st = sum(e["summary"]["collisions_static"] for e in s["ok"])
-            dy = sum(e["summary"]["collisions_dynamic"] for e in s["ok"])
-            anyc = sum(1 for e in s["ok"] if e["summary"]["collisions_static"] +
-                       e["summary"]["collisions_dynamic"] > 0)
+            st = sum(int(e["summary"].get("collisions_static", 0)) for e in s["ok"])
+            dy = sum(int(e["summary"].get("collisions_dynamic", 0)) for e in s["ok"])
+            anyc = sum(1 for e in s["ok"] if e["summary"].get("collisions_static", 0) +
+                       e["summary"].get("collisions_dynamic", 0) > 0)
             lines.append(f"| {w} | {p} | {st} | {dy} | {anyc} of {len(s['ok'])} |")
     lines += ["", "## Verdict", ""] + ["- " + v for v in verdict(by_world, worlds)]
     lines += ["", "## Files", ""] + [f"- ![{p.stem}]({p.name})" for p in plots] + \

@@ -101,8 +101,9 @@ namespace hire::episode
 
     void Shard::validate() const
     {
-        requireInRange(count, 1, 100000, "shard count N");
-        requireInRange(index, 0, count - 1, "shard index I (0-based, below N)");
+        if (count < 1 || count > 100000 || index < 0 || index >= count)
+            throw InvalidInput("shard I/N needs 1 <= N <= 100000 and 0 <= I < N (got " +
+                               std::to_string(index) + "/" + std::to_string(count) + ")");
     }
 
     void SweepParams::validate() const
