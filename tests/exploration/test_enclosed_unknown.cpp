@@ -33,11 +33,11 @@ BOOST_AUTO_TEST_CASE(fills_the_inside_of_an_observed_box_even_through_a_surface_
 {
     auto m = knownRoom();
     hollowBox(*m, Box3(Vec3(2, 2, 0), Vec3(3.8, 3, 2)), true);
-    BOOST_TEST(m->state(Vec3(2.9, 2.5, 1.0)) == VoxelState::Unknown);
+    BOOST_TEST((m->state(Vec3(2.9, 2.5, 1.0)) == VoxelState::Unknown));
     const std::size_t filled = exploration::EnclosedUnknownFilter().apply(*m);
     BOOST_TEST(filled > 1000u);
-    BOOST_TEST(m->state(Vec3(2.9, 2.5, 1.0)) == VoxelState::Occupied);
-    BOOST_TEST(m->state(Vec3(6, 4, 1)) == VoxelState::Free);  // the room is untouched
+    BOOST_TEST((m->state(Vec3(2.9, 2.5, 1.0)) == VoxelState::Occupied));
+    BOOST_TEST((m->state(Vec3(6, 4, 1)) == VoxelState::Free));  // the room is untouched
 }
 
 BOOST_AUTO_TEST_CASE(leaves_unexplored_rooms_and_open_unknown_alone)
@@ -50,8 +50,8 @@ BOOST_AUTO_TEST_CASE(leaves_unexplored_rooms_and_open_unknown_alone)
     // An unexplored end of the corridor bordering free space.
     m->setBox(Box3(Vec3(10, 0, 0), Vec3(12, 6, 2.5)), VoxelState::Unknown);
     exploration::EnclosedUnknownFilter().apply(*m);
-    BOOST_TEST(m->state(Vec3(7.5, 2.5, 1.0)) == VoxelState::Unknown);
-    BOOST_TEST(m->state(Vec3(11, 3, 1)) == VoxelState::Unknown);
+    BOOST_TEST((m->state(Vec3(7.5, 2.5, 1.0)) == VoxelState::Unknown));
+    BOOST_TEST((m->state(Vec3(11, 3, 1)) == VoxelState::Unknown));
 }
 
 BOOST_AUTO_TEST_CASE(bad_parameters_are_refused)
