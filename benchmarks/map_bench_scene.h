@@ -21,7 +21,7 @@ namespace hire::bench
 
     class RoomScene
     {
-      public:
+    public:
         RoomScene()
         {
             // room interior x in [-6, 6], y in [-5, 5], z in [0, 3]; 0.2 m thick walls
@@ -84,7 +84,7 @@ namespace hire::bench
             return out;
         }
 
-      private:
+    private:
         /// Entry parameter of the ray o + t d into box b (slab method), infinity on a miss.
         static double hit(const Box3 &b, const Vec3 &o, const Vec3 &d)
         {

@@ -122,7 +122,8 @@ namespace hire::episode
             {
                 const DepthImage depth = simulator.renderDepth();
                 explorer.setPeople(simulator.detectPeople(), t);
-                explorer.integrateDepth(depth, simulator.camera().intrinsics(), simulator.pose(), t);
+                explorer.integrateDepth(depth, simulator.camera().intrinsics(), simulator.pose(),
+                                        t);
             }
             if (t >= nextControl - 1e-9)
             {

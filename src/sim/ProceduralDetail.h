@@ -15,7 +15,7 @@ namespace hire::sim::detail
     /// give the same world for the same seed everywhere).
     class Rng
     {
-      public:
+    public:
         explicit Rng(std::uint64_t seed) : engine_(seed) {}
         /// Uniform in [0, 1).
         double unit() { return double(engine_() >> 11) * 0x1.0p-53; }
@@ -25,7 +25,7 @@ namespace hire::sim::detail
         std::size_t index(std::size_t n) { return n ? std::size_t(unit() * double(n)) % n : 0; }
         bool chance(double p) { return unit() < p; }
 
-      private:
+    private:
         std::mt19937_64 engine_;
     };
 

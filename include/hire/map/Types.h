@@ -16,7 +16,7 @@ namespace hire
     /// message names the problem; the object that threw is left unchanged.
     class InvalidInput : public std::invalid_argument
     {
-      public:
+    public:
         using std::invalid_argument::invalid_argument;
     };
 

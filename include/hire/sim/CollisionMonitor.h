@@ -29,7 +29,7 @@ namespace hire::sim
      */
     class CollisionMonitor
     {
-      public:
+    public:
         /// Throws InvalidInput for out-of-range parameters.
         explicit CollisionMonitor(const CollisionMonitorParams &params = CollisionMonitorParams());
 
@@ -55,7 +55,7 @@ namespace hire::sim
         /// Back to the initial state (no collisions, infinite clearances).
         void reset();
 
-      private:
+    private:
         static constexpr double kInf = std::numeric_limits<double>::infinity();
         CollisionMonitorParams params_;
         int staticCollisions_{0};

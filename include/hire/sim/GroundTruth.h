@@ -31,7 +31,7 @@ namespace hire::sim
      */
     class GroundTruth
     {
-      public:
+    public:
         /// Throws InvalidInput for bad parameters, a grid over 2^32 voxels, or a start outside
         /// the bounds or inside static geometry.
         explicit GroundTruth(const World &world,
@@ -70,7 +70,7 @@ namespace hire::sim
         /// other voxel in bounds (octomap::OcTree::writeBinary). False when writing fails.
         bool exportBt(const std::string &path) const;
 
-      private:
+    private:
         /// A row of consecutive reachable voxels along x.
         struct Run
         {

@@ -37,7 +37,7 @@ namespace hire::sim
      */
     class PeopleDetector
     {
-      public:
+    public:
         /// Throws InvalidInput for out-of-range parameters.
         explicit PeopleDetector(const PeopleDetectorParams &params = PeopleDetectorParams());
 
@@ -51,7 +51,7 @@ namespace hire::sim
         /// True when the point is inside the view cone and range of a camera at T_world_body.
         bool inView(const Vec3 &point, const Eigen::Isometry3d &T_world_body) const;
 
-      private:
+    private:
         PeopleDetectorParams params_;
         double tanHalfH_{0.0};
         double tanHalfV_{0.0};

@@ -39,7 +39,7 @@ namespace hire::sim
      */
     class Simulator
     {
-      public:
+    public:
         /// Takes the world, prepares its acceleration structures and puts the UAV at rest at
         /// world.start / world.startYaw; the first camera frame is due at time 0. Throws
         /// InvalidInput for bad parameters or geometry.
@@ -66,7 +66,7 @@ namespace hire::sim
         /// Body pose of the UAV (the camera's mount).
         Eigen::Isometry3d pose() const { return uav_.pose(); }
 
-      private:
+    private:
         SimulatorParams params_;
         World world_;
         DepthCamera camera_;

@@ -41,7 +41,7 @@ namespace hire::sim
      */
     class UavModel
     {
-      public:
+    public:
         /// Throws InvalidInput for out-of-range parameters.
         explicit UavModel(const UavParams &params = UavParams());
 
@@ -64,7 +64,7 @@ namespace hire::sim
         /// or a non-finite reference (the state is unchanged then).
         void step(double dt, const ReferenceState &ref);
 
-      private:
+    private:
         UavParams params_;
         UavState state_;
         double flownLength_{0.0};

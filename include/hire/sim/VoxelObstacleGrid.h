@@ -26,7 +26,7 @@ namespace hire::sim
      */
     class VoxelObstacleGrid
     {
-      public:
+    public:
         /// Mirrors `tree`; throws InvalidInput when the tree spans more than maxCells voxels.
         VoxelObstacleGrid(const octomap::OcTree &tree, bool unknownIsObstacle,
                           std::size_t maxCells);
@@ -49,7 +49,7 @@ namespace hire::sim
         /// when that is more than maxDistance.
         double distance(const Box3 &box, double maxDistance) const;
 
-      private:
+    private:
         using Index = std::array<long, 3>;
         bool inside(const Index &c) const;
         bool bit(const Index &c) const;  ///< obstacle flag of an inside cell

@@ -27,7 +27,7 @@ namespace hire::sim
     {
         std::string name;
         Vec3 center{Vec3::Zero()};
-        Vec3 size{Vec3::Ones()};                          ///< full edge lengths (m)
+        Vec3 size{Vec3::Ones()};                                ///< full edge lengths (m)
         Eigen::Matrix3d rotation{Eigen::Matrix3d::Identity()};  ///< world_R_box
     };
 
@@ -62,9 +62,9 @@ namespace hire::sim
     {
         enum class Kind
         {
-            Move,    ///< box named `target` moves to `box` (its pose and size)
-            Add,     ///< `box` appears
-            Remove   ///< box named `target` disappears
+            Move,   ///< box named `target` moves to `box` (its pose and size)
+            Add,    ///< `box` appears
+            Remove  ///< box named `target` disappears
         };
         double time{0.0};
         Kind kind{Kind::Move};
@@ -78,8 +78,8 @@ namespace hire::sim
     {
     public:
         std::string name;
-        Box3 bounds;                  ///< exploration bounds (m)
-        Vec3 start{0, 0, 1};          ///< take-off pose position
+        Box3 bounds;          ///< exploration bounds (m)
+        Vec3 start{0, 0, 1};  ///< take-off pose position
         double startYaw{0.0};
         /// Why the start differs from the requested one (empty when it was free); tools print it.
         std::string startNote;
@@ -127,19 +127,19 @@ namespace hire::sim
         void prepare();
         void prepare(const SceneParams &params);
 
-      private:
+    private:
         /// Owner of the acceleration structures; a copied World starts with an empty cache and
         /// builds its own on first use.
         class SceneCacheHandle
         {
-          public:
+        public:
             SceneCacheHandle();
             ~SceneCacheHandle();
             SceneCacheHandle(const SceneCacheHandle &other);
             SceneCacheHandle &operator=(const SceneCacheHandle &other);
             detail::SceneCache &get() const { return *cache_; }
 
-          private:
+        private:
             std::unique_ptr<detail::SceneCache> cache_;
         };
         SceneCacheHandle cache_;

@@ -15,10 +15,10 @@ namespace hire::spaces
      */
     class PositionYawStateSpace : public ompl::base::CompoundStateSpace
     {
-      public:
+    public:
         class StateType : public ompl::base::CompoundStateSpace::StateType
         {
-          public:
+        public:
             Vec3 position() const
             {
                 const double *v = as<ompl::base::RealVectorStateSpace::StateType>(0)->values;

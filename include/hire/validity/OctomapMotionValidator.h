@@ -15,7 +15,7 @@ namespace hire::validity
      */
     class OctomapMotionValidator : public ompl::base::MotionValidator
     {
-      public:
+    public:
         /// Uses the map, box and unknown policy of the given validity checker.
         OctomapMotionValidator(const ompl::base::SpaceInformationPtr &si,
                                std::shared_ptr<const OctomapValidityChecker> checker);
@@ -24,7 +24,7 @@ namespace hire::validity
         bool checkMotion(const ompl::base::State *s1, const ompl::base::State *s2,
                          std::pair<ompl::base::State *, double> &lastValid) const override;
 
-      private:
+    private:
         std::shared_ptr<const OctomapValidityChecker> checker_;
     };
 

@@ -32,7 +32,7 @@ namespace hire::validity
      */
     class OctomapValidityChecker : public ompl::base::StateValidityChecker
     {
-      public:
+    public:
         OctomapValidityChecker(const ompl::base::SpaceInformationPtr &si,
                                std::shared_ptr<const OccupancyMap> map,
                                CollisionBox box = CollisionBox(),
@@ -49,7 +49,7 @@ namespace hire::validity
         UnknownPolicy unknownPolicy() const { return unknown_; }
         void setUnknownPolicy(UnknownPolicy p) { unknown_ = p; }
 
-      private:
+    private:
         std::shared_ptr<const OccupancyMap> map_;
         CollisionBox box_;
         Vec3 half_;
