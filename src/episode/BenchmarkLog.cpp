@@ -16,19 +16,6 @@ namespace hire::episode
 {
     namespace
     {
-        /// Numbers as the log stores them: 12 significant digits, "nan"/"inf" for the rest
-        /// (ompl_benchmark_statistics turns those into NULL).
-        std::string formatReal(double v)
-        {
-            if (std::isnan(v))
-                return "nan";
-            if (std::isinf(v))
-                return "inf";
-            std::ostringstream os;
-            os << std::setprecision(12) << v;
-            return os.str();
-        }
-
         std::string sanitize(const std::string &key)
         {
             std::string s = key;
@@ -36,34 +23,6 @@ namespace hire::episode
                 if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_'))
                     c = '_';
             return s;
-        }
-
-        void requireSafe(const std::string &value, const char *forbidden, const std::string &what)
-        {
-            if (value.find('\n') != std::string::npos ||
-                (forbidden != nullptr && value.find(forbidden) != std::string::npos))
-                throw InvalidInput(what + " '" + value + "' would break the OMPL log format");
-        }
-
-        void requireTyped(const std::string &nameAndType, const std::string &what)
-        {
-            const auto space = nameAndType.rfind(' ');
-            if (space == std::string::npos || space == 0 || space + 1 == nameAndType.size())
-                throw InvalidInput(what + " '" + nameAndType + "' must be '<name> <SQL type>'");
-            requireSafe(nameAndType, nullptr, what);
-        }
-
-        void writeBlockText(std::ostream &out, const std::string &text, const std::string &what)
-        {
-            std::istringstream lines(text);
-            std::string line;
-            while (std::getline(lines, line))
-                if (line.rfind("|>>>", 0) == 0)
-                    throw InvalidInput(what + " has a line starting with |>>>");
-            out << "<<<|\n" << text;
-            if (!text.empty() && text.back() != '\n')
-                out << '\n';
-            out << "|>>>\n";
         }
 
         void flattenInto(const nlohmann::json &v, const std::string &key, LogRunProperties &out)
@@ -89,7 +48,7 @@ namespace hire::episode
                     out[key + " INTEGER"] = v.dump();
                     break;
                 case nlohmann::json::value_t::number_float:
-                    out[key + " REAL"] = formatReal(v.get<double>());
+                    out[key + " REAL"] = formatLogReal(v.get<double>());
                     break;
                 case nlohmann::json::value_t::null:
                     out[key + " REAL"] = "";
@@ -145,117 +104,19 @@ namespace hire::episode
         std::string settingText(const nlohmann::json &settings, const char *key)
         {
             const nlohmann::json v = settings.value(key, nlohmann::json(nullptr));
-            return v.is_number() ? formatReal(v.get<double>()) : std::string("default");
+            return v.is_number() ? formatLogReal(v.get<double>()) : std::string("default");
         }
     }  // namespace
 
-    void writeOmplLog(std::ostream &out, const ExperimentLog &log)
+    std::string formatLogReal(double v)
     {
-        requireSafe(log.version, nullptr, "version line");
-        if (log.name.empty() || log.name.find_first_of(" \t\n") != std::string::npos)
-            throw InvalidInput("experiment name '" + log.name + "' must be one word");
-        if (log.host.empty() || log.host.find_first_of(" \t\n") != std::string::npos)
-            throw InvalidInput("host '" + log.host + "' must be one word");
-        out << log.version << "\n";
-        out << "Experiment " << log.name << "\n";
-        out << log.properties.size() << " experiment properties\n";
-        for (const auto &[key, value] : log.properties)
-        {
-            requireTyped(key, "experiment property");
-            requireSafe(value, " = ", "experiment property value");
-            out << key << " = " << value << "\n";
-        }
-        out << "Running on " << log.host << "\n";
-        requireSafe(log.date, nullptr, "date");
-        out << "Starting at " << log.date << "\n";
-        writeBlockText(out, log.setup, "setup text");
-        writeBlockText(out, log.cpuInfo, "CPU information");
-        requireSafe(log.seed, " ", "seed");
-        out << log.seed << " is the random seed\n";
-        out << formatReal(log.timeLimit) << " seconds per run\n";
-        out << formatReal(log.memoryLimit) << " MB per run\n";
-        out << log.runCount << " runs per planner\n";
-        out << formatReal(log.totalTime) << " seconds spent to collect the data\n";
-        out << log.enums.size() << (log.enums.size() == 1 ? " enum type\n" : " enum types\n");
-        for (const auto &[name, values] : log.enums)
-        {
-            out << name;
-            for (const std::string &v : values)
-            {
-                requireSafe(v, "|", "enum value");
-                out << '|' << v;
-            }
-            out << "\n";
-        }
-        out << log.planners.size() << " planners\n";
-        for (const LogPlannerBlock &p : log.planners)
-        {
-            requireSafe(p.name, nullptr, "planner name");
-            out << p.name << "\n";
-            std::vector<std::pair<std::string, std::string>> common = p.common;
-            std::sort(common.begin(), common.end());
-            out << common.size() << " common properties\n";
-            for (const auto &[key, value] : common)
-            {
-                requireSafe(key + value, nullptr, "common property");
-                out << key << " = " << value << "\n";
-            }
-            std::set<std::string> names;
-            for (const auto &run : p.runs)
-                for (const auto &kv : run)
-                {
-                    requireTyped(kv.first, "run property");
-                    requireSafe(kv.second, "; ", "run property value");
-                    names.insert(kv.first);
-                }
-            out << names.size() << " properties for each run\n";
-            for (const std::string &n : names)
-                out << n << "\n";
-            out << p.runs.size() << " runs\n";
-            for (const auto &run : p.runs)
-            {
-                for (const std::string &n : names)
-                {
-                    const auto it = run.find(n);
-                    if (it != run.end())
-                        out << it->second;
-                    out << "; ";
-                }
-                out << "\n";
-            }
-            if (!p.progress.empty())
-            {
-                if (p.progress.size() != p.runs.size())
-                    throw InvalidInput("planner " + p.name + ": progress rows for " +
-                                       std::to_string(p.progress.size()) + " runs, " +
-                                       std::to_string(p.runs.size()) + " runs");
-                out << p.progressProperties.size() << " progress properties for each run\n";
-                for (const std::string &n : p.progressProperties)
-                {
-                    requireTyped(n, "progress property");
-                    out << n << "\n";
-                }
-                out << p.progress.size() << " runs\n";
-                for (const auto &run : p.progress)
-                {
-                    for (const auto &sample : run)
-                    {
-                        if (sample.size() != p.progressProperties.size())
-                            throw InvalidInput("planner " + p.name +
-                                               ": progress sample of the wrong width");
-                        for (const std::string &v : sample)
-                        {
-                            if (v.find_first_of(",;\n") != std::string::npos)
-                                throw InvalidInput("progress value '" + v + "' has , or ;");
-                            out << v << ',';
-                        }
-                        out << ';';
-                    }
-                    out << "\n";
-                }
-            }
-            out << ".\n";
-        }
+        if (std::isnan(v))
+            return "nan";
+        if (std::isinf(v))
+            return "inf";
+        std::ostringstream os;
+        os << std::setprecision(12) << v;
+        return os.str();
     }
 
     void LogParams::validate() const
@@ -336,7 +197,7 @@ namespace hire::episode
         log.totalTime = total;
         log.properties = {{"world VARCHAR(1024)", first.spec.world},
                           {"world_tag VARCHAR(256)", first.spec.worldTag},
-                          {"solved_coverage REAL", formatReal(params.solvedCoverage)},
+                          {"solved_coverage REAL", formatLogReal(params.solvedCoverage)},
                           {"episodes INTEGER", std::to_string(episodes.size())},
                           {"crashed_episodes INTEGER", std::to_string(crashed)}};
         std::vector<std::string> statusNames;
@@ -356,7 +217,7 @@ namespace hire::episode
               << "time = exploration_time_s, the simulated mission time (s); wall-clock cost is "
                  "wall_time_s and planner_time_ms_*\n"
               << "solved = planner declared exploration complete and coverage >= "
-              << formatReal(params.solvedCoverage) << "\n"
+              << formatLogReal(params.solvedCoverage) << "\n"
               << "status: Exact solution = solved; Approximate solution = complete below the "
                  "coverage threshold; Timeout = time limit reached first; Crash = hire_explore "
                  "failed (exit_code, exit_signal)\n"
@@ -379,7 +240,7 @@ namespace hire::episode
                             {"time_limit_s", settingText(first.settings, "time_limit_s")},
                             {"planner_budget_s", settingText(first.settings, "planner_budget_s")},
                             {"memory_limit_mb", settingText(first.settings, "memory_limit_mb")},
-                            {"solved_coverage", formatReal(params.solvedCoverage)}};
+                            {"solved_coverage", formatLogReal(params.solvedCoverage)}};
             block.progressProperties = progressNames;
             for (const EpisodeRecord *e : byPlanner[name])
             {
@@ -390,7 +251,7 @@ namespace hire::episode
                 const auto [time, solved] =
                     e->crashed() ? std::pair<std::string, bool>{"", false}
                                  : std::pair<std::string, bool>{
-                                       formatReal(e->summary->value("exploration_time_s", NAN)),
+                                       formatLogReal(e->summary->value("exploration_time_s", NAN)),
                                        status == ompl::base::PlannerStatus::EXACT_SOLUTION};
                 for (const char *own : {"time", "solved", "status", "memory", "seed", "exit_code",
                                         "exit_signal", "process_wall_time_s"})
@@ -399,11 +260,11 @@ namespace hire::episode
                 run["time REAL"] = time;
                 run["solved BOOLEAN"] = solved ? "1" : "0";
                 run["status ENUM"] = std::to_string(int(status));
-                run["memory REAL"] = formatReal(e->process.maxRssMb);
+                run["memory REAL"] = formatLogReal(e->process.maxRssMb);
                 run["seed INTEGER"] = std::to_string(e->spec.seed);
                 run["exit_code INTEGER"] = std::to_string(e->process.exitCode);
                 run["exit_signal INTEGER"] = std::to_string(e->process.signal);
-                run["process_wall_time_s REAL"] = formatReal(e->process.wallTimeS);
+                run["process_wall_time_s REAL"] = formatLogReal(e->process.wallTimeS);
                 block.runs.push_back(std::move(run));
 
                 std::vector<std::vector<std::string>> samples;
@@ -413,8 +274,8 @@ namespace hire::episode
                     // progress rows are keyed by (run, time): keep the last of equal times
                     if (k + 1 < e->progress.size() && e->progress[k + 1].time == s.time)
                         continue;
-                    samples.push_back({formatReal(s.coverage), formatReal(s.exploredVolume),
-                                       formatReal(s.time), formatReal(s.trajectoryLength)});
+                    samples.push_back({formatLogReal(s.coverage), formatLogReal(s.exploredVolume),
+                                       formatLogReal(s.time), formatLogReal(s.trajectoryLength)});
                 }
                 block.progress.push_back(std::move(samples));
             }

@@ -52,6 +52,10 @@ namespace hire::episode
         std::vector<LogPlannerBlock> planners;
     };
 
+    /// Numbers as the log stores them: 12 significant digits; "nan" / "inf" for non-finite values
+    /// (ompl_benchmark_statistics stores those as NULL).
+    std::string formatLogReal(double v);
+
     /// Writes log in the exact layout of OMPL's Benchmark::saveResultsToStream (OMPL 1.5), the
     /// input of ompl_benchmark_statistics. Run properties are the sorted union over the block's
     /// runs; a run lacking one writes an empty field. Throws InvalidInput when a value or name
