@@ -1,12 +1,15 @@
 #include "hire/planners/PlannerFactory.h"
 
+#include "hire/planners/frontier/FrontierExploration.h"
 #include "hire/planners/hire/HIRE.h"
+#include "hire/planners/nbvp/NBVP.h"
+#include "hire/planners/tour/TourExploration.h"
 
 namespace hire::planners
 {
     std::vector<std::string> explorationPlannerNames()
     {
-        return {"hire", "hire-uniform"};
+        return {"hire", "hire-uniform", "nbvp", "frontier", "tour"};
     }
 
     ompl::base::PlannerPtr makeExplorationPlanner(const std::string &name,
@@ -25,6 +28,18 @@ namespace hire::planners
                 p->setName("HIRE-uniform");
             return p;
         }
+        // The baselines HIRE is compared against (issue 6). The frontier and tour planners draw
+        // nothing at random, so the seed only matters to NBVP.
+        if (name == "nbvp")
+        {
+            auto p = std::make_shared<NBVP>(si, map);
+            p->nbvpParams().seed = seed;
+            return p;
+        }
+        if (name == "frontier")
+            return std::make_shared<FrontierExploration>(si, map);
+        if (name == "tour")
+            return std::make_shared<TourExploration>(si, map);
         std::string known;
         for (const std::string &n : explorationPlannerNames())
             known += (known.empty() ? "" : ", ") + n;

@@ -1,0 +1,96 @@
+#include "hire/planners/frontier/FrontierExploration.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <tuple>
+
+namespace hire::planners
+{
+    void FrontierExplorationParams::validate() const
+    {
+        requireInRange(viewRadius, 0.1, 10, "frontier view_radius");
+    }
+
+    FrontierExploration::FrontierExploration(const ompl::base::SpaceInformationPtr &si,
+                                             std::shared_ptr<const OccupancyMap> map)
+        : FrontierPlannerBase(si, std::move(map), "Frontier")
+    {
+        declare("view_radius", params_, &FrontierExplorationParams::viewRadius, "0.1:0.1:10");
+    }
+
+    void FrontierExploration::setup()
+    {
+        FrontierPlannerBase::setup();
+        params_.validate();
+    }
+
+    std::optional<FrontierTarget> FrontierExploration::chooseTarget(
+        const ompl::base::PlannerTerminationCondition &ptc)
+    {
+        using Clock = std::chrono::steady_clock;
+        auto t0 = Clock::now();
+        // View point of each cluster: among the reachable cells from which the level camera,
+        // turned toward the centroid, has it inside its vertical field of view and range, the
+        // one with the most clearance (up to the wanted one, in whole voxels), then nearest the
+        // centroid; the same order over all reachable cells when no cell sees the centroid.
+        const double tanV = std::tan(0.5 * gainParams_.vfovDeg * M_PI / 180.0);
+        views_.assign(clusters_.size(), FreeSpaceGrid::kNone);
+        for (std::size_t i = 0; i < clusters_.size(); ++i)
+        {
+            if (ptc)
+                return std::nullopt;
+            const Vec3 &c = clusters_[i].centroid;
+            std::vector<FreeSpaceGrid::Cell> cells = grid_->cellsWithin(c, params_.viewRadius);
+            const double res = map_->resolution();
+            auto key = [&](FreeSpaceGrid::Cell a)
+            {
+                const double deficit = clearanceParams_.clearance - grid_->clearance(a);
+                return std::make_tuple(std::lround(deficit / res), (grid_->center(a) - c).norm(),
+                                       a);
+            };
+            std::sort(cells.begin(), cells.end(),
+                      [&](FreeSpaceGrid::Cell a, FreeSpaceGrid::Cell b)
+                      { return key(a) < key(b); });
+            for (FreeSpaceGrid::Cell cell : cells)
+            {
+                if (!std::isfinite(search_.distance(cell)))
+                    continue;
+                const Vec3 d = c - grid_->center(cell);
+                const double horizontal = d.head<2>().norm();
+                const bool inView = horizontal >= grid_->spacing() &&
+                                    std::abs(d.z()) <= horizontal * tanV &&
+                                    d.norm() <= gainParams_.range;
+                if (views_[i] == FreeSpaceGrid::kNone || inView)
+                    views_[i] = cell;
+                if (inView)
+                    break;
+            }
+        }
+        times_.pruneGainMs += std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+
+        // The nearest cluster by path length (Yamauchi: "the nearest accessible frontier").
+        t0 = Clock::now();
+        std::optional<FrontierTarget> best;
+        double bestDistance = std::numeric_limits<double>::infinity();
+        for (std::size_t i = 0; i < clusters_.size(); ++i)
+        {
+            if (views_[i] == FreeSpaceGrid::kNone)
+                continue;
+            const double d = search_.distance(views_[i]);
+            if (d < bestDistance)
+            {
+                bestDistance = d;
+                best = FrontierTarget{i, views_[i], 0.0};
+            }
+        }
+        if (best)
+        {
+            const Vec3 view = grid_->center(best->cell);
+            best->yaw = facingYaw(clusters_[best->cluster], view, 0.0);
+        }
+        times_.pathMs += std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+        return best;
+    }
+}  // namespace hire::planners

@@ -1,0 +1,318 @@
+#include "hire/planners/nbvp/NBVP.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <type_traits>
+
+#include "hire/planners/hire/InformativeViewGoal.h"
+#include "hire/spaces/PositionYawStateSpace.h"
+
+namespace hire::planners
+{
+    using spaces::PositionYawStateSpace;
+
+    void NBVPParams::validate() const
+    {
+        requireInRange(maxEdgeLength, 0.1, 20, "NBVP max_edge_length");
+        requireInRange(initialNodes, 1, 1e5, "NBVP initial_nodes");
+        requireInRange(maxNodes, 1, 1e6, "NBVP max_nodes");
+        if (maxNodes < initialNodes)
+            throw InvalidInput("NBVP max_nodes must not be below initial_nodes");
+        requireInRange(maxFailures, 1, 1e7, "NBVP max_failures");
+        requireInRange(lambda, 0, 10, "NBVP lambda");
+        requireInRange(minBranchGain, 0, 1e6, "NBVP min_branch_gain");
+        requireInRange(completeAfter, 1, 100, "NBVP complete_after");
+        requireInRange(minClearance, 0, 5, "NBVP min_clearance");
+        requireInRange(heightMargin, 0, 5, "NBVP height_margin");
+        requireInRange(startSearchRadius, 0.05, 10, "NBVP start_search_radius");
+        requireInRange(seed, 0, 2147483647.0, "NBVP seed");
+    }
+
+    NBVP::NBVP(const ompl::base::SpaceInformationPtr &si, std::shared_ptr<const OccupancyMap> map)
+        : ompl::base::Planner(si, "NBVP"),
+          map_(std::move(map)),
+          rng_(std::uint_fast32_t(params_.seed))
+    {
+        if (!map_)
+            throw InvalidInput("NBVP needs an occupancy map");
+        if (!dynamic_cast<const PositionYawStateSpace *>(si->getStateSpace().get()))
+            throw InvalidInput("NBVP plans in hire::spaces::PositionYawStateSpace (R^3 x SO(2))");
+        specs_.approximateSolutions = false;
+        specs_.optimizingPaths = false;
+        specs_.multithreaded = false;
+        specs_.directed = true;
+        specs_.recognizedGoal = ompl::base::GOAL_ANY;
+        declareParameters();
+        addPlannerProgressProperty("iterations INTEGER",
+                                   [this] { return std::to_string(iteration_); });
+        addPlannerProgressProperty("tree nodes INTEGER",
+                                   [this] { return std::to_string(tree_.size()); });
+        addPlannerProgressProperty("best branch gain REAL",
+                                   [this] { return std::to_string(stats_.bestGain); });
+    }
+
+    NBVP::~NBVP()
+    {
+        if (scratchA_ != nullptr)
+            si_->freeState(scratchA_);
+        if (scratchB_ != nullptr)
+            si_->freeState(scratchB_);
+    }
+
+    void NBVP::declareParameters()
+    {
+        auto &ps = Planner::params();
+        auto declare = [&](const std::string &name, auto field, const std::string &range)
+        {
+            using T = std::remove_reference_t<decltype(params_.*field)>;
+            ps.declareParam<T>(
+                name,
+                [this, field](T v)
+                {
+                    NBVPParams p = params_;
+                    p.*field = v;
+                    p.validate();
+                    params_ = p;
+                },
+                [this, field] { return params_.*field; });
+            ps[name].setRangeSuggestion(range);
+        };
+        declare("max_edge_length", &NBVPParams::maxEdgeLength, "0.1:0.1:20");
+        declare("initial_nodes", &NBVPParams::initialNodes, "1:1:100000");
+        declare("max_nodes", &NBVPParams::maxNodes, "1:1:1000000");
+        declare("max_failures", &NBVPParams::maxFailures, "1:1:10000000");
+        declare("lambda", &NBVPParams::lambda, "0:0.05:10");
+        declare("min_branch_gain", &NBVPParams::minBranchGain, "0:1:1000000");
+        declare("complete_after", &NBVPParams::completeAfter, "1:1:100");
+        declare("min_clearance", &NBVPParams::minClearance, "0:0.05:5");
+        declare("height_margin", &NBVPParams::heightMargin, "0:0.05:5");
+        declare("start_search_radius", &NBVPParams::startSearchRadius, "0.05:0.05:10");
+        declare("seed", &NBVPParams::seed, "0:1:2147483647");
+    }
+
+    void NBVP::setup()
+    {
+        Planner::setup();
+        params_.validate();
+        gain_ = std::make_unique<InformationGain>(gainParams_);
+        rng_ = ompl::RNG(std::uint_fast32_t(params_.seed));
+        if (scratchA_ == nullptr)
+        {
+            scratchA_ = si_->allocState();
+            scratchB_ = si_->allocState();
+        }
+    }
+
+    void NBVP::clear()
+    {
+        Planner::clear();
+        tree_.clear();
+        branch_.clear();
+        kept_.clear();
+        iteration_ = 0;
+        lowGainIterations_ = 0;
+        complete_ = false;
+        stats_ = NBVPStats();
+        rng_ = ompl::RNG(std::uint_fast32_t(params_.seed));
+    }
+
+    bool NBVP::isFree(const Vec3 &p) const
+    {
+        PositionYawStateSpace::set(scratchA_, p, 0.0);
+        return si_->isValid(scratchA_);
+    }
+
+    bool NBVP::isNodeFree(const Vec3 &p) const
+    {
+        return map_->distance(p) >= params_.minClearance && isFree(p);
+    }
+
+    bool NBVP::isEdgeFree(const Vec3 &a, const Vec3 &b) const
+    {
+        const double wanted = std::min(params_.minClearance, map_->distance(a));
+        const double step = map_->resolution();
+        const int n = std::max(1, int(std::ceil((b - a).norm() / step)));
+        for (int k = 1; k <= n; ++k)
+            if (map_->distance(a + (b - a) * (double(k) / n)) < wanted)
+                return false;
+        PositionYawStateSpace::set(scratchA_, a, 0.0);
+        PositionYawStateSpace::set(scratchB_, b, 0.0);
+        return si_->checkMotion(scratchA_, scratchB_);
+    }
+
+    bool NBVP::findRoot(const Vec3 &robot, Vec3 &root) const
+    {
+        if (isFree(robot))
+        {
+            root = robot;
+            return true;
+        }
+        // Nearest valid point of the voxel lattice around the robot (ties: scan order).
+        const double r = map_->resolution();
+        const int k = int(std::floor(params_.startSearchRadius / r));
+        double best = std::numeric_limits<double>::infinity();
+        for (int dz = -k; dz <= k; ++dz)
+            for (int dy = -k; dy <= k; ++dy)
+                for (int dx = -k; dx <= k; ++dx)
+                {
+                    const Vec3 d = Vec3(dx, dy, dz) * r;
+                    const double n = d.norm();
+                    if (n > params_.startSearchRadius || n >= best || !isFree(robot + d))
+                        continue;
+                    best = n;
+                    root = robot + d;
+                }
+        return std::isfinite(best);
+    }
+
+    std::size_t NBVP::addNode(const Vec3 &p, double yaw, std::size_t parent)
+    {
+        NBVPNode n;
+        n.position = p;
+        n.yaw = yaw;
+        n.parent = parent;
+        n.cost = tree_[parent].cost + (p - tree_[parent].position).norm();
+        const auto t0 = std::chrono::steady_clock::now();
+        n.viewGain = gain_->evaluate(*map_, p).at(yaw);
+        gainMs_ += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
+                       .count();
+        ++stats_.gainsEvaluated;
+        n.gain = tree_[parent].gain + n.viewGain * std::exp(-params_.lambda * n.cost);
+        tree_.push_back(n);
+        return tree_.size() - 1;
+    }
+
+    std::size_t NBVP::nearest(const Vec3 &p) const
+    {
+        // Linear scan: the tree has at most max_nodes nodes and is rebuilt every iteration.
+        std::size_t best = 0;
+        double bestD = std::numeric_limits<double>::infinity();
+        for (std::size_t i = 0; i < tree_.size(); ++i)
+        {
+            const double d = (tree_[i].position - p).squaredNorm();
+            if (d < bestD)
+            {
+                bestD = d;
+                best = i;
+            }
+        }
+        return best;
+    }
+
+    void NBVP::reuseBranch(const ompl::base::PlannerTerminationCondition &ptc)
+    {
+        // The rest of the last best branch, re-checked on the current map, hangs from the root.
+        std::size_t parent = 0;
+        for (const NBVPNode &k : kept_)
+        {
+            if (ptc || !map_->bounds().contains(k.position) || !isNodeFree(k.position) ||
+                !isEdgeFree(tree_[parent].position, k.position))
+                break;
+            parent = addNode(k.position, k.yaw, parent);
+            ++stats_.reused;
+        }
+        kept_.clear();
+    }
+
+    void NBVP::grow(const ompl::base::PlannerTerminationCondition &ptc)
+    {
+        Box3 bounds = map_->bounds();
+        const double margin = std::min(params_.heightMargin, 0.5 * bounds.sizes().z());
+        bounds.min().z() += margin;
+        bounds.max().z() -= margin;
+        int failures = 0;
+        double best = 0.0;
+        for (const NBVPNode &n : tree_)
+            best = std::max(best, n.gain);
+        while (!ptc)
+        {
+            const int nodes = int(tree_.size()) - 1;  // the root is not counted
+            if (nodes >= params_.maxNodes || failures >= params_.maxFailures ||
+                (nodes >= params_.initialNodes && best >= params_.minBranchGain))
+                break;
+            const Vec3 q(rng_.uniformReal(bounds.min().x(), bounds.max().x()),
+                         rng_.uniformReal(bounds.min().y(), bounds.max().y()),
+                         rng_.uniformReal(bounds.min().z(), bounds.max().z()));
+            const std::size_t near = nearest(q);
+            const Vec3 from = tree_[near].position;
+            const Vec3 dir = q - from;
+            const double len = dir.norm();
+            const Vec3 p =
+                len > params_.maxEdgeLength ? Vec3(from + dir * (params_.maxEdgeLength / len)) : q;
+            if (len < 1e-9 || !isNodeFree(p) || !isEdgeFree(from, p))
+            {
+                ++failures;
+                continue;
+            }
+            failures = 0;
+            const std::size_t i = addNode(p, rng_.uniformReal(-M_PI, M_PI), near);
+            best = std::max(best, tree_[i].gain);
+        }
+    }
+
+    ompl::base::PlannerStatus NBVP::solve(const ompl::base::PlannerTerminationCondition &ptc)
+    {
+        checkValidity();
+        const ompl::base::Goal *goal = pdef_->getGoal().get();
+        if (goal != nullptr && dynamic_cast<const InformativeViewGoal *>(goal) == nullptr)
+            return ompl::base::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
+        const ompl::base::State *start = pdef_->getStartState(pdef_->getStartStateCount() - 1);
+        start_ = PositionYawStateSpace::position(start);
+        startYaw_ = PositionYawStateSpace::yaw(start);
+        if (!start_.allFinite() || !std::isfinite(startYaw_))
+            return ompl::base::PlannerStatus::INVALID_START;
+        ++iteration_;
+        stats_ = NBVPStats();
+        growMs_ = gainMs_ = 0.0;
+        tree_.clear();
+        branch_.clear();
+
+        const auto t0 = std::chrono::steady_clock::now();
+        Vec3 root;
+        if (!findRoot(start_, root))
+        {
+            OMPL_WARN("%s: no valid state within %g m of the start", getName().c_str(),
+                      params_.startSearchRadius);
+            kept_.clear();
+            return ompl::base::PlannerStatus::INVALID_START;
+        }
+        NBVPNode r;
+        r.position = root;
+        r.yaw = startYaw_;
+        tree_.push_back(r);
+        reuseBranch(ptc);
+        grow(ptc);
+        const double treeMs =
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
+                .count();
+        stats_.roadmapMs = treeMs - gainMs_;
+        stats_.pruneGainMs = gainMs_;
+        stats_.nodes = tree_.size();
+
+        const auto t1 = std::chrono::steady_clock::now();
+        std::size_t best = 0;
+        for (std::size_t i = 1; i < tree_.size(); ++i)
+            if (tree_[i].gain > tree_[best].gain || best == 0)
+                best = i;
+        stats_.bestGain = best == 0 ? 0.0 : tree_[best].gain;
+        const bool informative = best != 0 && stats_.bestGain >= params_.minBranchGain;
+        if (informative)
+        {
+            lowGainIterations_ = 0;
+            complete_ = false;
+            publish(branchTo(best));
+        }
+        stats_.pathMs =
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t1)
+                .count();
+        if (informative)
+            return ompl::base::PlannerStatus::EXACT_SOLUTION;
+        // No informative branch within the node budget (or the time budget): Bircher et al. stop
+        // here; we stop after complete_after such iterations in a row.
+        complete_ = ++lowGainIterations_ >= params_.completeAfter;
+        return ptc ? ompl::base::PlannerStatus::TIMEOUT : ompl::base::PlannerStatus::ABORT;
+    }
+
+}  // namespace hire::planners

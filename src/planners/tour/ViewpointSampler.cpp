@@ -1,0 +1,172 @@
+#include "hire/planners/tour/ViewpointSampler.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <unordered_set>
+
+namespace hire::planners
+{
+    void ViewpointParams::validate() const
+    {
+        requireInRange(radiusMin, 0, 20, "viewpoint radius_min");
+        requireInRange(radiusMax, radiusMin, 20, "viewpoint radius_max (>= radius_min)");
+        requireInRange(radialSteps, 1, 100, "viewpoint radial_steps");
+        requireInRange(angularStepDeg, 1, 180, "viewpoint angular_step_deg");
+        requireInRange(heightSteps, 0, 20, "viewpoint height_steps");
+        requireInRange(heightStep, 0.05, 5, "viewpoint height_step");
+        requireInRange(maxSamples, 1, 1e5, "viewpoint max_samples");
+        requireInRange(minVisibleVoxels, 0, 1e6, "viewpoint min_visible_voxels");
+        if (!(hfovDeg > 0 && hfovDeg < 180) || !(vfovDeg > 0 && vfovDeg < 180))
+            throw InvalidInput("viewpoint camera fields of view must be in (0, 180) deg");
+        if (!(range > 0 && range <= 100))
+            throw InvalidInput("viewpoint camera range must be in (0, 100] m");
+    }
+
+    ViewpointSampler::ViewpointSampler(const ViewpointParams &params) : params_(params)
+    {
+        params_.validate();
+        tanH_ = std::tan(0.5 * params_.hfovDeg * M_PI / 180.0);
+        tanV_ = std::tan(0.5 * params_.vfovDeg * M_PI / 180.0);
+    }
+
+    bool ViewpointSampler::lineOfSight(const OccupancyMap &map, const Vec3 &a,
+                                       const Eigen::Vector3i &target)
+    {
+        // Amanatides & Woo voxel traversal from a to the target voxel's centre.
+        Eigen::Vector3i cur;
+        if (!map.toIndex(a, cur))
+            return false;
+        const double r = map.resolution();
+        const Vec3 d = map.indexCenter(target) - a;
+        const Vec3 corner = map.indexCenter(cur) - Vec3::Constant(0.5 * r);
+        Eigen::Vector3i step;
+        Vec3 tMax, tDelta;
+        constexpr double kInf = std::numeric_limits<double>::infinity();
+        for (int i = 0; i < 3; ++i)
+        {
+            if (d[i] > 0)
+            {
+                step[i] = 1;
+                tMax[i] = (corner[i] + r - a[i]) / d[i];
+                tDelta[i] = r / d[i];
+            }
+            else if (d[i] < 0)
+            {
+                step[i] = -1;
+                tMax[i] = (corner[i] - a[i]) / d[i];
+                tDelta[i] = -r / d[i];
+            }
+            else
+            {
+                step[i] = 0;
+                tMax[i] = kInf;
+                tDelta[i] = kInf;
+            }
+        }
+        const Eigen::Vector3i size = map.gridSize();
+        while (cur != target)
+        {
+            int k = 0;
+            if (tMax[1] < tMax[k])
+                k = 1;
+            if (tMax[2] < tMax[k])
+                k = 2;
+            if (tMax[k] > 1.0)
+                break;  // reached the target's centre (numerically next to its voxel)
+            cur[k] += step[k];
+            tMax[k] += tDelta[k];
+            if (cur == target)
+                break;
+            if ((cur.array() < 0).any() || (cur.array() >= size.array()).any() ||
+                map.stateAt(cur) != VoxelState::Free)
+                return false;
+        }
+        return true;
+    }
+
+    int ViewpointSampler::countVisible(const OccupancyMap &map, const Vec3 &p, double yaw,
+                                       const std::vector<Eigen::Vector3i> &samples) const
+    {
+        const Vec3 fwd(std::cos(yaw), std::sin(yaw), 0.0), left(-std::sin(yaw), std::cos(yaw), 0.0);
+        int seen = 0;
+        for (const Eigen::Vector3i &v : samples)
+        {
+            const Vec3 d = map.indexCenter(v) - p;
+            const double f = d.dot(fwd);
+            if (f <= 0.0 || d.norm() > params_.range || std::abs(d.dot(left)) > f * tanH_ ||
+                std::abs(d.z()) > f * tanV_)
+                continue;
+            if (lineOfSight(map, p, v))
+                ++seen;
+        }
+        return seen;
+    }
+
+    std::optional<Viewpoint> ViewpointSampler::best(const OccupancyMap &map,
+                                                    const FreeSpaceGrid &grid,
+                                                    const GridSearch &reach,
+                                                    const FrontierCluster &cluster) const
+    {
+        if (cluster.voxels.empty())
+            return std::nullopt;
+        // Even subsample of the cluster (voxels are in grid order).
+        std::vector<Eigen::Vector3i> samples;
+        const std::size_t n = cluster.voxels.size();
+        const std::size_t m = std::min<std::size_t>(n, std::size_t(params_.maxSamples));
+        for (std::size_t k = 0; k < m; ++k)
+            samples.push_back(cluster.voxels[k * n / m]);
+        const double scale = double(n) / double(m);
+
+        std::optional<Viewpoint> best;
+        double bestDistance = 0.0;
+        std::unordered_set<FreeSpaceGrid::Cell> tried;
+        const int angles = std::max(1, int(std::round(360.0 / params_.angularStepDeg)));
+        for (int h = -params_.heightSteps; h <= params_.heightSteps; ++h)
+            for (int ri = 0; ri < params_.radialSteps; ++ri)
+            {
+                const double rad =
+                    params_.radialSteps == 1
+                        ? params_.radiusMin
+                        : params_.radiusMin + (params_.radiusMax - params_.radiusMin) * ri /
+                                                  (params_.radialSteps - 1);
+                for (int a = 0; a < angles; ++a)
+                {
+                    const double phi = 2.0 * M_PI * a / angles;
+                    const Vec3 q = cluster.centroid + Vec3(rad * std::cos(phi), rad * std::sin(phi),
+                                                           h * params_.heightStep);
+                    const FreeSpaceGrid::Cell cell = grid.nearestCell(q);
+                    if (!tried.insert(cell).second || !std::isfinite(reach.distance(cell)))
+                        continue;
+                    const Vec3 p = grid.center(cell);
+                    // Yaw toward the mean direction to the cluster's voxels.
+                    Vec3 mean = Vec3::Zero();
+                    for (const Eigen::Vector3i &v : samples)
+                    {
+                        const Vec3 d = map.indexCenter(v) - p;
+                        if (d.squaredNorm() > 0.0)
+                            mean += d.normalized();
+                    }
+                    const double yaw =
+                        mean.head<2>().norm() > 1e-9 ? std::atan2(mean.y(), mean.x()) : phi + M_PI;
+                    const double seen = countVisible(map, p, yaw, samples) * scale;
+                    if (seen < params_.minVisibleVoxels)
+                        continue;
+                    // Coverage per unit of path cost factor: a view short of clearance must see
+                    // proportionally more to win.
+                    const double visible = seen / grid.costFactor(cell);
+                    const double dist = (p - cluster.centroid).norm();
+                    const bool better =
+                        !best || visible > best->score ||
+                        (visible == best->score &&
+                         (dist < bestDistance || (dist == bestDistance && cell < best->cell)));
+                    if (better)
+                    {
+                        best = Viewpoint{cell, p, yaw, visible, seen};
+                        bestDistance = dist;
+                    }
+                }
+            }
+        return best;
+    }
+}  // namespace hire::planners

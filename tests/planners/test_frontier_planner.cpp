@@ -1,0 +1,297 @@
+#define BOOST_TEST_MODULE FrontierExploration
+#include <ompl/base/DiscreteMotionValidator.h>
+#include <ompl/base/PlannerData.h>
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/ScopedState.h>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/base/goals/GoalState.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <boost/test/unit_test.hpp>
+#include <chrono>
+#include <random>
+
+#include "hire/planners/PlannerFactory.h"
+#include "hire/planners/frontier/FrontierExploration.h"
+#include "hire/planners/hire/InformativeViewGoal.h"
+#include "hire/spaces/PositionYawStateSpace.h"
+#include "hire/validity/OctomapMotionValidator.h"
+
+using namespace hire;
+using planners::FreeSpaceGrid;
+using planners::FrontierExploration;
+using spaces::PositionYawStateSpace;
+namespace ob = ompl::base;
+
+namespace
+{
+    /// 14 x 6 x 3 m world: known free for x < knownX (a pillar at x = 3), unknown beyond.
+    struct World
+    {
+        explicit World(double knownX = 6.0, Vec3 size = Vec3(14, 6, 3), bool distanceField = true)
+        {
+            MapParams p;
+            p.bounds = Box3(Vec3::Zero(), size);
+            p.distanceField = distanceField;
+            map = std::make_shared<OccupancyMap>(p);
+            map->setBox(Box3(Vec3::Zero(), Vec3(knownX, size.y(), size.z())), VoxelState::Free);
+            map->setBox(Box3(Vec3(3, 2.5, 0), Vec3(3.5, 3.5, size.z())), VoxelState::Occupied);
+            map->takeChanges();
+            space = std::make_shared<PositionYawStateSpace>(p.bounds);
+            si = std::make_shared<ob::SpaceInformation>(space);
+            validity::installOctomapValidity(si, map);
+            si->setup();
+            planner = std::make_shared<FrontierExploration>(si, map);
+            pdef = std::make_shared<ob::ProblemDefinition>(si);
+            setStart(Vec3(1, 1, 1.2), 0.0);
+            auto *f = planner.get();
+            pdef->setGoal(std::make_shared<planners::InformativeViewGoal>(
+                si,
+                [f](const ob::State *s) { return f->viewGain(PositionYawStateSpace::position(s)); },
+                50.0));
+            planner->setProblemDefinition(pdef);
+            planner->setup();
+        }
+        void setStart(const Vec3 &pos, double yaw)
+        {
+            pdef->clearStartStates();
+            ob::ScopedState<PositionYawStateSpace> s(si);
+            PositionYawStateSpace::set(s.get(), pos, yaw);
+            pdef->addStartState(s);
+        }
+        std::shared_ptr<ompl::geometric::PathGeometric> path() const
+        {
+            return std::dynamic_pointer_cast<ompl::geometric::PathGeometric>(
+                pdef->getSolutionPath());
+        }
+        std::shared_ptr<OccupancyMap> map;
+        std::shared_ptr<PositionYawStateSpace> space;
+        ob::SpaceInformationPtr si;
+        std::shared_ptr<FrontierExploration> planner;
+        ob::ProblemDefinitionPtr pdef;
+    };
+
+    Vec3 endOf(const ompl::geometric::PathGeometric &p)
+    {
+        return PositionYawStateSpace::position(p.getState(p.getStateCount() - 1));
+    }
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(frontier_voxels_are_exactly_the_free_face_neighbours_of_unknown)
+{
+    World w;
+    planners::FrontierClusterer clusterer;
+    std::vector<planners::FrontierCluster> clusters;
+    BOOST_TEST(clusterer.detect(*w.map, ob::plannerNonTerminatingCondition(), clusters));
+    // The free layer x in [5.9, 6) borders the unknown half: 60 x 30 voxels.
+    std::size_t voxels = 0;
+    for (const auto &c : clusters)
+    {
+        voxels += c.voxels.size();
+        BOOST_TEST(std::abs(c.centroid.x() - 5.95) < 1e-6);
+        BOOST_TEST(c.outward.x() == 1.0);  // the unknown lies toward +x
+        double reach = 0;
+        for (const auto &v : c.voxels)
+            reach = std::max(reach, (w.map->indexCenter(v) - c.centroid).norm());
+        BOOST_TEST(reach <= 0.5 * clusterer.params().maxClusterExtent + 1e-9);
+    }
+    BOOST_TEST(voxels == 1800u);
+    BOOST_TEST(clusters.size() > 4u);  // a 6 x 3 m plane split into pieces of <= 2 m
+    // Components below the minimum size are dropped.
+    planners::FrontierClusterParams p;
+    p.minClusterSize = 2000;
+    planners::FrontierClusterer strict(p);
+    BOOST_TEST(strict.detect(*w.map, ob::plannerNonTerminatingCondition(), clusters));
+    BOOST_TEST(clusters.empty());
+}
+
+BOOST_AUTO_TEST_CASE(lattice_moves_are_collision_free_and_shortcuts_stay_checked)
+{
+    World w(14.0);
+    // Clutter: boxes of random size and position.
+    std::mt19937_64 rng(7);
+    std::uniform_real_distribution<double> ux(0.5, 13.0), uy(0.5, 5.0), uz(0.0, 2.5), us(0.1, 0.8);
+    for (int i = 0; i < 25; ++i)
+    {
+        const Vec3 lo(ux(rng), uy(rng), uz(rng));
+        w.map->setBox(Box3(lo, lo + Vec3(us(rng), us(rng), us(rng))), VoxelState::Occupied);
+    }
+    FreeSpaceGrid grid(w.si, *w.map, 2);
+    std::uniform_int_distribution<FreeSpaceGrid::Cell> pick(0, grid.cellCount() - 1);
+    int checked = 0;
+    for (int i = 0; i < 3000; ++i)
+    {
+        const FreeSpaceGrid::Cell c = pick(rng);
+        if (!grid.valid(c))
+            continue;
+        grid.forEachMove(c,
+                         [&](FreeSpaceGrid::Cell m, double cost)
+                         {
+                             ++checked;
+                             BOOST_TEST(grid.checkMotion(grid.center(c), grid.center(m)));
+                             BOOST_TEST(cost >= (grid.center(m) - grid.center(c)).norm() - 1e-9);
+                         });
+    }
+    BOOST_TEST(checked > 10000);
+    // A Dijkstra path across the room, shortcut: every segment passes checkMotion.
+    planners::GridSearch search;
+    const FreeSpaceGrid::Cell a = grid.nearestValid(Vec3(0.5, 0.5, 1.0), 1.0);
+    const FreeSpaceGrid::Cell b = grid.nearestValid(Vec3(13.5, 5.5, 1.5), 1.0);
+    BOOST_REQUIRE(a != FreeSpaceGrid::kNone);
+    BOOST_REQUIRE(b != FreeSpaceGrid::kNone);
+    BOOST_TEST(search.run(grid, a, ob::plannerNonTerminatingCondition()));
+    const auto cells = search.path(b);
+    BOOST_REQUIRE(cells.size() > 10u);
+    std::vector<Vec3> pts;
+    for (auto c : cells)
+        pts.push_back(grid.center(c));
+    const std::vector<Vec3> way = grid.shortcut(pts, 1.5);
+    BOOST_REQUIRE(way.size() >= 2u);
+    BOOST_TEST(way.size() < pts.size());
+    BOOST_TEST((way.front() - pts.front()).norm() < 1e-12);
+    BOOST_TEST((way.back() - pts.back()).norm() < 1e-12);
+    double length = 0;
+    for (std::size_t k = 1; k < way.size(); ++k)
+    {
+        BOOST_TEST(grid.checkMotion(way[k - 1], way[k]));
+        BOOST_TEST((way[k] - way[k - 1]).norm() <= 1.5 + 1e-9);
+        length += (way[k] - way[k - 1]).norm();
+    }
+    BOOST_TEST(length >= (pts.back() - pts.front()).norm() - 1e-9);
+}
+
+BOOST_AUTO_TEST_CASE(path_is_collision_free_and_ends_facing_the_nearest_frontier)
+{
+    for (double y : {1.0, 5.0})
+    {
+        World w;
+        w.setStart(Vec3(4.5, y, 1.5), M_PI);
+        BOOST_TEST(w.planner->solve(1.0) == ob::PlannerStatus::EXACT_SOLUTION);
+        auto path = w.path();
+        BOOST_REQUIRE(path);
+        BOOST_TEST(path->check());
+        for (std::size_t i = 1; i < path->getStateCount(); ++i)
+            BOOST_TEST(w.si->checkMotion(path->getState(i - 1), path->getState(i)));
+        const Vec3 goal = endOf(*path);
+        const double yaw = PositionYawStateSpace::yaw(path->getState(path->getStateCount() - 1));
+        BOOST_TEST(goal.x() > 4.4);                // next to the frontier plane x = 6
+        BOOST_TEST(std::abs(goal.y() - y) < 1.6);  // of the cluster nearest the robot
+        BOOST_TEST(std::cos(yaw) > 0.7);           // facing the unknown (+x)
+        BOOST_TEST(w.planner->viewGain(goal) > 50.0);
+        BOOST_TEST(!w.planner->explorationComplete());
+        const auto t = w.planner->componentTimes();
+        BOOST_TEST(t.frontierMs > 0.0);
+        BOOST_TEST(t.roadmapMs > 0.0);
+    }
+}
+
+BOOST_AUTO_TEST_CASE(fully_known_map_means_exploration_complete)
+{
+    World w(14.0);
+    BOOST_TEST(w.planner->solve(1.0) == ob::PlannerStatus::ABORT);
+    BOOST_TEST(w.planner->explorationComplete());
+    BOOST_TEST(!w.path());
+}
+
+BOOST_AUTO_TEST_CASE(unobservable_frontiers_are_retired_and_exploration_ends)
+{
+    // Nothing in this loop updates the map, as if the unknown half could not be seen: each
+    // reached view strikes its cluster; after max_goal_visits they are all retired.
+    World w;
+    int iterations = 0;
+    std::vector<Vec3> goals;
+    while (iterations < 200)
+    {
+        ++iterations;
+        const ob::PlannerStatus s = w.planner->solve(1.0);
+        if (s != ob::PlannerStatus::EXACT_SOLUTION)
+            break;
+        const Vec3 goal = endOf(*w.path());
+        goals.push_back(goal);
+        w.planner->notifyFlownPath({goal});
+        w.setStart(goal, 0.0);
+    }
+    BOOST_TEST(w.planner->explorationComplete());
+    BOOST_TEST(w.planner->clusterer().retiredCount() == 1800u);
+    BOOST_TEST(goals.size() >= 2u * 4u);  // every cluster visited max_goal_visits = 2 times
+    BOOST_TEST(iterations < 200);
+}
+
+BOOST_AUTO_TEST_CASE(reselection_avoids_blocked_points)
+{
+    World w;
+    w.setStart(Vec3(4.5, 3.0, 1.5), 0.0);
+    BOOST_TEST(w.planner->solve(1.0) == ob::PlannerStatus::EXACT_SOLUTION);
+    const Vec3 first = endOf(*w.path());
+    BOOST_TEST(w.planner->reselect({first}, 0.6));
+    const auto path = w.path();
+    BOOST_REQUIRE(path);
+    for (std::size_t i = 1; i < path->getStateCount(); ++i)
+        BOOST_TEST((PositionYawStateSpace::position(path->getState(i)) - first).norm() > 0.6);
+    ob::PlannerData data(w.si);
+    w.planner->getPlannerData(data);
+    BOOST_TEST(data.numStartVertices() == 1u);
+    BOOST_TEST(data.numGoalVertices() == 1u);
+}
+
+BOOST_AUTO_TEST_CASE(returns_within_the_time_budget)
+{
+    {
+        World w;
+        w.si->setStateValidityChecker([](const ob::State *) { return false; });
+        w.si->setMotionValidator(std::make_shared<ob::DiscreteMotionValidator>(w.si));
+        w.si->setup();
+        const auto t0 = std::chrono::steady_clock::now();
+        const ob::PlannerStatus status = w.planner->solve(0.2);
+        BOOST_TEST(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() <
+                   0.25);
+        BOOST_TEST(status != ob::PlannerStatus::EXACT_SOLUTION);
+        BOOST_TEST(!w.planner->explorationComplete());
+    }
+    {
+        // A large map whose frontier scan and search take far longer than 5 ms.
+        World w(20.0, Vec3(40, 20, 3), false);
+        const auto t0 = std::chrono::steady_clock::now();
+        const ob::PlannerStatus status = w.planner->solve(0.005);
+        const double s =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        BOOST_TEST(s < 0.03);
+        BOOST_TEST(status == ob::PlannerStatus::TIMEOUT);
+    }
+}
+
+BOOST_AUTO_TEST_CASE(same_input_gives_the_same_path_and_other_goals_are_refused)
+{
+    World a, b;
+    BOOST_TEST(a.planner->solve(1.0) == ob::PlannerStatus::EXACT_SOLUTION);
+    BOOST_TEST(b.planner->solve(1.0) == ob::PlannerStatus::EXACT_SOLUTION);
+    BOOST_REQUIRE(a.path()->getStateCount() == b.path()->getStateCount());
+    for (std::size_t i = 0; i < a.path()->getStateCount(); ++i)
+        BOOST_TEST(a.si->distance(a.path()->getState(i), b.path()->getState(i)) == 0.0);
+
+    auto goal = std::make_shared<ob::GoalState>(a.si);
+    ob::ScopedState<PositionYawStateSpace> g(a.si);
+    PositionYawStateSpace::set(g.get(), Vec3(2, 2, 1), 0);
+    goal->setState(g);
+    a.pdef->setGoal(goal);
+    BOOST_TEST(a.planner->solve(1.0) == ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE);
+}
+
+BOOST_AUTO_TEST_CASE(bad_input_is_refused)
+{
+    World w;
+    w.setStart(Vec3(std::nan(""), 1, 1), 0.0);
+    BOOST_TEST(w.planner->solve(1.0) == ob::PlannerStatus::INVALID_START);
+    BOOST_CHECK_THROW(FrontierExploration(w.si, nullptr), InvalidInput);
+    BOOST_TEST(!w.planner->params().setParam("view_radius", "0"));
+    BOOST_TEST(!w.planner->params().setParam("grid_stride", "17"));
+    BOOST_TEST(!w.planner->params().setParam("clearance", "-1"));
+    BOOST_TEST(w.planner->frontierParams().viewRadius == 1.5);
+    BOOST_TEST(w.planner->commonParams().gridStride == 2);
+    BOOST_TEST(w.planner->params().setParam("min_cluster_size", "20"));
+    BOOST_TEST(w.planner->clusterParams().minClusterSize == 20);
+    BOOST_CHECK_THROW(FreeSpaceGrid(w.si, *w.map, 0), InvalidInput);
+    // The factory knows the baselines.
+    auto p = planners::makeExplorationPlanner("frontier", w.si, w.map, 1);
+    BOOST_TEST(p->getName() == "Frontier");
+    BOOST_CHECK_THROW(planners::makeExplorationPlanner("nope", w.si, w.map, 1), InvalidInput);
+}
