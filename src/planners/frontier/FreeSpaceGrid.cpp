@@ -43,6 +43,7 @@ namespace hire::planners
         zMax_ = map.bounds().max().z() - cost_.heightMargin;
         clearance_.assign(valid_.size(), -1.0f);
         masks_.assign(valid_.size(), kMaskUnknown);
+        factor_.assign(valid_.size(), 0.0f);
 
         for (int dz = -1; dz <= 1; ++dz)
             for (int dy = -1; dy <= 1; ++dy)
@@ -167,11 +168,13 @@ namespace hire::planners
         return double(v);
     }
 
-    double FreeSpaceGrid::costFactor(Cell c) const
+    double FreeSpaceGrid::computeCostFactor(Cell c) const
     {
-        if (cost_.penalty <= 0.0 || cost_.clearance <= 0.0)
-            return 1.0;
-        return 1.0 + cost_.penalty * std::max(0.0, 1.0 - clearance(c) / cost_.clearance);
+        double f = 1.0;
+        if (cost_.penalty > 0.0 && cost_.clearance > 0.0)
+            f += cost_.penalty * std::max(0.0, 1.0 - clearance(c) / cost_.clearance);
+        factor_[c] = float(f);
+        return double(factor_[c]);
     }
 
     std::vector<FreeSpaceGrid::Cell> FreeSpaceGrid::cellsWithin(const Vec3 &p, double radius) const

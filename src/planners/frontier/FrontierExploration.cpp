@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <tuple>
 
 namespace hire::planners
@@ -42,31 +43,27 @@ namespace hire::planners
             if (ptc)
                 return std::nullopt;
             const Vec3 &c = clusters_[i].centroid;
-            std::vector<FreeSpaceGrid::Cell> cells = grid_->cellsWithin(c, params_.viewRadius);
             const double res = map_->resolution();
-            auto key = [&](FreeSpaceGrid::Cell a)
-            {
-                const double deficit = clearanceParams_.clearance - grid_->clearance(a);
-                return std::make_tuple(std::lround(deficit / res), (grid_->center(a) - c).norm(),
-                                       a);
-            };
-            std::sort(cells.begin(), cells.end(),
-                      [&](FreeSpaceGrid::Cell a, FreeSpaceGrid::Cell b)
-                      { return key(a) < key(b); });
-            for (FreeSpaceGrid::Cell cell : cells)
+            using Key = std::tuple<long, double, FreeSpaceGrid::Cell>;
+            std::optional<Key> bestInView, bestAny;
+            for (FreeSpaceGrid::Cell cell : grid_->cellsWithin(c, params_.viewRadius))
             {
                 if (!std::isfinite(search_.distance(cell)))
                     continue;
                 const Vec3 d = c - grid_->center(cell);
+                const double deficit = clearanceParams_.clearance - grid_->clearance(cell);
+                const Key key{std::lround(deficit / res), d.norm(), cell};
                 const double horizontal = d.head<2>().norm();
                 const bool inView = horizontal >= grid_->spacing() &&
                                     std::abs(d.z()) <= horizontal * tanV &&
                                     d.norm() <= gainParams_.range;
-                if (views_[i] == FreeSpaceGrid::kNone || inView)
-                    views_[i] = cell;
-                if (inView)
-                    break;
+                if (!bestAny || key < *bestAny)
+                    bestAny = key;
+                if (inView && (!bestInView || key < *bestInView))
+                    bestInView = key;
             }
+            if (bestInView || bestAny)
+                views_[i] = std::get<2>(bestInView ? *bestInView : *bestAny);
         }
         times_.pruneGainMs += std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 

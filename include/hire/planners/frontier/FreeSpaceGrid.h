@@ -91,14 +91,19 @@ namespace hire::planners
         /// Clearance of the cell's centre, capped at ClearanceParams::clearance (m; cached).
         double clearance(Cell c) const;
         /// Cost factor of moving into cell c: 1 + penalty * max(0, 1 - clearance / wanted).
-        double costFactor(Cell c) const;
+        double costFactor(Cell c) const
+        {
+            const float f = factor_[c];
+            return f > 0.0f ? double(f) : computeCostFactor(c);
+        }
 
         /// Calls f(neighbour, cost) for each allowed move out of the valid cell c; cost is the
         /// move's length times the neighbour's costFactor().
         template <typename F>
         void forEachMove(Cell c, F &&f) const
         {
-            const std::uint32_t mask = moveMask(c);
+            const std::uint32_t cached = masks_[c];
+            const std::uint32_t mask = cached != kMaskUnknown ? cached : moveMask(c);
             for (std::size_t k = 0; k < moves_.size(); ++k)
                 if ((mask >> k) & 1u)
                 {
@@ -132,6 +137,7 @@ namespace hire::planners
         /// Bit k set: moves_[k] is allowed out of c (0 for an invalid c); cached.
         std::uint32_t moveMask(Cell c) const;
 
+        double computeCostFactor(Cell c) const;
         /// Clearance at p capped at the wanted one (m).
         double clearanceAt(const Vec3 &p) const;
 
@@ -148,6 +154,7 @@ namespace hire::planners
         mutable std::vector<std::int8_t> valid_;        ///< -1 not evaluated, 0 invalid, 1 valid
         mutable std::vector<float> clearance_;          ///< < 0: not evaluated
         mutable std::vector<std::uint32_t> masks_;      ///< kMaskUnknown: not evaluated
+        mutable std::vector<float> factor_;  ///< costFactor() of each cell; 0: not evaluated
         ompl::base::State *scratchA_;
         ompl::base::State *scratchB_;
     };
