@@ -57,7 +57,8 @@ namespace
     /// Per planner: solved runs, median time, mean solution length (from the recorded data).
     void printSummary(const ompl::tools::Benchmark &b)
     {
-        std::printf("%-24s %8s %12s %14s\n", "planner", "solved", "median t (s)", "mean len (m)");
+        // Lengths are in the state space's metric: metres plus yaw weight x radians.
+        std::printf("%-24s %8s %12s %14s\n", "planner", "solved", "median t (s)", "mean length");
         for (const auto &p : b.getRecordedExperimentData().planners)
         {
             std::vector<double> times;

@@ -255,6 +255,11 @@ def report(root, episodes, solved_cov, plots):
     worlds = sorted({e["tag"] for e in episodes})
     by_world, lines = {}, []
     first = episodes[0]["run"]["settings"]
+    jobs = sorted({e["run"].get("parallel_jobs") for e in episodes if "parallel_jobs" in e["run"]})
+    jobs = ", ".join(map(str, jobs)) or "not recorded"
+    loads = [e["run"]["load_average_at_start"] for e in episodes
+             if e["run"].get("load_average_at_start", -1) >= 0]
+    load = f"{min(loads):.1f} to {max(loads):.1f}" if loads else "not recorded"
     hosts = sorted({f'{e["run"].get("host", "?")}: {e["run"].get("cpu", "?")}' for e in episodes})
     lines += ["# HIRE exploration benchmark", "",
               f"Machine running this report: {machine()}.  ",
@@ -264,7 +269,11 @@ def report(root, episodes, solved_cov, plots):
                                          else "hire_explore's default") + ". "
               f"A run is solved when the planner declared exploration complete and coverage "
               f">= {solved_cov}. Times are simulated mission seconds; the simulator does not "
-              "wait for the planner, whose wall-clock cost is Table III.", ""]
+              "wait for the planner, whose wall-clock cost is Table III.", "",
+              "Reproducibility: a planning iteration and the trajectory optimiser stop on "
+              "wall-clock budgets, so an episode's result depends on the CPU and its load, not "
+              "only on the seed; compare planners within one sweep on one machine. "
+              f"Parallel episodes: {jobs}; 1-min load average at episode start: {load}.", ""]
     for w in worlds:
         eps = [e for e in episodes if e["tag"] == w]
         by_world[w] = {}

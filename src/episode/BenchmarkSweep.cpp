@@ -46,6 +46,17 @@ namespace hire::episode
                 {"memory_limit_mb", params.limits.memoryMb}};
         }
 
+        /// The 1-minute load average (/proc/loadavg), -1 when unreadable: the planner and the
+        /// trajectory optimiser stop on wall-clock budgets, so load is part of the record.
+        double loadAverage()
+        {
+            std::ifstream in("/proc/loadavg");
+            double load = -1.0;
+            if (!(in >> load))
+                return -1.0;
+            return load;
+        }
+
         /// True when dir holds a successful run of episode with these settings.
         bool reusable(const fs::path &dir, const EpisodeSpec &e, const SweepParams &params)
         {
@@ -63,7 +74,7 @@ namespace hire::episode
 
         void writeRunJson(const fs::path &dir, const EpisodeSpec &e, const SweepParams &params,
                           const std::vector<std::string> &command, const ProcessResult &r,
-                          std::time_t started)
+                          std::time_t started, double loadAtStart)
         {
             nlohmann::json j;
             j["world"] = e.world;
@@ -77,6 +88,8 @@ namespace hire::episode
             j["wall_time_s"] = r.wallTimeS;
             j["max_rss_mb"] = r.maxRssMb;
             j["started_unix"] = double(started);
+            j["parallel_jobs"] = params.jobs;
+            j["load_average_at_start"] = loadAtStart;
             j["host"] = hostName();
             j["cpu"] = cpuDescription();
             j["command"] = command;
@@ -246,6 +259,7 @@ namespace hire::episode
             EpisodeSpec episode;
             std::vector<std::string> command;
             std::time_t started;
+            double load;
         };
         std::map<pid_t, Running> running;
         ProcessPool pool;
@@ -264,14 +278,14 @@ namespace hire::episode
                     exploreCommand(exploreBinary, params, e, dir.string());
                 const pid_t pid = pool.start(cmd, (dir / "hire_explore.out").string(),
                                              (dir / "hire_explore.err").string(), params.limits);
-                running.emplace(pid, Running{e, cmd, std::time(nullptr)});
+                running.emplace(pid, Running{e, cmd, std::time(nullptr), loadAverage()});
             }
             const auto [pid, result] = pool.waitAny();
             const auto it = running.find(pid);
             const Running done = it->second;
             running.erase(it);
             const fs::path dir = fs::path(outDir) / done.episode.relativeDir();
-            writeRunJson(dir, done.episode, params, done.command, result, done.started);
+            writeRunJson(dir, done.episode, params, done.command, result, done.started, done.load);
             ++outcome.run;
             wallSum += result.wallTimeS;
             if (!result.ok())
