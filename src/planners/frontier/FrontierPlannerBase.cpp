@@ -164,6 +164,7 @@ namespace hire::planners
         clusterer_.setParams(clusterParams_);
         ++iteration_;
         times_ = ComponentTimes();
+        lastPath_.clear();
         updateStrikes();
 
         auto t0 = std::chrono::steady_clock::now();

@@ -37,10 +37,12 @@ namespace hire::planners
         /// it; 0.5 m = the static clearance threshold keeps tracking overshoot off the floor.
         double heightMargin{0.5};
         /// Cells whose distance-field clearance is below this are invalid (m), [0, 5]: the
-        /// trajectory optimiser's hard static margin (ExplorerParams::kStaticHardMargin, robot
-        /// half width 0.25 m + 0.15 m), so that an optimised trajectory through the waypoints
-        /// exists and the robot is not flown along a polyline that grazes obstacles.
-        double minClearance{0.4};
+        /// trajectory optimiser's hard static margin (ExplorerParams::kStaticHardMargin = robot
+        /// half width 0.25 m + 0.15 m) plus half a voxel, as the distance runs between voxel
+        /// centres and a surface may lie half a voxel nearer. Waypoints then admit an optimised
+        /// trajectory, and gaps narrower than about 0.9 m (e.g. 0.8 m behind the corridor's
+        /// boxes, where tracking errors of 0.1 m already meant collisions) are not entered.
+        double minClearance{0.45};
         /// Clearance wanted from mapped obstacles (m), [0, 5]: the trajectory optimiser's static
         /// threshold, 0.5 m. Clearance is the distance field at the cell (OccupancyMap::distance())
         /// or the distance to the map bounds (the floor lies beyond them), whichever is smaller.

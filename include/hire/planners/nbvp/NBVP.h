@@ -37,9 +37,10 @@ namespace hire::planners
         int completeAfter{3};
         /// Nodes must be at least this far from mapped obstacles (distance field), and so must
         /// every point of an edge as far as its start allows (m), [0, 5]: the trajectory
-        /// optimiser's hard static margin (ExplorerParams::kStaticHardMargin), as nbvplanner
-        /// inflates the robot's box by a safety margin. The same as the frontier baselines.
-        double minClearance{0.4};
+        /// optimiser's hard static margin (ExplorerParams::kStaticHardMargin) plus half a voxel,
+        /// as nbvplanner inflates the robot's box by a safety margin. The same as the frontier
+        /// baselines (ClearanceParams::minClearance).
+        double minClearance{0.45};
         /// Samples are drawn this far inside the bottom and top of the map bounds (m), [0, 5]:
         /// nbvplanner's sampling box with flight altitude limits; the floor lies below the
         /// bounds, unseen by the distance field. The same as the frontier baselines.
@@ -89,8 +90,10 @@ namespace hire::planners
      * No informative branch: ABORT (the robot waits and the next tree is drawn afresh); after
      * complete_after such iterations in a row explorationComplete() turns true.
      *
-     * minInformationGain() is 0: NBVP executes each first edge to its end (its goal is a step of a
-     * branch, not a view that must stay informative), so the loop never abandons it for a low IG.
+     * retireViewsNear() is not overridden: the tree is drawn afresh each iteration and Bircher et
+     * al. keep no memory of views. minInformationGain() is 0: NBVP executes each first edge to its
+     * end (its goal is a step of a branch, not a view that must stay informative), so the loop
+     * never abandons it for a low IG.
      *
      * Table III rows (componentTimes()): frontier = 0 (no frontier stage); roadmap = tree growth
      * and re-checking the kept branch (sampling, nearest node, collision checks); prune_ig = the
