@@ -11,23 +11,6 @@
 
 namespace hire::planners
 {
-    /**
-     * A lattice of robot positions over the map's dense grid, for shortest collision-free paths
-     * through known free space (the path planner of the frontier baselines: Yamauchi 1997 plans on
-     * its evidence grid; FUEL and TARE search a voxel grid or a roadmap built on it).
-     *
-     * Cell (i, j, k) sits at the centre of map voxel stride * (i, j, k) + stride / 2. A cell is
-     * valid when si's state validity checker accepts the robot there (the robot box against the
-     * map, with its unknown-space policy); validity is evaluated lazily and cached, so one grid
-     * serves one planning iteration (the map must not change while it lives). Moves go to the 26
-     * neighbours; a move is allowed when every cell of the lattice cube it spans is valid (for a
-     * diagonal move, every corner of the cube). For an axis-aligned box checker with half extents
-     * h >= (stride - 1) * resolution / 2 this proves the swept box free: the voxels the box touches
-     * while its centre moves over the cube are exactly the union of those touched at its corners.
-     * Paths are still verified with si->checkMotion before they are returned (shortcut()).
-     *
-     * Not thread-safe (the validity cache is filled by const queries).
-     */
     /// Clearance of lattice paths (DESIGN.md §4 static clearance threshold).
     struct ClearanceParams
     {
@@ -54,6 +37,25 @@ namespace hire::planners
         void validate() const;  ///< throws InvalidInput naming the bad field
     };
 
+    /**
+     * A lattice of robot positions over the map's dense grid, for shortest collision-free paths
+     * through known free space (the path planner of the frontier baselines: Yamauchi 1997 plans on
+     * its evidence grid; FUEL and TARE search a voxel grid or a roadmap built on it).
+     *
+     * Cell (i, j, k) sits at the centre of map voxel stride * (i, j, k) + stride / 2. A cell is
+     * valid when si's state validity checker accepts the robot there (the robot box against the
+     * map, with its unknown-space policy); validity is evaluated lazily and cached, so one grid
+     * serves one planning iteration (the map must not change while it lives). Moves go to the 26
+     * neighbours; a move is allowed when every cell of the lattice cube it spans is valid (for a
+     * diagonal move, every corner of the cube). For an axis-aligned box checker with half extents
+     * h >= (stride - 1) * resolution / 2 this proves the swept box free: the voxels the box touches
+     * while its centre moves over the cube are exactly the union of those touched at its corners.
+     * Paths are still verified with si->checkMotion before they are returned (shortcut()). Cells
+     * must also respect ClearanceParams' height limits and minimum clearance, and moves into
+     * cells short of the wanted clearance cost more.
+     *
+     * Not thread-safe (the validity cache is filled by const queries).
+     */
     class FreeSpaceGrid
     {
     public:
