@@ -253,6 +253,8 @@ namespace hire::planners
             data.addEdge(ompl::base::PlannerDataVertex(states[b]),
                          ompl::base::PlannerDataVertex(states[a]));
         }
+        // PlannerData keeps pointers: give it its own copies before the states are freed.
+        data.decoupleFromPlanner();
         for (ompl::base::State *s : states)
             if (s != nullptr)
                 si_->freeState(s);
