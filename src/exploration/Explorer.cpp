@@ -172,7 +172,7 @@ namespace hire::exploration
             else if (t - lastInformativeCheck_ >= params_.informativeCheckPeriod && !path_.empty())
             {
                 lastInformativeCheck_ = t;
-                if (exploration_->viewGain(goal_) < exploration_->minInformationGain())
+                if (exploration_->viewGain(path_.back()) < exploration_->minInformationGain())
                     reason = "goal no longer informative";
             }
         }
@@ -199,7 +199,7 @@ namespace hire::exploration
                 std::pow(map_->resolution(), 3);
             if (gained < std::max(params_.stallVolume, params_.stallFraction * goalGain_))
             {
-                exploration_->retireViewsNear(goal_, params_.stallRadius);
+                exploration_->retireViewsNear(path_.back(), params_.stallRadius);
                 if (++stalledGoals_ >= params_.stallGoals)
                 {
                     complete_ = true;
@@ -259,8 +259,7 @@ namespace hire::exploration
             {
                 rec.spline = kind == TrajectoryKind::Spline;
                 path_ = pts;
-                goal_ = pts.back();
-                goalGain_ = exploration_->viewGain(goal_) * std::pow(map_->resolution(), 3);
+                goalGain_ = exploration_->viewGain(path_.back()) * std::pow(map_->resolution(), 3);
                 lastInformativeCheck_ = t;
                 break;
             }

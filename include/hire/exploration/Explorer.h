@@ -153,7 +153,6 @@ namespace hire::exploration
         EnclosedUnknownFilter enclosed_;
         double lastEnclosed_{-1e9};
         std::vector<Vec3> path_;
-        Vec3 goal_{Vec3::Zero()};
         Vec3 hoverPosition_{Vec3::Zero()};
         double hoverYaw_{0};
         std::vector<Vec3> flown_;
