@@ -44,7 +44,8 @@ int main(int argc, char **argv)
     app.add_option("--time-limit", cfg.timeLimit, "simulated mission time limit (s)")
         ->capture_default_str();
     app.add_option("--planner-budget", cfg.explorer.plannerTimeBudget,
-                   "wall-clock budget per planning iteration (s)")
+                   "wall-clock safety net per planning iteration (s); hitting it makes the run "
+                   "load-dependent")
         ->capture_default_str();
     app.add_option("--picture-every", cfg.pictureEvery,
                    "write a picture every S simulated seconds (0: end only)")

@@ -154,12 +154,13 @@ namespace hire::episode
         sampleProgress();
 
         std::vector<double> plannerMs, frontier, roadmap, pruneIg, pathTraj;
-        int splines = 0, plans = 0;
+        int splines = 0, plans = 0, budgetHits = 0;
         nlohmann::json reasons = nlohmann::json::object(), statuses = nlohmann::json::object();
         for (const auto &r : explorer.iterations())
         {
             reasons[r.reason] = reasons.value(r.reason, 0) + 1;
             statuses[r.status] = statuses.value(r.status, 0) + 1;
+            budgetHits += int(r.plannerBudgetHit) + r.optimizerBudgetHits;
             if (r.status == "spin")
                 continue;
             plannerMs.push_back(r.plannerMs);
@@ -209,6 +210,9 @@ namespace hire::episode
         j["replan_reasons"] = reasons;
         j["planner_statuses"] = statuses;
         j["spline_fraction"] = plans > 0 ? double(splines) / plans : 0.0;
+        // Wall-clock safety nets that stopped work: a run with budget_hits > 0 depends on the
+        // machine's load and need not repeat with the same seed.
+        j["budget_hits"] = budgetHits;
         j["start"] = {world.start.x(), world.start.y(), world.start.z()};
         j["start_note"] = world.startNote;
         const double wall =

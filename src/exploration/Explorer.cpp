@@ -143,8 +143,8 @@ namespace hire::exploration
                 std::vector<double> yaws;
                 for (int k = 0; k <= 4; ++k)
                     yaws.push_back(yaw + k * 0.5 * M_PI);
-                startTrajectory(t, pts, yaws, yaw, Vec3::Zero());
                 IterationRecord rec;
+                startTrajectory(t, pts, yaws, yaw, Vec3::Zero(), rec);
                 rec.time = t;
                 rec.status = "spin";
                 rec.reason = "take-off";
@@ -233,6 +233,7 @@ namespace hire::exploration
         rec.plannerMs =
             std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
                 .count();
+        rec.plannerBudgetHit = rec.plannerMs >= 1e3 * params_.plannerTimeBudget;
         rec.components = exploration_->componentTimes();
         rec.status = status.asString();
 
@@ -254,7 +255,7 @@ namespace hire::exploration
             std::vector<Vec3> pts;
             std::vector<double> yaws;
             solutionWaypoints(position, yaw, pts, yaws);
-            const TrajectoryKind kind = startTrajectory(t, pts, yaws, yaw, velocity);
+            const TrajectoryKind kind = startTrajectory(t, pts, yaws, yaw, velocity, rec);
             if (kind != TrajectoryKind::Failed)
             {
                 rec.spline = kind == TrajectoryKind::Spline;

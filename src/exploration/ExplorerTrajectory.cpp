@@ -36,7 +36,8 @@ namespace hire::exploration
 
     Explorer::TrajectoryKind Explorer::startTrajectory(double t, const std::vector<Vec3> &points,
                                                        const std::vector<double> &yaws,
-                                                       double startYaw, const Vec3 &startVelocity)
+                                                       double startYaw, const Vec3 &startVelocity,
+                                                       IterationRecord &rec)
     {
         trajectory::YawParams yawParams;
         yawParams.maxYawRate = params_.maxYawRate;
@@ -52,6 +53,7 @@ namespace hire::exploration
             problem.distance = trajectory::mapDistanceFunction(*map_);
             problem.people = tracker_.people();
             const trajectory::OptimizationResult result = optimizer_.plan(problem);
+            rec.optimizerBudgetHits += result.budgetExceeded ? 1 : 0;
             if (result.success)
             {
                 trajectory_ =

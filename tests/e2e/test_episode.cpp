@@ -33,13 +33,29 @@ BOOST_AUTO_TEST_CASE(hire_explores_a_small_corridor_completely_without_collision
         BOOST_TEST(r.progress[i].coverage >= r.progress[i - 1].coverage - 1e-3);
 }
 
+namespace
+{
+    /// The summary without the fields that measure the machine (wall clock, planner times).
+    nlohmann::json withoutWallClock(nlohmann::json j)
+    {
+        for (const char *key : {"wall_time_s", "real_time_factor", "planner_time_ms",
+                                "component_time_ms", "load_average", "jobs"})
+            j.erase(key);
+        return j;
+    }
+}  // namespace
+
 BOOST_AUTO_TEST_CASE(same_seed_same_mission)
 {
     auto c = smallCorridor(2);
-    c.timeLimit = 60;
+    c.timeLimit = 120;
     const auto a = episode::runEpisode(c).summary, b = episode::runEpisode(c).summary;
-    BOOST_TEST(a["coverage"].get<double>() == b["coverage"].get<double>());
-    BOOST_TEST(a["trajectory_length_m"].get<double>() == b["trajectory_length_m"].get<double>());
+    BOOST_TEST(a["budget_hits"].get<int>() == 0);
+    BOOST_TEST(withoutWallClock(a).dump(2) == withoutWallClock(b).dump(2));
+    c.seed = 3;
+    const auto other = episode::runEpisode(c).summary;
+    BOOST_TEST(other["trajectory_length_m"].get<double>() !=
+               a["trajectory_length_m"].get<double>());
 }
 
 BOOST_AUTO_TEST_CASE(bad_configuration_is_refused)

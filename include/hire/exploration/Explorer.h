@@ -23,9 +23,12 @@ namespace hire::exploration
     {
         double depthMinRange{0.1};  ///< depth pixels closer are ignored (m), [0, 10]
         double depthMaxRange{5.0};  ///< camera range (m), paper Table I, [0.1, 50]
-        double plannerTimeBudget{
-            0.5};                 ///< wall-clock budget of one planning iteration (s), [0.001, 60]
-        double maxVelocity{1.0};  ///< paper Table I (m/s), [0.01, 20]
+        /// Wall-clock safety net of one planning iteration (s), [0.001, 60]. The planner's own
+        /// counts (failure limits, N_max) end an iteration; this budget only guards against a
+        /// runaway, and a mission that hits it is no longer reproducible (counted in
+        /// IterationRecord::plannerBudgetHit and the summary's budget_hits).
+        double plannerTimeBudget{10.0};
+        double maxVelocity{1.0};        ///< paper Table I (m/s), [0.01, 20]
         double maxAcceleration{1.0};    ///< (m/s^2), [0.01, 50]
         double maxYawRate{0.8};         ///< paper Table I (rad/s), [0.01, 20]
         bool initialSpin{true};         ///< turn a full circle at take-off to build M_init
@@ -37,7 +40,7 @@ namespace hire::exploration
         /// Minimum distance (m) of the trajectory from mapped obstacles: the 0.25 m half width of
         /// the robot box (paper Table I) plus 0.15 m for voxelisation and tracking error.
         static constexpr double kStaticHardMargin = 0.4;
-        static constexpr double kOptimizerBudgetMs = 50.0;
+        static constexpr double kOptimizerBudgetMs = 1000.0;
         static trajectory::OptimizerParams defaultOptimizer()
         {
             trajectory::OptimizerParams p;
@@ -71,11 +74,13 @@ namespace hire::exploration
     /// What happened in one planning iteration.
     struct IterationRecord
     {
-        double time{0};          ///< simulated mission time
-        double plannerMs{0};     ///< planner wall time
-        double trajectoryMs{0};  ///< trajectory generation wall time
-        int reselections{0};     ///< path re-selections because people blocked the trajectory
-        bool spline{false};      ///< the optimised B-spline is flown (else the polyline)
+        double time{0};                ///< simulated mission time
+        double plannerMs{0};           ///< planner wall time
+        double trajectoryMs{0};        ///< trajectory generation wall time
+        int reselections{0};           ///< path re-selections because people blocked the trajectory
+        bool spline{false};            ///< the optimised B-spline is flown (else the polyline)
+        bool plannerBudgetHit{false};  ///< the planner was stopped by the wall-clock safety net
+        int optimizerBudgetHits{0};    ///< optimisations stopped by their wall-clock safety net
         planners::ComponentTimes components;
         std::string status;  ///< OMPL planner status
         std::string reason;  ///< why the loop replanned
@@ -135,7 +140,7 @@ namespace hire::exploration
         /// of the people; Failed (and no trajectory) otherwise.
         TrajectoryKind startTrajectory(double t, const std::vector<Vec3> &points,
                                        const std::vector<double> &yaws, double startYaw,
-                                       const Vec3 &startVelocity);
+                                       const Vec3 &startVelocity, IterationRecord &rec);
         /// The planner's solution path as waypoints from the robot position, with yaws.
         void solutionWaypoints(const Vec3 &position, double yaw, std::vector<Vec3> &pts,
                                std::vector<double> &yaws) const;
