@@ -10,20 +10,32 @@ set(HIRE_MODULES "" CACHE INTERNAL "")
 
 # hire_add_module(<name> DEPS ...): library hire_<name> from src/<name>/**.cpp, headers in
 # include/hire/<name>/. A module without sources yet is an INTERFACE library.
+# A third-party DEPS entry hire_deps_<x> becomes hire::deps_<x> in the installed package, where
+# hire-config.cmake recreates it (HireLibraryDependencies.cmake).
 function(hire_add_module name)
   cmake_parse_arguments(A "" "" "DEPS" ${ARGN})
+  set(_deps "")
+  foreach(_d ${A_DEPS})
+    if(_d MATCHES "^hire_deps_(.+)$")
+      list(APPEND _deps "$<BUILD_INTERFACE:${_d}>" "$<INSTALL_INTERFACE:hire::deps_${CMAKE_MATCH_1}>")
+    else()
+      list(APPEND _deps ${_d})
+    endif()
+  endforeach()
   file(GLOB_RECURSE _src CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/src/${name}/*.cpp")
   if(_src)
     add_library(hire_${name} SHARED ${_src})
     target_include_directories(hire_${name} PUBLIC
       $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
     target_compile_options(hire_${name} PRIVATE ${HIRE_WARNINGS})
-    target_link_libraries(hire_${name} PUBLIC ${A_DEPS})
+    target_link_libraries(hire_${name} PUBLIC ${_deps})
+    target_compile_features(hire_${name} PUBLIC cxx_std_17)
   else()
     add_library(hire_${name} INTERFACE)
     target_include_directories(hire_${name} INTERFACE
       $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
-    target_link_libraries(hire_${name} INTERFACE ${A_DEPS})
+    target_link_libraries(hire_${name} INTERFACE ${_deps})
+    target_compile_features(hire_${name} INTERFACE cxx_std_17)
   endif()
   add_library(hire::${name} ALIAS hire_${name})
   set(HIRE_MODULES ${HIRE_MODULES} ${name} CACHE INTERNAL "")

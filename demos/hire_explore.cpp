@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <iostream>
 
+#include "hire/episode/ConfigFile.h"
 #include "hire/episode/Episode.h"
 #include "hire/planners/PlannerFactory.h"
 
@@ -25,42 +26,72 @@ int main(int argc, char **argv)
 {
     CLI::App app{
         "HIRE exploration episode: explores a world in the headless simulator and writes "
-        "summary.json, "
-        "map.bt, trajectory.csv, progress.csv and pictures."};
-    hire::episode::EpisodeConfig cfg;
-    std::string start, plannerNames;
+        "summary.json, map.bt, trajectory.csv, progress.csv and pictures. Options given on the "
+        "command line override the --config file; --param is applied after it."};
+    // Command-line values; each one given replaces the configuration file's.
+    hire::episode::EpisodeConfig cli;
+    std::string start, plannerNames, configFile;
     for (const auto &n : hire::planners::explorationPlannerNames())
         plannerNames += (plannerNames.empty() ? "" : ", ") + n;
-    bool quiet = false;
-    app.add_option("--world", cfg.world,
+    bool quiet = false, printConfig = false, markdown = false, noPictures = false;
+    app.add_option("--config", configFile,
+                   "YAML run configuration (sections run, planner, map, robot, sensor, ...; "
+                   "config/default.yaml holds the defaults; README \"Configuration\")")
+        ->capture_default_str();
+    app.add_option("--world", cli.world,
                    "built-in world (corridor, office, maze), SDF .world, OctoMap .bt or YAML world")
         ->capture_default_str();
-    app.add_option("--planner", cfg.planner, "exploration planner: " + plannerNames)
+    app.add_option("--planner", cli.planner, "exploration planner: " + plannerNames)
         ->capture_default_str();
-    app.add_option("--seed", cfg.seed, "random seed (world generator and planner)")
+    app.add_option("--seed", cli.seed, "random seed (world generator and planner)")
         ->capture_default_str();
     app.add_option("--start", start, "take-off position X,Y,Z (default: the world's)");
-    app.add_option("--out", cfg.outDir, "output directory")->capture_default_str();
-    app.add_option("--time-limit", cfg.timeLimit, "simulated mission time limit (s)")
+    app.add_option("--out", cli.outDir, "output directory (default: write nothing)")
         ->capture_default_str();
-    app.add_option("--planner-budget", cfg.explorer.plannerTimeBudget,
+    app.add_option("--time-limit", cli.timeLimit, "simulated mission time limit (s)")
+        ->capture_default_str();
+    app.add_option("--planner-budget", cli.explorer.plannerTimeBudget,
                    "wall-clock safety net per planning iteration (s); hitting it makes the run "
                    "load-dependent")
         ->capture_default_str();
-    app.add_option("--picture-every", cfg.pictureEvery,
+    app.add_option("--picture-every", cli.pictureEvery,
                    "write a picture every S simulated seconds (0: end only)")
         ->capture_default_str();
-    app.add_flag(
-        "--no-pictures", [&](std::int64_t) { cfg.pictures = false; }, "write no pictures");
-    app.add_flag("--quiet", quiet, "print only the summary");
+    app.add_flag("--no-pictures", noPictures, "write no pictures (default: pictures on)");
+    app.add_flag("--quiet", quiet, "print only the summary (default: progress on stderr)");
     std::vector<std::string> params;
-    app.add_option("--param", params, "planner parameter NAME=VALUE (repeatable), e.g. alpha=0.6");
+    app.add_option("--param", params,
+                   "planner parameter NAME=VALUE (repeatable, after --config), e.g. alpha=0.6 "
+                   "(default: none)");
+    app.add_flag("--print-config", printConfig,
+                 "print the effective configuration as YAML (loadable by --config) and exit");
+    app.add_flag("--markdown", markdown,
+                 "with --print-config: the parameter reference as Markdown tables instead");
     CLI11_PARSE(app, argc, argv);
 
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
     try
     {
-        ompl::RNG::setSeed(std::uint_fast32_t(cfg.seed));
+        hire::episode::EpisodeConfig cfg;
+        if (!configFile.empty())
+            cfg = hire::episode::loadConfigFile(configFile, cfg);
+        auto given = [&](const char *name) { return app.get_option(name)->count() > 0; };
+        if (given("--world"))
+            cfg.world = cli.world;
+        if (given("--planner"))
+            cfg.planner = cli.planner;
+        if (given("--seed"))
+            cfg.seed = cli.seed;
+        if (given("--out"))
+            cfg.outDir = cli.outDir;
+        if (given("--time-limit"))
+            cfg.timeLimit = cli.timeLimit;
+        if (given("--planner-budget"))
+            cfg.explorer.plannerTimeBudget = cli.explorer.plannerTimeBudget;
+        if (given("--picture-every"))
+            cfg.pictureEvery = cli.pictureEvery;
+        if (noPictures)
+            cfg.pictures = false;
         if (!start.empty())
             cfg.start = parseVec3(start, "--start");
         for (const std::string &p : params)
@@ -70,6 +101,14 @@ int main(int argc, char **argv)
                 throw hire::InvalidInput("--param must be NAME=VALUE (got '" + p + "')");
             cfg.plannerParams.emplace_back(p.substr(0, eq), p.substr(eq + 1));
         }
+        if (printConfig)
+        {
+            cfg.validate();
+            std::cout << (markdown ? hire::episode::configMarkdown(cfg)
+                                   : hire::episode::configToYaml(cfg));
+            return 0;
+        }
+        ompl::RNG::setSeed(std::uint_fast32_t(cfg.seed));
         const bool tty = isatty(fileno(stderr)) != 0;
         double lastPrint = -1e9;
         auto progress = [&](const hire::episode::ProgressSample &s, double limit)

@@ -97,8 +97,10 @@ namespace hire::episode
         if (env != nullptr && fs::exists(env))
             return env;
         const fs::path dir = fs::path(executable).parent_path();
-        for (const fs::path &p :
-             {dir / "plot_benchmark.py", dir / ".." / "share" / "hire" / "plot_benchmark.py"})
+        // Next to the tool, or installed: <prefix>/bin/<tool> and
+        // <prefix>/share/hire/scripts/plot_benchmark.py (cmake/HireInstall.cmake).
+        for (const fs::path &p : {dir / "plot_benchmark.py",
+                                  dir / ".." / "share" / "hire" / "scripts" / "plot_benchmark.py"})
             if (fs::exists(p))
                 return fs::weakly_canonical(p).string();
         // Build tree: <build>/demos/<tool>; the cache names the source directory.

@@ -17,13 +17,9 @@ namespace hire::episode
 {
     void EpisodeConfig::validate() const
     {
-        requireInRange(timeLimit, 1e-3, 1e6, "time limit (s)");
+        table().check(*this);
         requireInRange(controlPeriod, simulator.dt, 1.0, "control period (s)");
-        requireInRange(progressPeriod, 0.1, 600, "progress period (s)");
-        requireInRange(pictureEvery, 0.0, 1e6, "picture period (s)");
-        requireInRange(seed, 0, 2147483647.0, "seed");
-        if (start)
-            requireFinite(*start, "start");
+        MapParams::table().check(map);
         map.sensor.validate();
         robot.validate();
         explorer.validate();

@@ -5,11 +5,26 @@
 
 namespace hire::exploration
 {
+    const ParamTable<EnclosedUnknownParams> &EnclosedUnknownParams::table()
+    {
+        using E = EnclosedUnknownParams;
+        static const ParamTable<E> t =
+            ParamTable<E>()
+                .flag("enabled", &E::enabled, "EnclosedUnknownParams::enabled",
+                      "fill unknown space enclosed by observed surfaces")
+                .real("min_occupied_boundary", &E::minOccupiedBoundary,
+                      ParamRange::closed(0.5, 1.0), "EnclosedUnknownParams::minOccupiedBoundary",
+                      "fraction of boundary faces that must be occupied")
+                .real("max_volume", &E::maxVolume, ParamRange::closed(0.0, 1e4),
+                      "EnclosedUnknownParams::maxVolume", "largest component filled (m^3)")
+                .real("period", &E::period, ParamRange::closed(0.0, 1e4),
+                      "EnclosedUnknownParams::period", "simulated seconds between runs");
+        return t;
+    }
+
     void EnclosedUnknownParams::validate() const
     {
-        requireInRange(minOccupiedBoundary, 0.5, 1.0, "enclosed unknown min_occupied_boundary");
-        requireInRange(maxVolume, 0.0, 1e4, "enclosed unknown max_volume (m^3)");
-        requireInRange(period, 0.0, 1e4, "enclosed unknown period (s)");
+        table().check(*this);
     }
 
     EnclosedUnknownFilter::EnclosedUnknownFilter(const EnclosedUnknownParams &params)

@@ -13,30 +13,6 @@ namespace hire::exploration
 {
     using spaces::PositionYawStateSpace;
 
-    void ExplorerParams::validate() const
-    {
-        requireInRange(depthMinRange, 0, 10, "explorer depth_min_range");
-        requireInRange(depthMaxRange, 0.1, 50, "explorer depth_max_range");
-        if (depthMinRange >= depthMaxRange)
-            throw InvalidInput("explorer depth_min_range must be below depth_max_range");
-        requireInRange(plannerTimeBudget, 0.001, 60, "explorer planner_time_budget");
-        requireInRange(maxVelocity, 0.01, 20, "explorer max_velocity");
-        requireInRange(maxAcceleration, 0.01, 50, "explorer max_acceleration");
-        requireInRange(maxYawRate, 0.01, 20, "explorer max_yaw_rate");
-        requireInRange(checkPeriod, 0.01, 10, "explorer check_period");
-        requireInRange(informativeCheckPeriod, 0.05, 60, "explorer informative_check_period");
-        requireInRange(completeAfter, 1, 100, "explorer complete_after");
-        requireInRange(idleReplanPeriod, 0.01, 60, "explorer idle_replan_period");
-        requireFinite(takeoffClearance, "explorer takeoff_clearance");
-        requireInRange(maxReselections, 0, 100, "explorer max_reselections");
-        requireInRange(stallVolume, 0, 1e3, "explorer stall_volume (m^3)");
-        requireInRange(stallRadius, 0, 20, "explorer stall_radius (m)");
-        requireInRange(stallFraction, 0, 1, "explorer stall_fraction");
-        requireInRange(stallGoals, 1, 1000, "explorer stall_goals");
-        people.validate();
-        enclosed.validate();
-    }
-
     namespace
     {
         ExplorerParams withLimits(ExplorerParams p)

@@ -4,13 +4,30 @@
 
 namespace hire::exploration
 {
+    const ParamTable<PeopleTrackerParams> &PeopleTrackerParams::table()
+    {
+        using P = PeopleTrackerParams;
+        static const ParamTable<P> t =
+            ParamTable<P>()
+                .real("track_timeout", &P::trackTimeout, ParamRange::closed(0, 60),
+                      "PeopleTrackerParams::trackTimeout",
+                      "a track unseen this long is dropped (s)")
+                .real("blocked_step", &P::blockedStep, ParamRange::closed(0.05, 10),
+                      "PeopleTrackerParams::blockedStep",
+                      "spacing of predicted points that block waypoints (s)")
+                .real("blocked_radius", &P::blockedRadius, ParamRange::closed(0, 10),
+                      "PeopleTrackerParams::blockedRadius",
+                      "roadmap nodes this close to a blocked point are avoided (m)")
+                .real("map_mask_margin", &P::mapMaskMargin, ParamRange::closed(0, 2),
+                      "PeopleTrackerParams::mapMaskMargin",
+                      "depth points this close to a person box are not mapped (m)")
+                .include(trajectory::PeopleCheckParams::table(), &P::check);
+        return t;
+    }
+
     void PeopleTrackerParams::validate() const
     {
-        requireInRange(trackTimeout, 0, 60, "people track_timeout (s)");
-        requireInRange(blockedStep, 0.05, 10, "people blocked_step (s)");
-        requireInRange(blockedRadius, 0, 10, "people blocked_radius (m)");
-        requireInRange(mapMaskMargin, 0, 2, "people map_mask_margin (m)");
-        check.validate();
+        table().check(*this);
     }
 
     PeopleTracker::PeopleTracker(const PeopleTrackerParams &params) : params_(params)

@@ -15,30 +15,30 @@ namespace hire
         /// Largest accepted MapParams::maxGridVoxels.
         constexpr std::size_t kGridVoxelLimit = std::size_t(1) << 31;
 
-        /// Throws InvalidInput("<what> must be in (lo, hi)") unless lo < value < hi.
-        void requireOpen(double value, double lo, double hi, const std::string &what)
-        {
-            if (!(value > lo && value < hi))
-                throw InvalidInput(what + " must be in (" + std::to_string(lo) + ", " +
-                                   std::to_string(hi) + "), got " + std::to_string(value));
-        }
-
-        /// Throws InvalidInput("<what> must be in (lo, hi]") unless lo < value <= hi.
-        void requireHalfOpen(double value, double lo, double hi, const std::string &what)
-        {
-            if (!(value > lo && value <= hi))
-                throw InvalidInput(what + " must be in (" + std::to_string(lo) + ", " +
-                                   std::to_string(hi) + "], got " + std::to_string(value));
-        }
     }  // namespace
+
+    const ParamTable<SensorModel> &SensorModel::table()
+    {
+        using S = SensorModel;
+        static const ParamTable<S> t =
+            ParamTable<S>()
+                .real("prob_hit", &S::probHit, ParamRange::open(0.5, 1.0), "SensorModel::probHit",
+                      "P(occupied | hit) of OctoMap's sensor model")
+                .real("prob_miss", &S::probMiss, ParamRange::open(0.0, 0.5),
+                      "SensorModel::probMiss", "P(occupied | pass-through)")
+                .real("clamp_min", &S::clampMin, ParamRange::open(0.0, 0.5),
+                      "SensorModel::clampMin", "lower clamping probability")
+                .real("clamp_max", &S::clampMax, ParamRange::open(0.5, 1.0),
+                      "SensorModel::clampMax", "upper clamping probability")
+                .real("occupancy_threshold", &S::occupancyThreshold, ParamRange::open(0.5, 1.0),
+                      "SensorModel::occupancyThreshold",
+                      "a voxel is occupied above this probability (below clamp_max)");
+        return t;
+    }
 
     void SensorModel::validate() const
     {
-        requireOpen(probHit, 0.5, 1.0, "SensorModel::probHit");
-        requireOpen(probMiss, 0.0, 0.5, "SensorModel::probMiss");
-        requireOpen(clampMin, 0.0, 0.5, "SensorModel::clampMin");
-        requireOpen(clampMax, 0.5, 1.0, "SensorModel::clampMax");
-        requireOpen(occupancyThreshold, 0.5, 1.0, "SensorModel::occupancyThreshold");
+        table().check(*this);
         // A voxel clamped at clampMax must read as occupied, or setBox(Occupied) and loaded
         // occupied voxels would not be occupied.
         if (!(occupancyThreshold < clampMax))
@@ -47,14 +47,30 @@ namespace hire
                 ") must be below SensorModel::clampMax (" + std::to_string(clampMax) + ")");
     }
 
+    const ParamTable<MapParams> &MapParams::table()
+    {
+        using M = MapParams;
+        static const ParamTable<M> t =
+            ParamTable<M>()
+                .real("resolution", &M::resolution, ParamRange::openClosed(0.0, 10.0),
+                      "MapParams::resolution", "voxel edge (m)")
+                .flag("distance_field", &M::distanceField, "MapParams::distanceField",
+                      "maintain the Euclidean distance field (dynamicEDT3D)")
+                .real("max_distance", &M::maxDistance, ParamRange::openClosed(0.0, 20.0),
+                      "MapParams::maxDistance", "distance field saturation (m)")
+                .flag("unknown_as_occupied_in_distance", &M::unknownAsOccupiedInDistance,
+                      "MapParams::unknownAsOccupiedInDistance",
+                      "the distance field treats unknown voxels as obstacles")
+                .integer("max_grid_voxels", &M::maxGridVoxels,
+                         ParamRange::closed(1, double(kGridVoxelLimit)), "MapParams::maxGridVoxels",
+                         "largest dense grid (voxels in the bounds); about 25 bytes per voxel");
+        return t;
+    }
+
     void MapParams::validate() const
     {
-        requireHalfOpen(resolution, 0.0, 10.0, "MapParams::resolution");
+        table().check(*this);
         sensor.validate();
-        requireHalfOpen(maxDistance, 0.0, 20.0, "MapParams::maxDistance");
-        if (!(maxGridVoxels >= 1 && maxGridVoxels <= kGridVoxelLimit))
-            throw InvalidInput("MapParams::maxGridVoxels must be in [1, 2^31], got " +
-                               std::to_string(maxGridVoxels));
         if (!bounds.min().allFinite() || !bounds.max().allFinite())
             throw InvalidInput("MapParams::bounds must be finite (got NaN or infinity)");
         if (!(bounds.min().array() < bounds.max().array()).all())

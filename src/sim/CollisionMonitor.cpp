@@ -7,12 +7,19 @@
 
 namespace hire::sim
 {
+    const ParamTable<CollisionMonitorParams> &CollisionMonitorParams::table()
+    {
+        using P = CollisionMonitorParams;
+        static const ParamTable<P> t = ParamTable<P>().real(
+            "static_clearance_horizon", &P::staticClearanceHorizon, ParamRange::openClosed(0, 100),
+            "collision monitor staticClearanceHorizon",
+            "static clearance is computed exactly up to this distance (m)");
+        return t;
+    }
+
     void CollisionMonitorParams::validate() const
     {
-        if (!(staticClearanceHorizon > 0.0 && staticClearanceHorizon <= 100.0))
-            throw InvalidInput(
-                "collision monitor staticClearanceHorizon must be in (0, 100] m, got " +
-                std::to_string(staticClearanceHorizon));
+        table().check(*this);
     }
 
     CollisionMonitor::CollisionMonitor(const CollisionMonitorParams &params) : params_(params)

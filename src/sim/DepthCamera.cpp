@@ -184,23 +184,34 @@ namespace hire::sim
         };
     }  // namespace
 
+    const ParamTable<DepthCameraParams> &DepthCameraParams::table()
+    {
+        using P = DepthCameraParams;
+        using R = ParamRange;
+        static const ParamTable<P> t =
+            ParamTable<P>()
+                .integer("width", &P::width, R::closed(1, 640), "depth camera width",
+                         "image width (pixels)")
+                .integer("height", &P::height, R::closed(1, 480), "depth camera height",
+                         "image height (pixels)")
+                .real("hfov_deg", &P::hfovDeg, R::closed(1, 179), "depth camera hfovDeg",
+                      "full horizontal field of view (deg)")
+                .real("vfov_deg", &P::vfovDeg, R::closed(1, 179), "depth camera vfovDeg",
+                      "full vertical field of view (deg)")
+                .real("range", &P::range, R::openClosed(0, 100), "depth camera range",
+                      "farthest return along a ray (m)")
+                .real("rate_hz", &P::rateHz, R::openClosed(0, 1000), "depth camera rateHz",
+                      "frames per simulated second")
+                .real("noise_std", &P::noiseStd, R::closed(0, 1), "depth camera noiseStd",
+                      "std. dev. of Gaussian depth noise (m)")
+                .integer("seed", &P::seed, R::closed(0, 4294967295.0), "depth camera seed",
+                         "seed of the noise stream");
+        return t;
+    }
+
     void DepthCameraParams::validate() const
     {
-        if (width < 1 || width > 640)
-            throw InvalidInput("depth camera width must be in [1, 640], got " +
-                               std::to_string(width));
-        if (height < 1 || height > 480)
-            throw InvalidInput("depth camera height must be in [1, 480], got " +
-                               std::to_string(height));
-        requireInRange(hfovDeg, 1.0, 179.0, "depth camera hfovDeg");
-        requireInRange(vfovDeg, 1.0, 179.0, "depth camera vfovDeg");
-        if (!(range > 0.0 && range <= 100.0))
-            throw InvalidInput("depth camera range must be in (0, 100] m, got " +
-                               std::to_string(range));
-        if (!(rateHz > 0.0 && rateHz <= 1000.0))
-            throw InvalidInput("depth camera rateHz must be in (0, 1000], got " +
-                               std::to_string(rateHz));
-        requireInRange(noiseStd, 0.0, 1.0, "depth camera noiseStd (m)");
+        table().check(*this);
     }
 
     DepthCamera::DepthCamera(const DepthCameraParams &params) : params_(params), rng_(params.seed)

@@ -4,16 +4,34 @@
 
 namespace hire::sim
 {
+    const ParamTable<PeopleDetectorParams> &PeopleDetectorParams::table()
+    {
+        using P = PeopleDetectorParams;
+        using R = ParamRange;
+        static const ParamTable<P> t =
+            ParamTable<P>()
+                .real("range", &P::range, R::openClosed(0, 100), "people detector range",
+                      "farthest detected person centre (m)")
+                .real("hfov_deg", &P::hfovDeg, R::closed(1, 179), "people detector hfovDeg",
+                      "full horizontal field of view (deg)")
+                .real("vfov_deg", &P::vfovDeg, R::closed(1, 179), "people detector vfovDeg",
+                      "full vertical field of view (deg)")
+                .flag("occlusion", &P::occlusion, "people detector occlusion",
+                      "static geometry on the line of sight hides a person")
+                .real("position_noise_std", &P::positionNoiseStd, R::closed(0, 10),
+                      "people detector positionNoiseStd", "per-axis noise on the centre (m)")
+                .real("velocity_noise_std", &P::velocityNoiseStd, R::closed(0, 10),
+                      "people detector velocityNoiseStd", "per-axis noise on the velocity (m/s)")
+                .real("latency", &P::latency, R::closed(0, 10), "people detector latency",
+                      "age of a detection when delivered (s)")
+                .integer("seed", &P::seed, R::closed(0, 4294967295.0), "people detector seed",
+                         "seed of the noise stream");
+        return t;
+    }
+
     void PeopleDetectorParams::validate() const
     {
-        if (!(range > 0.0 && range <= 100.0))
-            throw InvalidInput("people detector range must be in (0, 100] m, got " +
-                               std::to_string(range));
-        requireInRange(hfovDeg, 1.0, 179.0, "people detector hfovDeg");
-        requireInRange(vfovDeg, 1.0, 179.0, "people detector vfovDeg");
-        requireInRange(positionNoiseStd, 0.0, 10.0, "people detector positionNoiseStd (m)");
-        requireInRange(velocityNoiseStd, 0.0, 10.0, "people detector velocityNoiseStd (m/s)");
-        requireInRange(latency, 0.0, 10.0, "people detector latency (s)");
+        table().check(*this);
     }
 
     PeopleDetector::PeopleDetector(const PeopleDetectorParams &params)

@@ -7,10 +7,17 @@
 
 namespace hire::sim
 {
+    const ParamTable<SimulatorParams> &SimulatorParams::table()
+    {
+        using P = SimulatorParams;
+        static const ParamTable<P> t = ParamTable<P>().real(
+            "dt", &P::dt, ParamRange::openClosed(0, 0.1), "simulator dt", "physics step (s)");
+        return t;
+    }
+
     void SimulatorParams::validate() const
     {
-        if (!(dt > 0.0 && dt <= 0.1))
-            throw InvalidInput("simulator dt must be in (0, 0.1] s, got " + std::to_string(dt));
+        table().check(*this);
         camera.validate();
         detector.validate();
         uav.validate();

@@ -37,20 +37,30 @@ namespace hire::sim
         return a <= -M_PI ? a + 2.0 * M_PI : a;
     }
 
+    const ParamTable<UavParams> &UavParams::table()
+    {
+        using P = UavParams;
+        using R = ParamRange;
+        static const ParamTable<P> t =
+            ParamTable<P>()
+                .real("max_velocity", &P::maxVelocity, R::openClosed(0, 20), "UAV maxVelocity",
+                      "speed limit of the simulated UAV (m/s)")
+                .real("max_acceleration", &P::maxAcceleration, R::openClosed(0, 50),
+                      "UAV maxAcceleration", "acceleration limit (m/s^2)")
+                .real("max_yaw_rate", &P::maxYawRate, R::openClosed(0, 10), "UAV maxYawRate",
+                      "yaw rate limit (rad/s)")
+                .real("kp", &P::kp, R::closed(0, 400), "UAV position gain kp",
+                      "position gain (1/s^2)")
+                .real("kd", &P::kd, R::closed(0, 100), "UAV velocity gain kd",
+                      "velocity gain (1/s)")
+                .real("yaw_gain", &P::yawGain, R::closed(0, 100), "UAV yawGain",
+                      "yaw error gain (1/s)");
+        return t;
+    }
+
     void UavParams::validate() const
     {
-        if (!(maxVelocity > 0.0 && maxVelocity <= 20.0))
-            throw InvalidInput("UAV maxVelocity must be in (0, 20] m/s, got " +
-                               std::to_string(maxVelocity));
-        if (!(maxAcceleration > 0.0 && maxAcceleration <= 50.0))
-            throw InvalidInput("UAV maxAcceleration must be in (0, 50] m/s^2, got " +
-                               std::to_string(maxAcceleration));
-        if (!(maxYawRate > 0.0 && maxYawRate <= 10.0))
-            throw InvalidInput("UAV maxYawRate must be in (0, 10] rad/s, got " +
-                               std::to_string(maxYawRate));
-        requireInRange(kp, 0.0, 400.0, "UAV position gain kp");
-        requireInRange(kd, 0.0, 100.0, "UAV velocity gain kd");
-        requireInRange(yawGain, 0.0, 100.0, "UAV yawGain");
+        table().check(*this);
     }
 
     UavModel::UavModel(const UavParams &params) : params_(params)

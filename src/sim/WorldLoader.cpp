@@ -45,20 +45,37 @@ namespace hire::sim
 
     void WorldOptions::validate() const
     {
+    const ParamTable<WorldOptions> &WorldOptions::table()
+    {
+        using W = WorldOptions;
+        using R = ParamRange;
+        static const ParamTable<W> t =
+            ParamTable<W>()
+                .real("takeoff_height", &W::takeoffHeight, R::openClosed(0, 20),
+                      "WorldOptions::takeoffHeight", "take-off height of the start pose (m)")
+                .flag("unknown_is_obstacle", &W::unknownIsObstacle,
+                      "WorldOptions::unknownIsObstacle",
+                      "OctoMap worlds: unknown voxels are obstacles (else free)")
+                .real("start_search_step", &W::startSearchStep, R::openClosed(0, 1),
+                      "WorldOptions::startSearchStep",
+                      "grid step of the search for a free start (m)")
+                .real("start_search_radius", &W::startSearchRadius, R::openClosed(0, 100),
+                      "WorldOptions::startSearchRadius", "farthest the start may be moved (m)");
+        return t;
+    }
+
         if (size)
         {
+        table().check(*this);
             requireFinite(*size, "WorldOptions::size");
             if (!(size->minCoeff() > 0.0))
                 throw InvalidInput("WorldOptions::size must be > 0 on every axis");
         }
-        requireOpenClosed(takeoffHeight, 0.0, 20.0, "WorldOptions::takeoffHeight");
         if (start)
             requireFinite(*start, "WorldOptions::start");
         requireFinite(robotSize, "WorldOptions::robotSize");
         for (int i = 0; i < 3; ++i)
             requireOpenClosed(robotSize[i], 0.0, 5.0, "WorldOptions::robotSize");
-        requireOpenClosed(startSearchStep, 0.0, 1.0, "WorldOptions::startSearchStep");
-        requireOpenClosed(startSearchRadius, 0.0, 100.0, "WorldOptions::startSearchRadius");
     }
 
     void requireNonEmpty(const World &world, const std::string &what)

@@ -6,18 +6,45 @@
 
 namespace hire::trajectory
 {
+    const ParamTable<PredictionParams> &PredictionParams::table()
+    {
+        using P = PredictionParams;
+        static const ParamTable<P> t =
+            ParamTable<P>()
+                .real("prediction_horizon", &P::horizon, ParamRange::openClosed(0.0, 60.0),
+                      "PredictionParams::horizon",
+                      "constant-velocity prediction horizon of people (s)")
+                .flag("hold_beyond_horizon", &P::holdBeyondHorizon,
+                      "PredictionParams::holdBeyondHorizon",
+                      "beyond the horizon keep a person at its last prediction (else ignore it)");
+        return t;
+    }
+
     void PredictionParams::validate() const
     {
-        requireInRange(horizon, 1e-9, 60.0, "PredictionParams::horizon");
+        table().check(*this);
+    }
+
+    const ParamTable<PeopleCheckParams> &PeopleCheckParams::table()
+    {
+        using P = PeopleCheckParams;
+        static const ParamTable<P> t =
+            ParamTable<P>()
+                .vec3("robot_half_extents", &P::robotHalfExtents, ParamRange::openClosed(0.0, 10.0),
+                      "PeopleCheckParams::robotHalfExtents",
+                      "robot box half extents in the people check (m)")
+                .real("margin", &P::margin, ParamRange::closed(0.0, 10.0),
+                      "PeopleCheckParams::margin", "required gap between robot and person box (m)")
+                .real("check_interval", &P::checkInterval, ParamRange::openClosed(0.0, 1.0),
+                      "PeopleCheckParams::checkInterval",
+                      "sampling interval along the trajectory (s)")
+                .include(PredictionParams::table(), &P::prediction);
+        return t;
     }
 
     void PeopleCheckParams::validate() const
     {
-        for (int i = 0; i < 3; ++i)
-            requireInRange(robotHalfExtents[i], 1e-9, 10.0, "PeopleCheckParams::robotHalfExtents");
-        requireInRange(margin, 0.0, 10.0, "PeopleCheckParams::margin");
-        requireInRange(checkInterval, 1e-6, 1.0, "PeopleCheckParams::checkInterval");
-        prediction.validate();
+        table().check(*this);
     }
 
     void validateObstacles(const DynamicObstacles &people)

@@ -86,30 +86,66 @@ namespace hire::trajectory
         };
     }  // namespace
 
+    const ParamTable<OptimizerParams> &OptimizerParams::table()
+    {
+        using O = OptimizerParams;
+        const ParamRange weight = ParamRange::closed(0.0, 1e6);
+        static const ParamTable<O> t =
+            ParamTable<O>()
+                .real("control_spacing", &O::controlSpacing, ParamRange::openClosed(0.0, 5.0),
+                      "OptimizerParams::controlSpacing",
+                      "B-spline control-point spacing at cruise (m); interval = spacing / max_vel")
+                .real("max_vel", &O::maxVel, ParamRange::openClosed(0.0, 20.0),
+                      "OptimizerParams::maxVel", "speed limit (m/s)")
+                .real("max_acc", &O::maxAcc, ParamRange::openClosed(0.0, 50.0),
+                      "OptimizerParams::maxAcc", "acceleration limit (m/s^2)")
+                .real("weight_smoothness", &O::weightSmoothness, weight,
+                      "OptimizerParams::weightSmoothness", "weight of squared jerk differences")
+                .real("weight_feasibility", &O::weightFeasibility, weight,
+                      "OptimizerParams::weightFeasibility",
+                      "weight of velocity / acceleration excess")
+                .real("weight_static", &O::weightStatic, weight, "OptimizerParams::weightStatic",
+                      "weight of static clearance shortfall")
+                .real("weight_dynamic", &O::weightDynamic, weight, "OptimizerParams::weightDynamic",
+                      "weight of clearance shortfall from predicted people")
+                .real("weight_waypoint", &O::weightWaypoint, weight,
+                      "OptimizerParams::weightWaypoint", "weight of distance to waypoints")
+                .real("weight_goal", &O::weightGoal, weight, "OptimizerParams::weightGoal",
+                      "weight of the end's distance to the goal")
+                .real("static_threshold", &O::staticThreshold, ParamRange::openClosed(0.0, 5.0),
+                      "OptimizerParams::staticThreshold", "static clearance wanted (m)")
+                .real("dynamic_threshold", &O::dynamicThreshold, ParamRange::openClosed(0.0, 5.0),
+                      "OptimizerParams::dynamicThreshold", "clearance wanted from people (m)")
+                .real("dynamic_threshold_taper", &O::dynamicThresholdTaper,
+                      ParamRange::closed(0.0, 1.0), "OptimizerParams::dynamicThresholdTaper",
+                      "taper of the dynamic threshold with prediction age (0: none)")
+                .real("static_hard_margin", &O::staticHardMargin, ParamRange::closed(0.0, 5.0),
+                      "OptimizerParams::staticHardMargin",
+                      "minimum static distance along the curve (m)")
+                .real("goal_tolerance", &O::goalTolerance, ParamRange::openClosed(0.0, 5.0),
+                      "OptimizerParams::goalTolerance",
+                      "largest distance of the end from the goal (m)")
+                .include(PeopleCheckParams::table(), &O::people, "people_")
+                .real("time_budget_ms", &O::timeBudgetMs, ParamRange::openClosed(0.0, 1e5),
+                      "OptimizerParams::timeBudgetMs",
+                      "wall-clock safety net per optimisation (ms)")
+                .integer("max_iterations", &O::maxIterations, ParamRange::closed(1, 100000),
+                         "OptimizerParams::maxIterations", "L-BFGS iterations per round")
+                .real("gradient_tolerance", &O::gradientTolerance, ParamRange::openClosed(0.0, 1.0),
+                      "OptimizerParams::gradientTolerance", "stop when |gradient| falls below")
+                .real("relative_cost_tolerance", &O::relativeCostTolerance,
+                      ParamRange::closed(0.0, 1.0), "OptimizerParams::relativeCostTolerance",
+                      "stop when the cost fell by less than this fraction over 3 iterations")
+                .integer("memory", &O::memory, ParamRange::closed(1, 100),
+                         "OptimizerParams::memory", "L-BFGS correction pairs")
+                .integer("max_retiming_rounds", &O::maxRetimingRounds, ParamRange::closed(0, 10),
+                         "OptimizerParams::maxRetimingRounds", "re-solves after time re-scaling");
+        return t;
+    }
+
     void OptimizerParams::validate() const
     {
-        requireInRange(controlSpacing, 1e-6, 5.0, "OptimizerParams::controlSpacing");
-        requireInRange(maxVel, 1e-6, 20.0, "OptimizerParams::maxVel");
-        requireInRange(maxAcc, 1e-6, 50.0, "OptimizerParams::maxAcc");
-        const double maxW = 1e6;
-        requireInRange(weightSmoothness, 0.0, maxW, "OptimizerParams::weightSmoothness");
-        requireInRange(weightFeasibility, 0.0, maxW, "OptimizerParams::weightFeasibility");
-        requireInRange(weightStatic, 0.0, maxW, "OptimizerParams::weightStatic");
-        requireInRange(weightDynamic, 0.0, maxW, "OptimizerParams::weightDynamic");
-        requireInRange(weightWaypoint, 0.0, maxW, "OptimizerParams::weightWaypoint");
-        requireInRange(weightGoal, 0.0, maxW, "OptimizerParams::weightGoal");
-        requireInRange(staticThreshold, 1e-6, 5.0, "OptimizerParams::staticThreshold");
-        requireInRange(dynamicThreshold, 1e-6, 5.0, "OptimizerParams::dynamicThreshold");
-        requireInRange(dynamicThresholdTaper, 0.0, 1.0, "OptimizerParams::dynamicThresholdTaper");
-        requireInRange(staticHardMargin, 0.0, 5.0, "OptimizerParams::staticHardMargin");
-        requireInRange(goalTolerance, 1e-6, 5.0, "OptimizerParams::goalTolerance");
-        people.validate();
-        requireInRange(timeBudgetMs, 1e-6, 1e5, "OptimizerParams::timeBudgetMs");
-        requireInRange(maxIterations, 1, 100000, "OptimizerParams::maxIterations");
-        requireInRange(gradientTolerance, 1e-12, 1.0, "OptimizerParams::gradientTolerance");
-        requireInRange(relativeCostTolerance, 0.0, 1.0, "OptimizerParams::relativeCostTolerance");
-        requireInRange(memory, 1, 100, "OptimizerParams::memory");
-        requireInRange(maxRetimingRounds, 0, 10, "OptimizerParams::maxRetimingRounds");
+        table().check(*this);
     }
 
     TrajectoryOptimizer::TrajectoryOptimizer(const OptimizerParams &params)

@@ -12,12 +12,17 @@ namespace hire::validity
         constexpr double kMaxBoxEdge = 10.0;  ///< largest accepted collision box edge (m)
     }
 
+    const ParamTable<CollisionBox> &CollisionBox::table()
+    {
+        static const ParamTable<CollisionBox> t = ParamTable<CollisionBox>().vec3(
+            "size", &CollisionBox::size, ParamRange::openClosed(0.0, kMaxBoxEdge),
+            "CollisionBox::size", "collision box edges x, y, z (m), axis-aligned");
+        return t;
+    }
+
     void CollisionBox::validate() const
     {
-        static const char *axis[3] = {"x", "y", "z"};
-        for (int i = 0; i < 3; ++i)
-            requireInRange(size[i], 1e-6, kMaxBoxEdge,
-                           std::string("collision box size ") + axis[i] + " (m)");
+        table().check(*this);
     }
 
     OctomapValidityChecker::OctomapValidityChecker(const ompl::base::SpaceInformationPtr &si,

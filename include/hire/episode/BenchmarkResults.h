@@ -47,8 +47,9 @@ namespace hire::episode
     ResultsOutcome buildResults(const std::string &outDir, const ResultsParams &params);
 
     /// scripts/plot_benchmark.py for a tool installed or built from this source tree:
-    /// $HIRE_PLOT_SCRIPT, <exe dir>/plot_benchmark.py, <exe dir>/../share/hire/plot_benchmark.py,
-    /// or the source tree named in the build tree's CMakeCache.txt; "" if none exists.
+    /// $HIRE_PLOT_SCRIPT, <exe dir>/plot_benchmark.py, the installed
+    /// <exe dir>/../share/hire/scripts/plot_benchmark.py, or the source tree named in the build
+    /// tree's CMakeCache.txt; "" if none exists.
     std::string findPlotScript(const std::string &executable);
 }  // namespace hire::episode
 

@@ -37,6 +37,9 @@ namespace hire::episode
         /// Planner parameters by OMPL name (ompl::base::ParamSet), applied after allocation.
         std::vector<std::pair<std::string, std::string>> plannerParams;
         void validate() const;
+        /// Keys, ranges and meanings of the run's own fields (the "run" section of a
+        /// configuration file, ConfigFile.h).
+        static const ParamTable<EpisodeConfig> &table();
     };
 
     /// A sample of the mission's progress over simulated time (the exploration-rate curves).

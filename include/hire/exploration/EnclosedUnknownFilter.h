@@ -20,6 +20,7 @@ namespace hire::exploration
         double period{
             10.0};  ///< simulated seconds between runs (it floods all unknown space), [0, 1e4]
         void validate() const;
+        static const ParamTable<EnclosedUnknownParams> &table();  ///< keys, ranges, meanings
     };
 
     /**

@@ -84,6 +84,9 @@ namespace hire::exploration
         planners::ComponentTimes components;
         std::string status;  ///< OMPL planner status
         std::string reason;  ///< why the loop replanned
+        /// Keys, ranges and meanings of the loop's own fields (optimizer, people and enclosed
+        /// have tables of their own).
+        static const ParamTable<ExplorerParams> &table();
     };
 
     /**

@@ -22,6 +22,8 @@ namespace hire::exploration
         trajectory::PeopleCheckParams
             check;  ///< robot box, margin and prediction of the hard check
         void validate() const;
+        /// Keys, ranges and meanings (the hard check's included).
+        static const ParamTable<PeopleTrackerParams> &table();
     };
 
     /**

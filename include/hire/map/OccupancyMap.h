@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "hire/map/DepthImage.h"
+#include "hire/map/ParamTable.h"
 #include "hire/map/Types.h"
 
 namespace octomap
@@ -48,6 +49,7 @@ namespace hire
         double clampMax{0.97};            ///< upper clamping probability, range (0.5, 1)
         double occupancyThreshold{0.80};  ///< a voxel is occupied above this, range (0.5, 1)
         void validate() const;            ///< throws InvalidInput naming the bad field
+        static const ParamTable<SensorModel> &table();  ///< keys, ranges and meanings
     };
 
     /// Parameters of an OccupancyMap.
@@ -67,6 +69,8 @@ namespace hire
         /// costs about 25 bytes per voxel, so the default (2^26) caps it near 1.7 GB.
         std::size_t maxGridVoxels{std::size_t(1) << 26};
         void validate() const;  ///< throws InvalidInput naming the bad field
+        /// Keys, ranges and meanings of the scalar fields (bounds and sensor excluded).
+        static const ParamTable<MapParams> &table();
     };
 
     /// A voxel whose state differs from the state it had when changes were last taken.

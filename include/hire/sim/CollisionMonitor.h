@@ -3,6 +3,7 @@
 
 #include <limits>
 
+#include "hire/map/ParamTable.h"
 #include "hire/sim/World.h"
 
 namespace hire::sim
@@ -16,6 +17,7 @@ namespace hire::sim
 
         /// Throws InvalidInput naming the first field out of range.
         void validate() const;
+        static const ParamTable<CollisionMonitorParams> &table();  ///< keys, ranges and meanings
     };
 
     /**

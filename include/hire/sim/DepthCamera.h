@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "hire/map/DepthImage.h"
+#include "hire/map/ParamTable.h"
 #include "hire/sim/World.h"
 
 namespace hire::sim
@@ -25,6 +26,7 @@ namespace hire::sim
 
         /// Throws InvalidInput naming the first field out of range.
         void validate() const;
+        static const ParamTable<DepthCameraParams> &table();  ///< keys, ranges and meanings
     };
 
     /**

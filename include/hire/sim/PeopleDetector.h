@@ -5,6 +5,7 @@
 #include <random>
 
 #include "hire/map/DynamicObstacle.h"
+#include "hire/map/ParamTable.h"
 #include "hire/sim/World.h"
 
 namespace hire::sim
@@ -25,6 +26,7 @@ namespace hire::sim
 
         /// Throws InvalidInput naming the first field out of range.
         void validate() const;
+        static const ParamTable<PeopleDetectorParams> &table();  ///< keys, ranges and meanings
     };
 
     /**

@@ -3,6 +3,7 @@
 
 #include "hire/map/DepthImage.h"
 #include "hire/map/DynamicObstacle.h"
+#include "hire/map/ParamTable.h"
 #include "hire/map/ReferenceState.h"
 #include "hire/sim/CollisionMonitor.h"
 #include "hire/sim/DepthCamera.h"
@@ -25,6 +26,8 @@ namespace hire::sim
 
         /// Throws InvalidInput naming the first field out of range (sub-structs included).
         void validate() const;
+        /// Keys, ranges and meanings of dt (the sub-structs have tables of their own).
+        static const ParamTable<SimulatorParams> &table();
     };
 
     /**

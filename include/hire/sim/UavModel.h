@@ -1,6 +1,7 @@
 #ifndef HIRE_SIM_UAV_MODEL_H
 #define HIRE_SIM_UAV_MODEL_H
 
+#include "hire/map/ParamTable.h"
 #include "hire/map/ReferenceState.h"
 #include "hire/map/Types.h"
 
@@ -19,6 +20,7 @@ namespace hire::sim
 
         /// Throws InvalidInput naming the first field out of range.
         void validate() const;
+        static const ParamTable<UavParams> &table();  ///< keys, ranges and meanings
     };
 
     /// Kinematic state of the UAV on the simulated clock.

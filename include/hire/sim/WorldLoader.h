@@ -5,6 +5,7 @@
 #include <optional>
 #include <string>
 
+#include "hire/map/ParamTable.h"
 #include "hire/sim/World.h"
 
 namespace hire::sim
@@ -34,6 +35,8 @@ namespace hire::sim
 
         /// Throws InvalidInput naming the first bad field.
         void validate() const;
+        /// Keys, ranges and meanings of the scalar fields (seed, size, start, robotSize excluded).
+        static const ParamTable<WorldOptions> &table();
     };
 
     /**

@@ -4,6 +4,7 @@
 #include "hire/map/DynamicObstacle.h"
 #include "hire/map/Types.h"
 #include "hire/trajectory/UniformBSpline.h"
+#include "hire/map/ParamTable.h"
 
 namespace hire::trajectory
 {
@@ -20,6 +21,7 @@ namespace hire::trajectory
         void validate() const;  ///< throws InvalidInput naming the bad field
     };
 
+        static const ParamTable<PredictionParams> &table();  ///< keys, ranges and meanings
     /// Prediction age tau in [0, horizon] at which obstacle o is evaluated for absolute time t,
     /// or a negative value when t is beyond the horizon and holdBeyondHorizon is false. Times
     /// before the stamp use the measured position (tau = 0).
@@ -54,6 +56,8 @@ namespace hire::trajectory
         void validate() const;  ///< throws InvalidInput naming the bad field
     };
 
+        /// Keys, ranges and meanings (prediction included).
+        static const ParamTable<PeopleCheckParams> &table();
     /// Where and with whom the first conflict happens.
     struct PeopleConflict
     {

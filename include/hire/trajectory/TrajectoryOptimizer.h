@@ -65,6 +65,8 @@ namespace hire::trajectory
         int maxRetimingRounds{2};
 
         void validate() const;  ///< throws InvalidInput naming the bad field
+        /// Keys, ranges and meanings (the people check's prefixed "people_").
+        static const ParamTable<OptimizerParams> &table();
     };
 
     /// One trajectory request: the waypoint path chosen by path selection plus the world.

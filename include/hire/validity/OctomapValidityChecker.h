@@ -15,6 +15,7 @@ namespace hire::validity
         Vec3 size{0.5, 0.5, 0.3};  ///< full edge lengths (m), each in (0, 10]
         Vec3 halfExtents() const { return 0.5 * size; }
         void validate() const;  ///< throws InvalidInput naming the bad edge
+        static const ParamTable<CollisionBox> &table();  ///< keys, ranges and meanings
     };
 
     /**

@@ -1,0 +1,156 @@
+# HIRE run configuration (hire_explore --config FILE); each key: value  # allowed values, meaning
+
+run:  # what to run and where to write
+  world: "corridor"  # a string; built-in world (corridor, office, maze), SDF .world, OctoMap .bt or YAML world file
+  planner: hire  # hire, hire-uniform, nbvp, frontier or tour; exploration planner
+  seed: 1  # an integer in [0, 2147483647]; random seed of the world generator and the planner
+  start: null  # 3 numbers, each in [-1000000, 1000000]; take-off position x, y, z (m); null: the world's own start
+  time_limit: 1800  # [0.001, 1000000]; simulated mission time limit (s)
+  control_period: 0.05  # (0, 1]; exploration loop period (s), at least simulator.dt
+  progress_period: 1  # [0.1, 600]; coverage sampling period (s)
+  picture_every: 0  # [0, 1000000]; picture period (simulated s); 0: only at the end
+  out: ""  # a string; output directory; empty: write nothing
+  pictures: true  # true or false; write pictures
+
+planner:  # OMPL parameters of run.planner (hire); its seed is run.seed
+  alpha: 0.5  # [0, 1]; OMPL parameter
+  extension_distance: 1  # [0.05, 20]; OMPL parameter
+  frontier_failures: 100  # [1, 100000]; OMPL parameter
+  gain_update_radius: 1  # [0, 50]; OMPL parameter
+  global_failures: 100  # [1, 100000]; OMPL parameter
+  heuristic_sampling: true  # true or false; OMPL parameter
+  local_failures: 200  # [1, 100000]; OMPL parameter
+  local_region_xy: 5  # [0.5, 100]; OMPL parameter
+  local_region_z: 2  # [0.1, 100]; OMPL parameter
+  max_candidates: 10  # [1, 1000]; OMPL parameter
+  max_edge_length: 1.5  # [0.1, 20]; OMPL parameter
+  max_gain_refresh: 30  # [0, 10000]; OMPL parameter
+  max_goal_visits: 3  # [1, 1000]; OMPL parameter
+  max_velocity: 1  # [0.01, 20]; OMPL parameter
+  max_yaw_rate: 0.8  # [0.01, 20]; OMPL parameter
+  min_information_gain: 50  # [0, 1000000]; OMPL parameter
+  min_node_distance: 0.8  # [0.05, 10]; OMPL parameter
+  min_path_time: 0.1  # [0.001, 10]; OMPL parameter
+  neighbours: 15  # [1, 100]; OMPL parameter
+
+map:  # the occupancy map (bounds come from the world)
+  resolution: 0.1  # (0, 10]; voxel edge (m)
+  distance_field: true  # true or false; maintain the Euclidean distance field (dynamicEDT3D)
+  max_distance: 2  # (0, 20]; distance field saturation (m)
+  unknown_as_occupied_in_distance: false  # true or false; the distance field treats unknown voxels as obstacles
+  max_grid_voxels: 67108864  # an integer in [1, 2147483648]; largest dense grid (voxels in the bounds); about 25 bytes per voxel
+  prob_hit: 0.7  # (0.5, 1); P(occupied | hit) of OctoMap's sensor model
+  prob_miss: 0.35  # (0, 0.5); P(occupied | pass-through)
+  clamp_min: 0.12  # (0, 0.5); lower clamping probability
+  clamp_max: 0.97  # (0.5, 1); upper clamping probability
+  occupancy_threshold: 0.8  # (0.5, 1); a voxel is occupied above this probability (below clamp_max)
+
+robot:  # the robot's collision box and how unknown space is treated
+  size: [0.5, 0.5, 0.3]  # 3 numbers, each in (0, 10]; collision box edges x, y, z (m), axis-aligned
+  unknown_space: occupied  # occupied or free; unknown voxels block (occupied) or not (free)
+
+sensor:  # the simulated depth camera
+  width: 96  # an integer in [1, 640]; image width (pixels)
+  height: 64  # an integer in [1, 480]; image height (pixels)
+  hfov_deg: 86  # [1, 179]; full horizontal field of view (deg)
+  vfov_deg: 57  # [1, 179]; full vertical field of view (deg)
+  range: 5  # (0, 100]; farthest return along a ray (m)
+  rate_hz: 10  # (0, 1000]; frames per simulated second
+  noise_std: 0  # [0, 1]; std. dev. of Gaussian depth noise (m)
+  seed: 1  # an integer in [0, 4294967295]; seed of the noise stream
+
+detector:  # the simulated people detector
+  range: 5  # (0, 100]; farthest detected person centre (m)
+  hfov_deg: 86  # [1, 179]; full horizontal field of view (deg)
+  vfov_deg: 57  # [1, 179]; full vertical field of view (deg)
+  occlusion: true  # true or false; static geometry on the line of sight hides a person
+  position_noise_std: 0  # [0, 10]; per-axis noise on the centre (m)
+  velocity_noise_std: 0  # [0, 10]; per-axis noise on the velocity (m/s)
+  latency: 0  # [0, 10]; age of a detection when delivered (s)
+  seed: 1  # an integer in [0, 4294967295]; seed of the noise stream
+
+uav:  # the simulated UAV's limits and tracking gains
+  max_velocity: 1  # (0, 20]; speed limit of the simulated UAV (m/s)
+  max_acceleration: 2  # (0, 50]; acceleration limit (m/s^2)
+  max_yaw_rate: 0.8  # (0, 10]; yaw rate limit (rad/s)
+  kp: 4  # [0, 400]; position gain (1/s^2)
+  kd: 4  # [0, 100]; velocity gain (1/s)
+  yaw_gain: 2  # [0, 100]; yaw error gain (1/s)
+
+simulator:  # the simulation loop and collision accounting
+  dt: 0.01  # (0, 0.1]; physics step (s)
+  static_clearance_horizon: 5  # (0, 100]; static clearance is computed exactly up to this distance (m)
+
+world:  # loading the world and placing the start
+  takeoff_height: 1  # (0, 20]; take-off height of the start pose (m)
+  unknown_is_obstacle: true  # true or false; OctoMap worlds: unknown voxels are obstacles (else free)
+  start_search_step: 0.1  # (0, 1]; grid step of the search for a free start (m)
+  start_search_radius: 10  # (0, 100]; farthest the start may be moved (m)
+
+explorer:  # the exploration loop
+  depth_min_range: 0.1  # [0, 10]; depth pixels closer are ignored (m)
+  depth_max_range: 5  # [0.1, 50]; camera range used for mapping (m)
+  planner_time_budget: 10  # [0.001, 60]; wall-clock safety net of one planning iteration (s)
+  max_velocity: 1  # [0.01, 20]; speed limit of the reference (m/s)
+  max_acceleration: 1  # [0.01, 50]; acceleration limit (m/s^2)
+  max_yaw_rate: 0.8  # [0.01, 20]; yaw rate limit (rad/s)
+  initial_spin: true  # true or false; turn a full circle at take-off
+  optimize_trajectory: true  # true or false; optimise a B-spline (else fly the polyline)
+  check_period: 0.1  # [0.01, 10]; period of trajectory-vs-map/people checks (s)
+  blind_turn: 0.6  # [0, 3.2]; turn on the spot first when the first heading is farther off (rad)
+  lead_in_max_speed: 0.3  # [0, 20]; turning on the spot first only below this speed (m/s)
+  escape_gap: 0.3  # [0, 5]; a hover closer than this to a person's prediction side-steps (m)
+  escape_distance: 1  # [0.1, 5]; length of the side-step (m)
+  escape_directions: 16  # an integer in [4, 64]; horizontal directions tried for the side-step
+  escape_climb: 0.3  # [0, 2]; height change also tried for the side-step (m)
+  informative_check_period: 1  # [0.05, 60]; period of goal-still-informative checks (s)
+  max_reselections: 5  # an integer in [0, 100]; path re-selections when people block the trajectory
+  stall_fraction: 0.25  # [0, 1]; a goal adding less than this fraction of its predicted gain is unproductive
+  stall_volume: 0.3  # [0, 1000]; a goal adding less known volume is unproductive (m^3)
+  stall_radius: 2  # [0, 20]; views this close to an unproductive goal are retired (m)
+  stall_goals: 4  # an integer in [1, 1000]; consecutive unproductive goals that end exploration
+  complete_after: 3  # an integer in [1, 100]; consecutive empty iterations that end exploration
+  idle_replan_period: 0.5  # [0.01, 60]; wait between iterations that found no path (s)
+  takeoff_clearance: [0.6, 0.6, 0.4]  # 3 numbers, each in [0, 100]; half extents cleared around the start (m)
+
+trajectory:  # the B-spline optimiser (limits: explorer section)
+  control_spacing: 0.25  # (0, 5]; B-spline control-point spacing at cruise (m); interval = spacing / max_vel
+  weight_smoothness: 1  # [0, 1000000]; weight of squared jerk differences
+  weight_feasibility: 100  # [0, 1000000]; weight of velocity / acceleration excess
+  weight_static: 20  # [0, 1000000]; weight of static clearance shortfall
+  weight_dynamic: 20  # [0, 1000000]; weight of clearance shortfall from predicted people
+  weight_waypoint: 2  # [0, 1000000]; weight of distance to waypoints
+  weight_goal: 20  # [0, 1000000]; weight of the end's distance to the goal
+  static_threshold: 0.5  # (0, 5]; static clearance wanted (m)
+  dynamic_threshold: 0.5  # (0, 5]; clearance wanted from people (m)
+  dynamic_threshold_taper: 0.2  # [0, 1]; taper of the dynamic threshold with prediction age (0: none)
+  static_hard_margin: 0.4  # [0, 5]; minimum static distance along the curve (m)
+  goal_tolerance: 0.3  # (0, 5]; largest distance of the end from the goal (m)
+  people_robot_half_extents: [0.25, 0.25, 0.15]  # 3 numbers, each in (0, 10]; robot box half extents in the people check (m)
+  people_margin: 0  # [0, 10]; required gap between robot and person box (m)
+  people_check_interval: 0.05  # (0, 1]; sampling interval along the trajectory (s)
+  people_prediction_horizon: 2  # (0, 60]; constant-velocity prediction horizon of people (s)
+  people_hold_beyond_horizon: true  # true or false; beyond the horizon keep a person at its last prediction (else ignore it)
+  time_budget_ms: 1000  # (0, 100000]; wall-clock safety net per optimisation (ms)
+  max_iterations: 100  # an integer in [1, 100000]; L-BFGS iterations per round
+  gradient_tolerance: 0.0001  # (0, 1]; stop when |gradient| falls below
+  relative_cost_tolerance: 1e-05  # [0, 1]; stop when the cost fell by less than this fraction over 3 iterations
+  memory: 8  # an integer in [1, 100]; L-BFGS correction pairs
+  max_retiming_rounds: 2  # an integer in [0, 10]; re-solves after time re-scaling
+
+people:  # the dynamic module: people tracks and the hard check
+  track_timeout: 2  # [0, 60]; a track unseen this long is dropped (s)
+  blocked_step: 0.5  # [0.05, 10]; spacing of predicted points that block waypoints (s)
+  blocked_radius: 0.9  # [0, 10]; roadmap nodes this close to a blocked point are avoided (m)
+  map_mask_margin: 0.3  # [0, 2]; depth points this close to a person box are not mapped (m)
+  robot_half_extents: [0.25, 0.25, 0.15]  # 3 numbers, each in (0, 10]; robot box half extents in the people check (m)
+  margin: 0  # [0, 10]; required gap between robot and person box (m)
+  check_interval: 0.05  # (0, 1]; sampling interval along the trajectory (s)
+  prediction_horizon: 2  # (0, 60]; constant-velocity prediction horizon of people (s)
+  hold_beyond_horizon: true  # true or false; beyond the horizon keep a person at its last prediction (else ignore it)
+
+enclosed:  # the enclosed-unknown filter
+  enabled: true  # true or false; fill unknown space enclosed by observed surfaces
+  min_occupied_boundary: 0.75  # [0.5, 1]; fraction of boundary faces that must be occupied
+  max_volume: 5  # [0, 10000]; largest component filled (m^3)
+  period: 10  # [0, 10000]; simulated seconds between runs

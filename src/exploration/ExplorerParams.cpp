@@ -1,0 +1,87 @@
+// The exploration loop's parameters: their table (keys, ranges, meanings) and validation.
+#include "hire/exploration/Explorer.h"
+
+namespace hire::exploration
+{
+    const ParamTable<ExplorerParams> &ExplorerParams::table()
+    {
+        using E = ExplorerParams;
+        using R = ParamRange;
+        static const ParamTable<E> t =
+            ParamTable<E>()
+                .real("depth_min_range", &E::depthMinRange, R::closed(0, 10),
+                      "ExplorerParams::depthMinRange", "depth pixels closer are ignored (m)")
+                .real("depth_max_range", &E::depthMaxRange, R::closed(0.1, 50),
+                      "ExplorerParams::depthMaxRange", "camera range used for mapping (m)")
+                .real("planner_time_budget", &E::plannerTimeBudget, R::closed(0.001, 60),
+                      "ExplorerParams::plannerTimeBudget",
+                      "wall-clock safety net of one planning iteration (s)")
+                .real("max_velocity", &E::maxVelocity, R::closed(0.01, 20),
+                      "ExplorerParams::maxVelocity", "speed limit of the reference (m/s)")
+                .real("max_acceleration", &E::maxAcceleration, R::closed(0.01, 50),
+                      "ExplorerParams::maxAcceleration", "acceleration limit (m/s^2)")
+                .real("max_yaw_rate", &E::maxYawRate, R::closed(0.01, 20),
+                      "ExplorerParams::maxYawRate", "yaw rate limit (rad/s)")
+                .flag("initial_spin", &E::initialSpin, "ExplorerParams::initialSpin",
+                      "turn a full circle at take-off")
+                .flag("optimize_trajectory", &E::optimizeTrajectory,
+                      "ExplorerParams::optimizeTrajectory",
+                      "optimise a B-spline (else fly the polyline)")
+                .real("check_period", &E::checkPeriod, R::closed(0.01, 10),
+                      "ExplorerParams::checkPeriod",
+                      "period of trajectory-vs-map/people checks (s)")
+                .real("blind_turn", &E::blindTurn, R::closed(0, 3.2), "ExplorerParams::blindTurn",
+                      "turn on the spot first when the first heading is farther off (rad)")
+                .real("lead_in_max_speed", &E::leadInMaxSpeed, R::closed(0, 20),
+                      "ExplorerParams::leadInMaxSpeed",
+                      "turning on the spot first only below this speed (m/s)")
+                .real("escape_gap", &E::escapeGap, R::closed(0, 5), "ExplorerParams::escapeGap",
+                      "a hover closer than this to a person's prediction side-steps (m)")
+                .real("escape_distance", &E::escapeDistance, R::closed(0.1, 5),
+                      "ExplorerParams::escapeDistance", "length of the side-step (m)")
+                .integer("escape_directions", &E::escapeDirections, R::closed(4, 64),
+                         "ExplorerParams::escapeDirections",
+                         "horizontal directions tried for the side-step")
+                .real("escape_climb", &E::escapeClimb, R::closed(0, 2),
+                      "ExplorerParams::escapeClimb",
+                      "height change also tried for the side-step (m)")
+                .real("informative_check_period", &E::informativeCheckPeriod, R::closed(0.05, 60),
+                      "ExplorerParams::informativeCheckPeriod",
+                      "period of goal-still-informative checks (s)")
+                .integer("max_reselections", &E::maxReselections, R::closed(0, 100),
+                         "ExplorerParams::maxReselections",
+                         "path re-selections when people block the trajectory")
+                .real("stall_fraction", &E::stallFraction, R::closed(0, 1),
+                      "ExplorerParams::stallFraction",
+                      "a goal adding less than this fraction of its predicted gain is unproductive")
+                .real("stall_volume", &E::stallVolume, R::closed(0, 1e3),
+                      "ExplorerParams::stallVolume",
+                      "a goal adding less known volume is unproductive (m^3)")
+                .real("stall_radius", &E::stallRadius, R::closed(0, 20),
+                      "ExplorerParams::stallRadius",
+                      "views this close to an unproductive goal are retired (m)")
+                .integer("stall_goals", &E::stallGoals, R::closed(1, 1000),
+                         "ExplorerParams::stallGoals",
+                         "consecutive unproductive goals that end exploration")
+                .integer("complete_after", &E::completeAfter, R::closed(1, 100),
+                         "ExplorerParams::completeAfter",
+                         "consecutive empty iterations that end exploration")
+                .real("idle_replan_period", &E::idleReplanPeriod, R::closed(0.01, 60),
+                      "ExplorerParams::idleReplanPeriod",
+                      "wait between iterations that found no path (s)")
+                .vec3("takeoff_clearance", &E::takeoffClearance, R::closed(0, 100),
+                      "ExplorerParams::takeoffClearance",
+                      "half extents cleared around the start (m)");
+        return t;
+    }
+
+    void ExplorerParams::validate() const
+    {
+        table().check(*this);
+        if (depthMinRange >= depthMaxRange)
+            throw InvalidInput(
+                "ExplorerParams::depthMinRange must be below ExplorerParams::depthMaxRange");
+        people.validate();
+        enclosed.validate();
+    }
+}  // namespace hire::exploration
