@@ -11,6 +11,7 @@
 #include "MapGrid.h"
 #include "MapTree.h"
 #include "hire/map/OccupancyMap.h"
+#include "hire/map/OctomapFile.h"
 
 namespace hire
 {
@@ -70,9 +71,8 @@ namespace hire
             throw InvalidInput("writing the map to '" + path + "' failed");
     }
 
-    std::unique_ptr<OccupancyMap> OccupancyMap::load(const std::string &path, MapParams params)
+    std::string readOctomapBinary(const std::string &path, double *resolution)
     {
-        params.sensor.validate();
         std::ifstream in(path, std::ios_base::binary);
         if (!in.is_open())
             throw badFile(path, "cannot be opened (missing or unreadable)");
@@ -130,7 +130,16 @@ namespace hire
         if (count != std::size_t(size))
             throw badFile(path, "node data holds " + std::to_string(count) +
                                     " nodes, header says " + std::to_string(size));
+        if (resolution)
+            *resolution = res;
+        return data;
+    }
 
+    std::unique_ptr<OccupancyMap> OccupancyMap::load(const std::string &path, MapParams params)
+    {
+        params.sensor.validate();
+        double res = 0.0;
+        const std::string data = readOctomapBinary(path, &res);
         auto tree = std::make_unique<MapTree>(res);
         grid::applySensorModel(*tree, params.sensor);
         std::istringstream body(data);

@@ -10,7 +10,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
+#include "hire/map/OctomapFile.h"
 #include "hire/sim/ProceduralWorlds.h"
 #include "hire/sim/SdfLoader.h"
 #include "hire/sim/YamlWorld.h"
@@ -93,8 +95,20 @@ namespace hire::sim
         const std::string where = "OctoMap world '" + path + "'";
         if (!std::ifstream(path).good())
             throw InvalidInput(where + ": file not found or unreadable");
+        // OctoMap's reader overflows the stack on truncated or corrupt node data: check first
+        std::string data;
+        try
+        {
+            data = readOctomapBinary(path);
+        }
+        catch (const InvalidInput &e)
+        {
+            throw InvalidInput(where + ": not a valid OctoMap binary (.bt) file (" + e.what() +
+                               ")");
+        }
         auto tree = std::make_shared<octomap::OcTree>(0.1);  // the file sets the resolution
-        if (!tree->readBinary(path))
+        std::istringstream in(data);
+        if (!tree->readBinary(in))
             throw InvalidInput(where + ": not a valid OctoMap binary (.bt) file");
         if (tree->size() == 0)
             throw InvalidInput(where + ": the octree is empty");
