@@ -1,0 +1,458 @@
+// The exploration loop's dynamic module (paper Sec. IV-D, issue "dynamic environments"): people are
+// masked out of the map, block trajectories (path re-selection rather than a stop), make a
+// hovering robot side-step, and are tracked with boxes that grow while they are unseen.
+#define BOOST_TEST_MODULE ExplorerPeople
+#include <ompl/base/SpaceInformation.h>
+#include <boost/test/unit_test.hpp>
+#include <cmath>
+#include <functional>
+#include <memory>
+
+#include "hire/exploration/Explorer.h"
+#include "hire/planners/PlannerFactory.h"
+#include "hire/sim/Simulator.h"
+#include "hire/spaces/PositionYawStateSpace.h"
+#include "hire/validity/OctomapMotionValidator.h"
+
+using namespace hire;
+using exploration::ExplorerParams;
+
+namespace
+{
+    sim::OrientedBox solid(const std::string &name, const Vec3 &min, const Vec3 &max)
+    {
+        sim::OrientedBox b;
+        b.name = name;
+        b.center = 0.5 * (min + max);
+        b.size = max - min;
+        return b;
+    }
+
+    /// A walled box world [0, x] x [0, y] x [0, z] with 0.15 m walls (no ceiling unless asked).
+    sim::World walledWorld(const std::string &name, const Vec3 &size, double ceiling = -1.0)
+    {
+        sim::World w;
+        w.name = name;
+        w.bounds = Box3(Vec3::Zero(), size);
+        const double t = 0.15, h = size.z();
+        w.boxes.push_back(solid("south", Vec3(0, 0, 0), Vec3(size.x(), t, h)));
+        w.boxes.push_back(solid("north", Vec3(0, size.y() - t, 0), Vec3(size.x(), size.y(), h)));
+        w.boxes.push_back(solid("west", Vec3(0, 0, 0), Vec3(t, size.y(), h)));
+        w.boxes.push_back(solid("east", Vec3(size.x() - t, 0, 0), Vec3(size.x(), size.y(), h)));
+        if (ceiling > 0.0)
+            w.boxes.push_back(solid("ceiling", Vec3(0, 0, ceiling), Vec3(size.x(), size.y(), h)));
+        return w;
+    }
+
+    sim::Person standing(const Vec3 &ground, const Vec3 &size = Vec3(0.5, 0.5, 1.8))
+    {
+        sim::Person p;
+        p.name = "standing";
+        p.waypoints = {ground};
+        p.speed = 0.0;
+        p.size = size;
+        return p;
+    }
+
+    /// Marks the ground truth of `world` inside `region` as known in the map: free where the
+    /// world is free, occupied where it is solid (the floor included). Models space that was
+    /// observed before a person stepped into it.
+    void markKnown(OccupancyMap &map, const sim::World &world, const Box3 &region)
+    {
+        map.setBox(region, VoxelState::Free);
+        Box3 floor = region;
+        floor.max().z() = std::min(region.max().z(), map.resolution());
+        map.setBox(floor, VoxelState::Occupied);
+        for (const sim::OrientedBox &b : world.boxes)  // axis-aligned here
+        {
+            const Box3 solid =
+                Box3(b.center - 0.5 * b.size, b.center + 0.5 * b.size).intersection(region);
+            if (!solid.isEmpty())
+                map.setBox(solid, VoxelState::Occupied);
+        }
+    }
+
+    /// Occupied voxels whose centre lies in the box.
+    int occupiedIn(const OccupancyMap &map, const Box3 &box)
+    {
+        const double r = map.resolution();
+        int n = 0;
+        for (double x = (std::floor(box.min().x() / r) + 0.5) * r; x <= box.max().x(); x += r)
+            for (double y = (std::floor(box.min().y() / r) + 0.5) * r; y <= box.max().y(); y += r)
+                for (double z = (std::floor(box.min().z() / r) + 0.5) * r; z <= box.max().z();
+                     z += r)
+                    if (box.contains(Vec3(x, y, z)) &&
+                        map.state(Vec3(x, y, z)) == VoxelState::Occupied)
+                        ++n;
+        return n;
+    }
+
+    /// The exploration loop wired to the simulator exactly as src/episode/Episode.cpp does it.
+    struct Rig
+    {
+        sim::World world;
+        std::shared_ptr<OccupancyMap> map;
+        ompl::base::SpaceInformationPtr si;
+        std::unique_ptr<exploration::Explorer> explorer;
+        std::unique_ptr<sim::Simulator> sim;
+        bool feedPeople{true};  ///< hand the detections to the explorer (setPeople)
+        bool sawPeople{false};  ///< the detector reported someone at least once
+        ReferenceState ref;
+        double nextControl{0.0};
+        static constexpr double kControlPeriod = 0.05;
+
+        Rig(sim::World w, const ExplorerParams &params,
+            const std::function<void(OccupancyMap &, const sim::World &)> &prefill = nullptr)
+            : world(std::move(w))
+        {
+            MapParams mp;
+            mp.bounds = world.bounds;
+            map = std::make_shared<OccupancyMap>(mp);
+            if (prefill)
+                prefill(*map, world);
+            auto space = std::make_shared<spaces::PositionYawStateSpace>(world.bounds);
+            si = std::make_shared<ompl::base::SpaceInformation>(space);
+            validity::installOctomapValidity(si, map, validity::CollisionBox(),
+                                             UnknownPolicy::Occupied);
+            si->setup();
+            auto planner = planners::makeExplorationPlanner("hire", si, map, 1);
+            explorer = std::make_unique<exploration::Explorer>(map, si, planner, params);
+            sim::SimulatorParams sp;
+            sp.robotHalfExtents = validity::CollisionBox().halfExtents();
+            sim = std::make_unique<sim::Simulator>(world, sp);
+            ref.position = sim->uav().position();
+            ref.yaw = sim->uav().yaw();
+        }
+
+        /// Runs the loop until simulated time `until`; onReference sees every reference handed
+        /// out by Explorer::update.
+        void run(double until,
+                 const std::function<void(double, const ReferenceState &)> &onReference = nullptr)
+        {
+            while (sim->time() < until)
+            {
+                const double t = sim->time();
+                if (sim->cameraDue())
+                {
+                    const DepthImage depth = sim->renderDepth();
+                    const DynamicObstacles people = sim->detectPeople();
+                    sawPeople = sawPeople || !people.empty();
+                    if (feedPeople)
+                        explorer->setPeople(people, t);
+                    explorer->integrateDepth(depth, sim->camera().intrinsics(), sim->pose(), t);
+                }
+                if (t >= nextControl - 1e-9)
+                {
+                    nextControl += kControlPeriod;
+                    const auto &uav = sim->uav();
+                    ref = explorer->update(t, uav.position(), uav.velocity(), uav.yaw());
+                    if (onReference)
+                        onReference(t, ref);
+                }
+                sim->step(ref);
+            }
+        }
+    };
+
+    // ---------------------------------------------------------------------------------------
+    // 1. A person standing in a corridor does not become a wall.
+
+    const Vec3 kStandingAt(4.0, 1.5, 0.0);
+
+    Rig corridorWithStandingPerson(bool feedPeople)
+    {
+        sim::World w = walledWorld("corridor", Vec3(8, 3, 2.5));
+        w.start = Vec3(1.5, 1.5, 1.0);
+        w.startYaw = 0.0;
+        w.people.push_back(standing(kStandingAt));
+        ExplorerParams ep;
+        ep.initialSpin = false;  // keep the person in view from the first frame
+        Rig rig(w, ep);
+        rig.feedPeople = feedPeople;
+        return rig;
+    }
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(a_standing_person_is_not_mapped_as_an_obstacle)
+{
+    Rig rig = corridorWithStandingPerson(true);
+    rig.run(5.0);
+    BOOST_TEST(rig.sawPeople);
+    BOOST_TEST(!rig.explorer->people().empty());  // still tracked at the end
+    const Box3 person = rig.world.people[0].boxAt(rig.sim->time());
+    // Above the floor voxels the person stands on.
+    const Box3 body(person.min() + Vec3(0, 0, 0.2), person.max());
+    const int onPerson = occupiedIn(rig.explorer->map(), body);
+    BOOST_TEST_MESSAGE("occupied voxels in the person's box: " << onPerson);
+    BOOST_TEST(onPerson == 0);
+    const Vec3 c = body.center();
+    BOOST_TEST(rig.explorer->map().isBoxFree(c, 0.5 * body.sizes(), UnknownPolicy::Free));
+    // The walls were mapped meanwhile.
+    const int walls = occupiedIn(rig.explorer->map(), Box3(Vec3(0, 0, 0.2), Vec3(8, 0.3, 2.0))) +
+                      occupiedIn(rig.explorer->map(), Box3(Vec3(0, 2.7, 0.2), Vec3(8, 3, 2.0)));
+    BOOST_TEST_MESSAGE("occupied wall voxels: " << walls);
+    BOOST_TEST(walls > 100);
+    BOOST_TEST(rig.sim->monitor().dynamicCollisions() == 0);
+}
+
+BOOST_AUTO_TEST_CASE(control_an_untracked_standing_person_is_mapped_as_an_obstacle)
+{
+    Rig rig = corridorWithStandingPerson(false);
+    rig.run(5.0);
+    BOOST_TEST(rig.sawPeople);
+    BOOST_TEST(rig.explorer->people().empty());
+    const Box3 person = rig.world.people[0].boxAt(rig.sim->time());
+    const Box3 body(person.min() + Vec3(0, 0, 0.2), person.max());
+    const int onPerson = occupiedIn(rig.explorer->map(), body);
+    BOOST_TEST_MESSAGE("occupied voxels in the untracked person's box: " << onPerson);
+    BOOST_TEST(onPerson > 20);
+}
+
+// ---------------------------------------------------------------------------------------------
+// 2. A person standing on the chosen path: re-selection, not a stop.
+
+namespace
+{
+    // A 1.2 m wide, 2 m high corridor: a 0.5 m person in its middle leaves 0.35 m on either side
+    // and 0.1 m above, too little for the 0.5 x 0.5 x 0.3 m robot. The first 8 m were seen
+    // (known) before the person stepped in, the rest is unknown.
+    const Vec3 kBlockerAt(5.0, 0.75, 0.0);
+    const Vec3 kBlockerSize(0.5, 0.5, 2.0);
+
+    Rig blockedCorridor()
+    {
+        sim::World w = walledWorld("narrow", Vec3(14, 1.5, 2.3), 2.1);
+        w.start = Vec3(3.0, 0.75, 1.0);
+        w.startYaw = 0.0;
+        w.people.push_back(standing(kBlockerAt, kBlockerSize));
+        ExplorerParams ep;
+        ep.initialSpin = false;
+        return Rig(w, ep,
+                   [](OccupancyMap &m, const sim::World &world)
+                   { markKnown(m, world, Box3(Vec3(0, 0, 0), Vec3(8, 1.5, 2.3))); });
+    }
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(a_person_blocking_the_path_leads_to_reselection_not_a_stop)
+{
+    Rig rig = blockedCorridor();
+    const Box3 person = rig.world.people[0].boxAt(0.0);
+    const Vec3 half = validity::CollisionBox().halfExtents();
+    int throughPerson = 0;
+    double farthest = rig.sim->uav().position().x();
+    rig.run(4.0,
+            [&](double, const ReferenceState &r)
+            {
+                const Box3 robot(r.position - half, r.position + half);
+                if ((robot.intersection(person).sizes().array() > 1e-9).all())
+                    ++throughPerson;
+                farthest = std::max(farthest, r.position.x());
+            });
+    int reselected = 0, reselectedSpline = 0;
+    for (const auto &r : rig.explorer->iterations())
+    {
+        BOOST_TEST_MESSAGE("t " << r.time << " " << r.reason << ": " << r.status << ", "
+                                << r.reselections << " re-selections, spline " << r.spline);
+        reselected += r.reselections > 0;
+        reselectedSpline += r.reselections > 0 && r.spline;
+    }
+    BOOST_TEST(rig.sawPeople);
+    BOOST_TEST(!rig.explorer->people().empty());
+    // The planner's first choice crosses the person (the roadmap does not know people): the loop
+    // re-selects, and a re-selected path is flown.
+    BOOST_TEST(reselected > 0);
+    BOOST_TEST(reselectedSpline > 0);
+    BOOST_TEST(farthest > 3.5);
+    // No reference handed out puts the robot box into the person's box, nor does the robot get
+    // there.
+    BOOST_TEST(throughPerson == 0);
+    BOOST_TEST(rig.sim->monitor().dynamicCollisions() == 0);
+    BOOST_TEST(rig.sim->monitor().staticCollisions() == 0);
+}
+
+// Reproduces a defect (disabled until fixed; run with --run_test=<name>): every selection, also
+// one rejected because a person blocks its trajectory, counts as a visit of its goal
+// (HIRE::selectPath, ++goalVisits_), and HIRE::reselect() selects up to maxReselections times per
+// iteration; after max_goal_visits (3) rejections a view is retired for good. With the only
+// frontier behind a standing person the explorer declares exploration complete within ~4 s
+// although 6 m of corridor are unknown (with max_goal_visits = 1000 it does not).
+BOOST_AUTO_TEST_CASE(a_person_blocking_the_only_frontier_does_not_end_exploration,
+                     *boost::unit_test::disabled())
+{
+    Rig rig = blockedCorridor();
+    rig.run(8.0);
+    BOOST_TEST(!rig.explorer->complete());
+}
+
+// ---------------------------------------------------------------------------------------------
+// 3. A hovering robot side-steps a person walking into it.
+
+namespace
+{
+    /// A fully known 4 x 4 m room (nothing left to explore: the robot hovers) and a person
+    /// walking straight at the robot, which faces it.
+    Rig knownRoomWithWalker(const ExplorerParams &ep, bool feedPeople)
+    {
+        sim::World w = walledWorld("room", Vec3(4, 4, 2.5));
+        w.start = Vec3(2.0, 1.2, 1.0);
+        w.startYaw = M_PI / 2;
+        sim::Person p;
+        p.name = "walker";
+        p.waypoints = {Vec3(2.0, 3.5, 0.0), Vec3(2.0, 0.4, 0.0)};
+        p.speed = 0.5;
+        w.people.push_back(p);
+        Rig rig(w, ep,
+                [](OccupancyMap &m, const sim::World &world)
+                { markKnown(m, world, world.bounds); });
+        rig.feedPeople = feedPeople;
+        return rig;
+    }
+
+    ExplorerParams hoverParams()
+    {
+        ExplorerParams ep;
+        ep.initialSpin = false;
+        ep.completeAfter = 100;  // keep the loop running (a complete explorer no longer escapes)
+        return ep;
+    }
+
+    // The walker passes the start at about 3.6 s and reaches its far end at 6.2 s; it returns
+    // from behind the robot afterwards, where a forward camera cannot see it.
+    constexpr double kWalkDuration = 6.0;
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(a_hovering_robot_side_steps_a_person_walking_into_it)
+{
+    Rig rig = knownRoomWithWalker(hoverParams(), true);
+    rig.run(kWalkDuration);
+    for (const auto &r : rig.explorer->iterations())
+        BOOST_TEST_MESSAGE("t " << r.time << " " << r.reason << " " << r.status);
+    BOOST_TEST(rig.sawPeople);
+    BOOST_TEST(rig.explorer->escapes() > 0);
+    BOOST_TEST(!rig.explorer->complete());
+    BOOST_TEST(rig.sim->monitor().dynamicCollisions() == 0);
+    BOOST_TEST(rig.sim->monitor().staticCollisions() == 0);
+    // It left the walker's line (x = 2) by more than the two half widths.
+    BOOST_TEST(std::abs(rig.sim->uav().position().x() - 2.0) > 0.5);
+    BOOST_TEST_MESSAGE(rig.explorer->escapes()
+                       << " escapes, min dynamic clearance "
+                       << rig.sim->monitor().minClearanceDynamic() << ", robot at "
+                       << rig.sim->uav().position().transpose());
+}
+
+BOOST_AUTO_TEST_CASE(control_without_people_the_hovering_robot_is_hit)
+{
+    Rig rig = knownRoomWithWalker(hoverParams(), false);
+    rig.run(kWalkDuration);
+    BOOST_TEST(rig.sawPeople);
+    BOOST_TEST(rig.explorer->escapes() == 0);
+    BOOST_TEST(rig.sim->monitor().dynamicCollisions() > 0);
+}
+
+BOOST_AUTO_TEST_CASE(escape_gap_zero_still_escapes_a_predicted_overlap)
+{
+    // escapeGap is a required gap; 0 still side-steps when the prediction overlaps the robot.
+    ExplorerParams ep = hoverParams();
+    ep.escapeGap = 0.0;
+    Rig rig = knownRoomWithWalker(ep, true);
+    rig.run(kWalkDuration);
+    BOOST_TEST(rig.explorer->escapes() > 0);
+    BOOST_TEST(rig.sim->monitor().dynamicCollisions() == 0);
+}
+
+// Reproduces a questionable behaviour (disabled; run with --run_test=<name>): once complete() is
+// true, Explorer::update returns the hover reference before the escape check, so a robot that
+// keeps hovering after completion is walked into.
+BOOST_AUTO_TEST_CASE(a_completed_explorer_still_side_steps, *boost::unit_test::disabled())
+{
+    ExplorerParams ep = hoverParams();
+    ep.completeAfter = 1;
+    Rig rig = knownRoomWithWalker(ep, true);
+    rig.run(kWalkDuration);
+    BOOST_TEST(rig.explorer->complete());
+    BOOST_TEST(rig.sim->monitor().dynamicCollisions() == 0);
+}
+
+// ---------------------------------------------------------------------------------------------
+// 4. PeopleTracker: stale growth, reset by a fresh detection, timeout.
+
+namespace
+{
+    DynamicObstacle detection(int id, double stamp, const Vec3 &position = Vec3(1, 2, 0.9))
+    {
+        DynamicObstacle d;
+        d.id = id;
+        d.position = position;
+        d.velocity = Vec3(0.5, 0, 0);
+        d.size = Vec3(0.5, 0.6, 1.8);
+        d.stamp = stamp;
+        return d;
+    }
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(tracker_grows_unseen_boxes_horizontally_up_to_the_cap)
+{
+    exploration::PeopleTrackerParams p;
+    p.staleGrowth = 0.5;
+    p.maxStaleGrowth = 0.3;
+    p.trackTimeout = 2.0;
+    exploration::PeopleTracker tracker(p);
+    tracker.update({detection(7, 1.0)}, 1.0);
+    BOOST_REQUIRE(tracker.people().size() == 1u);
+    BOOST_TEST(tracker.people()[0].size.isApprox(Vec3(0.5, 0.6, 1.8)));
+
+    // 0.4 s unseen: 0.5 m/s * 0.4 s = 0.2 m on each horizontal side, height unchanged.
+    tracker.update({}, 1.4);
+    BOOST_REQUIRE(tracker.people().size() == 1u);
+    const DynamicObstacle &grown = tracker.people()[0];
+    BOOST_TEST(grown.size.x() == 0.5 + 2 * 0.2, boost::test_tools::tolerance(1e-9));
+    BOOST_TEST(grown.size.y() == 0.6 + 2 * 0.2, boost::test_tools::tolerance(1e-9));
+    BOOST_TEST(grown.size.z() == 1.8, boost::test_tools::tolerance(1e-9));
+    // The prediction is still constant velocity from the last detection.
+    BOOST_TEST(grown.predict(1.4).isApprox(Vec3(1.2, 2, 0.9)));
+
+    // 1.5 s unseen: 0.75 m capped at 0.3 m per side.
+    tracker.update({}, 2.5);
+    BOOST_REQUIRE(tracker.people().size() == 1u);
+    BOOST_TEST(tracker.people()[0].size.x() == 0.5 + 2 * 0.3, boost::test_tools::tolerance(1e-9));
+    BOOST_TEST(tracker.people()[0].size.y() == 0.6 + 2 * 0.3, boost::test_tools::tolerance(1e-9));
+    BOOST_TEST(tracker.people()[0].size.z() == 1.8, boost::test_tools::tolerance(1e-9));
+    // The grown box is what the map mask uses: 0.5 * 1.1 + mapMaskMargin off the centre is on.
+    const Vec3 c = tracker.people()[0].predict(2.5);
+    BOOST_TEST(tracker.isOnPerson(c + Vec3(0.55 + p.mapMaskMargin - 0.02, 0, 0), 2.5));
+    BOOST_TEST(!tracker.isOnPerson(c + Vec3(0.55 + p.mapMaskMargin + 0.02, 0, 0), 2.5));
+}
+
+BOOST_AUTO_TEST_CASE(tracker_fresh_detection_resets_the_growth)
+{
+    exploration::PeopleTracker tracker;
+    tracker.update({detection(3, 0.0)}, 0.0);
+    tracker.update({}, 0.6);
+    BOOST_REQUIRE(tracker.people().size() == 1u);
+    BOOST_TEST(tracker.people()[0].size.x() > 0.5 + 1e-6);
+    tracker.update({detection(3, 0.6, Vec3(1.3, 2, 0.9))}, 0.6);
+    BOOST_REQUIRE(tracker.people().size() == 1u);
+    BOOST_TEST(tracker.people()[0].size.isApprox(Vec3(0.5, 0.6, 1.8)));
+    BOOST_TEST(tracker.people()[0].position.isApprox(Vec3(1.3, 2, 0.9)));
+    // An older detection of the same track does not replace the newer one.
+    tracker.update({detection(3, 0.2, Vec3(9, 9, 0.9))}, 0.6);
+    BOOST_REQUIRE(tracker.people().size() == 1u);
+    BOOST_TEST(tracker.people()[0].position.isApprox(Vec3(1.3, 2, 0.9)));
+}
+
+BOOST_AUTO_TEST_CASE(tracker_drops_tracks_older_than_the_timeout)
+{
+    exploration::PeopleTrackerParams p;
+    p.trackTimeout = 1.5;
+    exploration::PeopleTracker tracker(p);
+    tracker.update({detection(1, 0.0), detection(2, 1.0, Vec3(3, 2, 0.9))}, 1.0);
+    BOOST_TEST(tracker.people().size() == 2u);
+    tracker.update({}, 1.4);  // both within the timeout
+    BOOST_TEST(tracker.people().size() == 2u);
+    tracker.update({}, 1.6);  // track 1 unseen 1.6 s > 1.5 s
+    BOOST_REQUIRE(tracker.people().size() == 1u);
+    BOOST_TEST(tracker.people()[0].id == 2);
+    tracker.update({}, 2.6);  // track 2 unseen 1.6 s
+    BOOST_TEST(tracker.empty());
+    BOOST_TEST(tracker.blockedPoints(2.6).empty());
+}
