@@ -57,7 +57,8 @@ BOOST_AUTO_TEST_CASE(consecutive_episodes_do_not_grow_resident_memory)
 {
     const std::vector<std::string> worlds{"corridor", "office", "maze"};
 #ifdef HIRE_SOAK_ASAN
-    constexpr int kCycles = 2;  // ASan: a leak check (LeakSanitizer at exit), 5-10x slower
+    constexpr int kCycles = 1;  // ASan: each world once as a leak check (LeakSanitizer at
+                                // exit); an episode is ~13x slower there (~30 s)
 #else
     constexpr int kCycles = 7;  // 21 episodes, about 50 s in Release
 #endif
