@@ -64,6 +64,7 @@ detector:  # the simulated people detector
   hfov_deg: 86  # [1, 179]; full horizontal field of view (deg)
   vfov_deg: 57  # [1, 179]; full vertical field of view (deg)
   occlusion: true  # true or false; static geometry on the line of sight hides a person
+  body_fractions: [0.5, 0.9, 0.1]  # 3 numbers, each in [0, 1]; points on the body axis (fractions of height) any of which seen detects
   position_noise_std: 0  # [0, 10]; per-axis noise on the centre (m)
   velocity_noise_std: 0  # [0, 10]; per-axis noise on the velocity (m/s)
   latency: 0  # [0, 10]; age of a detection when delivered (s)
@@ -143,6 +144,8 @@ people:  # the dynamic module: people tracks and the hard check
   blocked_step: 0.5  # [0.05, 10]; spacing of predicted points that block waypoints (s)
   blocked_radius: 0.9  # [0, 10]; roadmap nodes this close to a blocked point are avoided (m)
   map_mask_margin: 0.3  # [0, 2]; depth points this close to a person box are not mapped (m)
+  stale_growth: 0.5  # [0, 10]; horizontal growth of an unseen person's box per second unseen (m/s)
+  max_stale_growth: 0.5  # [0, 10]; cap of that growth on each side (m)
   robot_half_extents: [0.25, 0.25, 0.15]  # 3 numbers, each in (0, 10]; robot box half extents in the people check (m)
   margin: 0  # [0, 10]; required gap between robot and person box (m)
   check_interval: 0.05  # (0, 1]; sampling interval along the trajectory (s)

@@ -89,6 +89,10 @@ namespace hire::episode
         EpisodeResult result;
         std::vector<Vec3> flown{simulator.uav().position()};
         std::vector<std::array<double, 8>> samples;  // t, x, y, z, yaw, vx, vy, vz
+        // People's tracks: t, id, x, y, z, tracked (0: ground truth, 1: the explorer's track).
+        std::vector<std::array<double, 6>> peopleRows;
+        nlohmann::json collisionEvents = nlohmann::json::array();
+        int staticSeen = 0, dynamicSeen = 0;
         const double thresholds[3] = {0.5, 0.9, 0.95};
         std::optional<double> reached[3];
         ReferenceState ref;
@@ -131,6 +135,19 @@ namespace hire::episode
                                    uav.yaw(), v.x(), v.y(), v.z()});
                 if ((uav.position() - flown.back()).norm() > 0.05)
                     flown.push_back(uav.position());
+                if (!world.people.empty())
+                {
+                    const DynamicObstacles truthNow = world.peopleAt(t);
+                    for (std::size_t k = 0; k < truthNow.size(); ++k)
+                        peopleRows.push_back({t, double(k), truthNow[k].position.x(),
+                                              truthNow[k].position.y(), truthNow[k].position.z(),
+                                              0.0});
+                    for (const DynamicObstacle &p : explorer.people().people())
+                    {
+                        const Vec3 c = p.predict(t);
+                        peopleRows.push_back({t, double(p.id), c.x(), c.y(), c.z(), 1.0});
+                    }
+                }
             }
             if (t >= nextProgress - 1e-9)
             {
@@ -146,6 +163,21 @@ namespace hire::episode
                              simulator.uav().position().z());
             }
             simulator.step(ref);
+            const auto &monitor = simulator.monitor();
+            if (monitor.staticCollisions() != staticSeen ||
+                monitor.dynamicCollisions() != dynamicSeen)
+            {
+                const Vec3 p = simulator.uav().position();
+                collisionEvents.push_back(
+                    {{"time_s", simulator.time()},
+                     {"kind", monitor.staticCollisions() != staticSeen ? "static" : "dynamic"},
+                     {"position", {p.x(), p.y(), p.z()}},
+                     {"velocity",
+                      {simulator.uav().velocity().x(), simulator.uav().velocity().y(),
+                       simulator.uav().velocity().z()}}});
+                staticSeen = monitor.staticCollisions();
+                dynamicSeen = monitor.dynamicCollisions();
+            }
         }
         sampleProgress();
 
@@ -187,6 +219,8 @@ namespace hire::episode
             world.people.empty() ? nlohmann::json(nullptr)
                                  : nlohmann::json(simulator.monitor().minClearanceDynamic());
         j["min_clearance_static_m"] = simulator.monitor().minClearanceStatic();
+        j["collision_events"] = collisionEvents;
+        j["people_escapes"] = explorer.escapes();
         j["planner_iterations"] = plannerMs.size();
         j["planner_time_ms"] = {{"median", percentile(plannerMs, 0.5)},
                                 {"p95", percentile(plannerMs, 0.95)},
@@ -225,6 +259,20 @@ namespace hire::episode
             for (const auto &s : samples)
                 traj << s[0] << ',' << s[1] << ',' << s[2] << ',' << s[3] << ',' << s[4] << ','
                      << s[5] << ',' << s[6] << ',' << s[7] << '\n';
+            if (!world.people.empty())
+            {
+                std::ofstream people(cfg.outDir + "/people.csv");
+                people << "t,id,x,y,z,tracked\n";
+                for (const auto &r : peopleRows)
+                    people << r[0] << ',' << int(r[1]) << ',' << r[2] << ',' << r[3] << ',' << r[4]
+                           << ',' << int(r[5]) << '\n';
+            }
+            std::ofstream iterations(cfg.outDir + "/iterations.csv");
+            iterations << "time_s,reason,status,planner_ms,trajectory_ms,spline,reselections\n";
+            for (const auto &r : explorer.iterations())
+                iterations << r.time << ',' << r.reason << ',' << r.status << ',' << r.plannerMs
+                           << ',' << r.trajectoryMs << ',' << int(r.spline) << ',' << r.reselections
+                           << '\n';
             std::ofstream prog(cfg.outDir + "/progress.csv");
             prog << "time_s,coverage,explored_volume_m3,trajectory_length_m\n";
             std::vector<std::pair<double, double>> tc;

@@ -48,6 +48,9 @@ namespace hire::exploration
             { return ep->viewGain(PositionYawStateSpace::position(s)); },
             exploration_->minInformationGain()));
         planner_->setProblemDefinition(pdef_);
+        if (const auto *checker = dynamic_cast<const validity::OctomapValidityChecker *>(
+                si_->getStateValidityChecker().get()))
+            robotHalf_ = checker->box().halfExtents();
         if (!planner_->isSetup())
             planner_->setup();
     }
@@ -127,8 +130,12 @@ namespace hire::exploration
                 records_.push_back(rec);
             }
         }
+        // The space the robot's body occupies is free (it is there): a person the tracker missed,
+        // or a grazing measurement, mapped onto it must not block every path from here.
+        if (robotHalf_ && !map_->isBoxFree(position, *robotHalf_, UnknownPolicy::Free))
+            map_->setBox(Box3(position - *robotHalf_, position + *robotHalf_), VoxelState::Free);
         if (complete_)
-            return hover(t);
+            return guardedReference(t, position, yaw);
 
         std::string reason;
         if (!trajectory_)
@@ -154,6 +161,22 @@ namespace hire::exploration
         }
         if (!reason.empty())
             replan(t, position, velocity, yaw, reason);
+        return guardedReference(t, position, yaw);
+    }
+
+    ReferenceState Explorer::guardedReference(double t, const Vec3 &position, double yaw)
+    {
+        if (!trajectory_ && t - lastEscapeCheck_ >= params_.checkPeriod)
+        {
+            lastEscapeCheck_ = t;
+            if (hoverThreatened(t) && escape(t, position, yaw))
+                ++escapes_;
+        }
+        if (trajectory_ && complete_ && t >= trajectory_->endTime())
+        {
+            hoverPosition_ = trajectory_->sample(trajectory_->duration()).position;
+            trajectory_.reset();  // a side-step after completion ends in a hover
+        }
         if (!trajectory_)
             return hover(t);
         return trajectory_->sample(t - trajectory_->startTime());

@@ -5,6 +5,7 @@
 #include "hire/exploration/Explorer.h"
 #include "hire/spaces/PositionYawStateSpace.h"
 #include "hire/trajectory/MapDistance.h"
+#include "hire/trajectory/YawPlanner.h"
 
 namespace hire::exploration
 {
@@ -34,6 +35,24 @@ namespace hire::exploration
         }
     }
 
+    double Explorer::leadIn(const std::vector<Vec3> &points, double startYaw,
+                            const Vec3 &startVelocity) const
+    {
+        // The heading of the first segment that moves the robot.
+        for (std::size_t i = 1; i < points.size(); ++i)
+        {
+            const Vec3 d = points[i] - points[0];
+            if (d.head<2>().norm() < map_->resolution())
+                continue;
+            const double turn =
+                std::abs(trajectory::wrapAngle(std::atan2(d.y(), d.x()) - startYaw));
+            if (turn <= params_.blindTurn || startVelocity.norm() >= params_.leadInMaxSpeed)
+                return 0.0;
+            return turn / params_.maxYawRate;
+        }
+        return 0.0;
+    }
+
     Explorer::TrajectoryKind Explorer::startTrajectory(double t, const std::vector<Vec3> &points,
                                                        const std::vector<double> &yaws,
                                                        double startYaw, const Vec3 &startVelocity,
@@ -44,12 +63,14 @@ namespace hire::exploration
         double length = 0.0;
         for (std::size_t i = 1; i < points.size(); ++i)
             length += (points[i] - points[i - 1]).norm();
+        const double lead = leadIn(points, startYaw, startVelocity);
+        const Vec3 velocity = lead > 0.0 ? Vec3::Zero() : startVelocity;
         if (params_.optimizeTrajectory && length > map_->resolution())
         {
             trajectory::TrajectoryProblem problem;
             problem.waypoints = points;
-            problem.startVel = startVelocity;
-            problem.startTime = t;
+            problem.startVel = velocity;
+            problem.startTime = t + lead;
             problem.distance = trajectory::mapDistanceFunction(*map_);
             problem.people = tracker_.people();
             const trajectory::OptimizationResult result = optimizer_.plan(problem);
@@ -58,15 +79,16 @@ namespace hire::exploration
             {
                 trajectory_ =
                     std::make_unique<trajectory::Trajectory>(trajectory::Trajectory::fromSpline(
-                        result.spline, result.waypointTimes, yaws, startYaw, t, yawParams));
+                        result.spline, result.waypointTimes, yaws, startYaw, t, yawParams, lead));
                 return TrajectoryKind::Spline;
             }
         }
         trajectory::TrapezoidParams trapezoid;
         trapezoid.maxVel = params_.maxVelocity;
         trapezoid.maxAcc = params_.maxAcceleration;
-        trajectory_ = std::make_unique<trajectory::Trajectory>(
-            trajectory::Trajectory::fromWaypoints(points, yaws, startYaw, t, trapezoid, yawParams));
+        trajectory_ =
+            std::make_unique<trajectory::Trajectory>(trajectory::Trajectory::fromWaypoints(
+                points, yaws, startYaw, t, trapezoid, yawParams, lead));
         if (tracker_.conflicts(*trajectory_, t))
         {
             trajectory_.reset();
@@ -80,11 +102,9 @@ namespace hire::exploration
         // The rest of the trajectory, sampled at the map resolution, must keep the robot box off
         // voxels now known occupied. Unknown voxels do not block here: the roadmap already kept
         // the path in known free space, and a smoothed corner may graze unknown cells.
-        const auto *checker = dynamic_cast<const validity::OctomapValidityChecker *>(
-            si_->getStateValidityChecker().get());
-        if (!trajectory_ || checker == nullptr)
+        if (!trajectory_ || !robotHalf_)
             return false;
-        const Vec3 half = checker->box().halfExtents();
+        const Vec3 half = *robotHalf_;
         const double dt = map_->resolution() / params_.maxVelocity;
         for (double tau = t - trajectory_->startTime(); tau <= trajectory_->duration(); tau += dt)
             if (!map_->isBoxFree(trajectory_->sample(tau).position, half, UnknownPolicy::Free))

@@ -21,6 +21,11 @@ namespace hire::exploration
                 .real("map_mask_margin", &P::mapMaskMargin, ParamRange::closed(0, 2),
                       "PeopleTrackerParams::mapMaskMargin",
                       "depth points this close to a person box are not mapped (m)")
+                .real("stale_growth", &P::staleGrowth, ParamRange::closed(0, 10),
+                      "PeopleTrackerParams::staleGrowth",
+                      "horizontal growth of an unseen person's box per second unseen (m/s)")
+                .real("max_stale_growth", &P::maxStaleGrowth, ParamRange::closed(0, 10),
+                      "PeopleTrackerParams::maxStaleGrowth", "cap of that growth on each side (m)")
                 .include(trajectory::PeopleCheckParams::table(), &P::check);
         return t;
     }
@@ -41,17 +46,26 @@ namespace hire::exploration
         for (const DynamicObstacle &d : detections)
         {
             auto it =
-                std::find_if(people_.begin(), people_.end(),
+                std::find_if(tracks_.begin(), tracks_.end(),
                              [&](const DynamicObstacle &p) { return d.id >= 0 && p.id == d.id; });
-            if (it == people_.end())
-                people_.push_back(d);
+            if (it == tracks_.end())
+                tracks_.push_back(d);
             else if (d.stamp >= it->stamp)
                 *it = d;
         }
-        people_.erase(std::remove_if(people_.begin(), people_.end(),
+        tracks_.erase(std::remove_if(tracks_.begin(), tracks_.end(),
                                      [&](const DynamicObstacle &p)
                                      { return now - p.stamp > params_.trackTimeout; }),
-                      people_.end());
+                      tracks_.end());
+        // A person out of view may have stopped or turned: its box grows with the time unseen.
+        people_ = tracks_;
+        for (DynamicObstacle &p : people_)
+        {
+            const double grow = std::min(params_.maxStaleGrowth,
+                                         params_.staleGrowth * std::max(0.0, now - p.stamp));
+            p.size.x() += 2.0 * grow;
+            p.size.y() += 2.0 * grow;
+        }
     }
 
     bool PeopleTracker::conflicts(const trajectory::Trajectory &traj, double t) const
@@ -59,27 +73,9 @@ namespace hire::exploration
         if (people_.empty() || traj.empty())
             return false;
         const double from = std::max(0.0, t - traj.startTime());
-        if (traj.isSpline())
-            return !trajectory::checkAgainstPeople(traj.spline(), traj.startTime(), people_,
-                                                   params_.check, from);
-        // A polyline reference: the same check on its samples.
-        const Vec3 half = params_.check.robotHalfExtents;
-        for (double tau = from; tau <= traj.duration() + 1e-9; tau += params_.check.checkInterval)
-        {
-            const Vec3 p = traj.sample(tau).position;
-            const double abs = traj.startTime() + tau;
-            for (const DynamicObstacle &o : people_)
-            {
-                const double age = trajectory::predictionAge(o, abs, params_.check.prediction);
-                if (age < 0)
-                    continue;
-                const Vec3 c = o.position + o.velocity * age;
-                const double gap = trajectory::signedDistanceToBox(p, c, 0.5 * o.size + half);
-                if (gap < params_.check.margin)
-                    return true;
-            }
-        }
-        return false;
+        return !trajectory::checkAgainstPeople(
+            [&traj](double s) { return traj.sample(s).position; }, traj.duration(),
+            traj.startTime(), people_, params_.check, from);
     }
 
     std::vector<Vec3> PeopleTracker::blockedPoints(double t) const

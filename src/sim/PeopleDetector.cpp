@@ -18,6 +18,9 @@ namespace hire::sim
                       "full vertical field of view (deg)")
                 .flag("occlusion", &P::occlusion, "people detector occlusion",
                       "static geometry on the line of sight hides a person")
+                .vec3("body_fractions", &P::bodyFractions, R::closed(0, 1),
+                      "people detector bodyFractions",
+                      "points on the body axis (fractions of height) any of which seen detects")
                 .real("position_noise_std", &P::positionNoiseStd, R::closed(0, 10),
                       "people detector positionNoiseStd", "per-axis noise on the centre (m)")
                 .real("velocity_noise_std", &P::velocityNoiseStd, R::closed(0, 10),
@@ -69,15 +72,25 @@ namespace hire::sim
         {
             const Person &person = world.people[i];
             const Vec3 centre = person.positionAt(stamp);
-            if (!inView(centre, T_world_body))
-                continue;
-            if (params_.occlusion)
+            // Seen when a visible part of the body is in the image: the points at
+            // bodyFractions of its height on its vertical axis (feet, centre, head by default).
+            bool seen = false;
+            for (int k = 0; k < 3; ++k)
             {
-                const Vec3 ray = centre - camera;
-                const double dist = ray.norm();
-                if (dist > 0.0 && world.raycast(camera, ray / dist, dist, stamp, false) < dist)
+                const double f = params_.bodyFractions[k];
+                const Vec3 q = centre + Vec3(0.0, 0.0, (f - 0.5) * person.size.z());
+                if (!inView(q, T_world_body))
                     continue;
+                const Vec3 ray = q - camera;
+                const double dist = ray.norm();
+                if (params_.occlusion && dist > 0.0 &&
+                    world.raycast(camera, ray / dist, dist, stamp, false) < dist)
+                    continue;
+                seen = true;
+                break;
             }
+            if (!seen)
+                continue;
             DynamicObstacle o;
             o.id = int(i);
             o.position = centre;

@@ -119,22 +119,32 @@ namespace hire::trajectory
                             const DynamicObstacles &people, const PeopleCheckParams &params,
                             double fromTime, PeopleConflict *conflict, double *minGap)
     {
-        params.validate();
-        validateObstacles(people);
-        if (!std::isfinite(startTime) || std::isnan(fromTime))
-            throw InvalidInput("checkAgainstPeople: start time and from time must be finite");
         if (spline.empty())
             throw InvalidInput("checkAgainstPeople: empty spline");
+        return checkAgainstPeople([&spline](double s) { return spline.position(s); },
+                                  spline.duration(), startTime, people, params, fromTime, conflict,
+                                  minGap);
+    }
+
+    bool checkAgainstPeople(const PositionAt &position, double duration, double startTime,
+                            const DynamicObstacles &people, const PeopleCheckParams &params,
+                            double fromTime, PeopleConflict *conflict, double *minGap)
+    {
+        params.validate();
+        validateObstacles(people);
+        if (!std::isfinite(startTime) || std::isnan(fromTime) || !std::isfinite(duration))
+            throw InvalidInput(
+                "checkAgainstPeople: start time, duration and from time must be finite");
 
         double best = std::numeric_limits<double>::infinity();
-        const double end = spline.duration();
+        const double end = std::max(0.0, duration);
         const double begin = std::clamp(fromTime, 0.0, end);
         const int steps = static_cast<int>(std::ceil((end - begin) / params.checkInterval));
         bool clear = true;
         for (int k = 0; k <= steps && clear; ++k)
         {
             const double s = std::min(end, begin + k * params.checkInterval);
-            const Vec3 p = spline.position(s);
+            const Vec3 p = position(s);
             for (std::size_t i = 0; i < people.size(); ++i)
             {
                 const DynamicObstacle &o = people[i];

@@ -12,42 +12,62 @@ namespace hire::trajectory
             if (!std::isfinite(t))
                 throw InvalidInput(std::string("Trajectory: ") + what + " must be finite");
         }
+
+        void requireLeadIn(double leadIn)
+        {
+            requireFiniteTime(leadIn, "lead-in");
+            if (leadIn < 0.0)
+                throw InvalidInput("Trajectory: lead-in must be >= 0");
+        }
+
+        std::vector<double> shifted(std::vector<double> times, double by)
+        {
+            for (double &t : times)
+                t += by;
+            return times;
+        }
     }  // namespace
 
-    Trajectory::Trajectory(UniformBSpline spline, YawPlanner yaw, double startTime)
-        : yaw_(std::move(yaw)), startTime_(startTime)
+    Trajectory::Trajectory(UniformBSpline spline, YawPlanner yaw, double startTime, double leadIn)
+        : yaw_(std::move(yaw)), startTime_(startTime), leadIn_(leadIn)
     {
         requireFiniteTime(startTime, "start time");
+        requireLeadIn(leadIn);
         if (spline.empty())
             throw InvalidInput("Trajectory: empty spline");
         spline_ = std::move(spline);
     }
 
-    Trajectory::Trajectory(TrapezoidPath path, YawPlanner yaw, double startTime)
-        : path_(std::move(path)), yaw_(std::move(yaw)), startTime_(startTime)
+    Trajectory::Trajectory(TrapezoidPath path, YawPlanner yaw, double startTime, double leadIn)
+        : path_(std::move(path)), yaw_(std::move(yaw)), startTime_(startTime), leadIn_(leadIn)
     {
         requireFiniteTime(startTime, "start time");
+        requireLeadIn(leadIn);
     }
 
     Trajectory Trajectory::fromSpline(const UniformBSpline &spline,
                                       const std::vector<double> &waypointTimes,
                                       const std::vector<double> &yaws, double startYaw,
-                                      double startTime, const YawParams &yawParams)
+                                      double startTime, const YawParams &yawParams, double leadIn)
     {
-        return Trajectory(spline, YawPlanner(startYaw, waypointTimes, yaws, yawParams), startTime);
+        requireLeadIn(leadIn);
+        return Trajectory(spline,
+                          YawPlanner(startYaw, shifted(waypointTimes, leadIn), yaws, yawParams),
+                          startTime, leadIn);
     }
 
     Trajectory Trajectory::fromWaypoints(const std::vector<Vec3> &positions,
                                          const std::vector<double> &yaws, double startYaw,
                                          double startTime, const TrapezoidParams &params,
-                                         const YawParams &yawParams)
+                                         const YawParams &yawParams, double leadIn)
     {
+        requireLeadIn(leadIn);
         if (positions.size() != yaws.size())
             throw InvalidInput("Trajectory::fromWaypoints: " + std::to_string(yaws.size()) +
                                " yaws for " + std::to_string(positions.size()) + " positions");
         TrapezoidPath path(positions, params);
-        YawPlanner yaw(startYaw, path.waypointTimes(), yaws, yawParams);
-        return Trajectory(std::move(path), std::move(yaw), startTime);
+        YawPlanner yaw(startYaw, shifted(path.waypointTimes(), leadIn), yaws, yawParams);
+        return Trajectory(std::move(path), std::move(yaw), startTime, leadIn);
     }
 
     const UniformBSpline &Trajectory::spline() const
@@ -64,7 +84,7 @@ namespace hire::trajectory
 
     double Trajectory::duration() const
     {
-        return std::max(curveDuration(), yaw_.duration());
+        return std::max(leadIn_ + curveDuration(), yaw_.duration());
     }
 
     ReferenceState Trajectory::sample(double t) const
@@ -77,8 +97,8 @@ namespace hire::trajectory
         ReferenceState s;
         s.time = startTime_ + t;
         const double T = curveDuration();
-        const double tc = std::min(t, T);
-        const bool moving = t <= T;  // past the end: hold
+        const double tc = std::clamp(t - leadIn_, 0.0, T);
+        const bool moving = t >= leadIn_ && t - leadIn_ <= T;  // lead-in or past the end: hold
         if (spline_)
         {
             s.position = spline_->position(tc);

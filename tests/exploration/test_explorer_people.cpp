@@ -270,14 +270,11 @@ BOOST_AUTO_TEST_CASE(a_person_blocking_the_path_leads_to_reselection_not_a_stop)
     BOOST_TEST(rig.sim->monitor().staticCollisions() == 0);
 }
 
-// Reproduces a defect (disabled until fixed; run with --run_test=<name>): every selection, also
-// one rejected because a person blocks its trajectory, counts as a visit of its goal
-// (HIRE::selectPath, ++goalVisits_), and HIRE::reselect() selects up to maxReselections times per
-// iteration; after max_goal_visits (3) rejections a view is retired for good. With the only
-// frontier behind a standing person the explorer declares exploration complete within ~4 s
-// although 6 m of corridor are unknown (with max_goal_visits = 1000 it does not).
-BOOST_AUTO_TEST_CASE(a_person_blocking_the_only_frontier_does_not_end_exploration,
-                     *boost::unit_test::disabled())
+// Regression: a selection rejected because a person blocks its trajectory used to count as a
+// visit of its goal (HIRE::selectPath, ++goalVisits_) and a failed re-selection set complete;
+// with the only frontier behind a standing person the explorer declared exploration complete
+// within ~4 s although 6 m of corridor were unknown.
+BOOST_AUTO_TEST_CASE(a_person_blocking_the_only_frontier_does_not_end_exploration)
 {
     Rig rig = blockedCorridor();
     rig.run(8.0);
@@ -360,10 +357,9 @@ BOOST_AUTO_TEST_CASE(escape_gap_zero_still_escapes_a_predicted_overlap)
     BOOST_TEST(rig.sim->monitor().dynamicCollisions() == 0);
 }
 
-// Reproduces a questionable behaviour (disabled; run with --run_test=<name>): once complete() is
-// true, Explorer::update returns the hover reference before the escape check, so a robot that
-// keeps hovering after completion is walked into.
-BOOST_AUTO_TEST_CASE(a_completed_explorer_still_side_steps, *boost::unit_test::disabled())
+// Regression: once complete() was true, Explorer::update returned the hover reference before the
+// escape check, so a robot that kept hovering after completion was walked into.
+BOOST_AUTO_TEST_CASE(a_completed_explorer_still_side_steps)
 {
     ExplorerParams ep = hoverParams();
     ep.completeAfter = 1;

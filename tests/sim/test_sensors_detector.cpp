@@ -59,6 +59,23 @@ BOOST_AUTO_TEST_CASE(reports_people_in_view_and_range_only)
     BOOST_TEST(!det.inView(Vec3(2, 0, 2.2), T));  // tan(28.5 deg) * 2 = 1.086 above the axis
 }
 
+BOOST_AUTO_TEST_CASE(a_person_close_below_the_camera_is_seen_by_the_head)
+{
+    // Camera at 2.2 m, person 1.5 m ahead: its centre (0.9 m) is 41 deg below the axis, outside
+    // the 28.5 deg half field of view, its head (1.62 m) is inside.
+    World w;
+    w.people = {walker(Vec3(1.5, 0, 0), Vec3(1.5, 0, 0))};
+    const Eigen::Isometry3d T = bodyPose(Vec3(0, 0, 2.2), 0.0);
+    PeopleDetector det;
+    BOOST_TEST(det.detect(w, 1.0, T).size() == 1u);
+    PeopleDetectorParams centreOnly;
+    centreOnly.bodyFractions = Vec3(0.5, 0.5, 0.5);
+    PeopleDetector centre(centreOnly);
+    BOOST_TEST(centre.detect(w, 1.0, T).empty());
+    centreOnly.bodyFractions = Vec3(0.5, 1.5, 0.5);
+    BOOST_CHECK_THROW(PeopleDetector{centreOnly}, InvalidInput);
+}
+
 BOOST_AUTO_TEST_CASE(static_geometry_occludes_unless_disabled)
 {
     World w = crowd();

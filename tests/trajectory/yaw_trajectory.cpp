@@ -122,6 +122,32 @@ BOOST_AUTO_TEST_CASE(trajectory_fallback_from_waypoints)
     BOOST_TEST((traj.sample(traj.duration()).position - wps.back()).norm() < 1e-12);
 }
 
+BOOST_AUTO_TEST_CASE(lead_in_turns_on_the_spot_before_moving)
+{
+    // Facing backwards (yaw pi) with the path ahead along +x: hold, turn, then fly.
+    const std::vector<Vec3> wps{{0, 0, 1}, {2, 0, 1}};
+    const std::vector<double> yaws{0.0, 0.0};
+    const double lead = kPi / YawParams().maxYawRate;
+    const Trajectory traj =
+        Trajectory::fromWaypoints(wps, yaws, kPi, 10.0, TrapezoidParams(), YawParams(), lead);
+    const Trajectory plain = Trajectory::fromWaypoints(wps, yaws, kPi, 10.0);
+    BOOST_TEST(traj.curveStartTime() == 10.0 + lead);
+    // 2 m from rest to rest at 1 m/s, 1 m/s^2: 1 s up, 1 s cruise, 1 s down after the lead-in.
+    BOOST_TEST(traj.duration() == lead + 3.0, boost::test_tools::tolerance(1e-9));
+    for (double t = 0.0; t < lead; t += 0.05)
+    {
+        const ReferenceState r = traj.sample(t);
+        BOOST_TEST((r.position - wps[0]).norm() < 1e-12);  // held
+        BOOST_TEST(r.velocity.norm() == 0.0);
+    }
+    BOOST_TEST(angDist(traj.sample(lead).yaw, 0.0) < 1e-9);  // facing the path when it moves
+    for (double t = 0.0; t <= plain.duration(); t += 0.1)    // then the same curve, shifted
+        BOOST_TEST((traj.sample(lead + t).position - plain.sample(t).position).norm() < 1e-9);
+    BOOST_CHECK_THROW(
+        Trajectory::fromWaypoints(wps, yaws, 0.0, 0.0, TrapezoidParams(), YawParams(), -1.0),
+        InvalidInput);
+}
+
 BOOST_AUTO_TEST_CASE(bad_input_throws)
 {
     BOOST_CHECK_THROW((void)YawPlanner(kNaN), InvalidInput);

@@ -3,6 +3,7 @@
 
 #include <ompl/base/Planner.h>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -12,6 +13,7 @@
 #include "hire/map/OccupancyMap.h"
 #include "hire/map/ReferenceState.h"
 #include "hire/planners/ExplorationPlanner.h"
+#include "hire/trajectory/PeopleCheck.h"
 #include "hire/trajectory/Trajectory.h"
 #include "hire/trajectory/TrajectoryOptimizer.h"
 #include "hire/validity/OctomapValidityChecker.h"
@@ -50,6 +52,20 @@ namespace hire::exploration
             p.timeBudgetMs = kOptimizerBudgetMs;
             return p;
         }
+
+        /// Look before flying (IV-D, camera-only people detection): when the first segment's
+        /// heading is more than blindTurn (rad), [0, 3.2], off the current yaw and the robot is
+        /// slower than leadInMaxSpeed (m/s), [0, 20], it turns on the spot before it moves.
+        double blindTurn{0.6};
+        double leadInMaxSpeed{0.3};
+        /// Hover is unsafe when a tracked person's prediction comes closer than escapeGap (m),
+        /// [0, 5]; the robot then side-steps escapeDistance (m), [0.1, 5], in the best of
+        /// escapeDirections, [4, 64], horizontal directions, level or escapeClimb (m), [0, 2],
+        /// up or down, through known free space.
+        double escapeGap{0.3};
+        double escapeDistance{1.0};
+        int escapeDirections{16};
+        double escapeClimb{0.3};
         double checkPeriod{0.1};  ///< period of trajectory-vs-map/people checks (s), [0.01, 10]
         double informativeCheckPeriod{
             1.0};                ///< period of "goal still informative" checks (s), [0.05, 60]
@@ -69,6 +85,9 @@ namespace hire::exploration
             0.5};  ///< wait between iterations that found no path (s), [0.01, 60]
         Vec3 takeoffClearance{0.6, 0.6, 0.4};  ///< half extents cleared around the start (m)
         void validate() const;
+        /// Keys, ranges and meanings of the loop's own fields (optimizer, people and enclosed
+        /// have tables of their own).
+        static const ParamTable<ExplorerParams> &table();
     };
 
     /// What happened in one planning iteration.
@@ -84,9 +103,6 @@ namespace hire::exploration
         planners::ComponentTimes components;
         std::string status;  ///< OMPL planner status
         std::string reason;  ///< why the loop replanned
-        /// Keys, ranges and meanings of the loop's own fields (optimizer, people and enclosed
-        /// have tables of their own).
-        static const ParamTable<ExplorerParams> &table();
     };
 
     /**
@@ -121,6 +137,8 @@ namespace hire::exploration
         ReferenceState update(double t, const Vec3 &position, const Vec3 &velocity, double yaw);
 
         bool complete() const { return complete_; }
+        /// Side-steps made because a person walked towards the hovering robot.
+        int escapes() const { return escapes_; }
         const std::vector<IterationRecord> &iterations() const { return records_; }
         const OccupancyMap &map() const { return *map_; }
         const ompl::base::PlannerPtr &planner() const { return planner_; }
@@ -129,6 +147,9 @@ namespace hire::exploration
 
     private:
         ReferenceState hover(double t) const;
+        /// The trajectory's reference, or the hover point; a hover threatened by a person
+        /// becomes a side-step first (also after completion).
+        ReferenceState guardedReference(double t, const Vec3 &position, double yaw);
         void replan(double t, const Vec3 &position, const Vec3 &velocity, double yaw,
                     const std::string &reason);
         bool pathBlocked(double t) const;
@@ -144,6 +165,18 @@ namespace hire::exploration
         TrajectoryKind startTrajectory(double t, const std::vector<Vec3> &points,
                                        const std::vector<double> &yaws, double startYaw,
                                        const Vec3 &startVelocity, IterationRecord &rec);
+        /// Smallest predicted box gap (m) to the tracked people over the prediction horizon of a
+        /// robot at position(s) at time t + s (or standing at position).
+        double predictedGap(const trajectory::PositionAt &position, double t) const;
+        double predictedGap(const Vec3 &position, double t) const;
+        /// The hover point is within escapeGap of a tracked person's prediction.
+        bool hoverThreatened(double t) const;
+        /// Side-steps from position to the reachable nearby point with the largest predicted gap
+        /// (sets the trajectory; false when no point beats staying).
+        bool escape(double t, const Vec3 &position, double yaw);
+        /// Seconds to turn on the spot before moving (ExplorerParams::blindTurn), 0 if none.
+        double leadIn(const std::vector<Vec3> &points, double startYaw,
+                      const Vec3 &startVelocity) const;
         /// The planner's solution path as waypoints from the robot position, with yaws.
         void solutionWaypoints(const Vec3 &position, double yaw, std::vector<Vec3> &pts,
                                std::vector<double> &yaws) const;
@@ -160,11 +193,14 @@ namespace hire::exploration
         PeopleTracker tracker_;
         EnclosedUnknownFilter enclosed_;
         double lastEnclosed_{-1e9};
+        std::optional<Vec3> robotHalf_;  ///< the validity checker's robot box (if octomap-based)
         std::vector<Vec3> path_;
         Vec3 hoverPosition_{Vec3::Zero()};
         double hoverYaw_{0};
         std::vector<Vec3> flown_;
-        double lastCheck_{-1e9}, lastInformativeCheck_{-1e9}, lastPlan_{-1e9};
+        double lastCheck_{-1e9}, lastInformativeCheck_{-1e9}, lastPlan_{-1e9},
+            lastEscapeCheck_{-1e9};
+        int escapes_{0};
         bool started_{false};
         bool complete_{false};
         int emptyIterations_{0};

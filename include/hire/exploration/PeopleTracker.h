@@ -17,6 +17,11 @@ namespace hire::exploration
             0.5};  ///< spacing of predicted points that block waypoints (s), [0.05, 10]
         double blockedRadius{
             0.9};  ///< roadmap nodes this close to a blocked point are avoided (m), [0, 10]
+        /// An unseen person's box grows horizontally by staleGrowth (m/s), [0, 10], per second
+        /// since its last detection, at most maxStaleGrowth (m), [0, 10], on each side: a person
+        /// out of view may have turned at the end of its walk (constant velocity would miss it).
+        double staleGrowth{0.5};
+        double maxStaleGrowth{0.5};
         double mapMaskMargin{
             0.3};  ///< depth points this close to a person box are not mapped (m), [0, 2]
         trajectory::PeopleCheckParams
@@ -55,7 +60,8 @@ namespace hire::exploration
 
     private:
         PeopleTrackerParams params_;
-        DynamicObstacles people_;
+        DynamicObstacles tracks_;  ///< latest detection per person
+        DynamicObstacles people_;  ///< tracks_ with boxes grown by the time unseen
     };
 }  // namespace hire::exploration
 

@@ -1,10 +1,12 @@
 #ifndef HIRE_TRAJECTORY_PEOPLE_CHECK_H
 #define HIRE_TRAJECTORY_PEOPLE_CHECK_H
 
+#include <functional>
+
 #include "hire/map/DynamicObstacle.h"
+#include "hire/map/ParamTable.h"
 #include "hire/map/Types.h"
 #include "hire/trajectory/UniformBSpline.h"
-#include "hire/map/ParamTable.h"
 
 namespace hire::trajectory
 {
@@ -19,9 +21,9 @@ namespace hire::trajectory
         /// exploration loop re-checks at a high rate anyway).
         bool holdBeyondHorizon{true};
         void validate() const;  ///< throws InvalidInput naming the bad field
+        static const ParamTable<PredictionParams> &table();  ///< keys, ranges and meanings
     };
 
-        static const ParamTable<PredictionParams> &table();  ///< keys, ranges and meanings
     /// Prediction age tau in [0, horizon] at which obstacle o is evaluated for absolute time t,
     /// or a negative value when t is beyond the horizon and holdBeyondHorizon is false. Times
     /// before the stamp use the measured position (tau = 0).
@@ -54,10 +56,10 @@ namespace hire::trajectory
         double checkInterval{0.05};
         PredictionParams prediction;
         void validate() const;  ///< throws InvalidInput naming the bad field
-    };
-
         /// Keys, ranges and meanings (prediction included).
         static const ParamTable<PeopleCheckParams> &table();
+    };
+
     /// Where and with whom the first conflict happens.
     struct PeopleConflict
     {
@@ -77,6 +79,16 @@ namespace hire::trajectory
      * evaluation per sample and person. Throws InvalidInput on NaN input or bad params.
      */
     bool checkAgainstPeople(const UniformBSpline &spline, double startTime,
+                            const DynamicObstacles &people, const PeopleCheckParams &params,
+                            double fromTime = 0.0, PeopleConflict *conflict = nullptr,
+                            double *minGap = nullptr);
+
+    /// Position of a reference at its local time s in [0, duration].
+    using PositionAt = std::function<Vec3(double)>;
+
+    /// The same check over any time-parameterised reference (a polyline, a trajectory with a
+    /// lead-in): position(s) for s in [fromTime, duration], absolute time startTime + s.
+    bool checkAgainstPeople(const PositionAt &position, double duration, double startTime,
                             const DynamicObstacles &people, const PeopleCheckParams &params,
                             double fromTime = 0.0, PeopleConflict *conflict = nullptr,
                             double *minGap = nullptr);

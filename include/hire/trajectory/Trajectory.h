@@ -15,23 +15,29 @@ namespace hire::trajectory
     /**
      * The flight reference handed to the controller (paper IV-D): a position curve (the
      * optimised B-spline, or the trapezoid-timed polyline fallback) plus a YawPlanner, started at
-     * an absolute time. Beyond the curve's end (while a final turn finishes) the position is
-     * held with zero velocity.
+     * an absolute time. An optional lead-in holds the start position (zero velocity) while the
+     * yaw turns on the spot before the curve starts, so that a camera-only robot does not fly
+     * where it cannot see; beyond the curve's end (while a final turn finishes) the position is
+     * held likewise.
      */
     class Trajectory
     {
     public:
         /// Empty trajectory; sample() throws until one is assigned.
         Trajectory() = default;
-        Trajectory(UniformBSpline spline, YawPlanner yaw, double startTime = 0.0);
-        Trajectory(TrapezoidPath path, YawPlanner yaw, double startTime = 0.0);
+        /// leadIn: seconds (>= 0, finite) the start is held before the curve begins; the yaw
+        /// planner runs in trajectory time (from startTime, lead-in included).
+        Trajectory(UniformBSpline spline, YawPlanner yaw, double startTime = 0.0,
+                   double leadIn = 0.0);
+        Trajectory(TrapezoidPath path, YawPlanner yaw, double startTime = 0.0, double leadIn = 0.0);
 
-        /// B-spline trajectory whose yaw turns to yaws[k] by waypointTimes[k] (the optimiser's
-        /// OptimizationResult::waypointTimes); sizes must match.
+        /// B-spline trajectory whose yaw turns to yaws[k] by leadIn + waypointTimes[k] (the
+        /// optimiser's OptimizationResult::waypointTimes); sizes must match.
         static Trajectory fromSpline(const UniformBSpline &spline,
                                      const std::vector<double> &waypointTimes,
                                      const std::vector<double> &yaws, double startYaw,
-                                     double startTime, const YawParams &yawParams = YawParams());
+                                     double startTime, const YawParams &yawParams = YawParams(),
+                                     double leadIn = 0.0);
 
         /// Fallback for a plain waypoint path: trapezoid speed profile along the polyline
         /// (stopping at corners unless params.cornerDistance > 0), yaw targets at the waypoints.
@@ -39,7 +45,8 @@ namespace hire::trajectory
                                         const std::vector<double> &yaws, double startYaw,
                                         double startTime,
                                         const TrapezoidParams &params = TrapezoidParams(),
-                                        const YawParams &yawParams = YawParams());
+                                        const YawParams &yawParams = YawParams(),
+                                        double leadIn = 0.0);
 
         bool empty() const { return !spline_ && !path_; }
         bool isSpline() const { return spline_.has_value(); }
@@ -48,6 +55,8 @@ namespace hire::trajectory
         const YawPlanner &yawPlanner() const { return yaw_; }
 
         double startTime() const { return startTime_; }
+        /// Absolute time at which the position curve starts (startTime() + lead-in).
+        double curveStartTime() const { return startTime_ + leadIn_; }
         /// Length (s): the longer of the position curve and the yaw profile.
         double duration() const;
         double endTime() const { return startTime_ + duration(); }
@@ -63,6 +72,7 @@ namespace hire::trajectory
         std::optional<TrapezoidPath> path_;
         YawPlanner yaw_;
         double startTime_{0.0};
+        double leadIn_{0.0};
     };
 }  // namespace hire::trajectory
 

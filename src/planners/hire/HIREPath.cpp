@@ -66,12 +66,21 @@ namespace hire::planners
     {
         if (startNode_ == Roadmap::kNone)
             return false;
+        // The path just rejected was not flown: its goal was not visited, and people blocking
+        // every path do not make the exploration complete.
+        if (!lastPath_.empty() && lastPath_.back() < goalVisits_.size() &&
+            goalVisits_[lastPath_.back()] > 0)
+            --goalVisits_[lastPath_.back()];
+        const bool wasComplete = complete_;
         std::unordered_set<std::size_t> excluded;
         for (const Vec3 &b : blocked)
             for (std::size_t n : roadmap_.withinRadius(b, radius))
                 if (n != startNode_)
                     excluded.insert(n);
-        return selectPath(startNode_, startYaw_, excluded);
+        const bool found = selectPath(startNode_, startYaw_, excluded);
+        if (!found)
+            complete_ = wasComplete;
+        return found;
     }
 
     ompl::base::PlannerStatus HIRE::solvePointToPoint(
