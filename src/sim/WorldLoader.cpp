@@ -45,8 +45,6 @@ namespace hire::sim
         }
     }  // namespace
 
-    void WorldOptions::validate() const
-    {
     const ParamTable<WorldOptions> &WorldOptions::table()
     {
         using W = WorldOptions;
@@ -66,9 +64,11 @@ namespace hire::sim
         return t;
     }
 
+    void WorldOptions::validate() const
+    {
+        table().check(*this);
         if (size)
         {
-        table().check(*this);
             requireFinite(*size, "WorldOptions::size");
             if (!(size->minCoeff() > 0.0))
                 throw InvalidInput("WorldOptions::size must be > 0 on every axis");
