@@ -222,7 +222,8 @@ BOOST_AUTO_TEST_CASE(the_tour_starts_with_the_nearer_pocket)
     {
         World w;
         w.setStart(start, 0.0);
-        BOOST_TEST(w.planner->solve(2.0) == ob::PlannerStatus::EXACT_SOLUTION);
+        BOOST_REQUIRE(w.planner->solve(2.0) == ob::PlannerStatus::EXACT_SOLUTION);
+        BOOST_REQUIRE(!w.planner->lastTour().empty());  // front() of an empty tour is UB
         const auto &c = w.planner->clusters()[w.planner->lastTour().front()];
         BOOST_TEST((c.centroid.x() < 8.0) == nearLowX);
         // The cost cache makes the second iteration on the same map search less.
