@@ -9,6 +9,8 @@ run:  # what to run and where to write
   control_period: 0.05  # (0, 1]; exploration loop period (s), at least simulator.dt
   progress_period: 1  # [0.1, 600]; coverage sampling period (s)
   picture_every: 0  # [0, 1000000]; picture period (simulated s); 0: only at the end
+  video_every: 0  # [0, 1000000]; video frame period (simulated s); 0: no video
+  video_fps: 10  # [1, 120]; frames per second of exploration.avi
   out: ""  # a string; output directory; empty: write nothing
   pictures: true  # true or false; write pictures
 

@@ -57,6 +57,10 @@ int main(int argc, char **argv)
     app.add_option("--picture-every", cli.pictureEvery,
                    "write a picture every S simulated seconds (0: end only)")
         ->capture_default_str();
+    app.add_option("--video-every", cli.videoEvery,
+                   "add a video frame (exploration.avi, MJPG) every S simulated seconds (0: no "
+                   "video)")
+        ->capture_default_str();
     app.add_flag("--no-pictures", noPictures, "write no pictures (default: pictures on)");
     app.add_flag("--quiet", quiet, "print only the summary (default: progress on stderr)");
     std::vector<std::string> params;
@@ -90,6 +94,8 @@ int main(int argc, char **argv)
             cfg.explorer.plannerTimeBudget = cli.explorer.plannerTimeBudget;
         if (given("--picture-every"))
             cfg.pictureEvery = cli.pictureEvery;
+        if (given("--video-every"))
+            cfg.videoEvery = cli.videoEvery;
         if (noPictures)
             cfg.pictures = false;
         if (!start.empty())
@@ -137,8 +143,10 @@ int main(int argc, char **argv)
         std::cout << r.summary.dump(2) << std::endl;
         if (!cfg.outDir.empty() && !quiet)
             std::cerr << "wrote " << cfg.outDir
-                      << "/{summary.json,map.bt,trajectory.csv,progress.csv"
-                      << (cfg.pictures ? ",map.png,coverage.png" : "") << "}" << std::endl;
+                      << "/{summary.json,map.bt,trajectory.csv,progress.csv,iterations.csv"
+                      << (r.summary["min_clearance_dynamic_m"].is_null() ? "" : ",people.csv")
+                      << (cfg.pictures ? ",map.png,coverage.png" : "")
+                      << (cfg.videoEvery > 0 ? ",exploration.avi" : "") << "}" << std::endl;
         return 0;
     }
     catch (const hire::InvalidInput &e)

@@ -75,6 +75,10 @@ namespace hire::episode
                       "progress period (s)", "coverage sampling period (s)")
                 .real("picture_every", &C::pictureEvery, R::closed(0, 1e6), "picture period (s)",
                       "picture period (simulated s); 0: only at the end")
+                .real("video_every", &C::videoEvery, R::closed(0, 1e6), "video frame period (s)",
+                      "video frame period (simulated s); 0: no video")
+                .real("video_fps", &C::videoFps, R::closed(1, 120), "video frame rate",
+                      "frames per second of exploration.avi")
                 .text("out", &C::outDir, "out", "output directory; empty: write nothing")
                 .flag("pictures", &C::pictures, "pictures", "write pictures");
         return t;

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/videoio.hpp>
 
 #include "hire/episode/Pictures.h"
 #include "hire/planners/PlannerFactory.h"
@@ -39,9 +40,9 @@ namespace hire::episode
             return v[k];
         }
 
-        void writePicture(const std::string &path, const OccupancyMap &map,
-                          const exploration::Explorer &ex, const std::vector<Vec3> &flown,
-                          const DynamicObstacles &people, double height)
+        cv::Mat drawPicture(const OccupancyMap &map, const exploration::Explorer &ex,
+                            const std::vector<Vec3> &flown, const DynamicObstacles &people,
+                            double height)
         {
             PictureLayers layers;
             layers.sliceHeight = height;
@@ -49,7 +50,14 @@ namespace hire::episode
             layers.planned = ex.currentPath();
             layers.flown = flown;
             layers.people = people;
-            cv::imwrite(path, drawTopDown(map, layers));
+            return drawTopDown(map, layers);
+        }
+
+        void writePicture(const std::string &path, const OccupancyMap &map,
+                          const exploration::Explorer &ex, const std::vector<Vec3> &flown,
+                          const DynamicObstacles &people, double height)
+        {
+            cv::imwrite(path, drawPicture(map, ex, flown, people, height));
         }
     }  // namespace
 
@@ -98,7 +106,9 @@ namespace hire::episode
         ReferenceState ref;
         ref.position = simulator.uav().position();
         ref.yaw = simulator.uav().yaw();
-        double nextControl = 0.0, nextProgress = 0.0, nextPicture = cfg.pictureEvery;
+        double nextControl = 0.0, nextProgress = 0.0, nextPicture = cfg.pictureEvery,
+               nextFrame = 0.0;
+        cv::VideoWriter video;
         int picture = 0;
         const bool write = !cfg.outDir.empty();
         if (write)
@@ -161,6 +171,17 @@ namespace hire::episode
                 std::snprintf(name, sizeof name, "/map_%04d.png", picture++);
                 writePicture(cfg.outDir + name, *map, explorer, flown, world.peopleAt(t),
                              simulator.uav().position().z());
+            }
+            if (write && cfg.videoEvery > 0 && t >= nextFrame)
+            {
+                nextFrame += cfg.videoEvery;
+                const cv::Mat frame = drawPicture(*map, explorer, flown, world.peopleAt(t),
+                                                  simulator.uav().position().z());
+                if (!video.isOpened() && !video.open(cfg.outDir + "/exploration.avi",
+                                                     cv::VideoWriter::fourcc('M', 'J', 'P', 'G'),
+                                                     cfg.videoFps, frame.size()))
+                    throw InvalidInput("cannot write " + cfg.outDir + "/exploration.avi");
+                video.write(frame);
             }
             simulator.step(ref);
             const auto &monitor = simulator.monitor();

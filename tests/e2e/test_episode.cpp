@@ -1,6 +1,9 @@
 #define BOOST_TEST_MODULE Episode
 #include <boost/test/unit_test.hpp>
 
+#include <filesystem>
+#include <opencv2/videoio.hpp>
+
 #include "hire/episode/Episode.h"
 
 using namespace hire;
@@ -56,6 +59,24 @@ BOOST_AUTO_TEST_CASE(same_seed_same_mission)
     const auto other = episode::runEpisode(c).summary;
     BOOST_TEST(other["trajectory_length_m"].get<double>() !=
                a["trajectory_length_m"].get<double>());
+}
+
+BOOST_AUTO_TEST_CASE(video_has_one_frame_per_period)
+{
+    auto c = smallCorridor(1);
+    c.timeLimit = 10;
+    c.videoEvery = 1.0;
+    c.outDir = (std::filesystem::temp_directory_path() / "hire-test-video").string();
+    std::filesystem::remove_all(c.outDir);
+    episode::runEpisode(c);
+    cv::VideoCapture video(c.outDir + "/exploration.avi");
+    BOOST_TEST_REQUIRE(video.isOpened());
+    int frames = 0;
+    cv::Mat frame;
+    while (video.read(frame))
+        ++frames;
+    BOOST_TEST(frames == 10);  // t = 0, 1, ..., 9 of a 10 s mission
+    std::filesystem::remove_all(c.outDir);
 }
 
 BOOST_AUTO_TEST_CASE(bad_configuration_is_refused)

@@ -26,7 +26,9 @@ namespace hire::episode
         double controlPeriod{0.05};  ///< exploration loop period (s), [dt, 1]
         double progressPeriod{1.0};  ///< coverage sampling period (s), [0.1, 600]
         double pictureEvery{0.0};    ///< picture period (s); 0 = only at the end
-        std::string outDir;          ///< empty: write nothing
+        double videoEvery{0.0};  ///< exploration.avi frame period (simulated s), [0, 1e6]; 0: none
+        double videoFps{10.0};   ///< its playback rate, [1, 120]
+        std::string outDir;      ///< empty: write nothing
         bool pictures{true};
         MapParams map;  ///< bounds are taken from the world
         validity::CollisionBox robot;
