@@ -261,6 +261,10 @@ def report(root, episodes, solved_cov, plots):
              if e["run"].get("load_average_at_start", -1) >= 0]
     load = f"{min(loads):.1f} to {max(loads):.1f}" if loads else "not recorded"
     hosts = sorted({f'{e["run"].get("host", "?")}: {e["run"].get("cpu", "?")}' for e in episodes})
+    hits = [e for e in episodes if e["summary"] and e["summary"].get("budget_hits", 0) > 0]
+    budget_note = ("no episode hit a budget, so every run repeats with its seed" if not hits else
+                   f"{len(hits)} of {len(episodes)} episodes hit one (" +
+                   ", ".join(f'{e["tag"]}/{e["planner"]}/seed {e["seed"]}' for e in hits) + ")")
     lines += ["# HIRE exploration benchmark", "",
               f"Machine running this report: {machine()}.  ",
               "Episodes ran on: " + "; ".join(hosts) + ".  ",
@@ -270,9 +274,10 @@ def report(root, episodes, solved_cov, plots):
               f"A run is solved when the planner declared exploration complete and coverage "
               f">= {solved_cov}. Times are simulated mission seconds; the simulator does not "
               "wait for the planner, whose wall-clock cost is Table III.", "",
-              "Reproducibility: a planning iteration and the trajectory optimiser stop on "
-              "wall-clock budgets, so an episode's result depends on the CPU and its load, not "
-              "only on the seed; compare planners within one sweep on one machine. "
+              "Reproducibility: the simulated mission does not depend on wall time; the planner's "
+              "and the optimiser's wall-clock budgets are only safety nets, and an episode that "
+              "hit one (summary budget_hits > 0) depends on the machine's load: "
+              f"{budget_note}. "
               f"Parallel episodes: {jobs}; 1-min load average at episode start: {load}.", ""]
     for w in worlds:
         eps = [e for e in episodes if e["tag"] == w]

@@ -46,8 +46,9 @@ namespace hire::episode
                 {"memory_limit_mb", params.limits.memoryMb}};
         }
 
-        /// The 1-minute load average (/proc/loadavg), -1 when unreadable: the planner and the
-        /// trajectory optimiser stop on wall-clock budgets, so load is part of the record.
+        /// The 1-minute load average (/proc/loadavg), -1 when unreadable: an episode that hits a
+        /// wall-clock safety net (summary budget_hits) depends on load, so it is part of the
+        /// record.
         double loadAverage()
         {
             std::ifstream in("/proc/loadavg");

@@ -7,7 +7,9 @@
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <boost/test/unit_test.hpp>
+
 #include <chrono>
+#include <cmath>
 
 #include "hire/planners/hire/FrontierValidStateSampler.h"
 #include "hire/planners/hire/HIRE.h"
@@ -181,6 +183,24 @@ BOOST_AUTO_TEST_CASE(point_to_point_query_on_a_known_map)
     BOOST_TEST((end - Vec3(12, 5, 1.5)).norm() < 1e-9);
     for (std::size_t i = 1; i < path->getStateCount(); ++i)
         BOOST_TEST(w.si->checkMotion(path->getState(i - 1), path->getState(i)));
+}
+
+BOOST_AUTO_TEST_CASE(start_in_collision_or_not_finite_is_refused)
+{
+    World w(true);
+    auto goal = std::make_shared<ob::GoalState>(w.si);
+    ob::ScopedState<PositionYawStateSpace> g(w.si);
+    PositionYawStateSpace::set(g.get(), Vec3(12, 5, 1.5), 1.0);
+    goal->setState(g);
+    w.pdef->setGoal(goal);
+    w.setStart(Vec3(3.25, 3.0, 1.5), 0.0);  // inside the pillar
+    BOOST_TEST(w.planner->solve(1.0) == ob::PlannerStatus::INVALID_START);
+    BOOST_TEST(!w.pdef->getSolutionPath());
+
+    World e;  // exploration mode: a NaN pose is refused, nothing is added to the roadmap
+    e.setStart(Vec3(std::nan(""), 1, 1), 0.0);
+    BOOST_TEST(e.planner->solve(1.0) == ob::PlannerStatus::INVALID_START);
+    BOOST_TEST(e.planner->roadmap().nodeCount() == 0u);
 }
 
 BOOST_AUTO_TEST_CASE(never_valid_checker_returns_within_the_time_budget)
