@@ -3,6 +3,7 @@
 #include <ompl/util/RandomNumbers.h>
 #include <unistd.h>
 #include <CLI/CLI.hpp>
+#include <chrono>
 #include <cstdio>
 #include <iostream>
 
@@ -117,18 +118,26 @@ int main(int argc, char **argv)
         ompl::RNG::setSeed(std::uint_fast32_t(cfg.seed));
         const bool tty = isatty(fileno(stderr)) != 0;
         double lastPrint = -1e9;
+        const auto wall0 = std::chrono::steady_clock::now();
         auto progress = [&](const hire::episode::ProgressSample &s, double limit)
         {
             if (quiet)
                 return;
             if (tty)
             {
+                // ETA at the current real-time factor until the time limit: an upper bound,
+                // the planner usually declares completion before.
+                const double wall =
+                    std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+                const int eta = s.time > 0 ? int(wall / s.time * (limit - s.time)) : 0;
                 const int width = 30;
                 const int filled = int(width * std::min(1.0, s.coverage));
                 std::fprintf(stderr,
-                             "\r[%.*s%*s] coverage %5.1f%%  sim %6.1f s / %.0f s  flown %6.1f m",
+                             "\r[%.*s%*s] coverage %5.1f%%  sim %6.1f s / %.0f s  flown %6.1f m  "
+                             "ETA <= %d:%02d ",
                              filled, "##############################", width - filled, "",
-                             100 * s.coverage, s.time, limit, s.trajectoryLength);
+                             100 * s.coverage, s.time, limit, s.trajectoryLength, eta / 60,
+                             eta % 60);
             }
             else if (s.time - lastPrint >= 30.0)
             {
