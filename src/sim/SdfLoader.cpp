@@ -5,6 +5,7 @@
 #include "hire/sim/SdfLoader.h"
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -94,9 +95,13 @@ namespace hire::sim
                 R"(_([0-9]*\.?[0-9]+)_([0-9]*\.?[0-9]+)_([0-9]*\.?[0-9]+)$)");
             std::smatch m;
             if (std::regex_search(p.name, m, suffix))
-                p.size = Vec3(std::stod(m[1]), std::stod(m[2]), std::stod(m[3]));
-            if (!(p.size.minCoeff() > 0.0))
-                throw InvalidInput(where + ": person '" + p.name + "' has a zero size");
+                p.size = Vec3(std::strtod(m.str(1).c_str(), nullptr),
+                              std::strtod(m.str(2).c_str(), nullptr),
+                              std::strtod(m.str(3).c_str(), nullptr));
+            // strtod gives +inf for a size beyond double's range (stod would throw out_of_range).
+            if (!(p.size.minCoeff() > 0.0) || !p.size.allFinite())
+                throw InvalidInput(where + ": person '" + p.name +
+                                   "' has a zero or unrepresentable size");
             if (!plugin->HasElement("velocity"))
                 throw InvalidInput(where + ": person '" + p.name + "' has no <velocity>");
             std::istringstream v(valueOf(plugin->GetElement("velocity")));

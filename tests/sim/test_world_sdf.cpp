@@ -237,6 +237,16 @@ BOOST_AUTO_TEST_CASE(bad_world_files)
     e = errorOf([&] { hire::sim::loadWorld(badWaypoint); });
     BOOST_TEST(e.find("waypoint") != std::string::npos, e);
 
+    // A size suffix beyond double's range (found by fuzzing: std::stod threw out_of_range).
+    const std::string huge = writeTemp(
+        "huge_person.world",
+        kHeader + wall + "<model name='p_1" + std::string(400, '0') +
+            "_1_1'><link name='l'/><plugin name='m' filename='libobstaclePathPlugin.so'>"
+            "<velocity>0.5</velocity><path><waypoint>0 0 0</waypoint></path></plugin></model>" +
+            kFooter);
+    e = errorOf([&] { hire::sim::loadWorld(huge); });
+    BOOST_TEST(e.find("unrepresentable size") != std::string::npos, e);
+
     const std::string garbageBt = writeTemp("garbage.bt", "this is not an octree\n");
     e = errorOf([&] { hire::sim::loadWorld(garbageBt); });
     BOOST_TEST(e.find("garbage.bt") != std::string::npos, e);
