@@ -7,8 +7,10 @@
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <boost/test/unit_test.hpp>
+
 #include <chrono>
 #include <random>
+#include "PlannerTestWorld.h"
 
 #include "hire/planners/PlannerFactory.h"
 #include "hire/planners/frontier/FrontierExploration.h"
@@ -25,7 +27,7 @@ namespace ob = ompl::base;
 namespace
 {
     /// 14 x 6 x 3 m world: known free for x < knownX (a pillar at x = 3), unknown beyond.
-    struct World
+    struct World : test::PlannerTestWorld<FrontierExploration>
     {
         explicit World(double knownX = 6.0, Vec3 size = Vec3(14, 6, 3), bool distanceField = true)
         {
@@ -36,38 +38,9 @@ namespace
             map->setBox(Box3(Vec3::Zero(), Vec3(knownX, size.y(), size.z())), VoxelState::Free);
             map->setBox(Box3(Vec3(3, 2.5, 0), Vec3(3.5, 3.5, size.z())), VoxelState::Occupied);
             map->takeChanges();
-            space = std::make_shared<PositionYawStateSpace>(p.bounds);
-            si = std::make_shared<ob::SpaceInformation>(space);
-            validity::installOctomapValidity(si, map);
-            si->setup();
-            planner = std::make_shared<FrontierExploration>(si, map);
-            pdef = std::make_shared<ob::ProblemDefinition>(si);
-            setStart(Vec3(1, 1, 1.2), 0.0);
-            auto *f = planner.get();
-            pdef->setGoal(std::make_shared<planners::InformativeViewGoal>(
-                si,
-                [f](const ob::State *s) { return f->viewGain(PositionYawStateSpace::position(s)); },
-                50.0));
-            planner->setProblemDefinition(pdef);
-            planner->setup();
+            makeSpace();
+            attach(std::make_shared<FrontierExploration>(si, map), Vec3(1, 1, 1.2), 50.0);
         }
-        void setStart(const Vec3 &pos, double yaw)
-        {
-            pdef->clearStartStates();
-            ob::ScopedState<PositionYawStateSpace> s(si);
-            PositionYawStateSpace::set(s.get(), pos, yaw);
-            pdef->addStartState(s);
-        }
-        std::shared_ptr<ompl::geometric::PathGeometric> path() const
-        {
-            return std::dynamic_pointer_cast<ompl::geometric::PathGeometric>(
-                pdef->getSolutionPath());
-        }
-        std::shared_ptr<OccupancyMap> map;
-        std::shared_ptr<PositionYawStateSpace> space;
-        ob::SpaceInformationPtr si;
-        std::shared_ptr<FrontierExploration> planner;
-        ob::ProblemDefinitionPtr pdef;
     };
 
     Vec3 endOf(const ompl::geometric::PathGeometric &p)

@@ -8,6 +8,8 @@
 #include <ompl/geometric/PathGeometric.h>
 #include <boost/test/unit_test.hpp>
 
+#include "PlannerTestWorld.h"
+
 #include <chrono>
 #include <cmath>
 
@@ -25,7 +27,7 @@ namespace ob = ompl::base;
 namespace
 {
     /// 14 x 6 x 3 m world: known free for x < 6 (with a pillar), unknown beyond.
-    struct World
+    struct World : test::PlannerTestWorld<HIRE>
     {
         explicit World(bool allKnown = false)
         {
@@ -35,47 +37,9 @@ namespace
             map->setBox(Box3(Vec3(0, 0, 0), Vec3(allKnown ? 14 : 6, 6, 3)), VoxelState::Free);
             map->setBox(Box3(Vec3(3, 2.5, 0), Vec3(3.5, 3.5, 3)), VoxelState::Occupied);
             map->takeChanges();
-            space = std::make_shared<PositionYawStateSpace>(p.bounds);
-            si = std::make_shared<ob::SpaceInformation>(space);
-            checker = validity::installOctomapValidity(si, map);
-            si->setup();
-            planner = std::make_shared<HIRE>(si, map);
-            pdef = std::make_shared<ob::ProblemDefinition>(si);
-            setStart(Vec3(1, 1, 1.2), 0.0);
-            HIRE *h = planner.get();
-            pdef->setGoal(std::make_shared<planners::InformativeViewGoal>(
-                si,
-                [h](const ob::State *s) { return h->viewGain(PositionYawStateSpace::position(s)); },
-                50.0));
-            planner->setProblemDefinition(pdef);
-            planner->setup();
+            makeSpace();
+            attach(std::make_shared<HIRE>(si, map), Vec3(1, 1, 1.2), 50.0);
         }
-        void setStart(const Vec3 &p, double yaw)
-        {
-            pdef->clearStartStates();
-            ob::ScopedState<PositionYawStateSpace> s(si);
-            PositionYawStateSpace::set(s.get(), p, yaw);
-            pdef->addStartState(s);
-        }
-        bool nodeFree(const Vec3 &p) const
-        {
-            ob::ScopedState<PositionYawStateSpace> s(si);
-            PositionYawStateSpace::set(s.get(), p, 0);
-            return si->isValid(s.get());
-        }
-        bool edgeFree(const Vec3 &a, const Vec3 &b) const
-        {
-            ob::ScopedState<PositionYawStateSpace> s(si), t(si);
-            PositionYawStateSpace::set(s.get(), a, 0);
-            PositionYawStateSpace::set(t.get(), b, 0);
-            return si->checkMotion(s.get(), t.get());
-        }
-        std::shared_ptr<OccupancyMap> map;
-        std::shared_ptr<PositionYawStateSpace> space;
-        ob::SpaceInformationPtr si;
-        std::shared_ptr<validity::OctomapValidityChecker> checker;
-        std::shared_ptr<HIRE> planner;
-        ob::ProblemDefinitionPtr pdef;
     };
 }  // namespace
 
@@ -91,7 +55,7 @@ BOOST_AUTO_TEST_CASE(roadmap_stays_on_free_space_and_respects_spacing)
     {
         if (!rm.node(i).alive)
             continue;
-        BOOST_TEST(w.nodeFree(rm.node(i).position));
+        BOOST_TEST(w.valid(rm.node(i).position));
         for (std::size_t j : rm.neighbours(i))
         {
             const double len = (rm.node(j).position - rm.node(i).position).norm();
@@ -154,7 +118,7 @@ BOOST_AUTO_TEST_CASE(pruning_removes_exactly_the_nodes_under_a_new_obstacle)
     std::size_t expectGone = 0, gone = 0;
     for (std::size_t i : before)
     {
-        const bool freeNow = w.nodeFree(rm.node(i).position);
+        const bool freeNow = w.valid(rm.node(i).position);
         expectGone += !freeNow;
         gone += !rm.node(i).alive;
         BOOST_TEST(rm.node(i).alive == freeNow);

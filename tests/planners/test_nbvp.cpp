@@ -7,8 +7,10 @@
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <boost/test/unit_test.hpp>
+
 #include <chrono>
 #include <cmath>
+#include "PlannerTestWorld.h"
 
 #include "hire/planners/PlannerFactory.h"
 #include "hire/planners/hire/InformativeViewGoal.h"
@@ -24,7 +26,7 @@ namespace ob = ompl::base;
 namespace
 {
     /// 14 x 6 x 3 m world: known free for x < knownX (a pillar at x = 3), unknown beyond.
-    struct World
+    struct World : test::PlannerTestWorld<NBVP>
     {
         explicit World(double knownX = 6.0, int seed = 1)
         {
@@ -34,45 +36,12 @@ namespace
             map->setBox(Box3(Vec3(0, 0, 0), Vec3(knownX, 6, 3)), VoxelState::Free);
             map->setBox(Box3(Vec3(3, 2.5, 0), Vec3(3.5, 3.5, 3)), VoxelState::Occupied);
             map->takeChanges();
-            space = std::make_shared<PositionYawStateSpace>(p.bounds);
-            si = std::make_shared<ob::SpaceInformation>(space);
-            validity::installOctomapValidity(si, map);
-            si->setup();
-            planner = std::make_shared<NBVP>(si, map);
-            planner->nbvpParams().seed = seed;
-            pdef = std::make_shared<ob::ProblemDefinition>(si);
-            setStart(Vec3(1, 1, 1.2), 0.0);
-            auto *n = planner.get();
-            pdef->setGoal(std::make_shared<planners::InformativeViewGoal>(
-                si,
-                [n](const ob::State *s) { return n->viewGain(PositionYawStateSpace::position(s)); },
-                n->minInformationGain()));
-            planner->setProblemDefinition(pdef);
-            planner->setup();
+            makeSpace();
+            auto nbvp = std::make_shared<NBVP>(si, map);
+            nbvp->nbvpParams().seed = seed;
+            const double minGain = nbvp->minInformationGain();
+            attach(nbvp, Vec3(1, 1, 1.2), minGain);
         }
-        void setStart(const Vec3 &pos, double yaw)
-        {
-            pdef->clearStartStates();
-            ob::ScopedState<PositionYawStateSpace> s(si);
-            PositionYawStateSpace::set(s.get(), pos, yaw);
-            pdef->addStartState(s);
-        }
-        std::shared_ptr<ompl::geometric::PathGeometric> path() const
-        {
-            return std::dynamic_pointer_cast<ompl::geometric::PathGeometric>(
-                pdef->getSolutionPath());
-        }
-        bool valid(const Vec3 &p) const
-        {
-            ob::ScopedState<PositionYawStateSpace> s(si);
-            PositionYawStateSpace::set(s.get(), p, 0);
-            return si->isValid(s.get());
-        }
-        std::shared_ptr<OccupancyMap> map;
-        std::shared_ptr<PositionYawStateSpace> space;
-        ob::SpaceInformationPtr si;
-        std::shared_ptr<NBVP> planner;
-        ob::ProblemDefinitionPtr pdef;
     };
 }  // namespace
 

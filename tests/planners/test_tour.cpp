@@ -6,9 +6,11 @@
 #include <ompl/geometric/PathGeometric.h>
 #include <algorithm>
 #include <boost/test/unit_test.hpp>
+
 #include <chrono>
 #include <numeric>
 #include <random>
+#include "PlannerTestWorld.h"
 
 #include "hire/planners/PlannerFactory.h"
 #include "hire/planners/hire/InformativeViewGoal.h"
@@ -28,7 +30,7 @@ namespace ob = ompl::base;
 namespace
 {
     /// 16 x 8 x 3 m room, known free except two unknown pockets: one at each end.
-    struct World
+    struct World : test::PlannerTestWorld<TourExploration>
     {
         explicit World(bool allKnown = false)
         {
@@ -43,44 +45,9 @@ namespace
             }
             map->setBox(Box3(Vec3(7, 3, 0), Vec3(8, 5, 3)), VoxelState::Occupied);  // pillar
             map->takeChanges();
-            space = std::make_shared<PositionYawStateSpace>(p.bounds);
-            si = std::make_shared<ob::SpaceInformation>(space);
-            validity::installOctomapValidity(si, map);
-            si->setup();
-            planner = std::make_shared<TourExploration>(si, map);
-            pdef = std::make_shared<ob::ProblemDefinition>(si);
-            setStart(Vec3(5, 4, 1.2), 0.0);
-            auto *t = planner.get();
-            pdef->setGoal(std::make_shared<planners::InformativeViewGoal>(
-                si,
-                [t](const ob::State *s) { return t->viewGain(PositionYawStateSpace::position(s)); },
-                50.0));
-            planner->setProblemDefinition(pdef);
-            planner->setup();
+            makeSpace();
+            attach(std::make_shared<TourExploration>(si, map), Vec3(5, 4, 1.2), 50.0);
         }
-        void setStart(const Vec3 &pos, double yaw)
-        {
-            pdef->clearStartStates();
-            ob::ScopedState<PositionYawStateSpace> s(si);
-            PositionYawStateSpace::set(s.get(), pos, yaw);
-            pdef->addStartState(s);
-        }
-        bool valid(const Vec3 &p) const
-        {
-            ob::ScopedState<PositionYawStateSpace> s(si);
-            PositionYawStateSpace::set(s.get(), p, 0);
-            return si->isValid(s.get());
-        }
-        std::shared_ptr<ompl::geometric::PathGeometric> path() const
-        {
-            return std::dynamic_pointer_cast<ompl::geometric::PathGeometric>(
-                pdef->getSolutionPath());
-        }
-        std::shared_ptr<OccupancyMap> map;
-        std::shared_ptr<PositionYawStateSpace> space;
-        ob::SpaceInformationPtr si;
-        std::shared_ptr<TourExploration> planner;
-        ob::ProblemDefinitionPtr pdef;
     };
 
     Eigen::MatrixXd euclidean(const std::vector<Vec3> &pts)

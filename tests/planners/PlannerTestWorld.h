@@ -1,0 +1,82 @@
+#ifndef HIRE_TESTS_PLANNERS_PLANNER_TEST_WORLD_H
+#define HIRE_TESTS_PLANNERS_PLANNER_TEST_WORLD_H
+
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/ScopedState.h>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <memory>
+
+#include "hire/map/OccupancyMap.h"
+#include "hire/planners/hire/InformativeViewGoal.h"
+#include "hire/spaces/PositionYawStateSpace.h"
+#include "hire/validity/OctomapMotionValidator.h"
+#include "hire/validity/OctomapValidityChecker.h"
+
+namespace hire::test
+{
+    /// The planner tests' common rig: a hand-made map, the R^3 x SO(2) space over its bounds with
+    /// the OctoMap validity checker, and an exploration planner P solving towards an
+    /// InformativeViewGoal on its own view gain (as the Explorer wires it).
+    template <class P>
+    struct PlannerTestWorld
+    {
+        /// Space and validity over the map's bounds; call once the map is built.
+        void makeSpace()
+        {
+            space = std::make_shared<spaces::PositionYawStateSpace>(map->bounds());
+            si = std::make_shared<ompl::base::SpaceInformation>(space);
+            checker = validity::installOctomapValidity(si, map);
+            si->setup();
+        }
+        /// Problem definition with the start and the view goal; sets the planner up.
+        void attach(std::shared_ptr<P> p, const Vec3 &start, double minGain)
+        {
+            planner = std::move(p);
+            pdef = std::make_shared<ompl::base::ProblemDefinition>(si);
+            setStart(start, 0.0);
+            P *raw = planner.get();
+            pdef->setGoal(std::make_shared<planners::InformativeViewGoal>(
+                si,
+                [raw](const ompl::base::State *s)
+                { return raw->viewGain(spaces::PositionYawStateSpace::position(s)); },
+                minGain));
+            planner->setProblemDefinition(pdef);
+            planner->setup();
+        }
+        void setStart(const Vec3 &pos, double yaw)
+        {
+            pdef->clearStartStates();
+            ompl::base::ScopedState<spaces::PositionYawStateSpace> s(si);
+            spaces::PositionYawStateSpace::set(s.get(), pos, yaw);
+            pdef->addStartState(s);
+        }
+        std::shared_ptr<ompl::geometric::PathGeometric> path() const
+        {
+            return std::dynamic_pointer_cast<ompl::geometric::PathGeometric>(
+                pdef->getSolutionPath());
+        }
+        bool valid(const Vec3 &p) const
+        {
+            ompl::base::ScopedState<spaces::PositionYawStateSpace> s(si);
+            spaces::PositionYawStateSpace::set(s.get(), p, 0);
+            return si->isValid(s.get());
+        }
+        bool edgeFree(const Vec3 &a, const Vec3 &b) const
+        {
+            ompl::base::ScopedState<spaces::PositionYawStateSpace> s(si), t(si);
+            spaces::PositionYawStateSpace::set(s.get(), a, 0);
+            spaces::PositionYawStateSpace::set(t.get(), b, 0);
+            return si->checkMotion(s.get(), t.get());
+        }
+
+        std::shared_ptr<OccupancyMap> map;
+        std::shared_ptr<spaces::PositionYawStateSpace> space;
+        ompl::base::SpaceInformationPtr si;
+        std::shared_ptr<validity::OctomapValidityChecker> checker;
+        std::shared_ptr<P> planner;
+        ompl::base::ProblemDefinitionPtr pdef;
+    };
+}  // namespace hire::test
+
+#endif
