@@ -1,7 +1,8 @@
-// hire_world W [--seed N] [--start X,Y,Z] [--resolution R] [--export-bt FILE]
+// hire_world W [--seed N] [--start X,Y,Z] [--resolution R] [--export-bt FILE] [--export-yaml FILE]
 // Prints a JSON summary of a world (DESIGN.md §6): bounds, start (+note), static primitives,
-// people, reachable free volume of the ground truth; optionally exports the ground truth as .bt.
-// Exit codes: 0 ok, 1 export failed, 2 bad input.
+// people, reachable free volume of the ground truth; optionally exports the ground truth as .bt and
+// the world as the project's YAML world file (a starting point for scenarios of one's own: add
+// people or events to an SDF world). Exit codes: 0 ok, 1 export failed, 2 bad input.
 
 #include <CLI/CLI.hpp>
 #include <iostream>
@@ -9,6 +10,7 @@
 
 #include "hire/sim/GroundTruth.h"
 #include "hire/sim/WorldLoader.h"
+#include "hire/sim/YamlWorld.h"
 
 namespace
 {
@@ -21,7 +23,7 @@ namespace
 int main(int argc, char **argv)
 {
     CLI::App app{"Summarise a HIRE simulator world as JSON (built-in name, .world, .bt or .yaml)"};
-    std::string spec, exportPath;
+    std::string spec, exportPath, exportYaml;
     hire::sim::WorldOptions opt;
     hire::sim::GroundTruthParams gt;
     std::vector<double> start, size;
@@ -37,6 +39,8 @@ int main(int argc, char **argv)
     app.add_flag("!--unknown-free", opt.unknownIsObstacle,
                  "OctoMap worlds: unknown voxels are free");
     app.add_option("--export-bt", exportPath, "write the ground truth as an OctoMap .bt file");
+    app.add_option("--export-yaml", exportYaml,
+                   "write the world as a YAML world file (not for .bt worlds)");
     try
     {
         app.parse(argc, argv);
@@ -90,6 +94,11 @@ int main(int argc, char **argv)
                 return 1;
             }
             j["exported_bt"] = exportPath;
+        }
+        if (!exportYaml.empty())
+        {
+            hire::sim::saveYamlWorld(world, exportYaml);
+            j["exported_yaml"] = exportYaml;
         }
         std::cout << j.dump(2) << "\n";
     }

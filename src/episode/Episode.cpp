@@ -73,6 +73,10 @@ namespace hire::episode
         sim::World world = sim::loadWorld(cfg.world, wopt);
         sim::GroundTruthParams gtp;
         gtp.resolution = cfg.map.resolution;
+        // Coverage is of the world as it is after its last scheduled change (a moved box's old
+        // place is free space to explore, its new place is not).
+        for (const sim::WorldEvent &e : world.events)
+            gtp.time = std::max(gtp.time, e.time);
         const sim::GroundTruth truth(world, gtp);
 
         MapParams mp = cfg.map;

@@ -21,9 +21,12 @@ namespace hire::exploration
                 .real("map_mask_margin", &P::mapMaskMargin, ParamRange::closed(0, 2),
                       "PeopleTrackerParams::mapMaskMargin",
                       "depth points this close to a person box are not mapped (m)")
+                .real("stale_after", &P::staleAfter, ParamRange::closed(0, 60),
+                      "PeopleTrackerParams::staleAfter",
+                      "a person undetected this long is out of view: a growing box (s)")
                 .real("stale_growth", &P::staleGrowth, ParamRange::closed(0, 10),
                       "PeopleTrackerParams::staleGrowth",
-                      "horizontal growth of an unseen person's box per second unseen (m/s)")
+                      "growth of an out-of-view box beyond the person's last speed (m/s)")
                 .real("max_stale_growth", &P::maxStaleGrowth, ParamRange::closed(0, 10),
                       "PeopleTrackerParams::maxStaleGrowth", "cap of that growth on each side (m)")
                 .include(trajectory::PeopleCheckParams::table(), &P::check);
@@ -57,15 +60,18 @@ namespace hire::exploration
                                      [&](const DynamicObstacle &p)
                                      { return now - p.stamp > params_.trackTimeout; }),
                       tracks_.end());
-        // A person out of view may have stopped or turned: its box grows with the time unseen.
+        // A person out of view may have stopped or turned at the end of its walk: instead of
+        // a constant-velocity guess it is a box at its last position that grows, in both
+        // directions, at its last speed along each horizontal axis (plus staleGrowth).
         people_ = tracks_;
         for (DynamicObstacle &p : people_)
-        {
-            const double grow = std::min(params_.maxStaleGrowth,
-                                         params_.staleGrowth * std::max(0.0, now - p.stamp));
-            p.size.x() += 2.0 * grow;
-            p.size.y() += 2.0 * grow;
-        }
+            if (now - p.stamp > params_.staleAfter)
+            {
+                p.spread = p.velocity.cwiseAbs() + Vec3::Constant(params_.staleGrowth);
+                p.spread.z() = 0.0;
+                p.maxGrowth = params_.maxStaleGrowth;
+                p.velocity.setZero();
+            }
     }
 
     bool PeopleTracker::conflicts(const trajectory::Trajectory &traj, double t) const
@@ -84,7 +90,20 @@ namespace hire::exploration
         const double horizon = params_.check.prediction.horizon;
         for (const DynamicObstacle &o : people_)
             for (double tau = 0.0; tau <= horizon + 1e-9; tau += params_.blockedStep)
-                out.push_back(o.predict(std::max(t, o.stamp) + tau));
+            {
+                const double at = std::max(t, o.stamp) + tau;
+                const Vec3 c = o.predict(at);
+                out.push_back(c);
+                if (o.spread.isZero())
+                    continue;
+                // A growing box blocks its horizontal extent, not just its centre.
+                const Vec3 grown = o.halfExtentsAt(at) - 0.5 * o.size;
+                for (const Vec3 &d : {Vec3(grown.x(), 0, 0), Vec3(0, grown.y(), 0)})
+                {
+                    out.push_back(c + d);
+                    out.push_back(c - d);
+                }
+            }
         return out;
     }
 
@@ -92,8 +111,8 @@ namespace hire::exploration
     {
         for (const DynamicObstacle &o : people_)
         {
-            const Vec3 c = o.predict(t);
-            if (trajectory::signedDistanceToBox(p, c, 0.5 * o.size) <= params_.mapMaskMargin)
+            if (trajectory::signedDistanceToBox(p, o.predict(t), o.halfExtentsAt(t)) <=
+                params_.mapMaskMargin)
                 return true;
         }
         return false;

@@ -88,9 +88,9 @@ namespace hire::trajectory
                 const double thr =
                     p.dynamicThreshold * (1.0 - p.dynamicThresholdTaper * tau / horizon);
                 Vec3 g;
-                const double d =
-                    signedDistanceToCylinder(pt, o.position + o.velocity * tau,
-                                             0.5 * o.size.head<2>().norm(), 0.5 * o.size.z(), &g);
+                const Vec3 half = o.halfExtentsAt(t);
+                const double d = signedDistanceToCylinder(pt, o.position + o.velocity * tau,
+                                                          half.head<2>().norm(), half.z(), &g);
                 const double e = thr - d;
                 if (e > 0.0)
                 {

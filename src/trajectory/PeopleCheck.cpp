@@ -60,6 +60,9 @@ namespace hire::trajectory
                 throw InvalidInput(name + " stamp must be finite");
             if (!(o.size.minCoeff() > 0.0))
                 throw InvalidInput(name + " size must be positive in every axis");
+            requireFinite(o.spread, name + " spread");
+            if (!(o.spread.minCoeff() >= 0.0) || !(o.maxGrowth >= 0.0))
+                throw InvalidInput(name + " spread and max growth must not be negative");
         }
     }
 
@@ -141,7 +144,7 @@ namespace hire::trajectory
         const double begin = std::clamp(fromTime, 0.0, end);
         const int steps = static_cast<int>(std::ceil((end - begin) / params.checkInterval));
         bool clear = true;
-        for (int k = 0; k <= steps && clear; ++k)
+        for (int k = 0; k <= steps && (clear || minGap); ++k)
         {
             const double s = std::min(end, begin + k * params.checkInterval);
             const Vec3 p = position(s);
@@ -152,15 +155,16 @@ namespace hire::trajectory
                 if (tau < 0.0)
                     continue;
                 const Vec3 c = o.position + o.velocity * tau;
-                const double gap =
-                    signedDistanceToBox(p, c, 0.5 * o.size + params.robotHalfExtents);
+                const double gap = signedDistanceToBox(
+                    p, c, o.halfExtentsAt(startTime + s) + params.robotHalfExtents);
                 best = std::min(best, gap);
-                if (gap < params.margin)
+                if (gap < params.margin && clear)
                 {
                     if (conflict)
                         *conflict = PeopleConflict{s, o.id, i, gap};
                     clear = false;
-                    break;
+                    if (!minGap)
+                        break;
                 }
             }
         }

@@ -386,37 +386,62 @@ namespace
     }
 }  // namespace
 
-BOOST_AUTO_TEST_CASE(tracker_grows_unseen_boxes_horizontally_up_to_the_cap)
+BOOST_AUTO_TEST_CASE(tracker_turns_an_unseen_person_into_a_growing_box_up_to_the_cap)
 {
     exploration::PeopleTrackerParams p;
-    p.staleGrowth = 0.5;
-    p.maxStaleGrowth = 0.3;
-    p.trackTimeout = 2.0;
+    p.staleAfter = 0.3;
+    p.staleGrowth = 0.1;
+    p.maxStaleGrowth = 0.4;
+    p.trackTimeout = 5.0;
     exploration::PeopleTracker tracker(p);
     tracker.update({detection(7, 1.0)}, 1.0);
     BOOST_REQUIRE(tracker.people().size() == 1u);
     BOOST_TEST(tracker.people()[0].size.isApprox(Vec3(0.5, 0.6, 1.8)));
 
-    // 0.4 s unseen: 0.5 m/s * 0.4 s = 0.2 m on each horizontal side, height unchanged.
-    tracker.update({}, 1.4);
+    // 0.2 s unseen is still in view: constant velocity, box unchanged.
+    tracker.update({}, 1.2);
     BOOST_REQUIRE(tracker.people().size() == 1u);
-    const DynamicObstacle &grown = tracker.people()[0];
-    BOOST_TEST(grown.size.x() == 0.5 + 2 * 0.2, boost::test_tools::tolerance(1e-9));
-    BOOST_TEST(grown.size.y() == 0.6 + 2 * 0.2, boost::test_tools::tolerance(1e-9));
-    BOOST_TEST(grown.size.z() == 1.8, boost::test_tools::tolerance(1e-9));
-    // The prediction is still constant velocity from the last detection.
-    BOOST_TEST(grown.predict(1.4).isApprox(Vec3(1.2, 2, 0.9)));
+    BOOST_TEST(tracker.people()[0].predict(1.2).isApprox(Vec3(1.1, 2, 0.9)));
+    BOOST_TEST(tracker.people()[0].halfExtentsAt(1.2).isApprox(Vec3(0.25, 0.3, 0.9)));
 
-    // 1.5 s unseen: 0.75 m capped at 0.3 m per side.
-    tracker.update({}, 2.5);
+    // 0.5 s unseen: a box at the last detection, growing at |v| + 0.1 along x (0.6 m/s) and
+    // 0.1 m/s along y, not in height.
+    tracker.update({}, 1.5);
     BOOST_REQUIRE(tracker.people().size() == 1u);
-    BOOST_TEST(tracker.people()[0].size.x() == 0.5 + 2 * 0.3, boost::test_tools::tolerance(1e-9));
-    BOOST_TEST(tracker.people()[0].size.y() == 0.6 + 2 * 0.3, boost::test_tools::tolerance(1e-9));
-    BOOST_TEST(tracker.people()[0].size.z() == 1.8, boost::test_tools::tolerance(1e-9));
-    // The grown box is what the map mask uses: 0.5 * 1.1 + mapMaskMargin off the centre is on.
-    const Vec3 c = tracker.people()[0].predict(2.5);
-    BOOST_TEST(tracker.isOnPerson(c + Vec3(0.55 + p.mapMaskMargin - 0.02, 0, 0), 2.5));
-    BOOST_TEST(!tracker.isOnPerson(c + Vec3(0.55 + p.mapMaskMargin + 0.02, 0, 0), 2.5));
+    const DynamicObstacle &o = tracker.people()[0];
+    BOOST_TEST(o.predict(1.5).isApprox(Vec3(1, 2, 0.9)));
+    BOOST_TEST(o.predict(3.0).isApprox(Vec3(1, 2, 0.9)));
+    const Vec3 h = o.halfExtentsAt(1.5);
+    BOOST_TEST(h.x() == 0.25 + 0.6 * 0.5, boost::test_tools::tolerance(1e-9));
+    BOOST_TEST(h.y() == 0.3 + 0.1 * 0.5, boost::test_tools::tolerance(1e-9));
+    BOOST_TEST(h.z() == 0.9, boost::test_tools::tolerance(1e-9));
+    // The check's prediction keeps growing into the future, up to the cap (0.4 m per side).
+    BOOST_TEST(o.halfExtentsAt(4.0).isApprox(Vec3(0.25 + 0.4, 0.3 + 0.3, 0.9)));
+    BOOST_TEST(o.halfExtentsAt(9.0).isApprox(Vec3(0.25 + 0.4, 0.3 + 0.4, 0.9)));
+    // The grown box is what the map mask uses.
+    BOOST_TEST(tracker.isOnPerson(Vec3(1 + 0.55 + p.mapMaskMargin - 0.02, 2, 0.9), 1.5));
+    BOOST_TEST(!tracker.isOnPerson(Vec3(1 + 0.55 + p.mapMaskMargin + 0.02, 2, 0.9), 1.5));
+}
+
+BOOST_AUTO_TEST_CASE(tracker_keeps_a_person_who_turned_out_of_view_inside_its_box)
+{
+    // A person walks +x at 0.5 m/s, leaves the view at t = 1 (x = 1.5), turns at x = 1.75 at
+    // t = 1.5 and walks back. Constant velocity would put it at x = 2.5 at t = 3 (true: 1.0).
+    const auto truth = [](double t) { return t <= 1.5 ? 1.0 + 0.5 * t : 2.5 - 0.5 * t; };
+    exploration::PeopleTracker tracker;
+    for (double t = 0.0; t <= 1.0 + 1e-9; t += 0.1)
+        tracker.update({detection(4, t, Vec3(truth(t), 2, 0.9))}, t);
+    for (double t = 1.1; t <= 3.0 + 1e-9; t += 0.1)
+    {
+        tracker.update({}, t);
+        BOOST_REQUIRE(tracker.people().size() == 1u);
+        const Box3 box = tracker.people()[0].boxAt(t);
+        BOOST_TEST(box.contains(Vec3(truth(t), 2, 0.9)), "t = " << t);
+        // A robot hovering in the person's way at its true position conflicts with the track.
+        const auto hover = trajectory::Trajectory::fromWaypoints(
+            {Vec3(truth(t), 2, 1.2), Vec3(truth(t) + 0.01, 2, 1.2)}, {0, 0}, 0.0, t);
+        BOOST_TEST(tracker.conflicts(hover, t), "t = " << t);
+    }
 }
 
 BOOST_AUTO_TEST_CASE(tracker_fresh_detection_resets_the_growth)
@@ -425,11 +450,12 @@ BOOST_AUTO_TEST_CASE(tracker_fresh_detection_resets_the_growth)
     tracker.update({detection(3, 0.0)}, 0.0);
     tracker.update({}, 0.6);
     BOOST_REQUIRE(tracker.people().size() == 1u);
-    BOOST_TEST(tracker.people()[0].size.x() > 0.5 + 1e-6);
+    BOOST_TEST(tracker.people()[0].halfExtentsAt(0.6).x() > 0.25 + 1e-6);
     tracker.update({detection(3, 0.6, Vec3(1.3, 2, 0.9))}, 0.6);
     BOOST_REQUIRE(tracker.people().size() == 1u);
-    BOOST_TEST(tracker.people()[0].size.isApprox(Vec3(0.5, 0.6, 1.8)));
+    BOOST_TEST(tracker.people()[0].halfExtentsAt(2.0).isApprox(Vec3(0.25, 0.3, 0.9)));
     BOOST_TEST(tracker.people()[0].position.isApprox(Vec3(1.3, 2, 0.9)));
+    BOOST_TEST(tracker.people()[0].velocity.isApprox(Vec3(0.5, 0, 0)));
     // An older detection of the same track does not replace the newer one.
     tracker.update({detection(3, 0.2, Vec3(9, 9, 0.9))}, 0.6);
     BOOST_REQUIRE(tracker.people().size() == 1u);

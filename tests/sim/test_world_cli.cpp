@@ -76,6 +76,16 @@ BOOST_AUTO_TEST_CASE(start_note_export_and_bad_input)
     std::string back;
     BOOST_REQUIRE(run(bt.string() + " --start 1.15,0,1", back) == 0);
     BOOST_TEST(nlohmann::json::parse(back)["reachable"]["voxels"] == j["reachable"]["voxels"]);
+    // The YAML export loads back as the same world.
+    const fs::path yaml = fs::temp_directory_path() / "hire_test_world_cli_office.yaml";
+    BOOST_REQUIRE(run("office --seed 4 --export-yaml " + yaml.string(), out) == 0);
+    const auto exported = nlohmann::json::parse(out);
+    BOOST_REQUIRE(run(yaml.string(), back) == 0);
+    const auto reloaded = nlohmann::json::parse(back);
+    BOOST_TEST(reloaded["reachable"]["voxels"] == exported["reachable"]["voxels"]);
+    BOOST_TEST(reloaded["counts"]["boxes"] == exported["counts"]["boxes"]);
+    BOOST_TEST(reloaded["bounds"] == exported["bounds"]);
+    BOOST_TEST(run("office --export-yaml /nonexistent/dir/w.yaml", out) == 2);
     BOOST_TEST(run("castle", out) == 2);
     BOOST_TEST(run("corridor --start 1,2", out) == 2);
     BOOST_TEST(run("corridor --resolution -1", out) == 2);

@@ -240,6 +240,7 @@ BOOST_AUTO_TEST_CASE(map_distance_is_continuous_with_consistent_gradient)
 BOOST_AUTO_TEST_CASE(people_check_on_remaining_trajectory)
 {
     PeopleCheckParams cp;
+    cp.margin = 0.0;  // the first overlap, not the first approach closer than a margin
     const UniformBSpline s = UniformBSpline::fit({{0, 0, 1}, {6, 0, 1}}, Vec3(1, 0, 0),
                                                  Vec3::Zero(), Vec3::Zero(), 0.25, 1.0, 1.0);
     const DynamicObstacles standing{person(Vec3(1.0, 0.0, 0.9), Vec3::Zero(), 3)};

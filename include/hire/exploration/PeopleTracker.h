@@ -12,16 +12,20 @@ namespace hire::exploration
     /// Tunables of the dynamic-obstacle side of the loop (paper IV-D, "dynamic module").
     struct PeopleTrackerParams
     {
-        double trackTimeout{2.0};  ///< a track unseen this long is dropped (s), [0, 60]
+        double trackTimeout{4.0};  ///< a track unseen this long is dropped (s), [0, 60]
         double blockedStep{
             0.5};  ///< spacing of predicted points that block waypoints (s), [0.05, 10]
         double blockedRadius{
             0.9};  ///< roadmap nodes this close to a blocked point are avoided (m), [0, 10]
-        /// An unseen person's box grows horizontally by staleGrowth (m/s), [0, 10], per second
-        /// since its last detection, at most maxStaleGrowth (m), [0, 10], on each side: a person
-        /// out of view may have turned at the end of its walk (constant velocity would miss it).
-        double staleGrowth{0.5};
-        double maxStaleGrowth{0.5};
+                   /// A person not detected for staleAfter (s), [0, 60], is out of view. Its
+                   /// constant-
+        /// velocity prediction is no longer trusted (it may have turned at the end of its walk):
+        /// it becomes a reachable set, a box at its last detected position that grows along
+        /// each axis at its last speed on that axis plus staleGrowth (m/s), [0, 10], in both
+        /// directions, at most maxStaleGrowth (m), [0, 10], on each side.
+        double staleAfter{0.3};
+        double staleGrowth{0.2};
+        double maxStaleGrowth{1.5};
         double mapMaskMargin{
             0.3};  ///< depth points this close to a person box are not mapped (m), [0, 2]
         trajectory::PeopleCheckParams
@@ -33,9 +37,10 @@ namespace hire::exploration
 
     /**
      * Keeps the people an onboard detector reports (by track id, dropping stale tracks), predicts
-     * them at constant velocity, and answers the loop's safety questions: does the remaining
-     * trajectory conflict with someone, which points are blocked (for path re-selection), which
-     * depth points belong to a person (so people never become map obstacles).
+     * those in view at constant velocity and those out of view as reachable sets, and answers the
+     * loop's safety questions: does the remaining trajectory conflict with someone, which points
+     * are blocked (for path re-selection), which depth points belong to a person (so people never
+     * become map obstacles).
      */
     class PeopleTracker
     {
@@ -61,7 +66,7 @@ namespace hire::exploration
     private:
         PeopleTrackerParams params_;
         DynamicObstacles tracks_;  ///< latest detection per person
-        DynamicObstacles people_;  ///< tracks_ with boxes grown by the time unseen
+        DynamicObstacles people_;  ///< tracks_, those out of view as growing boxes
     };
 }  // namespace hire::exploration
 

@@ -50,8 +50,9 @@ namespace hire::trajectory
         /// yaw-independent check.
         Vec3 robotHalfExtents{0.25, 0.25, 0.15};
         /// Required gap (m) between the robot box and a person box, range [0, 10]; 0 = touching
-        /// counts as clear, any overlap is a conflict.
-        double margin{0.0};
+        /// counts as clear. 0.1 m covers the robot's tracking error and what moves between two
+        /// samples of the check.
+        double margin{0.1};
         /// Sampling interval (s) along the trajectory, range (0, 1]. 0.05 s at 1 m/s walks 5 cm.
         double checkInterval{0.05};
         PredictionParams prediction;
@@ -73,8 +74,8 @@ namespace hire::trajectory
      * Checks the remaining part [fromTime, duration] of a spline that started at absolute time
      * startTime against people predicted at constant velocity (PredictionParams). Spline time s
      * is absolute time startTime + s. Returns true when clear; on a conflict returns false and
-     * fills conflict (if given). minGap (if given) receives the smallest box gap over the samples
-     * checked (the scan stops at the first conflict; +infinity without people).
+     * fills conflict (if given). minGap (if given) receives the smallest box gap over all samples
+     * (without it the scan stops at the first conflict; +infinity without people).
      * Cheap enough for the exploration loop's replan check at every control cycle: one
      * evaluation per sample and person. Throws InvalidInput on NaN input or bad params.
      */
