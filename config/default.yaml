@@ -50,6 +50,7 @@ map:  # the occupancy map (bounds come from the world)
 robot:  # the robot's collision box and how unknown space is treated
   size: [0.5, 0.5, 0.3]  # 3 numbers, each in (0, 10]; collision box edges x, y, z (m), axis-aligned
   unknown_space: occupied  # occupied or free; unknown voxels block (occupied) or not (free)
+  floor_clearance: 0.3  # [0, 5]; planned states keep the robot box this far above the floor (m)
 
 sensor:  # the simulated depth camera
   width: 96  # an integer in [1, 640]; image width (pixels)

@@ -104,7 +104,10 @@ namespace hire::episode
                      .include(validity::CollisionBox::table(), &C::robot)
                      .choice("unknown_space", &C::unknown,
                              {{"occupied", UnknownPolicy::Occupied}, {"free", UnknownPolicy::Free}},
-                             "unknown", "unknown voxels block (occupied) or not (free)")});
+                             "unknown", "unknown voxels block (occupied) or not (free)")
+                     .real("floor_clearance", &C::floorClearance, ParamRange::closed(0, 5),
+                           "floorClearance",
+                           "planned states keep the robot box this far above the floor (m)")});
             s.push_back({"sensor", "the simulated depth camera",
                          ParamTable<C>().include(
                              ParamTable<sim::SimulatorParams>().include(

@@ -23,9 +23,19 @@ namespace hire::episode
         MapParams::table().check(map);
         map.sensor.validate();
         robot.validate();
+        requireInRange(floorClearance, 0.0, 5.0, "robot floor clearance (m)");
         explorer.validate();
         simulator.validate();
         worldOptions.validate();
+    }
+
+    Box3 planningBounds(const sim::World &world, const EpisodeConfig &cfg)
+    {
+        Box3 b = world.bounds;
+        const double low = b.min().z() + cfg.robot.halfExtents().z() + cfg.floorClearance;
+        if (world.floor && low < b.max().z())
+            b.min().z() = std::max(b.min().z(), low);
+        return b;
     }
 
     namespace
@@ -82,7 +92,7 @@ namespace hire::episode
         MapParams mp = cfg.map;
         mp.bounds = world.bounds;
         auto map = std::make_shared<OccupancyMap>(mp);
-        auto space = std::make_shared<spaces::PositionYawStateSpace>(world.bounds);
+        auto space = std::make_shared<spaces::PositionYawStateSpace>(planningBounds(world, cfg));
         auto si = std::make_shared<ompl::base::SpaceInformation>(space);
         validity::installOctomapValidity(si, map, cfg.robot, cfg.unknown);
         si->setup();

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "hire/exploration/Explorer.h"
+#include "hire/spaces/PositionYawStateSpace.h"
 #include "hire/trajectory/PeopleCheck.h"
 #include "hire/validity/OctomapValidityChecker.h"
 
@@ -43,6 +44,9 @@ namespace hire::exploration
         trajectory::YawParams yawParams;
         yawParams.maxYawRate = params_.maxYawRate;
 
+        // Only where the planner may plan from next (the state space's bounds, e.g. above the
+        // floor clearance).
+        const Box3 bounds = si_->getStateSpace()->as<spaces::PositionYawStateSpace>()->bounds();
         std::unique_ptr<trajectory::Trajectory> best;
         double bestGap = -std::numeric_limits<double>::infinity();
         for (int k = 0; k < params_.escapeDirections; ++k)
@@ -51,8 +55,7 @@ namespace hire::exploration
                 const double a = 2.0 * M_PI * k / params_.escapeDirections;
                 const Vec3 q = position + Vec3(params_.escapeDistance * std::cos(a),
                                                params_.escapeDistance * std::sin(a), dz);
-                if (!map_->bounds().contains(q) ||
-                    !map_->isBoxFree(q, half, UnknownPolicy::Occupied) ||
+                if (!bounds.contains(q) || !map_->isBoxFree(q, half, UnknownPolicy::Occupied) ||
                     !map_->isSegmentFree(position, q, half, UnknownPolicy::Occupied))
                     continue;
                 auto candidate =

@@ -217,6 +217,25 @@ BOOST_AUTO_TEST_CASE(validate_uses_the_tables)
     BOOST_TEST(MapParams::table().find("resolution")->range.text() == "(0, 10]");
 }
 
+BOOST_AUTO_TEST_CASE(planning_bounds_keep_the_robot_above_the_floor)
+{
+    sim::World w;
+    w.bounds = Box3(Vec3(0, 0, 0), Vec3(10, 5, 2.5));
+    w.floor = true;
+    EpisodeConfig c;  // robot 0.5 x 0.5 x 0.3 m, floor clearance 0.3 m
+    const Box3 b = planningBounds(w, c);
+    BOOST_TEST(b.min().z() == 0.15 + 0.3, boost::test_tools::tolerance(1e-12));
+    BOOST_TEST(b.max().isApprox(w.bounds.max()));
+    BOOST_TEST(b.min().head<2>().isApprox(w.bounds.min().head<2>()));
+    w.floor = false;  // nothing to keep away from
+    BOOST_TEST(planningBounds(w, c).min().z() == 0.0);
+    w.floor = true;
+    c.floorClearance = 3.0;  // no room left: the world's bounds
+    BOOST_TEST(planningBounds(w, c).min().z() == 0.0);
+    c.floorClearance = -0.1;
+    BOOST_CHECK_THROW(c.validate(), InvalidInput);
+}
+
 BOOST_AUTO_TEST_CASE(hire_explore_config_and_print_config)
 {
     if (!fs::exists(kTool))

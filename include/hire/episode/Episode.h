@@ -33,6 +33,10 @@ namespace hire::episode
         MapParams map;  ///< bounds are taken from the world
         validity::CollisionBox robot;
         UnknownPolicy unknown{UnknownPolicy::Occupied};
+        /// In worlds with a floor, planned states keep the robot box at least this far above it
+        /// (m), [0, 5]: the state space's lower z bound. A UAV braking from a descent overshoots
+        /// its reference; without it roadmap nodes touch the floor.
+        double floorClearance{0.3};
         exploration::ExplorerParams explorer;
         sim::SimulatorParams simulator;
         sim::WorldOptions worldOptions;
@@ -61,6 +65,11 @@ namespace hire::episode
 
     /// Called at every progress sample (for progress bars).
     using ProgressCallback = std::function<void(const ProgressSample &, double timeLimit)>;
+
+    /// The planner's state-space bounds: the world's bounds, raised above its floor (when it has
+    /// one) by the robot's half height plus EpisodeConfig::floorClearance, unless that leaves no
+    /// room to fly.
+    Box3 planningBounds(const sim::World &world, const EpisodeConfig &config);
 
     /// Runs one episode in the simulator and, when outDir is set, writes summary.json, map.bt,
     /// trajectory.csv, progress.csv and pictures there. Throws InvalidInput for bad configuration
