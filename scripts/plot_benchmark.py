@@ -236,7 +236,7 @@ def verdict(by_world, worlds):
                     continue
                 best, name = min(vals)
                 gain = 1 - stats[HIRE][key][0] / best
-                out.append(f"{w}: HIRE's mean {key} is {100 * gain:.1f} % "
+                out.append(f"{w}: HIRE's mean {key} is {100 * abs(gain):.1f} % "
                            f"{'below' if gain >= 0 else 'above'} the best baseline ({name}); "
                            f">= 20 %: **{'yes' if gain >= MAZE_MARGIN else 'no'}**.")
     for a in sorted(all_planners & ABLATIONS):
