@@ -107,13 +107,15 @@ explorer:  # the exploration loop
   escape_distance: 1  # [0.1, 5]; length of the side-step (m)
   escape_directions: 16  # an integer in [4, 64]; horizontal directions tried for the side-step
   escape_climb: 0.3  # [0, 2]; height change also tried for the side-step (m)
+  escape_margin: 0.15  # [0, 1]; clearance of the side-step's path beyond the robot box (m)
+  recover_after: 3  # an integer in [1, 1000]; consecutive 'path blocked' replans before moving away from a contact
+  hover_scan_rate: 0.4  # [0, 20]; yaw rate of a hovering robot looking for people, none tracked (rad/s)
   informative_check_period: 1  # [0.05, 60]; period of goal-still-informative checks (s)
   max_reselections: 5  # an integer in [0, 100]; path re-selections when people block the trajectory
   stall_fraction: 0.25  # [0, 1]; a goal adding less than this fraction of its predicted gain is unproductive
   stall_volume: 0.3  # [0, 1000]; a goal adding less known volume is unproductive (m^3)
   stall_radius: 2  # [0, 20]; views this close to an unproductive goal are retired (m)
-  stall_goals: 4  # an integer in [1, 1000]; consecutive unproductive goals that end exploration
-  complete_after: 3  # an integer in [1, 100]; consecutive empty iterations that end exploration
+  complete_after: 3  # an integer in [1, 100]; consecutive empty iterations (the planner reporting completion) that end exploration
   idle_replan_period: 0.5  # [0.01, 60]; wait between iterations that found no path (s)
   takeoff_clearance: [0.6, 0.6, 0.4]  # 3 numbers, each in [0, 100]; half extents cleared around the start (m)
 

@@ -5,6 +5,7 @@
 #include <ompl/geometric/PathGeometric.h>
 #include <chrono>
 #include <cmath>
+#include <tuple>
 
 #include "hire/planners/hire/InformativeViewGoal.h"
 #include "hire/spaces/PositionYawStateSpace.h"
@@ -94,7 +95,7 @@ namespace hire::exploration
         ReferenceState r;
         r.time = t;
         r.position = hoverPosition_;
-        r.yaw = hoverYaw_;
+        std::tie(r.yaw, r.yawRate) = watchYaw(t);
         return r;
     }
 
@@ -115,6 +116,7 @@ namespace hire::exploration
             started_ = true;
             hoverPosition_ = position;
             hoverYaw_ = yaw;
+            hoverSince_ = t;
             if (params_.initialSpin)
             {
                 // A full turn on the spot, at the yaw-rate limit, in four quarter turns.
@@ -159,7 +161,19 @@ namespace hire::exploration
                     reason = "goal no longer informative";
             }
         }
-        if (!reason.empty())
+        if (reason == "goal reached")
+            blockedInARow_ = 0;
+        if (reason == "path blocked" && ++blockedInARow_ > params_.recoverAfter &&
+            recover(t, position, yaw))
+        {
+            blockedInARow_ = 0;
+            IterationRecord rec;
+            rec.time = t;
+            rec.reason = reason;
+            rec.status = "recovery";
+            records_.push_back(rec);
+        }
+        else if (!reason.empty())
             replan(t, position, velocity, yaw, reason);
         return guardedReference(t, position, yaw);
     }
@@ -174,7 +188,10 @@ namespace hire::exploration
         }
         if (trajectory_ && complete_ && t >= trajectory_->endTime())
         {
-            hoverPosition_ = trajectory_->sample(trajectory_->duration()).position;
+            const ReferenceState end = trajectory_->sample(trajectory_->duration());
+            hoverPosition_ = end.position;
+            hoverYaw_ = end.yaw;
+            hoverSince_ = t;
             trajectory_.reset();  // a side-step after completion ends in a hover
         }
         if (!trajectory_)
@@ -189,26 +206,18 @@ namespace hire::exploration
         lastPlan_ = t;
         rec.time = t;
         rec.reason = reason;
-        // A goal reached whose view added almost nothing: retire views around it; several in a row
-        // mean what is left unknown cannot be observed (exploration complete).
+        // A goal reached whose view added almost nothing (e.g. its predicted unknown voxels lie
+        // inside an obstacle whose surface the map never closed): the planner is told not to
+        // choose views around it again. That is all: the mission ends when the planner finds
+        // nothing informative (below), not after a count of such goals, which cut missions short
+        // where predicted gains overrate what a view sees (the maze's thin unseen walls).
         if (reason == "goal reached" && !path_.empty())
         {
             const double gained =
                 (double(map_->knownVoxelCount()) - double(knownAtTrajectoryStart_)) *
                 std::pow(map_->resolution(), 3);
             if (gained < std::max(params_.stallVolume, params_.stallFraction * goalGain_))
-            {
                 exploration_->retireViewsNear(path_.back(), params_.stallRadius);
-                if (++stalledGoals_ >= params_.stallGoals)
-                {
-                    complete_ = true;
-                    rec.status = "stalled";
-                    records_.push_back(rec);
-                    return;
-                }
-            }
-            else
-                stalledGoals_ = 0;
         }
         if (t - lastEnclosed_ >= params_.enclosed.period)
         {
@@ -238,6 +247,7 @@ namespace hire::exploration
 
         hoverPosition_ = position;
         hoverYaw_ = yaw;
+        hoverSince_ = t;
         trajectory_.reset();
         path_.clear();
         bool solved =

@@ -3,6 +3,7 @@
 // known-free point that keeps the largest predicted gap to the people.
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "hire/exploration/Explorer.h"
 #include "hire/spaces/PositionYawStateSpace.h"
@@ -33,11 +34,40 @@ namespace hire::exploration
         return predictedGap(hoverPosition_, t) < params_.escapeGap;
     }
 
-    bool Explorer::escape(double t, const Vec3 &position, double yaw)
+    std::pair<double, double> Explorer::watchYaw(double t) const
     {
+        // The nearest person out of view is the one to look for, where it would be had it walked
+        // on (the best guess to look at, though not trusted for safety).
+        std::optional<Vec3> watched;
+        double nearest = params_.depthMaxRange;
+        for (const DynamicObstacle &o : tracker_.tracks())
+        {
+            const Vec3 guess = o.predict(t);
+            const double d = (guess - hoverPosition_).head<2>().norm();
+            if (t - o.stamp > tracker_.params().staleAfter && d < nearest)
+            {
+                nearest = d;
+                watched = guess;
+            }
+        }
+        if (watched)
+        {
+            const Vec3 to = *watched - hoverPosition_;
+            return {std::atan2(to.y(), to.x()), 0.0};
+        }
+        const double rate = params_.hoverScanRate;
+        return {std::remainder(hoverYaw_ + rate * (t - hoverSince_), 2.0 * M_PI), rate};
+    }
+
+    std::unique_ptr<trajectory::Trajectory> Explorer::bestSideStep(double t, const Vec3 &position,
+                                                                   double yaw, double clearFrom,
+                                                                   const SideStepScore &score,
+                                                                   double &bestScore) const
+    {
+        bestScore = -std::numeric_limits<double>::infinity();
         if (!robotHalf_)
-            return false;
-        const Vec3 half = *robotHalf_;
+            return nullptr;
+        const Vec3 half = *robotHalf_ + Vec3::Constant(params_.escapeMargin);
         trajectory::TrapezoidParams trapezoid;
         trapezoid.maxVel = params_.maxVelocity;
         trapezoid.maxAcc = params_.maxAcceleration;
@@ -48,31 +78,65 @@ namespace hire::exploration
         // floor clearance).
         const Box3 bounds = si_->getStateSpace()->as<spaces::PositionYawStateSpace>()->bounds();
         std::unique_ptr<trajectory::Trajectory> best;
-        double bestGap = -std::numeric_limits<double>::infinity();
         for (int k = 0; k < params_.escapeDirections; ++k)
             for (double dz : {0.0, params_.escapeClimb, -params_.escapeClimb})
             {
                 const double a = 2.0 * M_PI * k / params_.escapeDirections;
                 const Vec3 q = position + Vec3(params_.escapeDistance * std::cos(a),
                                                params_.escapeDistance * std::sin(a), dz);
+                const Vec3 from = position + clearFrom * (q - position).normalized();
                 if (!bounds.contains(q) || !map_->isBoxFree(q, half, UnknownPolicy::Occupied) ||
-                    !map_->isSegmentFree(position, q, half, UnknownPolicy::Occupied))
+                    !map_->isSegmentFree(from, q, half, UnknownPolicy::Occupied))
                     continue;
                 auto candidate =
                     std::make_unique<trajectory::Trajectory>(trajectory::Trajectory::fromWaypoints(
                         {position, q}, {yaw, yaw}, yaw, t, trapezoid, yawParams));
-                const double gap =
-                    predictedGap([&](double s) { return candidate->sample(s).position; }, t);
-                if (gap > bestGap)
+                const double value = score(*candidate, q);
+                if (value > bestScore)
                 {
-                    bestGap = gap;
+                    bestScore = value;
                     best = std::move(candidate);
                 }
             }
+        return best;
+    }
+
+    bool Explorer::escape(double t, const Vec3 &position, double yaw)
+    {
+        double bestGap = 0.0;
+        auto best = bestSideStep(
+            t, position, yaw, 0.0,
+            [&](const trajectory::Trajectory &c, const Vec3 &)
+            { return predictedGap([&](double s) { return c.sample(s).position; }, t); },
+            bestGap);
         if (!best || bestGap <= predictedGap(position, t))  // moving must beat staying
             return false;
         trajectory_ = std::move(best);
         path_.clear();  // no goal: the next iteration plans afresh from where it ends
+        return true;
+    }
+
+    bool Explorer::recover(double t, const Vec3 &position, double yaw)
+    {
+        // The robot box touches mapped obstacles (a tracking error at a wall): every path from
+        // here is blocked at its start. Move to the nearby point farthest from the obstacles,
+        // ignoring the first two voxels of the move (the contact being left).
+        double clearance = 0.0;
+        auto best = bestSideStep(
+            t, position, yaw, 2.0 * map_->resolution(),
+            [&](const trajectory::Trajectory &c, const Vec3 &q)
+            {
+                const double gap =
+                    tracker_.empty()
+                        ? std::numeric_limits<double>::infinity()
+                        : predictedGap([&](double s) { return c.sample(s).position; }, t);
+                return gap < tracker_.params().check.margin ? -1.0 : map_->distance(q);
+            },
+            clearance);
+        if (!best || clearance < 0.0)
+            return false;
+        trajectory_ = std::move(best);
+        path_.clear();
         return true;
     }
 }  // namespace hire::exploration

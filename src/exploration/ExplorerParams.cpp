@@ -45,6 +45,15 @@ namespace hire::exploration
                 .real("escape_climb", &E::escapeClimb, R::closed(0, 2),
                       "ExplorerParams::escapeClimb",
                       "height change also tried for the side-step (m)")
+                .real("escape_margin", &E::escapeMargin, R::closed(0, 1),
+                      "ExplorerParams::escapeMargin",
+                      "clearance of the side-step's path beyond the robot box (m)")
+                .integer("recover_after", &E::recoverAfter, R::closed(1, 1000),
+                         "ExplorerParams::recoverAfter",
+                         "consecutive 'path blocked' replans before moving away from a contact")
+                .real("hover_scan_rate", &E::hoverScanRate, R::closed(0, 20),
+                      "ExplorerParams::hoverScanRate",
+                      "yaw rate of a hovering robot looking for people, none tracked (rad/s)")
                 .real("informative_check_period", &E::informativeCheckPeriod, R::closed(0.05, 60),
                       "ExplorerParams::informativeCheckPeriod",
                       "period of goal-still-informative checks (s)")
@@ -60,12 +69,10 @@ namespace hire::exploration
                 .real("stall_radius", &E::stallRadius, R::closed(0, 20),
                       "ExplorerParams::stallRadius",
                       "views this close to an unproductive goal are retired (m)")
-                .integer("stall_goals", &E::stallGoals, R::closed(1, 1000),
-                         "ExplorerParams::stallGoals",
-                         "consecutive unproductive goals that end exploration")
                 .integer("complete_after", &E::completeAfter, R::closed(1, 100),
                          "ExplorerParams::completeAfter",
-                         "consecutive empty iterations that end exploration")
+                         "consecutive empty iterations (the planner reporting completion) that "
+                         "end exploration")
                 .real("idle_replan_period", &E::idleReplanPeriod, R::closed(0.01, 60),
                       "ExplorerParams::idleReplanPeriod",
                       "wait between iterations that found no path (s)")

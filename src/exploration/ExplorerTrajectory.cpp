@@ -104,11 +104,18 @@ namespace hire::exploration
         // the path in known free space, and a smoothed corner may graze unknown cells.
         if (!trajectory_ || !robotHalf_)
             return false;
+        // The first two voxels from the start are where the robot was when it set off (a contact
+        // being left, see Explorer::recover), not a new obstacle.
         const Vec3 half = *robotHalf_;
         const double dt = map_->resolution() / params_.maxVelocity;
+        const Vec3 start = trajectory_->sample(0.0).position;
         for (double tau = t - trajectory_->startTime(); tau <= trajectory_->duration(); tau += dt)
-            if (!map_->isBoxFree(trajectory_->sample(tau).position, half, UnknownPolicy::Free))
+        {
+            const Vec3 p = trajectory_->sample(tau).position;
+            if ((p - start).norm() > 2.0 * map_->resolution() &&
+                !map_->isBoxFree(p, half, UnknownPolicy::Free))
                 return true;
+        }
         return false;
     }
 }  // namespace hire::exploration

@@ -357,6 +357,112 @@ BOOST_AUTO_TEST_CASE(escape_gap_zero_still_escapes_a_predicted_overlap)
     BOOST_TEST(rig.sim->monitor().dynamicCollisions() == 0);
 }
 
+// ---------------------------------------------------------------------------------------------
+// Watching while hovering: a scan with nobody tracked, facing a person who left the view.
+
+BOOST_AUTO_TEST_CASE(a_hovering_robot_scans_at_the_scan_rate_and_keeps_its_yaw_at_zero)
+{
+    for (const double rate : {0.4, 0.0})
+    {
+        ExplorerParams ep = hoverParams();
+        ep.hoverScanRate = rate;
+        sim::World w = walledWorld("room", Vec3(4, 4, 2.5));
+        w.start = Vec3(2.0, 1.2, 1.0);
+        Rig rig(w, ep,
+                [](OccupancyMap &m, const sim::World &world)
+                { markKnown(m, world, world.bounds); });
+        const Vec3 start = rig.sim->uav().position();
+        double turned = 0.0, last = rig.sim->uav().yaw();
+        rig.run(3.0,
+                [&](double, const ReferenceState &)
+                {
+                    const double y = rig.sim->uav().yaw();
+                    turned += std::abs(std::remainder(y - last, 2.0 * M_PI));
+                    last = y;
+                });
+        BOOST_TEST_MESSAGE("scan rate " << rate << ": turned " << turned << " rad in 3 s");
+        if (rate > 0.0)
+            BOOST_TEST(turned > 0.8 * rate * 3.0);
+        else
+            BOOST_TEST(turned < 0.05);
+        BOOST_TEST((rig.sim->uav().position() - start).norm() < 0.1);  // it hovered
+    }
+}
+
+BOOST_AUTO_TEST_CASE(a_hovering_robot_keeps_a_person_walking_out_of_its_view_in_sight)
+{
+    // The robot hovers at (1.5, 2) facing +x; a walker crosses 0.8 m in front of it, leaves the
+    // 86 deg view to the right, turns at the wall and comes back. A robot that tracks it turns
+    // to where it would be; the control (same hover, detections not handed over, scan off) keeps
+    // its yaw and loses the walker for the whole out-and-back.
+    double gaps[2] = {0, 0};
+    for (const bool fed : {true, false})
+    {
+        sim::World w = walledWorld("room", Vec3(4, 4, 2.5));
+        w.start = Vec3(1.5, 2.0, 1.0);
+        w.startYaw = 0.0;
+        sim::Person p;
+        p.name = "crosser";
+        p.waypoints = {Vec3(2.3, 3.5, 0.0), Vec3(2.3, 0.4, 0.0)};
+        p.speed = 0.5;
+        w.people.push_back(p);
+        ExplorerParams ep = hoverParams();
+        ep.hoverScanRate = 0.0;
+        ep.escapeGap = 0.0;  // it passes 0.3 m from the robot box: no side-step, only watching
+        Rig rig(w, ep,
+                [](OccupancyMap &m, const sim::World &world)
+                { markKnown(m, world, world.bounds); });
+        rig.feedPeople = fed;
+        double gap = 0.0, longest = 0.0;
+        std::string timeline;
+        for (double t = 0.1; t < 12.0; t += 0.1)
+        {
+            rig.run(t);
+            const bool inView = !rig.sim->detectPeople().empty();
+            timeline += inView ? '+' : '.';
+            gap = inView || !rig.sawPeople ? 0.0 : gap + 0.1;
+            longest = std::max(longest, gap);
+        }
+        BOOST_TEST_MESSAGE("fed " << fed << ": in view every 0.1 s " << timeline);
+        BOOST_TEST(rig.sim->monitor().dynamicCollisions() == 0);
+        gaps[fed ? 0 : 1] = longest;
+    }
+    BOOST_TEST(gaps[1] > 2.0);  // the control loses it for the out-and-back
+                                // Watching finds it again a second sooner (2.5 vs 3.5 s measured;
+                                // the turn is yaw-rate bound).
+    BOOST_TEST(gaps[0] < gaps[1] - 0.7);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Recovery from a wall contact (a tracking error): every path is blocked at its start.
+
+BOOST_AUTO_TEST_CASE(a_robot_touching_a_wall_moves_away_and_explores_on)
+{
+    {
+        sim::World w = walledWorld("corridor", Vec3(8, 3, 2.5));
+        w.start = Vec3(0.15 + 0.25 - 0.04, 1.5, 1.0);  // the robot box 4 cm into the west wall
+        w.startYaw = 0.0;
+        ExplorerParams ep;
+        Rig rig(w, ep,
+                [](OccupancyMap &m, const sim::World &world)
+                { markKnown(m, world, Box3(Vec3(0, 0, 0), Vec3(1.2, 3, 2.5))); });
+        rig.run(20.0);
+        int blocked = 0, recoveries = 0;
+        for (const auto &r : rig.explorer->iterations())
+        {
+            blocked += r.reason == "path blocked";
+            recoveries += r.status == "recovery";
+        }
+        BOOST_TEST_MESSAGE(blocked << " blocked, " << recoveries << " recoveries, robot at "
+                                   << rig.sim->uav().position().transpose() << ", known "
+                                   << rig.explorer->map().knownVoxelCount());
+        // It left the wall and explored on instead of replanning against the contact.
+        BOOST_TEST(rig.sim->uav().position().x() > 1.5);
+        BOOST_TEST(blocked < 10);
+        BOOST_TEST(rig.sim->monitor().staticCollisions() <= 1);  // the contact it started in
+    }
+}
+
 // Regression: once complete() was true, Explorer::update returned the hover reference before the
 // escape check, so a robot that kept hovering after completion was walked into.
 BOOST_AUTO_TEST_CASE(a_completed_explorer_still_side_steps)

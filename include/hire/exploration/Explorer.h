@@ -2,6 +2,7 @@
 #define HIRE_EXPLORATION_EXPLORER_H
 
 #include <ompl/base/Planner.h>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -66,6 +67,17 @@ namespace hire::exploration
         double escapeDistance{1.0};
         int escapeDirections{16};
         double escapeClimb{0.3};
+        /// The side-step's path keeps the robot box escapeMargin (m), [0, 1], clear of mapped and
+        /// unknown space (the UAV's tracking error while it changes direction).
+        double escapeMargin{0.15};
+        /// After recoverAfter, [1, 1000], consecutive "path blocked" replans without reaching a
+        /// goal the robot first moves away from what it touches (Explorer::recover).
+        int recoverAfter{3};
+        /// Watching while hovering (IV-D, camera-only people detection): a hovering robot faces
+        /// where the nearest tracked person out of view within depthMaxRange would be had it walked
+        /// on; with none it turns at
+        /// hoverScanRate (rad/s), [0, 20], to look for people around it (0 keeps its yaw).
+        double hoverScanRate{0.4};
         double checkPeriod{0.1};  ///< period of trajectory-vs-map/people checks (s), [0.01, 10]
         double informativeCheckPeriod{
             1.0};                ///< period of "goal still informative" checks (s), [0.05, 60]
@@ -73,14 +85,17 @@ namespace hire::exploration
         PeopleTrackerParams people;
         EnclosedUnknownParams enclosed;  ///< fills unknown space enclosed by observed surfaces ///<
                                          ///< dynamic module: tracks, prediction, hard people check
-        double stallFraction{
-            0.25};  ///< ... or less than this fraction of the goal's predicted gain, [0, 1]
-        double stallVolume{
-            0.3};  ///< a goal whose view adds less known volume (m^3) is unproductive, [0, 1e3]
-        double stallRadius{
-            2.0};           ///< views this close to an unproductive goal are retired (m), [0, 20]
-        int stallGoals{4};  ///< consecutive unproductive goals that end exploration, [1, 1000]
-        int completeAfter{3};  ///< consecutive empty iterations that end exploration, [1, 100]
+        /// A goal reached whose trajectory added less known volume than stallVolume (m^3),
+        /// [0, 1e3], or than stallFraction, [0, 1], of the goal's predicted gain is unproductive:
+        /// the planner retires the views within stallRadius (m), [0, 20], of it
+        /// (planners::ExplorationPlanner::retireViewsNear). Unproductive goals never end the
+        /// mission; only the planner does (completeAfter).
+        double stallFraction{0.25};
+        double stallVolume{0.3};
+        double stallRadius{2.0};
+        /// Consecutive iterations that find no path while the planner reports exploration complete
+        /// (planners::ExplorationPlanner::explorationComplete) that end exploration, [1, 100].
+        int completeAfter{3};
         double idleReplanPeriod{
             0.5};  ///< wait between iterations that found no path (s), [0.01, 60]
         Vec3 takeoffClearance{0.6, 0.6, 0.4};  ///< half extents cleared around the start (m)
@@ -111,7 +126,8 @@ namespace hire::exploration
      * (goal reached, path blocked by the map, goal no longer informative), calls the planner for
      * one iteration, turns the path into a time-parameterised reference within the speed limits and
      * declares exploration complete when the planner finds nothing informative several times in a
-     * row.
+     * row (ExplorerParams::completeAfter). Goals reached without adding to the map retire the views
+     * around them in the planner (ExplorerParams::stallRadius); they do not end the mission.
      */
     class Explorer
     {
@@ -171,9 +187,24 @@ namespace hire::exploration
         double predictedGap(const Vec3 &position, double t) const;
         /// The hover point is within escapeGap of a tracked person's prediction.
         bool hoverThreatened(double t) const;
+        /// Hover yaw and yaw rate at time t (ExplorerParams::hoverScanRate).
+        std::pair<double, double> watchYaw(double t) const;
         /// Side-steps from position to the reachable nearby point with the largest predicted gap
         /// (sets the trajectory; false when no point beats staying).
         bool escape(double t, const Vec3 &position, double yaw);
+        /// Moves from position to the nearby reachable point farthest from mapped obstacles,
+        /// clear of the people (sets the trajectory; false when there is none): the way out of a
+        /// wall contact that blocks every path at its start.
+        bool recover(double t, const Vec3 &position, double yaw);
+        using SideStepScore =
+            std::function<double(const trajectory::Trajectory &, const Vec3 &target)>;
+        /// The best-scoring straight move of escapeDistance in one of escapeDirections directions
+        /// (level or escapeClimb up or down) whose path, from clearFrom (m) on, and end keep the
+        /// robot box escapeMargin clear of mapped and unknown space inside the planning bounds.
+        std::unique_ptr<trajectory::Trajectory> bestSideStep(double t, const Vec3 &position,
+                                                             double yaw, double clearFrom,
+                                                             const SideStepScore &score,
+                                                             double &bestScore) const;
         /// Seconds to turn on the spot before moving (ExplorerParams::blindTurn), 0 if none.
         double leadIn(const std::vector<Vec3> &points, double startYaw,
                       const Vec3 &startVelocity) const;
@@ -197,14 +228,15 @@ namespace hire::exploration
         std::vector<Vec3> path_;
         Vec3 hoverPosition_{Vec3::Zero()};
         double hoverYaw_{0};
+        double hoverSince_{0};  ///< time the hover began (the scan's phase)
         std::vector<Vec3> flown_;
         double lastCheck_{-1e9}, lastInformativeCheck_{-1e9}, lastPlan_{-1e9},
             lastEscapeCheck_{-1e9};
         int escapes_{0};
+        int blockedInARow_{0};  ///< consecutive "path blocked" replans
         bool started_{false};
         bool complete_{false};
         int emptyIterations_{0};
-        int stalledGoals_{0};
         std::size_t knownAtTrajectoryStart_{0};
         double goalGain_{0.0};  ///< predicted gain (m^3) of the goal being flown to
         std::vector<IterationRecord> records_;

@@ -51,6 +51,8 @@ namespace hire::exploration
         /// now.
         void update(const DynamicObstacles &detections, double now);
         const DynamicObstacles &people() const { return people_; }
+        /// The latest detection of each person (constant-velocity, not grown).
+        const DynamicObstacles &tracks() const { return tracks_; }
         bool empty() const { return people_.empty(); }
 
         /// True when the trajectory from absolute time t on comes closer to a predicted person box

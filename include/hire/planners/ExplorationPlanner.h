@@ -29,7 +29,9 @@ namespace hire::planners
         virtual void notifyMapChanges(const std::vector<VoxelChange> &changes) = 0;
         /// Positions flown since the last iteration.
         virtual void notifyFlownPath(const std::vector<Vec3> &positions) = 0;
-        /// True when the last iteration found nothing informative left to reach.
+        /// True when the last iteration found nothing informative left to reach. The planner's
+        /// verdict alone ends a mission: the loop stops after
+        /// exploration::ExplorerParams::completeAfter such iterations in a row without a path.
         virtual bool explorationComplete() const = 0;
         /// Selects another path avoiding the blocked points (e.g. people on waypoints); false if
         /// none.
@@ -41,9 +43,11 @@ namespace hire::planners
         virtual double viewGain(const Vec3 &p) const = 0;
         /// The gain threshold below which a view is uninformative.
         virtual double minInformationGain() const = 0;
-        /// Views near p proved unproductive (the robot looked and the map hardly grew, e.g. the
-        /// predicted unknown voxels lie inside an obstacle whose surface the map has not closed):
-        /// the planner should not choose goals within radius of p again. Default: ignored.
+        /// Views near p proved unproductive (the robot reached a goal there and the map hardly
+        /// grew, e.g. the predicted unknown voxels lie inside an obstacle whose surface the map has
+        /// not closed): the planner should not choose goals within radius of p again. This is all
+        /// the loop does with an unproductive goal; when no goal is left, the planner reports
+        /// explorationComplete(). Default: ignored.
         virtual void retireViewsNear(const Vec3 & /*p*/, double /*radius*/) {}
     };
 }  // namespace hire::planners

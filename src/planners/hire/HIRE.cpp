@@ -157,6 +157,8 @@ namespace hire::planners
         newlyOccupied_.clear();
         flown_.clear();
         goalVisits_.clear();
+        retiredRegions_.clear();
+        retiredChecked_ = 0;
         lastPath_.clear();
         startNode_ = Roadmap::kNone;
         iteration_ = 0;

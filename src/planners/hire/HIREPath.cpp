@@ -13,7 +13,7 @@ namespace hire::planners
     bool HIRE::selectPath(std::size_t start, double startYaw,
                           const std::unordered_set<std::size_t> &excluded)
     {
-        goalVisits_.resize(roadmap_.nodeCount(), 0);
+        retireNewNodes();
         PathSelector selector(params_);
         auto gainAt = [this](std::size_t i, double yaw)
         {
@@ -57,9 +57,27 @@ namespace hire::planners
 
     void HIRE::retireViewsNear(const Vec3 &p, double radius)
     {
+        if (!p.allFinite())
+            return;
         goalVisits_.resize(roadmap_.nodeCount(), 0);
         for (std::size_t n : roadmap_.withinRadius(p, radius))
             goalVisits_[n] = unsigned(params_.maxGoalVisits);
+        // Also the nodes the frontier stage adds there later: the same unknown voxels draw
+        // samples back to the region (ExplorationPlanner: not chosen "again").
+        retiredRegions_.emplace_back(p, radius);
+    }
+
+    void HIRE::retireNewNodes()
+    {
+        goalVisits_.resize(roadmap_.nodeCount(), 0);
+        for (std::size_t i = retiredChecked_; i < roadmap_.nodeCount(); ++i)
+            for (const auto &[centre, radius] : retiredRegions_)
+                if ((roadmap_.node(i).position - centre).norm() <= radius)
+                {
+                    goalVisits_[i] = unsigned(params_.maxGoalVisits);
+                    break;
+                }
+        retiredChecked_ = roadmap_.nodeCount();
     }
 
     bool HIRE::reselect(const std::vector<Vec3> &blocked, double radius)

@@ -6,6 +6,7 @@
 #include <ompl/util/RandomNumbers.h>
 #include <memory>
 #include <unordered_set>
+#include <utility>
 #include <vector>
 
 #include "hire/map/OccupancyMap.h"
@@ -89,6 +90,8 @@ namespace hire::planners
         ComponentTimes componentTimes() const override { return stats_; }
         double viewGain(const Vec3 &p) const override;
         double minInformationGain() const override { return params_.minInformationGain; }
+        /// Retires the nodes within radius of p as goals (as if visited max_goal_visits times),
+        /// and every node added there later: the region stays retired until clear().
         void retireViewsNear(const Vec3 &p, double radius) override;
         const HIREIterationStats &lastStats() const { return stats_; }
         const Roadmap &roadmap() const { return roadmap_; }
@@ -118,6 +121,8 @@ namespace hire::planners
         // IV-D, Alg. 2
         bool selectPath(std::size_t start, double startYaw,
                         const std::unordered_set<std::size_t> &excluded);
+        /// Nodes added since the last call that lie in a retired region are retired as goals.
+        void retireNewNodes();
         void publishPath(const std::vector<std::size_t> &path, const std::vector<double> &yaws);
         ompl::base::PlannerStatus solvePointToPoint(
             const ompl::base::PlannerTerminationCondition &ptc);
@@ -139,6 +144,9 @@ namespace hire::planners
         std::vector<Vec3> newlyOccupied_;
         std::vector<Vec3> flown_;
         std::vector<unsigned> goalVisits_;
+        /// Regions (centre, radius) of views the loop found unproductive (retireViewsNear).
+        std::vector<std::pair<Vec3, double>> retiredRegions_;
+        std::size_t retiredChecked_{0};  ///< nodes below this index were checked against them
         std::vector<std::size_t> lastPath_;
         std::size_t startNode_{Roadmap::kNone};
         double startYaw_{0.0};

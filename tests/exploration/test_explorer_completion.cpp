@@ -1,0 +1,157 @@
+// Who ends an exploration mission: the planner (ExplorationPlanner::explorationComplete() for
+// ExplorerParams::completeAfter iterations in a row), not a count of unproductive goals. An
+// unproductive goal (reached, and the map hardly grew) only retires the views around it
+// (ExplorationPlanner::retireViewsNear).
+#define BOOST_TEST_MODULE ExplorerCompletion
+#include <ompl/base/Planner.h>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <boost/test/unit_test.hpp>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "hire/exploration/Explorer.h"
+#include "hire/spaces/PositionYawStateSpace.h"
+#include "hire/validity/OctomapMotionValidator.h"
+
+using namespace hire;
+using exploration::ExplorerParams;
+using spaces::PositionYawStateSpace;
+
+namespace
+{
+    /// A planner that flies to a fixed list of views, one per solve(), each rated informative
+    /// until the list is used up; then it finds nothing (ABORT) and says exploration is complete.
+    class ScriptedViews : public ompl::base::Planner, public planners::ExplorationPlanner
+    {
+    public:
+        ScriptedViews(const ompl::base::SpaceInformationPtr &si, std::vector<Vec3> views)
+            : Planner(si, "ScriptedViews"), views_(std::move(views))
+        {
+        }
+
+        using ompl::base::Planner::solve;
+        ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition &) override
+        {
+            if (next_ >= views_.size())
+            {
+                complete_ = true;
+                return ompl::base::PlannerStatus::ABORT;
+            }
+            const ompl::base::State *start = pdef_->getStartState(pdef_->getStartStateCount() - 1);
+            auto path = std::make_shared<ompl::geometric::PathGeometric>(si_);
+            path->append(start);
+            ompl::base::State *s = si_->allocState();
+            PositionYawStateSpace::set(s, views_[next_++], 0.0);
+            path->append(s);
+            si_->freeState(s);
+            pdef_->clearSolutionPaths();
+            pdef_->addSolutionPath(path, false, 0.0, getName());
+            return ompl::base::PlannerStatus::EXACT_SOLUTION;
+        }
+
+        void notifyMapChanges(const std::vector<VoxelChange> &) override {}
+        void notifyFlownPath(const std::vector<Vec3> &) override {}
+        bool explorationComplete() const override { return complete_; }
+        bool reselect(const std::vector<Vec3> &, double) override { return false; }
+        planners::ComponentTimes componentTimes() const override { return {}; }
+        /// Every view stays informative (1 m^3 at 0.1 m), so no goal is abandoned on the way.
+        double viewGain(const Vec3 &) const override { return 1000.0; }
+        double minInformationGain() const override { return 50.0; }
+        void retireViewsNear(const Vec3 &p, double /*radius*/) override { retired.push_back(p); }
+
+        std::size_t flownTo() const { return next_; }
+        std::vector<Vec3> retired;  ///< every retireViewsNear() call's point
+
+    private:
+        std::vector<Vec3> views_;
+        std::size_t next_{0};
+        bool complete_{false};
+    };
+
+    /// A 10 x 4 x 3 m box, known free inside (no sensor ever adds to it: every goal is
+    /// unproductive), and the loop driven with perfect tracking of its reference.
+    struct Rig
+    {
+        std::shared_ptr<OccupancyMap> map;
+        ompl::base::SpaceInformationPtr si;
+        std::shared_ptr<ScriptedViews> planner;
+        std::unique_ptr<exploration::Explorer> explorer;
+        ReferenceState ref;
+
+        Rig(const std::vector<Vec3> &views, const ExplorerParams &params)
+        {
+            MapParams mp;
+            mp.bounds = Box3(Vec3::Zero(), Vec3(10, 4, 3));
+            map = std::make_shared<OccupancyMap>(mp);
+            map->setBox(Box3(Vec3(0.3, 0.3, 0.3), Vec3(9.7, 3.7, 2.7)), VoxelState::Free);
+            auto space = std::make_shared<spaces::PositionYawStateSpace>(mp.bounds);
+            si = std::make_shared<ompl::base::SpaceInformation>(space);
+            validity::installOctomapValidity(si, map);
+            si->setup();
+            planner = std::make_shared<ScriptedViews>(si, views);
+            explorer = std::make_unique<exploration::Explorer>(map, si, planner, params);
+            ref.position = Vec3(1.0, 2.0, 1.0);
+        }
+
+        /// Runs until the explorer declares completion or simulated time `until`.
+        void run(double until)
+        {
+            for (double t = 0.0; t < until && !explorer->complete(); t += 0.05)
+                ref = explorer->update(t, ref.position, ref.velocity, ref.yaw);
+        }
+    };
+
+    const std::vector<Vec3> kViews = {Vec3(3, 2, 1),   Vec3(5, 2, 1),   Vec3(7, 2, 1),
+                                      Vec3(9, 2, 1),   Vec3(7, 2, 1.8), Vec3(5, 2, 1.8),
+                                      Vec3(3, 2, 1.8), Vec3(1, 2, 1.8)};
+
+    ExplorerParams quietLoop()
+    {
+        ExplorerParams ep;
+        ep.initialSpin = false;
+        return ep;
+    }
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(unproductive_goals_retire_views_but_do_not_end_the_mission)
+{
+    Rig rig(kViews, quietLoop());
+    rig.run(300.0);
+    // Every view was flown to although none added anything (the old rule stopped after four in
+    // a row, with informative views left).
+    BOOST_TEST(rig.planner->flownTo() == kViews.size());
+    BOOST_REQUIRE(rig.planner->retired.size() == kViews.size());
+    for (std::size_t i = 0; i < kViews.size(); ++i)
+        BOOST_TEST((rig.planner->retired[i] - kViews[i]).norm() < 0.3, "view " << i);
+    for (const exploration::IterationRecord &r : rig.explorer->iterations())
+        BOOST_TEST(r.status != "stalled");
+}
+
+BOOST_AUTO_TEST_CASE(the_mission_ends_when_the_planner_is_complete_complete_after_times)
+{
+    ExplorerParams ep = quietLoop();
+    ep.completeAfter = 3;
+    Rig rig(kViews, ep);
+    rig.run(300.0);
+    BOOST_TEST(rig.explorer->complete());
+    BOOST_TEST(rig.planner->explorationComplete());
+    // The last completeAfter iterations found nothing, and the planner said it was complete.
+    const std::string aborted =
+        ompl::base::PlannerStatus(ompl::base::PlannerStatus::ABORT).asString();
+    const auto &its = rig.explorer->iterations();
+    BOOST_REQUIRE(its.size() >= kViews.size() + 3);
+    for (std::size_t k = its.size() - 3; k < its.size(); ++k)
+        BOOST_TEST(its[k].status == aborted);
+    BOOST_TEST(its[its.size() - 4].status != aborted);
+
+    // A planner with views left is never cut short: the loop keeps going to the time limit.
+    std::vector<Vec3> backAndForth;
+    for (int k = 0; k < 40; ++k)
+        backAndForth.push_back(k % 2 == 0 ? Vec3(7, 2, 1) : Vec3(3, 2, 1));
+    Rig endless(backAndForth, quietLoop());
+    endless.run(60.0);
+    BOOST_TEST(!endless.explorer->complete());
+    BOOST_TEST(endless.planner->retired.size() >= 5);
+}
