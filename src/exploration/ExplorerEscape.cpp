@@ -61,6 +61,7 @@ namespace hire::exploration
 
     std::unique_ptr<trajectory::Trajectory> Explorer::bestSideStep(double t, const Vec3 &position,
                                                                    double yaw, double clearFrom,
+                                                                   double margin,
                                                                    const SideStepScore &score,
                                                                    double &bestScore) const
     {
@@ -68,6 +69,7 @@ namespace hire::exploration
         if (!robotHalf_)
             return nullptr;
         const Vec3 half = *robotHalf_ + Vec3::Constant(params_.escapeMargin);
+        const Vec3 pathHalf = *robotHalf_ + Vec3::Constant(margin);
         trajectory::TrapezoidParams trapezoid;
         trapezoid.maxVel = params_.maxVelocity;
         trapezoid.maxAcc = params_.maxAcceleration;
@@ -86,7 +88,7 @@ namespace hire::exploration
                                                params_.escapeDistance * std::sin(a), dz);
                 const Vec3 from = position + clearFrom * (q - position).normalized();
                 if (!bounds.contains(q) || !map_->isBoxFree(q, half, UnknownPolicy::Occupied) ||
-                    !map_->isSegmentFree(from, q, half, UnknownPolicy::Occupied))
+                    !map_->isSegmentFree(from, q, pathHalf, UnknownPolicy::Occupied))
                     continue;
                 auto candidate =
                     std::make_unique<trajectory::Trajectory>(trajectory::Trajectory::fromWaypoints(
@@ -105,7 +107,7 @@ namespace hire::exploration
     {
         double bestGap = 0.0;
         auto best = bestSideStep(
-            t, position, yaw, 0.0,
+            t, position, yaw, 0.0, params_.escapeMargin,
             [&](const trajectory::Trajectory &c, const Vec3 &)
             { return predictedGap([&](double s) { return c.sample(s).position; }, t); },
             bestGap);
@@ -118,12 +120,13 @@ namespace hire::exploration
 
     bool Explorer::recover(double t, const Vec3 &position, double yaw)
     {
-        // The robot box touches mapped obstacles (a tracking error at a wall): every path from
-        // here is blocked at its start. Move to the nearby point farthest from the obstacles,
-        // ignoring the first two voxels of the move (the contact being left).
+        // The robot box overlaps mapped obstacles (a tracking error at a wall): every path from
+        // here is blocked at its start. Move to the nearby point farthest from the obstacles; the
+        // path is checked with the bare robot box from escapeDistance / 2 on (the overlap being
+        // left), its end with the escape margin.
         double clearance = 0.0;
         auto best = bestSideStep(
-            t, position, yaw, 2.0 * map_->resolution(),
+            t, position, yaw, 0.5 * params_.escapeDistance, 0.0,
             [&](const trajectory::Trajectory &c, const Vec3 &q)
             {
                 const double gap =

@@ -199,10 +199,12 @@ namespace hire::exploration
         using SideStepScore =
             std::function<double(const trajectory::Trajectory &, const Vec3 &target)>;
         /// The best-scoring straight move of escapeDistance in one of escapeDirections directions
-        /// (level or escapeClimb up or down) whose path, from clearFrom (m) on, and end keep the
-        /// robot box escapeMargin clear of mapped and unknown space inside the planning bounds.
+        /// (level or escapeClimb up or down) whose end keeps the robot box escapeMargin and whose
+        /// path, from clearFrom (m) on, margin (m) clear of mapped and unknown space, inside the
+        /// planning bounds.
         std::unique_ptr<trajectory::Trajectory> bestSideStep(double t, const Vec3 &position,
                                                              double yaw, double clearFrom,
+                                                             double margin,
                                                              const SideStepScore &score,
                                                              double &bestScore) const;
         /// Seconds to turn on the spot before moving (ExplorerParams::blindTurn), 0 if none.
