@@ -55,14 +55,18 @@ namespace hire::sim
         origin_ = all.min().head<2>();
         const Eigen::Vector2d extent = all.max().head<2>() - origin_;
         cell_ = params.cellSize;
+        // cell counts in double until they fit: an extent of any finite size cannot overflow
+        double cx = 1.0, cy = 1.0;
         while (true)
         {
-            nx_ = std::max(1L, long(std::ceil(extent.x() / cell_)));
-            ny_ = std::max(1L, long(std::ceil(extent.y() / cell_)));
-            if (std::size_t(nx_) * std::size_t(ny_) <= params.maxIndexCells)
+            cx = std::max(1.0, std::ceil(extent.x() / cell_));
+            cy = std::max(1.0, std::ceil(extent.y() / cell_));
+            if (cx * cy <= double(params.maxIndexCells))
                 break;
             cell_ *= 2.0;
         }
+        nx_ = long(cx);
+        ny_ = long(cy);
         const std::size_t cells = std::size_t(nx_) * std::size_t(ny_);
         auto cellRange = [&](const Box3 &b, long &x0, long &y0, long &x1, long &y1)
         {

@@ -85,6 +85,10 @@ namespace hire::sim
         if (world.bounds.isEmpty() || !world.bounds.min().allFinite() ||
             !world.bounds.max().allFinite() || !(world.bounds.sizes().array() > 0.0).all())
             throw InvalidInput(what + ": empty or non-finite bounds");
+        if (world.bounds.sizes().maxCoeff() > kMaxWorldExtent)
+            throw InvalidInput(what + ": extent " + format(world.bounds.sizes()) +
+                               " m exceeds the largest world accepted (" +
+                               std::to_string(kMaxWorldExtent) + " m per axis)");
         if (world.boxes.empty() && world.cylinders.empty() && !world.groundTruth)
             throw InvalidInput(what + ": no static geometry (boxes, cylinders or octree)");
     }

@@ -247,6 +247,14 @@ BOOST_AUTO_TEST_CASE(bad_world_files)
     e = errorOf([&] { hire::sim::loadWorld(huge); });
     BOOST_TEST(e.find("unrepresentable size") != std::string::npos, e);
 
+    // A finite but absurd box (found by fuzzing: the scene index cast 1e300 cells to long).
+    const std::string vast =
+        writeTemp("vast_box.world",
+                  kHeader + boxModel("slab", "<box><size>1e300 4 2</size></box>") + kFooter);
+    e = errorOf([&] { hire::sim::loadWorld(vast); });
+    BOOST_TEST(e.find("vast_box.world") != std::string::npos, e);
+    BOOST_TEST(e.find("exceeds the largest world") != std::string::npos, e);
+
     const std::string garbageBt = writeTemp("garbage.bt", "this is not an octree\n");
     e = errorOf([&] { hire::sim::loadWorld(garbageBt); });
     BOOST_TEST(e.find("garbage.bt") != std::string::npos, e);

@@ -65,8 +65,14 @@ namespace hire::sim
      */
     void placeStart(World &world, const WorldOptions &opt = WorldOptions());
 
-    /// Throws InvalidInput("<what>: ...") unless the world has non-empty finite bounds and some
-    /// static geometry (boxes, cylinders or a ground-truth octree).
+    /// Largest world extent accepted on any axis (m): a loader's sanity bound, far above any
+    /// indoor world (the paper's are tens of metres) and small enough that every grid built on a
+    /// world (scene index, voxel grid, map) has cell counts that fit its integer types.
+    constexpr double kMaxWorldExtent = 1e4;
+
+    /// Throws InvalidInput("<what>: ...") unless the world has non-empty finite bounds no larger
+    /// than kMaxWorldExtent on any axis and some static geometry (boxes, cylinders or a
+    /// ground-truth octree).
     void requireNonEmpty(const World &world, const std::string &what);
 }  // namespace hire::sim
 
