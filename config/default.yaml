@@ -30,7 +30,7 @@ planner:  # OMPL parameters of run.planner (hire); its seed is run.seed
   max_goal_visits: 3  # [1, 1000]; OMPL parameter
   max_velocity: 1  # [0.01, 20]; OMPL parameter
   max_yaw_rate: 0.8  # [0.01, 20]; OMPL parameter
-  min_information_gain: 50  # [0, 1000000]; OMPL parameter
+  min_information_gain: 500  # [0, 1000000]; OMPL parameter
   min_node_distance: 0.8  # [0.05, 10]; OMPL parameter
   min_path_time: 0.1  # [0.001, 10]; OMPL parameter
   neighbours: 15  # [1, 100]; OMPL parameter
@@ -148,6 +148,7 @@ people:  # the dynamic module: people tracks and the hard check
   track_timeout: 4  # [0, 60]; a track unseen this long is dropped (s)
   blocked_step: 0.5  # [0.05, 10]; spacing of predicted points that block waypoints (s)
   blocked_radius: 0.9  # [0, 10]; roadmap nodes this close to a blocked point are avoided (m)
+  arrival_hold: 1  # [0, 10]; hover at a trajectory's end that the people check covers too (s)
   map_mask_margin: 0.3  # [0, 2]; depth points this close to a person box are not mapped (m)
   stale_after: 0.3  # [0, 60]; a person undetected this long is out of view: a growing box (s)
   stale_growth: 0.2  # [0, 10]; growth of an out-of-view box beyond the person's last speed (m/s)

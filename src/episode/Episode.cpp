@@ -113,8 +113,6 @@ namespace hire::episode
         std::vector<std::array<double, 8>> samples;  // t, x, y, z, yaw, vx, vy, vz
         // People's tracks: t, id, x, y, z, tracked (0: ground truth, 1: the explorer's track).
         std::vector<std::array<double, 6>> peopleRows;
-        nlohmann::json collisionEvents = nlohmann::json::array();
-        int staticSeen = 0, dynamicSeen = 0;
         const double thresholds[3] = {0.5, 0.9, 0.95};
         std::optional<double> reached[3];
         ReferenceState ref;
@@ -198,21 +196,6 @@ namespace hire::episode
                 video.write(frame);
             }
             simulator.step(ref);
-            const auto &monitor = simulator.monitor();
-            if (monitor.staticCollisions() != staticSeen ||
-                monitor.dynamicCollisions() != dynamicSeen)
-            {
-                const Vec3 p = simulator.uav().position();
-                collisionEvents.push_back(
-                    {{"time_s", simulator.time()},
-                     {"kind", monitor.staticCollisions() != staticSeen ? "static" : "dynamic"},
-                     {"position", {p.x(), p.y(), p.z()}},
-                     {"velocity",
-                      {simulator.uav().velocity().x(), simulator.uav().velocity().y(),
-                       simulator.uav().velocity().z()}}});
-                staticSeen = monitor.staticCollisions();
-                dynamicSeen = monitor.dynamicCollisions();
-            }
         }
         sampleProgress();
 
@@ -254,7 +237,14 @@ namespace hire::episode
             world.people.empty() ? nlohmann::json(nullptr)
                                  : nlohmann::json(simulator.monitor().minClearanceDynamic());
         j["min_clearance_static_m"] = simulator.monitor().minClearanceStatic();
-        j["collision_events"] = collisionEvents;
+        nlohmann::json events = nlohmann::json::array();
+        for (const sim::CollisionEvent &ev : simulator.monitor().events())
+            events.push_back(
+                {{"time_s", ev.time},
+                 {"kind", ev.kind == sim::CollisionEvent::Kind::Static ? "static" : "dynamic"},
+                 {"position", {ev.position.x(), ev.position.y(), ev.position.z()}},
+                 {"velocity", {ev.velocity.x(), ev.velocity.y(), ev.velocity.z()}}});
+        j["collision_events"] = events;
         j["people_escapes"] = explorer.escapes();
         j["planner_iterations"] = plannerMs.size();
         j["planner_time_ms"] = {{"median", percentile(plannerMs, 0.5)},

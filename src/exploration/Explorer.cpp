@@ -150,7 +150,9 @@ namespace hire::exploration
         else if (t - lastCheck_ >= params_.checkPeriod)
         {
             lastCheck_ = t;
-            if (tracker_.conflicts(*trajectory_, t))
+            if (escaping_ && tracker_.conflicts(*trajectory_, t))
+                escapes_ += escape(t, position, yaw) ? 1 : 0;
+            else if (tracker_.conflicts(*trajectory_, t))
                 reason = "person conflict";
             else if (pathBlocked(t))
                 reason = "path blocked";

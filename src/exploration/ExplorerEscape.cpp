@@ -111,9 +111,18 @@ namespace hire::exploration
             [&](const trajectory::Trajectory &c, const Vec3 &)
             { return predictedGap([&](double s) { return c.sample(s).position; }, t); },
             bestGap);
-        if (!best || bestGap <= predictedGap(position, t))  // moving must beat staying
+        // Moving must beat staying, or flying on with the side-step under way.
+        double current = predictedGap(position, t);
+        if (escaping_ && trajectory_)
+        {
+            const trajectory::Trajectory &c = *trajectory_;
+            const double tau = t - c.startTime();
+            current = predictedGap([&](double s) { return c.sample(tau + s).position; }, t);
+        }
+        if (!best || bestGap <= current)
             return false;
         trajectory_ = std::move(best);
+        escaping_ = true;
         path_.clear();  // no goal: the next iteration plans afresh from where it ends
         return true;
     }
@@ -139,6 +148,7 @@ namespace hire::exploration
         if (!best || clearance < 0.0)
             return false;
         trajectory_ = std::move(best);
+        escaping_ = false;
         path_.clear();
         return true;
     }

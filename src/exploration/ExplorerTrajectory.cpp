@@ -63,6 +63,7 @@ namespace hire::exploration
         double length = 0.0;
         for (std::size_t i = 1; i < points.size(); ++i)
             length += (points[i] - points[i - 1]).norm();
+        escaping_ = false;
         const double lead = leadIn(points, startYaw, startVelocity);
         const Vec3 velocity = lead > 0.0 ? Vec3::Zero() : startVelocity;
         if (params_.optimizeTrajectory && length > map_->resolution())
@@ -80,7 +81,12 @@ namespace hire::exploration
                 trajectory_ =
                     std::make_unique<trajectory::Trajectory>(trajectory::Trajectory::fromSpline(
                         result.spline, result.waypointTimes, yaws, startYaw, t, yawParams, lead));
-                return TrajectoryKind::Spline;
+                // The optimiser checked the curve; the hover at its end (arrivalHold) is checked
+                // here. The polyline ends there as well: nothing to fall back to.
+                if (!tracker_.conflicts(*trajectory_, t))
+                    return TrajectoryKind::Spline;
+                trajectory_.reset();
+                return TrajectoryKind::Failed;
             }
         }
         trajectory::TrapezoidParams trapezoid;

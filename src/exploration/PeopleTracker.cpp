@@ -18,6 +18,9 @@ namespace hire::exploration
                 .real("blocked_radius", &P::blockedRadius, ParamRange::closed(0, 10),
                       "PeopleTrackerParams::blockedRadius",
                       "roadmap nodes this close to a blocked point are avoided (m)")
+                .real("arrival_hold", &P::arrivalHold, ParamRange::closed(0, 10),
+                      "PeopleTrackerParams::arrivalHold",
+                      "hover at a trajectory's end that the people check covers too (s)")
                 .real("map_mask_margin", &P::mapMaskMargin, ParamRange::closed(0, 2),
                       "PeopleTrackerParams::mapMaskMargin",
                       "depth points this close to a person box are not mapped (m)")
@@ -80,8 +83,8 @@ namespace hire::exploration
             return false;
         const double from = std::max(0.0, t - traj.startTime());
         return !trajectory::checkAgainstPeople(
-            [&traj](double s) { return traj.sample(s).position; }, traj.duration(),
-            traj.startTime(), people_, params_.check, from);
+            [&traj](double s) { return traj.sample(s).position; },  // holds past the end
+            traj.duration() + params_.arrivalHold, traj.startTime(), people_, params_.check, from);
     }
 
     std::vector<Vec3> PeopleTracker::blockedPoints(double t) const

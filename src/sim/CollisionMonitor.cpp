@@ -34,12 +34,13 @@ namespace hire::sim
     }
 
     void CollisionMonitor::check(const World &world, double t, const Vec3 &position,
-                                 const Vec3 &robotHalfExtents)
+                                 const Vec3 &robotHalfExtents, const Vec3 &velocity)
     {
         if (!std::isfinite(t))
             throw InvalidInput("collision monitor: time must be finite");
         requireFinite(position, "collision monitor robot position");
         requireFinite(robotHalfExtents, "collision monitor robot half extents");
+        requireFinite(velocity, "collision monitor robot velocity");
         if (!(robotHalfExtents.array() >= 0.0).all())
             throw InvalidInput("collision monitor robot half extents must be non-negative");
         const Box3 robot(position - robotHalfExtents, position + robotHalfExtents);
@@ -58,10 +59,17 @@ namespace hire::sim
             clearDynamic = std::min(clearDynamic, geom::distance(robot, box));
         }
 
+        using Kind = CollisionEvent::Kind;
         if (inStatic && !inStatic_)
+        {
             ++staticCollisions_;
+            events_.push_back(CollisionEvent{t, Kind::Static, position, velocity});
+        }
         if (inDynamic && !inDynamic_)
+        {
             ++dynamicCollisions_;
+            events_.push_back(CollisionEvent{t, Kind::Dynamic, position, velocity});
+        }
         inStatic_ = inStatic;
         inDynamic_ = inDynamic;
         lastStatic_ = clearStatic;

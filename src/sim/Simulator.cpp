@@ -44,7 +44,7 @@ namespace hire::sim
     {
         uav_.step(params_.dt, ref);
         ++steps_;
-        monitor_.check(world_, time(), uav_.position(), params_.robotHalfExtents);
+        monitor_.check(world_, time(), uav_.position(), params_.robotHalfExtents, uav_.velocity());
     }
 
     bool Simulator::cameraDue() const

@@ -584,3 +584,28 @@ BOOST_AUTO_TEST_CASE(tracker_drops_tracks_older_than_the_timeout)
     BOOST_TEST(tracker.empty());
     BOOST_TEST(tracker.blockedPoints(2.6).empty());
 }
+
+BOOST_AUTO_TEST_CASE(tracker_refuses_a_goal_a_person_walks_into_just_after_arrival)
+{
+    // A person at x = -1 walks +x at 0.5 m/s; the robot flies 1 m in -y to (1, 2), arriving at
+    // t = 2 s, when the person is still 1 m short of it (box gap 0.5 m, clear). Hovering there
+    // it is within the 0.1 m check margin from t = 2.8 s and touched at t = 3 s: the hover after
+    // arrival (arrivalHold) is checked too.
+    exploration::PeopleTrackerParams p;
+    p.check.prediction.horizon = 4.0;
+    const auto flight =
+        trajectory::Trajectory::fromWaypoints({Vec3(1, 3, 0.9), Vec3(1, 2, 0.9)}, {0, 0}, 0.0, 0.0);
+    BOOST_REQUIRE(std::abs(flight.duration() - 2.0) < 1e-6);
+    const auto verdict = [&](double hold)
+    {
+        p.arrivalHold = hold;
+        exploration::PeopleTracker tracker(p);
+        tracker.update({detection(1, 0.0, Vec3(-1, 2, 0.9))}, 0.0);
+        return tracker.conflicts(flight, 0.0);
+    };
+    BOOST_TEST(!verdict(0.0));  // the flight alone is clear
+    BOOST_TEST(!verdict(0.5));  // at 2.5 s the person is 0.75 m away in x (gap 0.25 m > 0.1)
+    BOOST_TEST(verdict(1.0));   // at 3.0 s it is 0.5 m away: the boxes touch
+    p.arrivalHold = 10.5;
+    BOOST_CHECK_THROW(exploration::PeopleTracker{p}, InvalidInput);
+}

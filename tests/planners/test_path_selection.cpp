@@ -34,13 +34,21 @@ namespace
         Roadmap rm;
         std::size_t s, b, c, d;
     };
+
+    /// The defaults at this roadmap's scale: its gains are 100-300 voxels, below the default
+    /// threshold (kDefaultMinInformationGain), so the threshold is set to 50.
+    PathSelectionParams handParams()
+    {
+        PathSelectionParams p;
+        p.minInformationGain = 50;
+        return p;
+    }
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(picks_the_known_best_path)
 {
     Hand h;
-    PathSelectionParams p;
-    PathSelector sel(p);
+    PathSelector sel(handParams());
     auto gainAt = [&h](std::size_t i, double y) { return h.gain(i, y); };
     // Robot faces +x. Path to C: (0 + 100 + 300) / 2 s = 200 voxel/s.
     // Path to D: a quarter turn at 0.8 rad/s (1.96 s > 1 s flight), D at its best yaw (+y): 250
@@ -64,7 +72,7 @@ BOOST_AUTO_TEST_CASE(picks_the_known_best_path)
 BOOST_AUTO_TEST_CASE(excluded_nodes_are_neither_goals_nor_passed)
 {
     Hand h;
-    PathSelector sel;
+    PathSelector sel(handParams());
     auto gainAt = [&h](std::size_t i, double y) { return h.gain(i, y); };
     auto best = sel.select(h.rm, h.s, 0.0, {h.b}, {}, gainAt, nullptr);  // B blocked: C unreachable
     BOOST_REQUIRE(best);
@@ -76,7 +84,7 @@ BOOST_AUTO_TEST_CASE(excluded_nodes_are_neither_goals_nor_passed)
 BOOST_AUTO_TEST_CASE(uninformative_and_retired_nodes_are_skipped)
 {
     Hand h;
-    PathSelectionParams p;
+    PathSelectionParams p = handParams();
     p.minInformationGain = 260;  // only C qualifies
     PathSelector sel(p);
     auto gainAt = [&h](std::size_t i, double y) { return h.gain(i, y); };
@@ -91,7 +99,7 @@ BOOST_AUTO_TEST_CASE(uninformative_and_retired_nodes_are_skipped)
 BOOST_AUTO_TEST_CASE(lazy_refresh_requeues_stale_candidates)
 {
     Hand h;
-    PathSelector sel;
+    PathSelector sel(handParams());
     auto gainAt = [&h](std::size_t i, double y) { return h.gain(i, y); };
     bool refreshedC = false;
     // C's stored gain is stale: the refresh drops it to 10, so D wins even facing +x.

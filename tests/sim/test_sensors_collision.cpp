@@ -128,3 +128,40 @@ BOOST_AUTO_TEST_CASE(bad_input_throws_and_leaves_counters)
     BOOST_TEST(m.checks() == 1);
     BOOST_TEST(m.inStaticCollision());
 }
+
+BOOST_AUTO_TEST_CASE(events_record_each_entry_with_its_kind_even_in_one_step)
+{
+    // A person standing against a wall: stepping into the wall beside them starts
+    // a static and a dynamic collision in the same check; both are recorded.
+    World w;
+    w.boxes = {wall(Vec3(3, 0, 1), Vec3(0.4, 4, 2))};
+    Person p;
+    p.waypoints = {Vec3(2.6, 0, 0), Vec3(2.6, 0.001, 0)};
+    p.speed = 1e-3;
+    w.people = {p};
+    CollisionMonitor m;
+    m.check(w, 0.0, Vec3(1.0, 0, 1), kHalf, Vec3(1, 0, 0));
+    BOOST_TEST(m.events().empty());
+    m.check(w, 0.1, Vec3(2.6, 0, 1), kHalf, Vec3(0.5, 0, 0));
+    BOOST_TEST_REQUIRE(m.events().size() == 2u);
+    BOOST_TEST(int(m.events()[0].kind) == int(CollisionEvent::Kind::Static));
+    BOOST_TEST(int(m.events()[1].kind) == int(CollisionEvent::Kind::Dynamic));
+    for (const CollisionEvent &e : m.events())
+    {
+        BOOST_TEST(e.time == 0.1);
+        BOOST_TEST((e.position - Vec3(2.6, 0, 1)).norm() == 0.0);
+        BOOST_TEST((e.velocity - Vec3(0.5, 0, 0)).norm() == 0.0);
+    }
+    // Staying inside adds nothing; leaving and coming back adds one static event.
+    m.check(w, 0.2, Vec3(2.6, 0, 1), kHalf);
+    m.check(w, 0.3, Vec3(1.0, 0, 1), kHalf);
+    m.check(w, 0.4, Vec3(3.0, 1.5, 1), kHalf);
+    BOOST_TEST_REQUIRE(m.events().size() == 3u);
+    BOOST_TEST(int(m.events()[2].kind) == int(CollisionEvent::Kind::Static));
+    BOOST_TEST(m.events()[2].time == 0.4);
+    BOOST_CHECK_THROW(m.check(w, 0.5, Vec3(1, 0, 1), kHalf, Vec3(std::nan(""), 0, 0)),
+                      InvalidInput);
+    BOOST_TEST(m.events().size() == 3u);
+    m.reset();
+    BOOST_TEST(m.events().empty());
+}

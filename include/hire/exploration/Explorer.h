@@ -190,7 +190,8 @@ namespace hire::exploration
         /// Hover yaw and yaw rate at time t (ExplorerParams::hoverScanRate).
         std::pair<double, double> watchYaw(double t) const;
         /// Side-steps from position to the reachable nearby point with the largest predicted gap
-        /// (sets the trajectory; false when no point beats staying).
+        /// (sets the trajectory; false when no point beats staying, or beats flying on with the
+        /// side-step under way).
         bool escape(double t, const Vec3 &position, double yaw);
         /// Moves from position to the nearby reachable point farthest from mapped obstacles,
         /// clear of the people (sets the trajectory; false when there is none): the way out of a
@@ -236,6 +237,10 @@ namespace hire::exploration
             lastEscapeCheck_{-1e9};
         int escapes_{0};
         int blockedInARow_{0};  ///< consecutive "path blocked" replans
+        /// The trajectory is an escape side-step: a person conflict makes it escape again (if
+        /// that beats flying on), not replan (a replan stops it, and the next escape restarts from
+        /// rest: the robot would stand in the person's way).
+        bool escaping_{false};
         bool started_{false};
         bool complete_{false};
         int emptyIterations_{0};

@@ -15,10 +15,13 @@ namespace hire::exploration
         double trackTimeout{4.0};  ///< a track unseen this long is dropped (s), [0, 60]
         double blockedStep{
             0.5};  ///< spacing of predicted points that block waypoints (s), [0.05, 10]
-        double blockedRadius{
-            0.9};  ///< roadmap nodes this close to a blocked point are avoided (m), [0, 10]
-                   /// A person not detected for staleAfter (s), [0, 60], is out of view. Its
-                   /// constant-
+        /// Roadmap nodes this close to a blocked point are avoided (m), [0, 10].
+        double blockedRadius{0.9};
+        /// The robot hovers at a trajectory's end at least while the next one is planned: the
+        /// check covers arrivalHold (s), [0, 10], at the end point too (a goal in a person's way
+        /// is refused before it is flown to, not escaped from after arrival).
+        double arrivalHold{1.0};
+        /// A person not detected for staleAfter (s), [0, 60], is out of view. Its constant-
         /// velocity prediction is no longer trusted (it may have turned at the end of its walk):
         /// it becomes a reachable set, a box at its last detected position that grows along
         /// each axis at its last speed on that axis plus staleGrowth (m/s), [0, 10], in both
@@ -55,8 +58,8 @@ namespace hire::exploration
         const DynamicObstacles &tracks() const { return tracks_; }
         bool empty() const { return people_.empty(); }
 
-        /// True when the trajectory from absolute time t on comes closer to a predicted person box
-        /// than the check margin.
+        /// True when the trajectory from absolute time t on, followed by a hover of arrivalHold at
+        /// its end, comes closer to a predicted person box than the check margin.
         bool conflicts(const trajectory::Trajectory &trajectory, double t) const;
         /// Current and predicted positions (every blockedStep over the prediction horizon).
         std::vector<Vec3> blockedPoints(double t) const;

@@ -2,6 +2,7 @@
 #define HIRE_SIM_COLLISION_MONITOR_H
 
 #include <limits>
+#include <vector>
 
 #include "hire/map/ParamTable.h"
 #include "hire/sim/World.h"
@@ -20,6 +21,20 @@ namespace hire::sim
         static const ParamTable<CollisionMonitorParams> &table();  ///< keys, ranges and meanings
     };
 
+    /// One collision event: the step at which the robot box started to overlap something.
+    struct CollisionEvent
+    {
+        enum class Kind
+        {
+            Static,  ///< static geometry (world primitives, floor, octree)
+            Dynamic  ///< a person
+        };
+        double time{0.0};  ///< simulated time of the first overlapping check (s)
+        Kind kind{Kind::Static};
+        Vec3 position{Vec3::Zero()};  ///< robot box centre at that check
+        Vec3 velocity{Vec3::Zero()};  ///< robot velocity at that check (as passed to check())
+    };
+
     /**
      * Safety accounting of an episode (DESIGN.md §6 summary keys collisions_static,
      * collisions_dynamic, min_clearance_dynamic_m): called once per simulation step with the
@@ -35,13 +50,15 @@ namespace hire::sim
         /// Throws InvalidInput for out-of-range parameters.
         explicit CollisionMonitor(const CollisionMonitorParams &params = CollisionMonitorParams());
 
-        /// Accounts for the robot box at time t. Throws InvalidInput for non-finite input or
-        /// negative half extents (the counters are unchanged then).
-        void check(const World &world, double t, const Vec3 &position,
-                   const Vec3 &robotHalfExtents);
+        /// Accounts for the robot box at time t (velocity only annotates the events). Throws
+        /// InvalidInput for non-finite input or negative half extents (nothing changes then).
+        void check(const World &world, double t, const Vec3 &position, const Vec3 &robotHalfExtents,
+                   const Vec3 &velocity = Vec3::Zero());
 
         int staticCollisions() const { return staticCollisions_; }
         int dynamicCollisions() const { return dynamicCollisions_; }
+        /// Every event so far in time order; a step that starts both kinds records both.
+        const std::vector<CollisionEvent> &events() const { return events_; }
         double minClearanceStatic() const { return minStatic_; }
         double minClearanceDynamic() const { return minDynamic_; }
         /// Clearances at the last check.
@@ -69,6 +86,7 @@ namespace hire::sim
         bool inStatic_{false};
         bool inDynamic_{false};
         long checks_{0};
+        std::vector<CollisionEvent> events_;
     };
 }  // namespace hire::sim
 

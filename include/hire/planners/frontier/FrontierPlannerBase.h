@@ -30,8 +30,8 @@ namespace hire::planners
         /// d_max, so the trajectory optimiser gets waypoints as dense as HIRE's roadmap paths.
         double maxWaypointSpacing{1.5};
         /// IG (voxels) below which the loop calls the goal's view uninformative, [0, 1e6]; HIRE's
-        /// value (DESIGN.md §4) so that every planner is held to the same check.
-        double minInformationGain{50.0};
+        /// value (kDefaultMinInformationGain) so that every planner is held to the same check.
+        double minInformationGain{kDefaultMinInformationGain};
         void validate() const;  ///< throws InvalidInput naming the bad field
     };
 

@@ -6,6 +6,7 @@
 #include <unordered_set>
 #include <vector>
 
+#include "hire/planners/ExplorationPlanner.h"
 #include "hire/planners/hire/Roadmap.h"
 
 namespace hire::planners
@@ -15,8 +16,8 @@ namespace hire::planners
     {
         double alpha{0.5};      ///< candidates while IG >= alpha * IG_max, [0, 1]
         int maxCandidates{10};  ///< candidates scored, [1, 1000]
-        double minInformationGain{
-            50.0};                ///< IG (voxels) below which a node is no candidate, [0, 1e6]
+        /// IG (voxels) below which a node is no candidate, [0, 1e6].
+        double minInformationGain{kDefaultMinInformationGain};
         double maxVelocity{1.0};  ///< t_est linear speed (m/s), [0.01, 20]
         double maxYawRate{0.8};   ///< t_est yaw rate (rad/s), [0.01, 20]
         double minPathTime{0.1};  ///< lower bound of t_est (s), [1e-3, 10]
