@@ -29,9 +29,12 @@ namespace hire::planners
         /// Waypoints of the returned path are at most this far apart (m), [0.1, 20]: DESIGN.md §4
         /// d_max, so the trajectory optimiser gets waypoints as dense as HIRE's roadmap paths.
         double maxWaypointSpacing{1.5};
-        /// IG (voxels) below which the loop calls the goal's view uninformative, [0, 1e6]; HIRE's
-        /// value (kDefaultMinInformationGain) so that every planner is held to the same check.
-        double minInformationGain{kDefaultMinInformationGain};
+        /// IG (voxels) below which the loop calls the goal's view uninformative, [0, 1e6]. Not
+        /// HIRE's kDefaultMinInformationGain: a frontier baseline picks its goal by cluster, not
+        /// by gain, so a view of a small cluster can start below 500 voxels and the loop would
+        /// abandon it at once, again and again (measured: corridor_static, coverage 0.45 at the
+        /// 900 s limit in every seed). 50 voxels, HIRE's former threshold.
+        double minInformationGain{50.0};
         void validate() const;  ///< throws InvalidInput naming the bad field
     };
 

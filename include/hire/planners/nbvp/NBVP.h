@@ -30,8 +30,9 @@ namespace hire::planners
         /// lambda of the gain discount exp(-lambda * path cost) (1/m), [0, 10]; Bircher: 0.5.
         double lambda{0.5};
         /// g_zero: a branch is informative when its gain reaches this (voxels, discounted),
-        /// [0, 1e6]. HIRE's node threshold (50 voxels, DESIGN.md §4) times exp(-lambda * d_max):
-        /// a 50-voxel view one edge away.
+        /// [0, 1e6]. A 50-voxel view one edge away (50 exp(-lambda d_max)); kept when HIRE's
+        /// threshold went to 500 voxels (kDefaultMinInformationGain): NBVP's tree already stops
+        /// short of far unknown space on the maze, a higher g_zero would stop it sooner.
         double minBranchGain{25.0};
         /// Consecutive iterations without an informative branch that end exploration, [1, 100].
         int completeAfter{3};
