@@ -12,6 +12,7 @@
 #include <regex>
 #include <sdf/sdf.hh>
 #include <sstream>
+#include <stdexcept>
 
 namespace hire::sim
 {
@@ -249,7 +250,17 @@ namespace hire::sim
         if (!std::ifstream(path).good())
             throw InvalidInput(where + ": file not found or unreadable");
         sdf::Root root;
-        const sdf::Errors errors = root.Load(path);
+        sdf::Errors errors;
+        try
+        {
+            errors = root.Load(path);
+        }
+        catch (const std::exception &e)  // SDFormat's own parsers throw on some bad text
+        {
+            // e.g. <sdf version='x1.7'>: ignition::math::SemanticVersion's std::stoi (found by
+            // the sdf_world fuzz target)
+            throw InvalidInput(where + ": malformed SDF (" + e.what() + ")");
+        }
         if (!errors.empty())
             throw InvalidInput(where + ": malformed SDF: " + errorText(errors));
         if (root.WorldCount() == 0)

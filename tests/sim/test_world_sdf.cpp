@@ -247,6 +247,15 @@ BOOST_AUTO_TEST_CASE(bad_world_files)
     e = errorOf([&] { hire::sim::loadWorld(huge); });
     BOOST_TEST(e.find("unrepresentable size") != std::string::npos, e);
 
+    // A version string SDFormat's version parser throws on (found by fuzzing: std::stoi's
+    // invalid_argument escaped Root::Load).
+    const std::string badVersion =
+        writeTemp("bad_version.world", std::string("<?xml version='1.0'?><sdf version='") +
+                                           char(0xD2) + "1.7'><world name='w'></world></sdf>");
+    e = errorOf([&] { hire::sim::loadWorld(badVersion); });
+    BOOST_TEST(e.find("bad_version.world") != std::string::npos, e);
+    BOOST_TEST(e.find("malformed SDF") != std::string::npos, e);
+
     // A finite but absurd box (found by fuzzing: the scene index cast 1e300 cells to long).
     const std::string vast =
         writeTemp("vast_box.world",
