@@ -150,9 +150,10 @@ namespace hire::exploration
         else if (t - lastCheck_ >= params_.checkPeriod)
         {
             lastCheck_ = t;
-            if (escaping_ && tracker_.conflicts(*trajectory_, t))
+            const bool conflict = tracker_.conflicts(*trajectory_, t);
+            if (conflict && escaping_)
                 escapes_ += escape(t, position, yaw) ? 1 : 0;
-            else if (tracker_.conflicts(*trajectory_, t))
+            else if (conflict)
                 reason = "person conflict";
             else if (pathBlocked(t))
                 reason = "path blocked";

@@ -112,13 +112,13 @@ namespace hire::exploration
             { return predictedGap([&](double s) { return c.sample(s).position; }, t); },
             bestGap);
         // Moving must beat staying, or flying on with the side-step under way.
-        double current = predictedGap(position, t);
-        if (escaping_ && trajectory_)
-        {
-            const trajectory::Trajectory &c = *trajectory_;
-            const double tau = t - c.startTime();
-            current = predictedGap([&](double s) { return c.sample(tau + s).position; }, t);
-        }
+        const trajectory::Trajectory *underWay = escaping_ ? trajectory_.get() : nullptr;
+        const double current =
+            underWay
+                ? predictedGap([&](double s)
+                               { return underWay->sample(t - underWay->startTime() + s).position; },
+                               t)
+                : predictedGap(position, t);
         if (!best || bestGap <= current)
             return false;
         trajectory_ = std::move(best);

@@ -33,6 +33,12 @@ namespace hire::sim
         *this = CollisionMonitor(p);
     }
 
+    int CollisionMonitor::count(CollisionEvent::Kind kind) const
+    {
+        return int(std::count_if(events_.begin(), events_.end(),
+                                 [kind](const CollisionEvent &e) { return e.kind == kind; }));
+    }
+
     void CollisionMonitor::check(const World &world, double t, const Vec3 &position,
                                  const Vec3 &robotHalfExtents, const Vec3 &velocity)
     {
@@ -61,15 +67,9 @@ namespace hire::sim
 
         using Kind = CollisionEvent::Kind;
         if (inStatic && !inStatic_)
-        {
-            ++staticCollisions_;
             events_.push_back(CollisionEvent{t, Kind::Static, position, velocity});
-        }
         if (inDynamic && !inDynamic_)
-        {
-            ++dynamicCollisions_;
             events_.push_back(CollisionEvent{t, Kind::Dynamic, position, velocity});
-        }
         inStatic_ = inStatic;
         inDynamic_ = inDynamic;
         lastStatic_ = clearStatic;

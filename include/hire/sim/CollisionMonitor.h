@@ -55,8 +55,8 @@ namespace hire::sim
         void check(const World &world, double t, const Vec3 &position, const Vec3 &robotHalfExtents,
                    const Vec3 &velocity = Vec3::Zero());
 
-        int staticCollisions() const { return staticCollisions_; }
-        int dynamicCollisions() const { return dynamicCollisions_; }
+        int staticCollisions() const { return count(CollisionEvent::Kind::Static); }
+        int dynamicCollisions() const { return count(CollisionEvent::Kind::Dynamic); }
         /// Every event so far in time order; a step that starts both kinds records both.
         const std::vector<CollisionEvent> &events() const { return events_; }
         double minClearanceStatic() const { return minStatic_; }
@@ -77,8 +77,6 @@ namespace hire::sim
     private:
         static constexpr double kInf = std::numeric_limits<double>::infinity();
         CollisionMonitorParams params_;
-        int staticCollisions_{0};
-        int dynamicCollisions_{0};
         double minStatic_{kInf};
         double minDynamic_{kInf};
         double lastStatic_{kInf};
@@ -86,7 +84,8 @@ namespace hire::sim
         bool inStatic_{false};
         bool inDynamic_{false};
         long checks_{0};
-        std::vector<CollisionEvent> events_;
+        std::vector<CollisionEvent> events_;  ///< the counters are counts of these by kind
+        int count(CollisionEvent::Kind kind) const;
     };
 }  // namespace hire::sim
 
