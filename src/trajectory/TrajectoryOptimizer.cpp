@@ -48,17 +48,77 @@ namespace hire::trajectory
             spline.setControlPoints(ctrl);
         }
 
-        /// LBFGS++ objective over the free control points; remembers the best point seen and
+        /**
+         * The optimisation variables: the interior control points P_3 .. P_{N-4} and the end
+         * triple's centre q. The end triple is tied to q as (q - h v_T, q, q + h v_T), so every
+         * solution ends at q with the requested end velocity v_T and zero acceleration
+         * (UniformBSpline::fit's end formulas): a view goal is reached at rest, never with the
+         * reference stopping under a moving robot.
+         */
+        struct FreeVariables
+        {
+            FreeVariables(int numControlPoints, double interval, const Vec3 &endVel)
+                : n(numControlPoints),
+                  interior(numControlPoints - kFixedPoints - 3),
+                  endOffset(interval * endVel)
+            {
+            }
+
+            int n, interior;
+            Vec3 endOffset;
+
+            int size() const { return 3 * (interior + 1); }
+
+            Eigen::VectorXd pack(const Eigen::Matrix3Xd &P) const
+            {
+                Eigen::VectorXd x(size());
+                x.head(3 * interior) = Eigen::Map<const Eigen::VectorXd>(
+                    P.middleCols(kFixedPoints, interior).data(), 3 * interior);
+                x.tail<3>() = P.col(n - 2);
+                return x;
+            }
+
+            void unpack(const Eigen::VectorXd &x, Eigen::Matrix3Xd &P) const
+            {
+                P.middleCols(kFixedPoints, interior) =
+                    Eigen::Map<const Eigen::Matrix3Xd>(x.data(), 3, interior);
+                const Vec3 q = x.tail<3>();
+                P.col(n - 3) = q - endOffset;
+                P.col(n - 2) = q;
+                P.col(n - 1) = q + endOffset;
+            }
+
+            /// dJ/dx from dJ/dP (the tied triple's gradients add up on q).
+            void gradient(const Eigen::Matrix3Xd &G, Eigen::VectorXd &grad) const
+            {
+                grad.resize(size());
+                grad.head(3 * interior) = Eigen::Map<const Eigen::VectorXd>(
+                    G.middleCols(kFixedPoints, interior).data(), 3 * interior);
+                grad.tail<3>() = G.col(n - 3) + G.col(n - 2) + G.col(n - 1);
+            }
+        };
+
+        /// Re-ties the end triple at the spline's current interval (after a re-timing).
+        void imposeEndState(UniformBSpline &spline, const Vec3 &endVel)
+        {
+            const FreeVariables vars(spline.numControlPoints(), spline.interval(), endVel);
+            Eigen::Matrix3Xd ctrl = spline.controlPoints();
+            vars.unpack(vars.pack(ctrl), ctrl);
+            spline.setControlPoints(ctrl);
+        }
+
+        /// LBFGS++ objective over the free variables; remembers the best point seen and
         /// enforces the wall-clock budget.
         struct Objective
         {
-            Objective(const CostModel &m, const Eigen::Matrix3Xd &initial, Clock::time_point t0,
-                      double budget)
-                : model(m), P(initial), start(t0), budgetMs(budget)
+            Objective(const CostModel &m, const FreeVariables &v, const Eigen::Matrix3Xd &initial,
+                      Clock::time_point t0, double budget)
+                : model(m), vars(v), P(initial), start(t0), budgetMs(budget)
             {
             }
 
             const CostModel &model;
+            const FreeVariables &vars;
             Eigen::Matrix3Xd P, G;
             Clock::time_point start;
             double budgetMs;
@@ -70,10 +130,9 @@ namespace hire::trajectory
             {
                 if (evaluations > 0 && elapsedMs(start) > budgetMs)
                     throw BudgetExceeded{};
-                const int free = static_cast<int>(P.cols()) - kFixedPoints;
-                P.rightCols(free) = Eigen::Map<const Eigen::Matrix3Xd>(x.data(), 3, free);
+                vars.unpack(x, P);
                 const double f = model.evaluate(P, G);
-                grad = Eigen::Map<const Eigen::VectorXd>(G.rightCols(free).data(), 3 * free);
+                vars.gradient(G, grad);
                 ++evaluations;
                 if (f < best)
                 {
@@ -207,10 +266,9 @@ namespace hire::trajectory
                                          OptimizationResult *result) const
     {
         const CostModel model(params_, problem, spline, times);
-        const int free = spline.numControlPoints() - kFixedPoints;
-        Objective obj(model, spline.controlPoints(), start, params_.timeBudgetMs);
-        Eigen::VectorXd x = Eigen::Map<const Eigen::VectorXd>(
-            spline.controlPoints().rightCols(free).data(), 3 * free);
+        const FreeVariables vars(spline.numControlPoints(), spline.interval(), problem.endVel);
+        Objective obj(model, vars, spline.controlPoints(), start, params_.timeBudgetMs);
+        Eigen::VectorXd x = vars.pack(spline.controlPoints());
 
         LBFGSpp::LBFGSParam<double> lp;
         lp.m = params_.memory;
@@ -240,7 +298,7 @@ namespace hire::trajectory
         if (obj.bestX.size() == x.size())
         {
             Eigen::Matrix3Xd ctrl = spline.controlPoints();
-            ctrl.rightCols(free) = Eigen::Map<const Eigen::Matrix3Xd>(obj.bestX.data(), 3, free);
+            vars.unpack(obj.bestX, ctrl);
             spline.setControlPoints(ctrl);
             result->cost = obj.best;
         }
@@ -252,8 +310,12 @@ namespace hire::trajectory
     {
         const Clock::time_point start = Clock::now();
         validateProblem(problem);
-        if (initial.empty())
-            throw InvalidInput("TrajectoryOptimizer::optimize: empty initial spline");
+        if (initial.numControlPoints() < kFixedPoints + 3)
+            throw InvalidInput(
+                "TrajectoryOptimizer::optimize: the initial spline needs at least " +
+                std::to_string(kFixedPoints + 3) +
+                " control points (a fixed start triple and a tied end triple), got " +
+                std::to_string(initial.numControlPoints()));
         if (waypointTimes.size() != problem.waypoints.size())
             throw InvalidInput(
                 "TrajectoryOptimizer::optimize: " + std::to_string(waypointTimes.size()) +
@@ -286,6 +348,7 @@ namespace hire::trajectory
             if (round >= params_.maxRetimingRounds || result.budgetExceeded)
                 break;  // keep the re-timed spline (start derivatives scaled by 1/stretch)
             imposeStartState(spline, p0, v0, a0);  // at the new interval, then optimise again
+            imposeEndState(spline, problem.endVel);
         }
         result.waypointTimes = times;
         result.reason = check(spline, problem, &result);

@@ -176,6 +176,37 @@ BOOST_AUTO_TEST_CASE(avoids_person_crossing_the_path)
     BOOST_TEST(r.spline.velocity(0.0).normalized().dot(Vec3::UnitX()) > 1.0 - 1e-12);
 }
 
+BOOST_AUTO_TEST_CASE(ends_at_rest_on_the_goal_when_obstacles_push_the_end)
+{
+    // An obstacle beside the goal and a person crossing near it push the end control points;
+    // the curve still ends on (near) the goal with zero velocity and acceleration, so the
+    // reference never stops under a robot still flying (the static contact of
+    // corridor_moved_box seed 4: the reference ended at 0.5 m/s, 0.3 m from a box).
+    TrajectoryOptimizer opt(testParams());
+    TrajectoryProblem p;
+    p.waypoints = {{0, 0, 1}, {2.5, 1.0, 1}, {4, 0.6, 1}};
+    p.distance = sphereField(Vec3(4.0, 1.25, 1.0), 0.3);  // 0.35 m beyond the goal
+    p.people = {person(Vec3(3.0, -1.5, 0.9), Vec3(0, 0.4, 0), 2)};
+    const OptimizationResult r = opt.plan(p);
+    BOOST_TEST_MESSAGE("end: " << r.reason << " goal error " << r.goalError);
+    const double T = r.spline.duration();
+    BOOST_TEST(r.spline.velocity(T).norm() < 1e-9);
+    BOOST_TEST(r.spline.acceleration(T).norm() < 1e-9);
+    BOOST_TEST(r.goalError < opt.params().goalTolerance);
+    BOOST_TEST(r.cost < r.initialCost);
+
+    // A requested end velocity is met in direction; its size only shrinks by the last re-timing.
+    p.distance = nullptr;
+    p.people.clear();
+    p.endVel = Vec3(0.0, -0.5, 0.0);
+    const OptimizationResult moving = opt.plan(p);
+    const Vec3 vT = moving.spline.velocity(moving.spline.duration());
+    BOOST_TEST(vT.normalized().dot(-Vec3::UnitY()) > 1.0 - 1e-9);
+    BOOST_TEST(vT.norm() <= 0.5 + 1e-9);
+    BOOST_TEST(vT.norm() > 0.25);
+    BOOST_TEST(moving.spline.acceleration(moving.spline.duration()).norm() < 1e-9);
+}
+
 BOOST_AUTO_TEST_CASE(fails_when_person_stands_on_goal)
 {
     TrajectoryOptimizer opt(testParams());

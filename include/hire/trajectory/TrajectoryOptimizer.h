@@ -104,7 +104,9 @@ namespace hire::trajectory
     /**
      * Gradient-based B-spline optimisation (paper IV-D, after the "vision-aided" planner it
      * cites): L-BFGS (LBFGS++) on the control points of the fitted spline, the first three fixed
-     * so the initial position, velocity and acceleration are kept. With P the control points,
+     * so the initial position, velocity and acceleration are kept, the last three tied to their
+     * centre q as (q - dt v_T, q, q + dt v_T) so the curve ends at q with the problem's end
+     * velocity v_T and no acceleration (a view is reached at rest). With P the control points,
      * and h(x) = max(0, x):
      *
      *   J = w_s sum_i |P_{i+3} - 3P_{i+2} + 3P_{i+1} - P_i|^2
