@@ -550,6 +550,25 @@ BOOST_AUTO_TEST_CASE(tracker_keeps_a_person_who_turned_out_of_view_inside_its_bo
     }
 }
 
+BOOST_AUTO_TEST_CASE(tracker_defaults_keep_a_walker_who_walks_on_inside_its_box_while_tracked)
+{
+    // With the default parameters a 0.5 m/s walker that leaves the view and walks straight on
+    // stays inside its out-of-view box for the whole time its track is kept (the 1.5 m cap of
+    // earlier sessions let it out after ~2 s: floorplan2_dynamic_5 seeds 3 and 5).
+    exploration::PeopleTracker tracker;
+    const double timeout = tracker.params().trackTimeout;
+    tracker.update({detection(5, 0.0)}, 0.0);  // at x = 1 walking +x
+    for (double t = 0.1; t < timeout; t += 0.1)
+    {
+        tracker.update({}, t);
+        BOOST_REQUIRE(tracker.people().size() == 1u);
+        const Box3 box = tracker.people()[0].boxAt(t);
+        BOOST_TEST(box.contains(Vec3(1.0 + 0.5 * t, 2, 0.9)), "t = " << t);
+    }
+    tracker.update({}, timeout + 0.1);
+    BOOST_TEST(tracker.people().empty());
+}
+
 BOOST_AUTO_TEST_CASE(tracker_fresh_detection_resets_the_growth)
 {
     exploration::PeopleTracker tracker;

@@ -25,10 +25,13 @@ namespace hire::exploration
         /// velocity prediction is no longer trusted (it may have turned at the end of its walk):
         /// it becomes a reachable set, a box at its last detected position that grows along
         /// each axis at its last speed on that axis plus staleGrowth (m/s), [0, 10], in both
-        /// directions, at most maxStaleGrowth (m), [0, 10], on each side.
+        /// directions, at most maxStaleGrowth (m), [0, 10], on each side. The 3 m cap is what
+        /// a 0.5 m/s walker's box (0.7 m/s) reaches in about the track's lifetime (4 s): the box
+        /// stays a reachable set for as long as the track is kept. With 1.5 m, people walked out
+        /// of their boxes after 2 s and into hovering robots (floorplan2_dynamic_5 seeds 3, 5).
         double staleAfter{0.3};
         double staleGrowth{0.2};
-        double maxStaleGrowth{1.5};
+        double maxStaleGrowth{3.0};
         double mapMaskMargin{
             0.3};  ///< depth points this close to a person box are not mapped (m), [0, 2]
         trajectory::PeopleCheckParams
