@@ -72,7 +72,10 @@ namespace hire::exploration
             problem.waypoints = points;
             problem.startVel = velocity;
             problem.startTime = t + lead;
-            problem.distance = trajectory::mapDistanceFunction(*map_);
+            problem.distance = trajectory::boundedDistanceFunction(
+                trajectory::mapDistanceFunction(*map_),
+                si_->getStateSpace()->as<PositionYawStateSpace>()->bounds(),
+                optimizer_.params().staticHardMargin);
             problem.people = tracker_.people();
             const trajectory::OptimizationResult result = optimizer_.plan(problem);
             rec.optimizerBudgetHits += result.budgetExceeded ? 1 : 0;

@@ -1,6 +1,7 @@
 #include "hire/trajectory/MapDistance.h"
 
 #include <cmath>
+#include <limits>
 
 #include "hire/map/Types.h"
 
@@ -39,6 +40,43 @@ namespace hire::trajectory
             if (grad)
                 *grad = g / res;
             return d - 0.5 * res;  // centre-to-centre -> clearance from the voxel's face
+        };
+    }
+
+    DistanceFunction boundedDistanceFunction(DistanceFunction distance, const Box3 &bounds,
+                                             double boundMargin)
+    {
+        if (!distance)
+            throw InvalidInput("boundedDistanceFunction: empty distance function");
+        if (bounds.isEmpty() || !bounds.min().allFinite() || !bounds.max().allFinite())
+            throw InvalidInput("boundedDistanceFunction: bounds must be a finite, non-empty box");
+        if (!(boundMargin >= 0.0) || !std::isfinite(boundMargin))
+            throw InvalidInput("boundedDistanceFunction: bound margin must be finite and >= 0");
+        return [distance = std::move(distance), bounds, boundMargin](const Vec3 &p, Vec3 *grad)
+        {
+            const double d = distance(p, grad);
+            // Nearest face: the smallest of the six signed face distances (positive inside).
+            double s = std::numeric_limits<double>::infinity();
+            Vec3 g = Vec3::Zero();
+            for (int i = 0; i < 3; ++i)
+            {
+                const double lo = p[i] - bounds.min()[i], hi = bounds.max()[i] - p[i];
+                if (lo < s)
+                {
+                    s = lo;
+                    g = Vec3::Unit(i);
+                }
+                if (hi < s)
+                {
+                    s = hi;
+                    g = -Vec3::Unit(i);
+                }
+            }
+            if (s + boundMargin >= d)
+                return d;
+            if (grad)
+                *grad = g;
+            return s + boundMargin;
         };
     }
 }  // namespace hire::trajectory

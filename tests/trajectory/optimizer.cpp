@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "hire/map/OccupancyMap.h"
+#include "hire/map/Types.h"
 #include "hire/trajectory/MapDistance.h"
 #include "hire/trajectory/PeopleCheck.h"
 #include "hire/trajectory/TrajectoryOptimizer.h"
@@ -205,6 +206,52 @@ BOOST_AUTO_TEST_CASE(ends_at_rest_on_the_goal_when_obstacles_push_the_end)
     BOOST_TEST(vT.norm() <= 0.5 + 1e-9);
     BOOST_TEST(vT.norm() > 0.25);
     BOOST_TEST(moving.spline.acceleration(moving.spline.duration()).norm() < 1e-9);
+}
+
+BOOST_AUTO_TEST_CASE(bounded_distance_keeps_curves_inside_the_planning_volume)
+{
+    // The distance field reads "far from everything" outside the map, so an obstacle above a
+    // low path pushed the curve down and out of the planning volume (into the floor). Bounded by
+    // the volume (margin = the hard margin) the curve stays inside or the plan fails.
+    const hire::Box3 bounds(Vec3(-1, -3, 0.45), Vec3(7, 3, 2.35));
+    const double margin = 0.4;
+    const DistanceFunction sphere = sphereField(Vec3(3.0, 0.0, 1.3), 0.6);
+    const DistanceFunction bounded = boundedDistanceFunction(sphere, bounds, margin);
+    // Far from the faces it is the field; near the floor the floor; below it less than the margin.
+    BOOST_TEST(bounded(Vec3(3, 0, 1.95), nullptr) == sphere(Vec3(3, 0, 1.95), nullptr));
+    Vec3 g;
+    BOOST_TEST(bounded(Vec3(0, 0, 0.5), &g) == 0.05 + margin, boost::test_tools::tolerance(1e-12));
+    BOOST_TEST(g.isApprox(Vec3::UnitZ()));
+    BOOST_TEST(bounded(Vec3(0, 0, 0.3), nullptr) < margin);
+    BOOST_TEST(bounded(Vec3(0, 2.9, 1.0), &g) == 0.1 + margin, boost::test_tools::tolerance(1e-12));
+    BOOST_TEST(g.isApprox(-Vec3::UnitY()));
+    BOOST_CHECK_THROW(boundedDistanceFunction(sphere, hire::Box3(), margin), InvalidInput);
+    BOOST_CHECK_THROW(boundedDistanceFunction(sphere, bounds, -0.1), InvalidInput);
+    BOOST_CHECK_THROW(boundedDistanceFunction(nullptr, bounds, margin), InvalidInput);
+
+    OptimizerParams params = testParams();
+    params.staticHardMargin = margin;
+    TrajectoryOptimizer opt(params);
+    TrajectoryProblem p;
+    p.waypoints = {{0, 0, 0.5}, {6, 0, 0.5}};
+    const auto lowest = [](const UniformBSpline &s)
+    {
+        double z = std::numeric_limits<double>::infinity();
+        for (double t = 0.0; t <= s.duration(); t += 0.01)
+            z = std::min(z, s.position(t).z());
+        return z;
+    };
+    p.distance = sphere;  // control: the field alone lets the curve leave through the floor
+    const OptimizationResult free = opt.plan(p);
+    BOOST_TEST_MESSAGE("unbounded: lowest z " << lowest(free.spline) << " " << free.reason);
+    BOOST_TEST(lowest(free.spline) < bounds.min().z() - 0.05);
+    p.distance = bounded;
+    const OptimizationResult kept = opt.plan(p);
+    BOOST_TEST_MESSAGE("bounded: lowest z " << lowest(kept.spline) << " " << kept.reason);
+    if (kept.success)
+        BOOST_TEST(lowest(kept.spline) >= bounds.min().z() - 1e-6);
+    else
+        BOOST_TEST(kept.reason.find("static") != std::string::npos);
 }
 
 BOOST_AUTO_TEST_CASE(fails_when_person_stands_on_goal)
