@@ -11,6 +11,8 @@ namespace hire::trajectory
 {
     /// Control points kept fixed: they carry the initial position, velocity and acceleration.
     constexpr int kFixedPoints = 3;
+    /// Control points tied to the end state (TrajectoryOptimizer: they end the curve at rest).
+    constexpr int kTiedEndPoints = 3;
 
     /// Cost J of the TrajectoryOptimizer class comment on a full control-point matrix at a fixed
     /// knot interval; the gradient of the fixed start triple is zeroed.

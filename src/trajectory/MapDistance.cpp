@@ -1,9 +1,9 @@
 #include "hire/trajectory/MapDistance.h"
 
 #include <cmath>
-#include <limits>
 
 #include "hire/map/Types.h"
+#include "hire/trajectory/PeopleCheck.h"
 
 namespace hire::trajectory
 {
@@ -55,27 +55,13 @@ namespace hire::trajectory
         return [distance = std::move(distance), bounds, boundMargin](const Vec3 &p, Vec3 *grad)
         {
             const double d = distance(p, grad);
-            // Nearest face: the smallest of the six signed face distances (positive inside).
-            double s = std::numeric_limits<double>::infinity();
-            Vec3 g = Vec3::Zero();
-            for (int i = 0; i < 3; ++i)
-            {
-                const double lo = p[i] - bounds.min()[i], hi = bounds.max()[i] - p[i];
-                if (lo < s)
-                {
-                    s = lo;
-                    g = Vec3::Unit(i);
-                }
-                if (hi < s)
-                {
-                    s = hi;
-                    g = -Vec3::Unit(i);
-                }
-            }
+            // Inside the bounds: the depth to the nearest face (positive inside).
+            Vec3 g;
+            const double s = -signedDistanceToBox(p, bounds.center(), 0.5 * bounds.sizes(), &g);
             if (s + boundMargin >= d)
                 return d;
             if (grad)
-                *grad = g;
+                *grad = -g;
             return s + boundMargin;
         };
     }

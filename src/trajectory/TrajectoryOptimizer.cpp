@@ -59,7 +59,7 @@ namespace hire::trajectory
         {
             FreeVariables(int numControlPoints, double interval, const Vec3 &endVel)
                 : n(numControlPoints),
-                  interior(numControlPoints - kFixedPoints - 3),
+                  interior(numControlPoints - kFixedPoints - kTiedEndPoints),
                   endOffset(interval * endVel)
             {
             }
@@ -310,10 +310,10 @@ namespace hire::trajectory
     {
         const Clock::time_point start = Clock::now();
         validateProblem(problem);
-        if (initial.numControlPoints() < kFixedPoints + 3)
+        if (initial.numControlPoints() < kFixedPoints + kTiedEndPoints)
             throw InvalidInput(
                 "TrajectoryOptimizer::optimize: the initial spline needs at least " +
-                std::to_string(kFixedPoints + 3) +
+                std::to_string(kFixedPoints + kTiedEndPoints) +
                 " control points (a fixed start triple and a tied end triple), got " +
                 std::to_string(initial.numControlPoints()));
         if (waypointTimes.size() != problem.waypoints.size())
