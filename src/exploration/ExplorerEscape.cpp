@@ -105,9 +105,16 @@ namespace hire::exploration
 
     bool Explorer::escape(double t, const Vec3 &position, double yaw)
     {
+        // A robot hovering closer than the margin to mapped or unknown space (beside a wall it
+        // has not seen whole) would find every path blocked at its start and stay in the
+        // person's way: its path then keeps the bare robot box clear, its end still the margin.
+        const bool marginFree =
+            robotHalf_ &&
+            map_->isBoxFree(position, *robotHalf_ + Vec3::Constant(params_.escapeMargin),
+                            UnknownPolicy::Occupied);
         double bestGap = 0.0;
         auto best = bestSideStep(
-            t, position, yaw, 0.0, params_.escapeMargin,
+            t, position, yaw, 0.0, marginFree ? params_.escapeMargin : 0.0,
             [&](const trajectory::Trajectory &c, const Vec3 &)
             { return predictedGap([&](double s) { return c.sample(s).position; }, t); },
             bestGap);

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <functional>
 #include <memory>
+#include <optional>
 
 #include "hire/exploration/Explorer.h"
 #include "hire/planners/PlannerFactory.h"
@@ -288,7 +289,8 @@ namespace
 {
     /// A fully known 4 x 4 m room (nothing left to explore: the robot hovers) and a person
     /// walking straight at the robot, which faces it.
-    Rig knownRoomWithWalker(const ExplorerParams &ep, bool feedPeople)
+    Rig knownRoomWithWalker(const ExplorerParams &ep, bool feedPeople,
+                            const std::optional<Box3> &unknownPatch = std::nullopt)
     {
         sim::World w = walledWorld("room", Vec3(4, 4, 2.5));
         w.start = Vec3(2.0, 1.2, 1.0);
@@ -299,8 +301,12 @@ namespace
         p.speed = 0.5;
         w.people.push_back(p);
         Rig rig(w, ep,
-                [](OccupancyMap &m, const sim::World &world)
-                { markKnown(m, world, world.bounds); });
+                [unknownPatch](OccupancyMap &m, const sim::World &world)
+                {
+                    markKnown(m, world, world.bounds);
+                    if (unknownPatch)
+                        m.setBox(*unknownPatch, VoxelState::Unknown);
+                });
         rig.feedPeople = feedPeople;
         return rig;
     }
@@ -335,6 +341,28 @@ BOOST_AUTO_TEST_CASE(a_hovering_robot_side_steps_a_person_walking_into_it)
                        << " escapes, min dynamic clearance "
                        << rig.sim->monitor().minClearanceDynamic() << ", robot at "
                        << rig.sim->uav().position().transpose());
+}
+
+// Regression (corridor_dynamic_9 seed 2, 118.9 s): a robot hovering beside space it had not
+// seen, closer than escapeMargin, found every side-step blocked at its start by that margin and
+// stayed on a tracked walker's line until it was hit. The patch here is unknown space 0.05-0.25 m
+// behind the robot box (outside it, partly inside its margin), where the camera does not look.
+BOOST_AUTO_TEST_CASE(a_robot_hovering_inside_its_margin_of_unknown_space_still_side_steps)
+{
+    const Box3 patch(Vec3(1.8, 0.7, 0.9), Vec3(2.2, 0.9, 1.1));
+    ExplorerParams ep = hoverParams();
+    ep.takeoffClearance = validity::CollisionBox().halfExtents();  // take-off frees the body only
+    Rig rig = knownRoomWithWalker(ep, true, patch);
+    BOOST_TEST(!rig.map->isBoxFree(
+        rig.sim->uav().position(),
+        validity::CollisionBox().halfExtents() + Vec3::Constant(hoverParams().escapeMargin),
+        UnknownPolicy::Occupied));
+    rig.run(kWalkDuration);
+    BOOST_TEST(rig.sawPeople);
+    BOOST_TEST(rig.explorer->escapes() > 0);
+    BOOST_TEST(rig.sim->monitor().dynamicCollisions() == 0);
+    BOOST_TEST(rig.sim->monitor().staticCollisions() == 0);
+    BOOST_TEST(std::abs(rig.sim->uav().position().x() - 2.0) > 0.5);
 }
 
 BOOST_AUTO_TEST_CASE(control_without_people_the_hovering_robot_is_hit)
