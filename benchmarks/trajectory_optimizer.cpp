@@ -1,6 +1,10 @@
 // One TrajectoryOptimizer::plan call (fit + L-BFGS + dense hard checks) on a realistic ~6 m,
 // 5-waypoint roadmap path past static obstacles and two walking people (paper IV-D). Target:
-// median <= 5 ms per call (the optimiser's default time budget).
+// median <= 5 ms per call (the optimiser's default time budget). Two variants: `feasible`, where
+// the crossing walker has just crossed the first leg and walks away from it, and `blocked`, where
+// it is about to cross: its prediction, held after the 2 s horizon, stands on the first leg
+// before the robot gets there, so no curve passes the people check (gap 0.04 m) and every round
+// runs to the iteration cap. That is the cost of a failure, which sends the loop to re-selection.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -24,15 +28,15 @@ namespace
         {{3.0, -1.2, 1.0}, {3.0, 0.1, 1.0}},    // wall on the right
     };
 
-    TrajectoryProblem makeProblem()
+    TrajectoryProblem makeProblem(bool blocked)
     {
         TrajectoryProblem p;
         p.waypoints = {
             {0.0, 0.0, 1.0}, {1.5, 0.2, 1.0}, {3.0, 0.2, 1.2}, {4.5, 1.1, 1.2}, {5.6, 1.7, 1.0}};
         p.startVel = Vec3(0.5, 0.0, 0.0);
-        DynamicObstacle crossing;  // walks across the first leg, just ahead of the robot
+        DynamicObstacle crossing;  // walks across the first leg, about to or just done
         crossing.id = 1;
-        crossing.position = Vec3(1.1, -0.8, 0.9);
+        crossing.position = blocked ? Vec3(1.1, -0.8, 0.9) : Vec3(1.1, 0.6, 0.9);
         crossing.velocity = Vec3(0.0, 0.5, 0.0);
         DynamicObstacle oncoming;  // walks toward the robot beside the last legs
         oncoming.id = 2;
@@ -69,9 +73,9 @@ namespace
     }
 }  // namespace
 
-static void BM_OptimizeAnalyticField(benchmark::State &state)
+static void BM_OptimizeAnalyticField(benchmark::State &state, bool blocked)
 {
-    TrajectoryProblem p = makeProblem();
+    TrajectoryProblem p = makeProblem(blocked);
     p.distance = analyticDistance;
     const TrajectoryOptimizer opt;
     OptimizationResult r;
@@ -82,9 +86,10 @@ static void BM_OptimizeAnalyticField(benchmark::State &state)
     }
     report(state, r);
 }
-BENCHMARK(BM_OptimizeAnalyticField)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_OptimizeAnalyticField, feasible, false)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_OptimizeAnalyticField, blocked, true)->Unit(benchmark::kMillisecond);
 
-static void BM_OptimizeOccupancyMap(benchmark::State &state)
+static void BM_OptimizeOccupancyMap(benchmark::State &state, bool blocked)
 {
     MapParams mp;
     mp.bounds = Box3(Vec3(-2, -3, 0), Vec3(8, 4, 3));
@@ -92,7 +97,7 @@ static void BM_OptimizeOccupancyMap(benchmark::State &state)
     map.setBox(mp.bounds, VoxelState::Free);
     for (const auto &[c, h] : kBoxes)
         map.setBox(Box3(c - h, c + h), VoxelState::Occupied);
-    TrajectoryProblem p = makeProblem();
+    TrajectoryProblem p = makeProblem(blocked);
     p.distance = mapDistanceFunction(map);
     const TrajectoryOptimizer opt;
     OptimizationResult r;
@@ -103,6 +108,7 @@ static void BM_OptimizeOccupancyMap(benchmark::State &state)
     }
     report(state, r);
 }
-BENCHMARK(BM_OptimizeOccupancyMap)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_OptimizeOccupancyMap, feasible, false)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_OptimizeOccupancyMap, blocked, true)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();
