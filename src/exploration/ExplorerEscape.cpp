@@ -6,7 +6,6 @@
 #include <optional>
 
 #include "hire/exploration/Explorer.h"
-#include "hire/spaces/PositionYawStateSpace.h"
 #include "hire/trajectory/PeopleCheck.h"
 #include "hire/validity/OctomapValidityChecker.h"
 
@@ -76,9 +75,8 @@ namespace hire::exploration
         trajectory::YawParams yawParams;
         yawParams.maxYawRate = params_.maxYawRate;
 
-        // Only where the planner may plan from next (the state space's bounds, e.g. above the
-        // floor clearance).
-        const Box3 bounds = si_->getStateSpace()->as<spaces::PositionYawStateSpace>()->bounds();
+        // Only where the planner may plan from next.
+        const Box3 bounds = planningBounds();
         std::unique_ptr<trajectory::Trajectory> best;
         for (int k = 0; k < params_.escapeDirections; ++k)
             for (double dz : {0.0, params_.escapeClimb, -params_.escapeClimb})

@@ -11,6 +11,11 @@ namespace hire::exploration
 {
     using spaces::PositionYawStateSpace;
 
+    Box3 Explorer::planningBounds() const
+    {
+        return si_->getStateSpace()->as<PositionYawStateSpace>()->bounds();
+    }
+
     void Explorer::solutionWaypoints(const Vec3 &position, double yaw, std::vector<Vec3> &pts,
                                      std::vector<double> &yaws) const
     {
@@ -73,8 +78,7 @@ namespace hire::exploration
             problem.startVel = velocity;
             problem.startTime = t + lead;
             problem.distance = trajectory::boundedDistanceFunction(
-                trajectory::mapDistanceFunction(*map_),
-                si_->getStateSpace()->as<PositionYawStateSpace>()->bounds(),
+                trajectory::mapDistanceFunction(*map_), planningBounds(),
                 optimizer_.params().staticHardMargin);
             problem.people = tracker_.people();
             const trajectory::OptimizationResult result = optimizer_.plan(problem);

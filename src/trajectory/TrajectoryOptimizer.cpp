@@ -40,11 +40,8 @@ namespace hire::trajectory
         void imposeStartState(UniformBSpline &spline, const Vec3 &p0, const Vec3 &v0,
                               const Vec3 &a0)
         {
-            const double h = spline.interval();
             Eigen::Matrix3Xd ctrl = spline.controlPoints();
-            ctrl.col(0) = p0 + h * h * a0 / 3.0 - h * v0;
-            ctrl.col(1) = p0 - h * h * a0 / 6.0;
-            ctrl.col(2) = p0 + h * h * a0 / 3.0 + h * v0;
+            UniformBSpline::setStartTriple(ctrl, spline.interval(), p0, v0, a0);
             spline.setControlPoints(ctrl);
         }
 
@@ -60,12 +57,14 @@ namespace hire::trajectory
             FreeVariables(int numControlPoints, double interval, const Vec3 &endVel)
                 : n(numControlPoints),
                   interior(numControlPoints - kFixedPoints - kTiedEndPoints),
-                  endOffset(interval * endVel)
+                  interval(interval),
+                  endVel(endVel)
             {
             }
 
             int n, interior;
-            Vec3 endOffset;
+            double interval;
+            Vec3 endVel;
 
             int size() const { return 3 * (interior + 1); }
 
@@ -82,10 +81,7 @@ namespace hire::trajectory
             {
                 P.middleCols(kFixedPoints, interior) =
                     Eigen::Map<const Eigen::Matrix3Xd>(x.data(), 3, interior);
-                const Vec3 q = x.tail<3>();
-                P.col(n - 3) = q - endOffset;
-                P.col(n - 2) = q;
-                P.col(n - 1) = q + endOffset;
+                UniformBSpline::setEndTriple(P, interval, x.tail<3>(), endVel);
             }
 
             /// dJ/dx from dJ/dP (the tied triple's gradients add up on q).

@@ -144,6 +144,23 @@ namespace hire::trajectory
         return true;
     }
 
+    void UniformBSpline::setStartTriple(Eigen::Matrix3Xd &ctrl, double h, const Vec3 &p0,
+                                        const Vec3 &v0, const Vec3 &a0)
+    {
+        ctrl.col(0) = p0 + h * h * a0 / 3.0 - h * v0;
+        ctrl.col(1) = p0 - h * h * a0 / 6.0;
+        ctrl.col(2) = p0 + h * h * a0 / 3.0 + h * v0;
+    }
+
+    void UniformBSpline::setEndTriple(Eigen::Matrix3Xd &ctrl, double h, const Vec3 &q,
+                                      const Vec3 &vT)
+    {
+        const Eigen::Index n = ctrl.cols();
+        ctrl.col(n - 3) = q - h * vT;
+        ctrl.col(n - 2) = q;
+        ctrl.col(n - 1) = q + h * vT;
+    }
+
     UniformBSpline UniformBSpline::fit(const std::vector<Vec3> &waypoints, const Vec3 &startVel,
                                        const Vec3 &startAcc, const Vec3 &endVel,
                                        double controlSpacing, double maxVel, double maxAcc,
@@ -177,13 +194,8 @@ namespace hire::trajectory
 
         // 2. Boundary triples, exact.
         Eigen::Matrix3Xd ctrl(3, m + 3);
-        const double dt2 = dt * dt;
-        ctrl.col(0) = q[0] + dt2 * startAcc / 3.0 - dt * startVel;
-        ctrl.col(1) = q[0] - dt2 * startAcc / 6.0;
-        ctrl.col(2) = q[0] + dt2 * startAcc / 3.0 + dt * startVel;
-        ctrl.col(m) = q[m] - dt * endVel;
-        ctrl.col(m + 1) = q[m];
-        ctrl.col(m + 2) = q[m] + dt * endVel;
+        setStartTriple(ctrl, dt, q[0], startVel, startAcc);
+        setEndTriple(ctrl, dt, q[m], endVel);
 
         // Interior least squares: rows j = 1..m-1 of P_j + 4 P_{j+1} + P_{j+2} = 6 q_j.
         const int n = m - kMinFitIntervals;  // unknowns P_3..P_{m-1}

@@ -211,6 +211,9 @@ namespace hire::exploration
         /// Seconds to turn on the spot before moving (ExplorerParams::blindTurn), 0 if none.
         double leadIn(const std::vector<Vec3> &points, double startYaw,
                       const Vec3 &startVelocity) const;
+        /// The state space's position bounds: where the planner may plan from (e.g. above the
+        /// floor clearance), so where trajectories and side-steps must stay.
+        Box3 planningBounds() const;
         /// The planner's solution path as waypoints from the robot position, with yaws.
         void solutionWaypoints(const Vec3 &position, double yaw, std::vector<Vec3> &pts,
                                std::vector<double> &yaws) const;

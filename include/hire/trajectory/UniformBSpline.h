@@ -103,6 +103,14 @@ namespace hire::trajectory
                                   double maxAcc = std::numeric_limits<double>::infinity(),
                                   std::vector<double> *waypointTimes = nullptr);
 
+        /// Writes the first three control points of ctrl so that a spline of interval h starts
+        /// at p0 with velocity v0 and acceleration a0 (exact for the uniform cubic basis).
+        static void setStartTriple(Eigen::Matrix3Xd &ctrl, double h, const Vec3 &p0, const Vec3 &v0,
+                                   const Vec3 &a0);
+        /// Writes the last three control points of ctrl as (q - h vT, q, q + h vT): the spline
+        /// ends at q with velocity vT and zero acceleration.
+        static void setEndTriple(Eigen::Matrix3Xd &ctrl, double h, const Vec3 &q, const Vec3 &vT);
+
     private:
         static void validate(const Eigen::Matrix3Xd &controlPoints, double interval);
 
