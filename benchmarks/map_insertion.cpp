@@ -1,7 +1,11 @@
 // Depth-image insertion into OccupancyMap (ray casting + octree update + mirror + distance
 // field), at the paper's camera (86 x 57 deg, 5 m, 0.1 m voxels), in a room with walls 2-6 m
 // away, window (no-return) pixels and drop-outs; the camera moves one step per iteration along
-// a circle of kFrames viewpoints.
+// a circle of kFrames viewpoints. The distance field is updated when it is next read; each frame
+// is read once after its insertion (the cost of a field kept up to date at every frame) unless a
+// benchmark says otherwise: ReadEvery8 reads it once per 8 frames (a lap is 6 such blocks, so no
+// pending change is dropped with the map), closer to the exploration loop, which reads it when
+// it plans (every 0.5-6 s at 10 frames/s).
 //   Explore: every frame is the first visit of its viewpoint (the map is rebuilt, untimed, after
 //            each lap): new walls keep appearing, as while exploring.
 //   Revisit: a lap was flown before timing: mostly re-hits, as while hovering or re-planning.
@@ -21,12 +25,17 @@ namespace
         return CameraIntrinsics::fromFov(width, height, bench::kHfov, bench::kVfov);
     }
 
-    void insert(OccupancyMap &map, const CameraIntrinsics &k, const bench::Frame &f)
+    /// Inserts frame f; with read, reads the distance field (bringing it up to date).
+    void insert(OccupancyMap &map, const CameraIntrinsics &k, const bench::Frame &f,
+                bool read = true)
     {
         map.insertDepthImage(f.image, k, f.pose, bench::kMinRange, bench::kMaxRange);
+        if (read)
+            benchmark::DoNotOptimize(map.distance(f.pose.translation()));
     }
 
-    void explore(benchmark::State &state, int width, int height, bool distanceField)
+    void explore(benchmark::State &state, int width, int height, bool distanceField,
+                 std::size_t readEvery = 1)
     {
         const CameraIntrinsics k = camera(width, height);
         const auto frames = bench::RoomScene().frames(k, kFrames, 1);
@@ -43,7 +52,8 @@ namespace
                 i = 0;
                 state.ResumeTiming();
             }
-            insert(*map, k, frames[i++]);
+            insert(*map, k, frames[i], (i + 1) % readEvery == 0);
+            ++i;
             state.PauseTiming();
             changes += map->takeChanges().size();
             state.ResumeTiming();
@@ -96,6 +106,10 @@ namespace
     {
         explore(s, 96, 64, true);
     }
+    void BM_Insert96x64ExploreReadEvery8(benchmark::State &s)
+    {
+        explore(s, 96, 64, true, 8);
+    }
     void BM_Insert96x64ExploreNoDistanceField(benchmark::State &s)
     {
         explore(s, 96, 64, false);
@@ -132,6 +146,7 @@ namespace
 }  // namespace
 
 BENCHMARK(BM_Insert96x64Explore)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_Insert96x64ExploreReadEvery8)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_Insert96x64ExploreNoDistanceField)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_Insert96x64Revisit)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Insert96x64RevisitNoDistanceField)->Unit(benchmark::kMillisecond);

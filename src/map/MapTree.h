@@ -11,7 +11,9 @@
 #define HIRE_SRC_MAP_MAP_TREE_H
 
 #include <octomap/OcTree.h>
+#include <atomic>
 #include <cstdint>
+#include <mutex>
 #include <vector>
 
 namespace hire
@@ -38,6 +40,21 @@ namespace hire
 
         /// Applies updates sorted by morton with distinct keys (see the file comment).
         void applySorted(const std::vector<Update> &updates);
+        /// Moves the keys change detection recorded into pending (merged by key) and resets it.
+        void moveChangesTo(octomap::KeyBoolMap &pending)
+        {
+            if (pending.empty())
+                pending.swap(changed_keys);
+            else
+                pending.insert(changed_keys.begin(), changed_keys.end());
+            changed_keys.clear();
+        }
+        /// Hands pending keys back to change detection (empty before), leaving pending empty.
+        void restoreChanges(octomap::KeyBoolMap &pending)
+        {
+            changed_keys.swap(pending);
+            pending.clear();
+        }
 
     private:
         void applyRecurs(octomap::OcTreeNode *node, bool justCreated, unsigned depth,
@@ -45,6 +62,15 @@ namespace hire
         void applyLeaf(octomap::OcTreeNode *node, bool justCreated, const Update &u);
         /// True when the update cannot change a voxel holding node's value.
         bool aborts(const octomap::OcTreeNode *node, const Update &u) const;
+    };
+
+    /// Octree keys whose voxels changed (OctoMap change detection) not yet taken by the
+    /// distance field.
+    struct FieldChanges
+    {
+        octomap::KeyBoolMap keys;
+        std::atomic<bool> pending{false};  ///< keys is not empty (set by writers only)
+        std::mutex mutex;                  ///< serialises the deferred update among readers
     };
 
     /// Scratch space of OccupancyMap::integrate(), kept between scans to avoid reallocation.

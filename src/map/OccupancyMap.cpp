@@ -68,6 +68,7 @@ namespace hire
         cells_.assign(n, grid::kClampNone);
         epoch_ = 0;
         scan_ = std::make_unique<ScanBuffers>();
+        fieldChanges_ = std::make_unique<FieldChanges>();
         knownCount_ = 0;
         pending_.clear();
 
@@ -142,9 +143,12 @@ namespace hire
                                                                : VoxelState::Free;
             setGrid(linear(idx), s);
         }
-        // Squared cell distances only: the square root is taken per query in distance().
+        // The distance field takes them when it is next read (updateDistanceField).
         if (edt_)
-            edt_->update(false);
+        {
+            mapTree_->moveChangesTo(fieldChanges_->keys);
+            fieldChanges_->pending.store(!fieldChanges_->keys.empty(), std::memory_order_release);
+        }
         else
             tree_->resetChangeDetection();
     }
@@ -186,6 +190,8 @@ namespace hire
                       [](const auto &a, const auto &b) { return a.morton < b.morton; });
             mapTree_->applySorted(ups);
             syncChanges();
+            if (unknown)
+                updateDistanceField();  // before the deletion: it would search deleted keys
             for (const MapTree::Update &u : ups)
             {
                 if (!unknown)
@@ -321,9 +327,28 @@ namespace hire
         return Box3(lo, hi);
     }
 
+    void OccupancyMap::updateDistanceField() const
+    {
+        // Deferred from every scan to the next read: one incremental update per planning round
+        // absorbs the changes of many scans (a voxel that changed in several counts once, and
+        // the wavefronts of neighbouring changes are propagated together). The field is the
+        // same. Double-checked under a lock so that concurrent const readers stay safe.
+        FieldChanges &fc = *fieldChanges_;
+        if (!edt_ || !fc.pending.load(std::memory_order_acquire))
+            return;
+        const std::lock_guard<std::mutex> lock(fc.mutex);
+        if (!fc.pending.load(std::memory_order_relaxed))
+            return;
+        mapTree_->restoreChanges(fc.keys);
+        // Squared cell distances only: the square root is taken per query in distance().
+        edt_->update(false);
+        fc.pending.store(false, std::memory_order_release);
+    }
+
     double OccupancyMap::distance(const Vec3 &p) const
     {
         requireFinite(p, "distance query point");
+        updateDistanceField();
         Eigen::Vector3i idx;
         if (!edt_ || !toIndex(p, idx))
             return params_.maxDistance;

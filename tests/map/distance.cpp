@@ -3,6 +3,9 @@
 
 #include <cmath>
 #include <limits>
+#include <random>
+#include <thread>
+#include <vector>
 
 #include "map/MapTestUtil.h"
 
@@ -133,4 +136,83 @@ BOOST_AUTO_TEST_CASE(disabled_or_unknown_as_occupied_fields)
     BOOST_CHECK_CLOSE(pess.distance(Vec3(0.05, 0.05, 1.05)), 0.5, 1e-4);
     pess.setBox(Box3(Vec3(-0.5, -0.5, 0.5), Vec3(0.5, 0.5, 1.5)), VoxelState::Unknown);
     BOOST_CHECK_EQUAL(pess.distance(Vec3(0.05, 0.05, 1.05)), 0.0);
+}
+
+namespace
+{
+    /// Distance at every grid cell centre, in grid order.
+    std::vector<double> fieldAtAllCells(const OccupancyMap &m)
+    {
+        std::vector<double> out;
+        const Eigen::Vector3i n = m.gridSize();
+        for (int z = 0; z < n.z(); ++z)
+            for (int y = 0; y < n.y(); ++y)
+                for (int x = 0; x < n.x(); ++x)
+                    out.push_back(m.distance(m.indexCenter(Eigen::Vector3i(x, y, z))));
+        return out;
+    }
+
+    /// Seeded depth scans from random poses (random depths, some without return).
+    void insertScan(OccupancyMap &m, std::mt19937_64 &rng)
+    {
+        const CameraIntrinsics k = CameraIntrinsics::fromFov(24, 16, 86.0, 57.0);
+        std::uniform_real_distribution<double> u(-1.5, 1.5), uz(0.3, 1.7), yaw(-M_PI, M_PI),
+            depth(0.3, 2.5);
+        DepthImage img(k.width, k.height, 0.0f);
+        for (int v = 0; v < k.height; ++v)
+            for (int c = 0; c < k.width; ++c)
+                img.at(c, v) = (c + v) % 7 == 0 ? 0.0f : float(depth(rng));
+        const auto pose = bodyPose(Vec3(u(rng), u(rng), uz(rng)), yaw(rng)) * opticalToBody();
+        m.insertDepthImage(img, k, pose, 0.1, 2.0);
+    }
+}  // namespace
+
+// The field is updated when it is read, with every change since its last read: read once after
+// many scans and a removal it equals the field read after every scan.
+BOOST_AUTO_TEST_CASE(a_field_read_after_many_scans_equals_one_read_after_every_scan)
+{
+    OccupancyMap eager(distanceParams()), deferred(distanceParams());
+    std::mt19937_64 rngEager(17), rngDeferred(17);
+    for (int i = 0; i < 40; ++i)
+    {
+        insertScan(eager, rngEager);
+        insertScan(deferred, rngDeferred);
+        eager.distance(Vec3(0, 0, 1));  // brings the field up to date
+        if (i == 25)                    // a removal with scans still pending in `deferred`
+            for (OccupancyMap *m : {&eager, &deferred})
+                m->setBox(Box3(Vec3(-1, -1, 0.5), Vec3(0, 0, 1.5)), VoxelState::Unknown);
+    }
+    const std::vector<double> a = fieldAtAllCells(eager), b = fieldAtAllCells(deferred);
+    BOOST_REQUIRE_EQUAL(a.size(), b.size());
+    std::size_t differ = 0, obstacles = 0;
+    for (std::size_t i = 0; i < a.size(); ++i)
+    {
+        differ += a[i] != b[i] ? 1 : 0;
+        obstacles += a[i] == 0.0 ? 1 : 0;
+    }
+    BOOST_TEST(obstacles > 20u);  // the scans did map obstacles (50 with these seeds)
+    BOOST_TEST(differ == 0u);
+    BOOST_CHECK_LE(maxDistanceError(deferred, 8, 200), deferred.resolution());
+}
+
+// Const reads are thread-safe: threads that read a field with changes pending (the first read
+// updates it) all see the up-to-date field.
+BOOST_AUTO_TEST_CASE(concurrent_reads_of_a_field_with_pending_changes_agree)
+{
+    OccupancyMap reference(distanceParams()), shared(distanceParams());
+    std::mt19937_64 rngA(23), rngB(23);
+    for (int i = 0; i < 10; ++i)
+    {
+        insertScan(reference, rngA);
+        insertScan(shared, rngB);
+    }
+    const std::vector<double> expected = fieldAtAllCells(reference);
+    std::vector<std::vector<double>> seen(4);
+    std::vector<std::thread> threads;
+    for (auto &s : seen)
+        threads.emplace_back([&shared, &s] { s = fieldAtAllCells(shared); });
+    for (auto &t : threads)
+        t.join();
+    for (const auto &s : seen)
+        BOOST_TEST((s == expected));
 }

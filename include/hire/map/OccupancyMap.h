@@ -22,8 +22,9 @@ typedef DynamicEDTOctomapBase<octomap::OcTree> DynamicEDTOctomap;
 
 namespace hire
 {
-    class MapTree;       // the octomap::OcTree subclass the map owns (src/map/MapTree.h)
-    struct ScanBuffers;  // insertion scratch space (src/map/MapTree.h)
+    class MapTree;        // the octomap::OcTree subclass the map owns (src/map/MapTree.h)
+    struct ScanBuffers;   // insertion scratch space (src/map/MapTree.h)
+    struct FieldChanges;  // changes not yet in the distance field (src/map/MapTree.h)
 
     /// State of one voxel of the occupancy map.
     enum class VoxelState : std::uint8_t
@@ -85,12 +86,14 @@ namespace hire
      * The map of record: an octomap::OcTree with OctoMap's sensor model, plus
      *  - a dense mirror of voxel states over MapParams::bounds so that the queries the planners
      *    call millions of times (state, box, segment) are array lookups;
-     *  - a Euclidean distance field (OctoMap's dynamicEDT3D), updated incrementally after every
-     *    insertion, for clearance queries and trajectory optimisation;
+     *  - a Euclidean distance field (OctoMap's dynamicEDT3D) for clearance queries and
+     *    trajectory optimisation, updated incrementally with the changes of every insertion
+     *    since it was last read, when it is next read;
      *  - a change set: voxels whose state changed since takeChanges() was last called (paper
      *    IV-C: node pruning and information-gain updates run on exactly this).
      *
-     * All const methods are thread-safe (no hidden mutation), as OMPL validity checkers require.
+     * All const methods are thread-safe, as OMPL validity checkers require (the one hidden
+     * mutation, the distance field's deferred update, runs under a lock).
      * Every mutating method validates its input first and throws InvalidInput leaving the map
      * unchanged.
      */
@@ -235,6 +238,11 @@ namespace hire
         std::unique_ptr<octomap::OcTree> tree_;  ///< always a MapTree
         MapTree *mapTree_{nullptr};              ///< tree_ as its concrete type
         std::unique_ptr<DynamicEDTOctomap> edt_;
+        /// Octree keys changed since the distance field last took them (updateDistanceField).
+        std::unique_ptr<FieldChanges> fieldChanges_;
+        /// Brings the distance field up to date with the changes since its last update (called
+        /// by every read of the field; thread-safe).
+        void updateDistanceField() const;
         Vec3 origin_;                 ///< min corner of the dense grid (voxel-aligned)
         Eigen::Vector3i size_;        ///< voxels per axis
         double invRes_{10.0};         ///< 1 / resolution, exactly as OctoMap computes keys
