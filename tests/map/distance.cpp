@@ -2,6 +2,7 @@
 #include <boost/test/unit_test.hpp>
 
 #include <cmath>
+#include <initializer_list>
 #include <limits>
 #include <random>
 #include <thread>
@@ -152,8 +153,9 @@ namespace
         return out;
     }
 
-    /// Seeded depth scans from random poses (random depths, some without return).
-    void insertScan(OccupancyMap &m, std::mt19937_64 &rng)
+    /// One seeded depth scan from a random pose (random depths, some without return), inserted
+    /// into each of maps.
+    void insertScan(std::initializer_list<OccupancyMap *> maps, std::mt19937_64 &rng)
     {
         const CameraIntrinsics k = CameraIntrinsics::fromFov(24, 16, 86.0, 57.0);
         std::uniform_real_distribution<double> u(-1.5, 1.5), uz(0.3, 1.7), yaw(-M_PI, M_PI),
@@ -163,7 +165,8 @@ namespace
             for (int c = 0; c < k.width; ++c)
                 img.at(c, v) = (c + v) % 7 == 0 ? 0.0f : float(depth(rng));
         const auto pose = bodyPose(Vec3(u(rng), u(rng), uz(rng)), yaw(rng)) * opticalToBody();
-        m.insertDepthImage(img, k, pose, 0.1, 2.0);
+        for (OccupancyMap *m : maps)
+            m->insertDepthImage(img, k, pose, 0.1, 2.0);
     }
 }  // namespace
 
@@ -172,11 +175,10 @@ namespace
 BOOST_AUTO_TEST_CASE(a_field_read_after_many_scans_equals_one_read_after_every_scan)
 {
     OccupancyMap eager(distanceParams()), deferred(distanceParams());
-    std::mt19937_64 rngEager(17), rngDeferred(17);
+    std::mt19937_64 rng(17);
     for (int i = 0; i < 40; ++i)
     {
-        insertScan(eager, rngEager);
-        insertScan(deferred, rngDeferred);
+        insertScan({&eager, &deferred}, rng);
         eager.distance(Vec3(0, 0, 1));  // brings the field up to date
         if (i == 25)                    // a removal with scans still pending in `deferred`
             for (OccupancyMap *m : {&eager, &deferred})
@@ -200,12 +202,9 @@ BOOST_AUTO_TEST_CASE(a_field_read_after_many_scans_equals_one_read_after_every_s
 BOOST_AUTO_TEST_CASE(concurrent_reads_of_a_field_with_pending_changes_agree)
 {
     OccupancyMap reference(distanceParams()), shared(distanceParams());
-    std::mt19937_64 rngA(23), rngB(23);
+    std::mt19937_64 rng(23);
     for (int i = 0; i < 10; ++i)
-    {
-        insertScan(reference, rngA);
-        insertScan(shared, rngB);
-    }
+        insertScan({&reference, &shared}, rng);
     const std::vector<double> expected = fieldAtAllCells(reference);
     std::vector<std::vector<double>> seen(4);
     std::vector<std::thread> threads;
