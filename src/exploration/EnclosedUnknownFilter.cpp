@@ -55,16 +55,19 @@ namespace hire::exploration
                     const Eigen::Vector3i s(x, y, z);
                     if (seen[lin(s)] || map.stateAt(s) != VoxelState::Unknown)
                         continue;
-                    // Flood the component, counting its boundary faces by the neighbour's state.
+                    // Flood the component, counting its boundary faces by the neighbour's state;
+                    // its voxels are kept only while it may still be filled (not the unexplored
+                    // space, millions of voxels).
                     component.clear();
                     stack.assign(1, s);
                     seen[lin(s)] = 1;
-                    std::size_t occupied = 0, other = 0;
+                    std::size_t size = 0, occupied = 0, other = 0;
                     while (!stack.empty())
                     {
                         const Eigen::Vector3i c = stack.back();
                         stack.pop_back();
-                        component.push_back(c);
+                        if (++size <= maxVoxels)
+                            component.push_back(c);
                         for (const Eigen::Vector3i &d : steps)
                         {
                             const Eigen::Vector3i m = c + d;
@@ -83,7 +86,7 @@ namespace hire::exploration
                                 (st == VoxelState::Occupied ? occupied : other)++;
                         }
                     }
-                    if (component.size() > maxVoxels || occupied + other == 0 ||
+                    if (size > maxVoxels || occupied + other == 0 ||
                         double(occupied) < params_.minOccupiedBoundary * double(occupied + other))
                         continue;
                     const Vec3 h = Vec3::Constant(0.25 * map.resolution());

@@ -172,7 +172,7 @@ namespace hire
         { return a.morton == b.morton; };
         for (auto *v : {&buf.outsideOcc, &buf.outsideFree})
         {
-            std::sort(v->begin(), v->end(), byMorton);
+            MapTree::sortByMorton(*v, buf.sortScratch);  // equal codes: identical updates
             v->erase(std::unique(v->begin(), v->end(), sameKey), v->end());
         }
         for (const MapTree::Update &u : buf.outsideFree)
@@ -181,7 +181,7 @@ namespace hire
         buf.updates.insert(buf.updates.end(), buf.outsideOcc.begin(), buf.outsideOcc.end());
 
         // One batched tree walk in octree order.
-        std::sort(buf.updates.begin(), buf.updates.end(), byMorton);
+        MapTree::sortByMorton(buf.updates, buf.sortScratch);
         mapTree_->applySorted(buf.updates);
         syncChanges();
     }

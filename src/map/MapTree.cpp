@@ -1,5 +1,9 @@
 #include "MapTree.h"
 
+#include <algorithm>
+#include <array>
+#include <utility>
+
 #include "MapGrid.h"
 
 namespace hire
@@ -17,6 +21,36 @@ namespace hire
             return v;
         };
         return spread(key[0]) | (spread(key[1]) << 1) | (spread(key[2]) << 2);
+    }
+
+    void MapTree::sortByMorton(std::vector<Update> &updates, std::vector<Update> &scratch)
+    {
+        constexpr int kDigitBits = 8, kDigits = 6;  // morton codes of 16-bit keys: 48 bits
+        constexpr std::size_t kBuckets = std::size_t(1) << kDigitBits;
+        constexpr std::size_t kRadixFrom = 256;  // below this, comparison sorting is as fast
+        if (updates.size() < kRadixFrom)
+        {
+            std::sort(updates.begin(), updates.end(),
+                      [](const Update &a, const Update &b) { return a.morton < b.morton; });
+            return;
+        }
+        std::array<std::array<std::size_t, kBuckets>, kDigits> count{};
+        for (const Update &u : updates)
+            for (int d = 0; d < kDigits; ++d)
+                ++count[d][(u.morton >> (kDigitBits * d)) & (kBuckets - 1)];
+        scratch.resize(updates.size());
+        for (int d = 0; d < kDigits; ++d)
+        {
+            auto &c = count[d];
+            if (std::any_of(c.begin(), c.end(), [&](std::size_t k) { return k == updates.size(); }))
+                continue;  // every code has the same byte here
+            std::size_t offset = 0;
+            for (std::size_t &k : c)
+                offset += std::exchange(k, offset);
+            for (const Update &u : updates)
+                scratch[c[(u.morton >> (kDigitBits * d)) & (kBuckets - 1)]++] = u;
+            updates.swap(scratch);
+        }
     }
 
     bool MapTree::aborts(const octomap::OcTreeNode *node, const Update &u) const

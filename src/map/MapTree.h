@@ -40,6 +40,11 @@ namespace hire
 
         /// Applies updates sorted by morton with distinct keys (see the file comment).
         void applySorted(const std::vector<Update> &updates);
+        /// Sorts updates by morton (stable LSD radix sort on bytes, skipping bytes that all codes
+        /// share: a scan's keys span a few metres, so most of the 48 bits are constant); scratch
+        /// is working space. The order of std::sort for distinct codes (equal ones keep their
+        /// order), in linear time.
+        static void sortByMorton(std::vector<Update> &updates, std::vector<Update> &scratch);
         /// Moves the keys change detection recorded into pending (merged by key) and resets it.
         void moveChangesTo(octomap::KeyBoolMap &pending)
         {
@@ -76,7 +81,7 @@ namespace hire
     /// Scratch space of OccupancyMap::integrate(), kept between scans to avoid reallocation.
     struct ScanBuffers
     {
-        std::vector<MapTree::Update> updates;
+        std::vector<MapTree::Update> updates, sortScratch;
         /// voxels beyond the dense grid (no stamps there): collected, then sorted and deduplicated
         std::vector<MapTree::Update> outsideOcc, outsideFree;
     };

@@ -183,11 +183,10 @@ namespace hire
             unknown ? params_.unknownAsOccupiedInDistance : state == VoxelState::Occupied;
         const float value =
             interimOcc ? tree_->getClampingThresMaxLog() : tree_->getClampingThresMinLog();
-        std::vector<MapTree::Update> ups;
+        std::vector<MapTree::Update> ups, scratch;
         auto flush = [&]()
         {
-            std::sort(ups.begin(), ups.end(),
-                      [](const auto &a, const auto &b) { return a.morton < b.morton; });
+            MapTree::sortByMorton(ups, scratch);
             mapTree_->applySorted(ups);
             syncChanges();
             if (unknown)
