@@ -182,3 +182,30 @@ BOOST_AUTO_TEST_CASE(trace_ray_visits_exactly_the_keys_of_compute_ray_keys)
     BOOST_CHECK_GT(inGrid, 10000u);
     BOOST_CHECK_LT(inGrid, total);
 }
+
+BOOST_AUTO_TEST_CASE(radix_sort_by_morton_is_the_stable_sort)
+{
+    // Keys around the tree's centre (a scan's few metres: most code bytes shared) with repeats,
+    // in sizes below and above the radix threshold; the cell pointer tags the input order.
+    std::mt19937_64 rng(41);
+    for (std::size_t n : {0u, 1u, 200u, 5000u, 60000u})
+    {
+        std::uniform_int_distribution<int> k(32768 - 60, 32768 + 60);
+        std::vector<MapTree::Update> ups, scratch;
+        std::vector<std::uint32_t> tags(n);
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            const octomap::OcTreeKey key(k(rng), k(rng), k(rng));
+            ups.push_back({MapTree::mortonCode(key), key, i % 2 == 0, &tags[i]});
+        }
+        std::vector<MapTree::Update> expected = ups;
+        std::stable_sort(expected.begin(), expected.end(),
+                         [](const auto &a, const auto &b) { return a.morton < b.morton; });
+        MapTree::sortByMorton(ups, scratch);
+        BOOST_REQUIRE_EQUAL(ups.size(), n);
+        bool same = true;
+        for (std::size_t i = 0; i < n; ++i)
+            same = same && ups[i].morton == expected[i].morton && ups[i].cell == expected[i].cell;
+        BOOST_TEST(same, "n = " << n);
+    }
+}
