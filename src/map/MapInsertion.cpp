@@ -134,7 +134,8 @@ namespace hire
             const Eigen::Vector3i idx = keyToIndex(grid::fromKey(key));
             if (!inGrid(idx))
             {
-                buf.outsideOcc.push_back({MapTree::mortonCode(key), key, true, nullptr});
+                if (params_.mapBeyondBounds)
+                    buf.outsideOcc.push_back({MapTree::mortonCode(key), key, true, nullptr});
                 continue;
             }
             std::uint32_t &cell = cells_[linear(idx)];
@@ -160,10 +161,11 @@ namespace hire
             }
         };
         const octomap::point3d o = grid::toPoint(origin);
+        const bool gridOnly = !params_.mapBeyondBounds;
         for (const Vec3 &p : hits)
-            grid::traceRay(*tree_, o, grid::toPoint(p), frame, visitFree);
+            grid::traceRay(*tree_, o, grid::toPoint(p), frame, visitFree, gridOnly);
         for (const Vec3 &p : clears)
-            grid::traceRay(*tree_, o, grid::toPoint(p), frame, visitFree);
+            grid::traceRay(*tree_, o, grid::toPoint(p), frame, visitFree, gridOnly);
 
         // Voxels beyond the grid have no cell words: deduplicate them by sorting.
         auto byMorton = [](const MapTree::Update &a, const MapTree::Update &b)

@@ -61,6 +61,8 @@ namespace hire
                 .flag("unknown_as_occupied_in_distance", &M::unknownAsOccupiedInDistance,
                       "MapParams::unknownAsOccupiedInDistance",
                       "the distance field treats unknown voxels as obstacles")
+                .flag("map_beyond_bounds", &M::mapBeyondBounds, "MapParams::mapBeyondBounds",
+                      "insertion also maps voxels beyond the bounds (as OctoMap does)")
                 .integer("max_grid_voxels", &M::maxGridVoxels,
                          ParamRange::closed(1, double(kGridVoxelLimit)), "MapParams::maxGridVoxels",
                          "largest dense grid (voxels in the bounds); about 25 bytes per voxel");

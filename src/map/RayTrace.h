@@ -33,11 +33,14 @@ namespace hire::grid
 
     /// Visits the voxels from origin up to, not including, the voxel of end: the cells that
     /// computeRayKeys(origin, end, ray) would list, in the same order, as visit(key, lin) with
-    /// lin the cell's linear index in g (kOutsideGrid outside it). Returns false, visiting
-    /// nothing, when either point is outside the tree, like computeRayKeys.
+    /// lin the cell's linear index in g (kOutsideGrid outside it). With gridOnly, only the cells
+    /// inside g are visited and the walk ends where the ray leaves g (a line enters a box at
+    /// most once). Returns false, visiting nothing, when either point is outside the tree, like
+    /// computeRayKeys.
     template <class Visit>
     bool traceRay(const octomap::OcTree &tree, const octomap::point3d &origin,
-                  const octomap::point3d &end, const GridFrame &g, Visit &&visit)
+                  const octomap::point3d &end, const GridFrame &g, Visit &&visit,
+                  bool gridOnly = false)
     {
         octomap::OcTreeKey kOrigin, kEnd;
         if (!withinTree(tree, origin) || !withinTree(tree, end) ||
@@ -61,7 +64,9 @@ namespace hire::grid
                    unsigned(idx[1]) < unsigned(g.size.y()) &&
                    unsigned(idx[2]) < unsigned(g.size.z());
         };
-        visit(kOrigin, inside() ? std::size_t(lin) : kOutsideGrid);
+        bool entered = inside();
+        if (entered || !gridOnly)
+            visit(kOrigin, entered ? std::size_t(lin) : kOutsideGrid);
 
         // octomath: norm() is sqrt of a float sum of squares; normalising divides in float
         octomap::point3d direction = end - origin;
@@ -104,7 +109,15 @@ namespace hire::grid
             // stop where accumulated rounding would carry the ray past its end voxel
             if (std::min(std::min(tMax[0], tMax[1]), tMax[2]) > length)
                 return true;
-            visit(key, inside() ? std::size_t(lin) : kOutsideGrid);
+            const bool in = inside();
+            if (gridOnly && !in)
+            {
+                if (entered)
+                    return true;
+                continue;
+            }
+            entered = entered || in;
+            visit(key, in ? std::size_t(lin) : kOutsideGrid);
         }
     }
 }  // namespace hire::grid

@@ -287,3 +287,57 @@ BOOST_AUTO_TEST_CASE(bad_depth_inputs_throw_and_leave_the_map_unchanged)
                           MessageHas{"maxRange"});
     BOOST_CHECK(Snapshot(map) == before);
 }
+
+// By default a scan maps only the grid (MapParams::mapBeyondBounds): the same grid states, changes
+// and distance field as mapping beyond it, and no octree voxel outside the bounds.
+BOOST_AUTO_TEST_CASE(rays_beyond_the_bounds_are_mapped_only_when_asked)
+{
+    MapParams p = wallParams();
+    p.bounds = Box3(Vec3(-2, -2, 0), Vec3(2, 2, 2));
+    MapParams beyond = p;
+    beyond.mapBeyondBounds = true;
+    OccupancyMap gridOnly(p), full(beyond);
+    const CameraIntrinsics k = CameraIntrinsics::fromFov(20, 14, 86.0, 57.0);
+    std::mt19937_64 rng(9);
+    std::uniform_real_distribution<double> d(0.2, 6.0), yaw(-M_PI, M_PI), pos(-1.5, 1.5);
+    for (int i = 0; i < 12; ++i)
+    {
+        DepthImage img(k.width, k.height);
+        for (float &x : img.depth)
+            x = float(d(rng));
+        const auto pose = bodyPose(Vec3(pos(rng), pos(rng), 1.0), yaw(rng)) * opticalToBody();
+        gridOnly.insertDepthImage(img, k, pose, 0.3, 4.0);
+        full.insertDepthImage(img, k, pose, 0.3, 4.0);
+        BOOST_REQUIRE_EQUAL(gridOnly.takeChanges().size(), full.takeChanges().size());
+    }
+    const Eigen::Vector3i n = gridOnly.gridSize();
+    std::size_t differ = 0;
+    for (int z = 0; z < n.z(); ++z)
+        for (int y = 0; y < n.y(); ++y)
+            for (int x = 0; x < n.x(); ++x)
+            {
+                const Eigen::Vector3i i(x, y, z);
+                differ += gridOnly.stateAt(i) != full.stateAt(i) ||
+                          gridOnly.distance(gridOnly.indexCenter(i)) !=
+                              full.distance(full.indexCenter(i));
+            }
+    BOOST_TEST(differ == 0u);
+    BOOST_TEST(gridOnly.knownVoxelCount() == full.knownVoxelCount());
+    BOOST_TEST(gridOnly.knownVoxelCount() > 1000u);
+    BOOST_TEST(test::mirrorMismatches(gridOnly) == 0u);
+    auto leavesOutside = [&](const OccupancyMap &m)
+    {
+        std::size_t out = 0;
+        const Box3 grown(p.bounds.min() - Vec3::Constant(1e-6),
+                         p.bounds.max() + Vec3::Constant(1e-6));
+        for (auto it = m.octree().begin_leafs(), end = m.octree().end_leafs(); it != end; ++it)
+        {
+            const double h = 0.5 * it.getSize();
+            const Vec3 c(it.getX(), it.getY(), it.getZ());
+            out += !grown.contains(Box3(c - Vec3::Constant(h), c + Vec3::Constant(h)));
+        }
+        return out;
+    };
+    BOOST_TEST(leavesOutside(gridOnly) == 0u);
+    BOOST_TEST(leavesOutside(full) > 100u);  // the control: these rays do leave the grid
+}

@@ -66,6 +66,11 @@ namespace hire
         bool distanceField{true};                 ///< maintain the Euclidean distance field
         double maxDistance{2.0};                  ///< distance field saturation (m), range (0, 20]
         bool unknownAsOccupiedInDistance{false};  ///< distance field treats unknown as obstacle
+        /// Insertion maps the parts of rays beyond the grid into the octree too, as OctoMap's own
+        /// insertion does. Off (the default), a scan maps only the grid: nothing the planners,
+        /// the distance field or the change set see, but most of the work where rays leave the
+        /// region of interest (an open maze: 5 voxels beyond the grid for every one inside).
+        bool mapBeyondBounds{false};
         /// Largest dense grid (voxels in bounds) accepted, range [1, 2^31]; the distance field
         /// costs about 25 bytes per voxel, so the default (2^26) caps it near 1.7 GB.
         std::size_t maxGridVoxels{std::size_t(1) << 26};
