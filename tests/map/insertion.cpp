@@ -2,6 +2,7 @@
 #include <boost/test/unit_test.hpp>
 
 #include <cmath>
+#include <initializer_list>
 #include <limits>
 
 #include "map/MapTestUtil.h"
@@ -215,22 +216,39 @@ BOOST_AUTO_TEST_CASE(point_cloud_equals_depth_image_of_the_same_points)
     BOOST_CHECK(c.state(Vec3(3.05, 0, 1.5)) == VoxelState::Unknown);
 }
 
+namespace
+{
+    /// Seeded scans of random depths (0.2-6 m) from random poses 1 m above [-1.5, 1.5]^2.
+    struct RandomScans
+    {
+        explicit RandomScans(std::uint64_t seed) : rng(seed) {}
+        /// Inserts the next scan into each of maps.
+        void insertInto(std::initializer_list<OccupancyMap *> maps)
+        {
+            DepthImage img(k.width, k.height);
+            for (float &x : img.depth)
+                x = float(d(rng));
+            const auto pose = bodyPose(Vec3(pos(rng), pos(rng), 1.0), yaw(rng)) * opticalToBody();
+            for (OccupancyMap *m : maps)
+                m->insertDepthImage(img, k, pose, 0.3, 4.0);
+        }
+        const CameraIntrinsics k = CameraIntrinsics::fromFov(20, 14, 86.0, 57.0);
+        std::mt19937_64 rng;
+        std::uniform_real_distribution<double> d{0.2, 6.0}, yaw{-M_PI, M_PI}, pos{-1.5, 1.5};
+    };
+}  // namespace
+
 BOOST_AUTO_TEST_CASE(mirror_stays_equal_to_octree_under_random_insertions)
 {
     MapParams p = wallParams();
-    p.bounds = Box3(Vec3(-2, -2, 0), Vec3(2, 2, 2));  // rays leave the mirror too
+    p.bounds = Box3(Vec3(-2, -2, 0), Vec3(2, 2, 2));
+    p.mapBeyondBounds = true;  // rays leave the mirror too
     OccupancyMap map(p);
     test::fillRandom(map, 11, 10);
-    const CameraIntrinsics k = CameraIntrinsics::fromFov(20, 14, 86.0, 57.0);
-    std::mt19937_64 rng(5);
-    std::uniform_real_distribution<double> d(0.2, 6.0), yaw(-M_PI, M_PI), pos(-1.5, 1.5);
+    RandomScans scans(5);
     for (int i = 0; i < 12; ++i)
     {
-        DepthImage img(k.width, k.height);
-        for (float &x : img.depth)
-            x = float(d(rng));
-        map.insertDepthImage(
-            img, k, bodyPose(Vec3(pos(rng), pos(rng), 1.0), yaw(rng)) * opticalToBody(), 0.3, 4.0);
+        scans.insertInto({&map});
         BOOST_REQUIRE_EQUAL(test::mirrorMismatches(map), 0u);
     }
 }
@@ -297,17 +315,10 @@ BOOST_AUTO_TEST_CASE(rays_beyond_the_bounds_are_mapped_only_when_asked)
     MapParams beyond = p;
     beyond.mapBeyondBounds = true;
     OccupancyMap gridOnly(p), full(beyond);
-    const CameraIntrinsics k = CameraIntrinsics::fromFov(20, 14, 86.0, 57.0);
-    std::mt19937_64 rng(9);
-    std::uniform_real_distribution<double> d(0.2, 6.0), yaw(-M_PI, M_PI), pos(-1.5, 1.5);
+    RandomScans scans(9);
     for (int i = 0; i < 12; ++i)
     {
-        DepthImage img(k.width, k.height);
-        for (float &x : img.depth)
-            x = float(d(rng));
-        const auto pose = bodyPose(Vec3(pos(rng), pos(rng), 1.0), yaw(rng)) * opticalToBody();
-        gridOnly.insertDepthImage(img, k, pose, 0.3, 4.0);
-        full.insertDepthImage(img, k, pose, 0.3, 4.0);
+        scans.insertInto({&gridOnly, &full});
         BOOST_REQUIRE_EQUAL(gridOnly.takeChanges().size(), full.takeChanges().size());
     }
     const Eigen::Vector3i n = gridOnly.gridSize();
