@@ -238,6 +238,9 @@ namespace hire::exploration
         PositionYawStateSpace::set(start.get(), position, yaw);
         pdef_->addStartState(start);
 
+        // The scans since the last plan reach the distance field here, not inside the planner's
+        // and the optimiser's wall-clock budgets (in the maze a deferred update took 1.7 s).
+        map_->updateDistanceField();
         const auto t0 = std::chrono::steady_clock::now();
         const ompl::base::PlannerStatus status = planner_->solve(
             ompl::base::timedPlannerTerminationCondition(params_.plannerTimeBudget));

@@ -178,6 +178,12 @@ namespace hire
         /// maxDistance; maxDistance when the field is disabled or p is outside the grid.
         double distance(const Vec3 &p) const;
 
+        /// Brings the distance field up to date with every change since it was last read; each
+        /// read does this first, so the first read after many scans pays for them all. Call it
+        /// before a section with a wall-clock budget (a planner's solve, an optimisation) so the
+        /// section does not pay. Thread-safe; a no-op when nothing changed.
+        void updateDistanceField() const;
+
         /// Gradient of distance() by central differences at the map resolution:
         /// (distance(p + r e_i) - distance(p - r e_i)) / 2r.
         Vec3 distanceGradient(const Vec3 &p) const;
@@ -245,9 +251,6 @@ namespace hire
         std::unique_ptr<DynamicEDTOctomap> edt_;
         /// Octree keys changed since the distance field last took them (updateDistanceField).
         std::unique_ptr<FieldChanges> fieldChanges_;
-        /// Brings the distance field up to date with the changes since its last update (called
-        /// by every read of the field; thread-safe).
-        void updateDistanceField() const;
         Vec3 origin_;                 ///< min corner of the dense grid (voxel-aligned)
         Eigen::Vector3i size_;        ///< voxels per axis
         double invRes_{10.0};         ///< 1 / resolution, exactly as OctoMap computes keys
