@@ -85,8 +85,15 @@ namespace hire::exploration
                 const Vec3 q = position + Vec3(params_.escapeDistance * std::cos(a),
                                                params_.escapeDistance * std::sin(a), dz);
                 const Vec3 from = position + clearFrom * (q - position).normalized();
-                if (!bounds.contains(q) || !map_->isBoxFree(q, half, UnknownPolicy::Occupied) ||
-                    !map_->isSegmentFree(from, q, pathHalf, UnknownPolicy::Occupied))
+                if (!bounds.contains(q) || !map_->isBoxFree(q, half, UnknownPolicy::Occupied))
+                    continue;
+                // A start closer than the margin to mapped or unknown space (hovering beside a
+                // wall not seen whole) would block every path at its start and keep the robot in
+                // a person's way: such a path keeps only the bare robot box clear.
+                const Vec3 &segmentHalf = map_->isBoxFree(from, pathHalf, UnknownPolicy::Occupied)
+                                              ? pathHalf
+                                              : *robotHalf_;
+                if (!map_->isSegmentFree(from, q, segmentHalf, UnknownPolicy::Occupied))
                     continue;
                 auto candidate =
                     std::make_unique<trajectory::Trajectory>(trajectory::Trajectory::fromWaypoints(
@@ -103,16 +110,9 @@ namespace hire::exploration
 
     bool Explorer::escape(double t, const Vec3 &position, double yaw)
     {
-        // A robot hovering closer than the margin to mapped or unknown space (beside a wall it
-        // has not seen whole) would find every path blocked at its start and stay in the
-        // person's way: its path then keeps the bare robot box clear, its end still the margin.
-        const bool marginFree =
-            robotHalf_ &&
-            map_->isBoxFree(position, *robotHalf_ + Vec3::Constant(params_.escapeMargin),
-                            UnknownPolicy::Occupied);
         double bestGap = 0.0;
         auto best = bestSideStep(
-            t, position, yaw, 0.0, marginFree ? params_.escapeMargin : 0.0,
+            t, position, yaw, 0.0, params_.escapeMargin,
             [&](const trajectory::Trajectory &c, const Vec3 &)
             { return predictedGap([&](double s) { return c.sample(s).position; }, t); },
             bestGap);

@@ -201,8 +201,8 @@ namespace hire::exploration
             std::function<double(const trajectory::Trajectory &, const Vec3 &target)>;
         /// The best-scoring straight move of escapeDistance in one of escapeDirections directions
         /// (level or escapeClimb up or down) whose end keeps the robot box escapeMargin and whose
-        /// path, from clearFrom (m) on, margin (m) clear of mapped and unknown space, inside the
-        /// planning bounds.
+        /// path, from clearFrom (m) on, margin (m) clear of mapped and unknown space (the bare box
+        /// where the path's start lacks that margin), inside the planning bounds.
         std::unique_ptr<trajectory::Trajectory> bestSideStep(double t, const Vec3 &position,
                                                              double yaw, double clearFrom,
                                                              double margin,
