@@ -5,6 +5,8 @@
 
 #include <octomap/OcTree.h>
 
+#include <cmath>
+#include <initializer_list>
 #include <random>
 #include <string>
 #include <vector>
@@ -85,6 +87,37 @@ namespace hire::test
                 }
         return bad + (known != m.knownVoxelCount() ? 1 : 0);
     }
+
+    /// Distance at every grid cell centre, in grid order.
+    inline std::vector<double> fieldAtAllCells(const OccupancyMap &m)
+    {
+        std::vector<double> out;
+        const Eigen::Vector3i n = m.gridSize();
+        for (int z = 0; z < n.z(); ++z)
+            for (int y = 0; y < n.y(); ++y)
+                for (int x = 0; x < n.x(); ++x)
+                    out.push_back(m.distance(m.indexCenter(Eigen::Vector3i(x, y, z))));
+        return out;
+    }
+
+    /// Seeded scans of random depths (0.2-6 m) from random poses 1 m above [-1.5, 1.5]^2.
+    struct RandomScans
+    {
+        explicit RandomScans(std::uint64_t seed) : rng(seed) {}
+        /// Inserts the next scan into each of maps.
+        void insertInto(std::initializer_list<OccupancyMap *> maps)
+        {
+            DepthImage img(k.width, k.height);
+            for (float &x : img.depth)
+                x = float(d(rng));
+            const auto pose = bodyPose(Vec3(pos(rng), pos(rng), 1.0), yaw(rng)) * opticalToBody();
+            for (OccupancyMap *m : maps)
+                m->insertDepthImage(img, k, pose, 0.3, 4.0);
+        }
+        const CameraIntrinsics k = CameraIntrinsics::fromFov(20, 14, 86.0, 57.0);
+        std::mt19937_64 rng;
+        std::uniform_real_distribution<double> d{0.2, 6.0}, yaw{-M_PI, M_PI}, pos{-1.5, 1.5};
+    };
 
     /// A seeded random map: a free region with occupied and unknown boxes cut into it.
     inline void fillRandom(OccupancyMap &map, std::uint64_t seed, int obstacles = 40)

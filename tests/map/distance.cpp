@@ -141,20 +141,9 @@ BOOST_AUTO_TEST_CASE(disabled_or_unknown_as_occupied_fields)
 
 namespace
 {
-    /// Distance at every grid cell centre, in grid order.
-    std::vector<double> fieldAtAllCells(const OccupancyMap &m)
-    {
-        std::vector<double> out;
-        const Eigen::Vector3i n = m.gridSize();
-        for (int z = 0; z < n.z(); ++z)
-            for (int y = 0; y < n.y(); ++y)
-                for (int x = 0; x < n.x(); ++x)
-                    out.push_back(m.distance(m.indexCenter(Eigen::Vector3i(x, y, z))));
-        return out;
-    }
-
     /// One seeded depth scan from a random pose (random depths, some without return), inserted
-    /// into each of maps.
+    /// into each of maps. Unlike test::RandomScans its depths mostly end within the 2 m range,
+    /// so voxels are hit repeatedly and become obstacles of the field.
     void insertScan(std::initializer_list<OccupancyMap *> maps, std::mt19937_64 &rng)
     {
         const CameraIntrinsics k = CameraIntrinsics::fromFov(24, 16, 86.0, 57.0);
@@ -184,7 +173,7 @@ BOOST_AUTO_TEST_CASE(a_field_read_after_many_scans_equals_one_read_after_every_s
             for (OccupancyMap *m : {&eager, &deferred})
                 m->setBox(Box3(Vec3(-1, -1, 0.5), Vec3(0, 0, 1.5)), VoxelState::Unknown);
     }
-    const std::vector<double> a = fieldAtAllCells(eager), b = fieldAtAllCells(deferred);
+    const std::vector<double> a = test::fieldAtAllCells(eager), b = test::fieldAtAllCells(deferred);
     BOOST_REQUIRE_EQUAL(a.size(), b.size());
     std::size_t differ = 0, obstacles = 0;
     for (std::size_t i = 0; i < a.size(); ++i)
@@ -205,11 +194,11 @@ BOOST_AUTO_TEST_CASE(concurrent_reads_of_a_field_with_pending_changes_agree)
     std::mt19937_64 rng(23);
     for (int i = 0; i < 10; ++i)
         insertScan({&reference, &shared}, rng);
-    const std::vector<double> expected = fieldAtAllCells(reference);
+    const std::vector<double> expected = test::fieldAtAllCells(reference);
     std::vector<std::vector<double>> seen(4);
     std::vector<std::thread> threads;
     for (auto &s : seen)
-        threads.emplace_back([&shared, &s] { s = fieldAtAllCells(shared); });
+        threads.emplace_back([&shared, &s] { s = test::fieldAtAllCells(shared); });
     for (auto &t : threads)
         t.join();
     for (const auto &s : seen)

@@ -2,7 +2,6 @@
 #include <boost/test/unit_test.hpp>
 
 #include <cmath>
-#include <initializer_list>
 #include <limits>
 
 #include "map/MapTestUtil.h"
@@ -216,28 +215,6 @@ BOOST_AUTO_TEST_CASE(point_cloud_equals_depth_image_of_the_same_points)
     BOOST_CHECK(c.state(Vec3(3.05, 0, 1.5)) == VoxelState::Unknown);
 }
 
-namespace
-{
-    /// Seeded scans of random depths (0.2-6 m) from random poses 1 m above [-1.5, 1.5]^2.
-    struct RandomScans
-    {
-        explicit RandomScans(std::uint64_t seed) : rng(seed) {}
-        /// Inserts the next scan into each of maps.
-        void insertInto(std::initializer_list<OccupancyMap *> maps)
-        {
-            DepthImage img(k.width, k.height);
-            for (float &x : img.depth)
-                x = float(d(rng));
-            const auto pose = bodyPose(Vec3(pos(rng), pos(rng), 1.0), yaw(rng)) * opticalToBody();
-            for (OccupancyMap *m : maps)
-                m->insertDepthImage(img, k, pose, 0.3, 4.0);
-        }
-        const CameraIntrinsics k = CameraIntrinsics::fromFov(20, 14, 86.0, 57.0);
-        std::mt19937_64 rng;
-        std::uniform_real_distribution<double> d{0.2, 6.0}, yaw{-M_PI, M_PI}, pos{-1.5, 1.5};
-    };
-}  // namespace
-
 BOOST_AUTO_TEST_CASE(mirror_stays_equal_to_octree_under_random_insertions)
 {
     MapParams p = wallParams();
@@ -245,7 +222,7 @@ BOOST_AUTO_TEST_CASE(mirror_stays_equal_to_octree_under_random_insertions)
     p.mapBeyondBounds = true;  // rays leave the mirror too
     OccupancyMap map(p);
     test::fillRandom(map, 11, 10);
-    RandomScans scans(5);
+    test::RandomScans scans(5);
     for (int i = 0; i < 12; ++i)
     {
         scans.insertInto({&map});
@@ -315,24 +292,14 @@ BOOST_AUTO_TEST_CASE(rays_beyond_the_bounds_are_mapped_only_when_asked)
     MapParams beyond = p;
     beyond.mapBeyondBounds = true;
     OccupancyMap gridOnly(p), full(beyond);
-    RandomScans scans(9);
+    test::RandomScans scans(9);
     for (int i = 0; i < 12; ++i)
     {
         scans.insertInto({&gridOnly, &full});
         BOOST_REQUIRE_EQUAL(gridOnly.takeChanges().size(), full.takeChanges().size());
     }
-    const Eigen::Vector3i n = gridOnly.gridSize();
-    std::size_t differ = 0;
-    for (int z = 0; z < n.z(); ++z)
-        for (int y = 0; y < n.y(); ++y)
-            for (int x = 0; x < n.x(); ++x)
-            {
-                const Eigen::Vector3i i(x, y, z);
-                differ += gridOnly.stateAt(i) != full.stateAt(i) ||
-                          gridOnly.distance(gridOnly.indexCenter(i)) !=
-                              full.distance(full.indexCenter(i));
-            }
-    BOOST_TEST(differ == 0u);
+    BOOST_TEST((test::Snapshot(gridOnly).states == test::Snapshot(full).states));
+    BOOST_TEST((test::fieldAtAllCells(gridOnly) == test::fieldAtAllCells(full)));
     BOOST_TEST(gridOnly.knownVoxelCount() == full.knownVoxelCount());
     BOOST_TEST(gridOnly.knownVoxelCount() > 1000u);
     BOOST_TEST(test::mirrorMismatches(gridOnly) == 0u);
