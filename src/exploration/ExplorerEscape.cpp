@@ -58,6 +58,16 @@ namespace hire::exploration
         return {std::remainder(hoverYaw_ + rate * (t - hoverSince_), 2.0 * M_PI), rate};
     }
 
+    double Explorer::startClearance(const Vec3 &start, double margin) const
+    {
+        const double step = 0.25 * map_->resolution();
+        double m = margin;
+        while (m > 0.0 &&
+               !map_->isBoxFree(start, *robotHalf_ + Vec3::Constant(m), UnknownPolicy::Occupied))
+            m = std::max(0.0, m - step);
+        return m;
+    }
+
     std::unique_ptr<trajectory::Trajectory> Explorer::bestSideStep(double t, const Vec3 &position,
                                                                    double yaw, double clearFrom,
                                                                    double margin,
@@ -68,7 +78,6 @@ namespace hire::exploration
         if (!robotHalf_)
             return nullptr;
         const Vec3 half = *robotHalf_ + Vec3::Constant(params_.escapeMargin);
-        const Vec3 pathHalf = *robotHalf_ + Vec3::Constant(margin);
         trajectory::TrapezoidParams trapezoid;
         trapezoid.maxVel = params_.maxVelocity;
         trapezoid.maxAcc = params_.maxAcceleration;
@@ -89,10 +98,11 @@ namespace hire::exploration
                     continue;
                 // A start closer than the margin to mapped or unknown space (hovering beside a
                 // wall not seen whole) would block every path at its start and keep the robot in
-                // a person's way: such a path keeps only the bare robot box clear.
-                const Vec3 &segmentHalf = map_->isBoxFree(from, pathHalf, UnknownPolicy::Occupied)
-                                              ? pathHalf
-                                              : *robotHalf_;
+                // a person's way: such a path keeps the clearance its start has. Not the bare box:
+                // a voxel mostly inside a thin wall can be mapped free by rays grazing the wall's
+                // face, and a bare-box side-step touched a wall's end that way
+                // (floorplan2_dynamic_5 seed 1).
+                const Vec3 segmentHalf = *robotHalf_ + Vec3::Constant(startClearance(from, margin));
                 if (!map_->isSegmentFree(from, q, segmentHalf, UnknownPolicy::Occupied))
                     continue;
                 auto candidate =

@@ -289,8 +289,16 @@ namespace
 {
     /// A fully known 4 x 4 m room (nothing left to explore: the robot hovers) and a person
     /// walking straight at the robot, which faces it.
+    /// Edits of the known room before the run: its world (extra walls, the start) and its map
+    /// (after the ground truth was marked known).
+    struct RoomEdits
+    {
+        std::function<void(sim::World &)> world;
+        std::function<void(OccupancyMap &)> map;
+    };
+
     Rig knownRoomWithWalker(const ExplorerParams &ep, bool feedPeople,
-                            const std::optional<Box3> &unknownPatch = std::nullopt)
+                            const RoomEdits &edits = RoomEdits())
     {
         sim::World w = walledWorld("room", Vec3(4, 4, 2.5));
         w.start = Vec3(2.0, 1.2, 1.0);
@@ -300,12 +308,14 @@ namespace
         p.waypoints = {Vec3(2.0, 3.5, 0.0), Vec3(2.0, 0.4, 0.0)};
         p.speed = 0.5;
         w.people.push_back(p);
+        if (edits.world)
+            edits.world(w);
         Rig rig(w, ep,
-                [unknownPatch](OccupancyMap &m, const sim::World &world)
+                [edits](OccupancyMap &m, const sim::World &world)
                 {
                     markKnown(m, world, world.bounds);
-                    if (unknownPatch)
-                        m.setBox(*unknownPatch, VoxelState::Unknown);
+                    if (edits.map)
+                        edits.map(m);
                 });
         rig.feedPeople = feedPeople;
         return rig;
@@ -352,7 +362,9 @@ BOOST_AUTO_TEST_CASE(a_robot_hovering_inside_its_margin_of_unknown_space_still_s
     const Box3 patch(Vec3(1.8, 0.7, 0.9), Vec3(2.2, 0.9, 1.1));
     ExplorerParams ep = hoverParams();
     ep.takeoffClearance = validity::CollisionBox().halfExtents();  // take-off frees the body only
-    Rig rig = knownRoomWithWalker(ep, true, patch);
+    RoomEdits edits;
+    edits.map = [patch](OccupancyMap &m) { m.setBox(patch, VoxelState::Unknown); };
+    Rig rig = knownRoomWithWalker(ep, true, edits);
     BOOST_TEST(!rig.map->isBoxFree(
         rig.sim->uav().position(),
         validity::CollisionBox().halfExtents() + Vec3::Constant(hoverParams().escapeMargin),
@@ -362,6 +374,47 @@ BOOST_AUTO_TEST_CASE(a_robot_hovering_inside_its_margin_of_unknown_space_still_s
     BOOST_TEST(rig.explorer->escapes() > 0);
     BOOST_TEST(rig.sim->monitor().dynamicCollisions() == 0);
     BOOST_TEST(rig.sim->monitor().staticCollisions() == 0);
+    BOOST_TEST(std::abs(rig.sim->uav().position().x() - 2.0) > 0.5);
+}
+
+// Regression (floorplan2_dynamic_5 seed 1, 72.8 s): a voxel mostly inside a thin wall was mapped
+// free by rays grazing the wall's face. The robot hovered inside its escape margin of other space,
+// so the side-step's path kept only the bare robot box, which the map showed clear of the wall's
+// mapped voxels, and it flew into the wall. Here the wall (y 1.43-1.51) is beside the +x
+// side-step, mapped one voxel row too far north (row 1.4-1.5 free, 1.5-1.6 occupied) where the
+// camera does not look; unknown space 0.07 m behind the robot box leaves its start 0.05 m of
+// clearance. A path that keeps that clearance reaches the mapped row; the bare box does not.
+BOOST_AUTO_TEST_CASE(a_side_step_keeps_the_clearance_its_start_has_past_a_wall_mapped_too_thin)
+{
+    ExplorerParams ep = hoverParams();
+    ep.takeoffClearance = validity::CollisionBox().halfExtents();  // take-off frees the body only
+    RoomEdits edits;
+    edits.world = [](sim::World &w)
+    {
+        w.start = Vec3(2.02, 1.22, 1.0);
+        w.boxes.push_back(solid("thin wall", Vec3(2.42, 1.43, 0.0), Vec3(2.58, 1.51, 2.5)));
+    };
+    edits.map = [](OccupancyMap &m)
+    {
+        m.setBox(Box3(Vec3(1.78, 0.81, 0.9), Vec3(2.18, 0.89, 1.1)), VoxelState::Unknown);
+        m.setBox(Box3(Vec3(2.405, 1.405, 0.0), Vec3(2.595, 1.495, 2.5)), VoxelState::Free);
+        m.setBox(Box3(Vec3(2.405, 1.505, 0.0), Vec3(2.595, 1.595, 2.5)), VoxelState::Occupied);
+    };
+    Rig rig = knownRoomWithWalker(ep, true, edits);
+    const Vec3 start = rig.sim->uav().position();
+    const Vec3 half = validity::CollisionBox().halfExtents();
+    // The set-up: the bare box passes the wall in the map, the box grown by the start's 0.05 m
+    // does not, and the start lacks the 0.075 m step above that.
+    BOOST_TEST(rig.map->isSegmentFree(start, start + Vec3(1, 0, 0), half, UnknownPolicy::Occupied));
+    BOOST_TEST(!rig.map->isSegmentFree(start, start + Vec3(1, 0, 0), half + Vec3::Constant(0.05),
+                                       UnknownPolicy::Occupied));
+    BOOST_TEST(rig.map->isBoxFree(start, half + Vec3::Constant(0.05), UnknownPolicy::Occupied));
+    BOOST_TEST(!rig.map->isBoxFree(start, half + Vec3::Constant(0.075), UnknownPolicy::Occupied));
+    rig.run(kWalkDuration);
+    BOOST_TEST(rig.sawPeople);
+    BOOST_TEST(rig.explorer->escapes() > 0);
+    BOOST_TEST(rig.sim->monitor().staticCollisions() == 0);
+    BOOST_TEST(rig.sim->monitor().dynamicCollisions() == 0);
     BOOST_TEST(std::abs(rig.sim->uav().position().x() - 2.0) > 0.5);
 }
 

@@ -199,10 +199,13 @@ namespace hire::exploration
         bool recover(double t, const Vec3 &position, double yaw);
         using SideStepScore =
             std::function<double(const trajectory::Trajectory &, const Vec3 &target)>;
+        /// The largest clearance up to margin (m), in steps of a quarter voxel, that the robot box
+        /// at start keeps from mapped and unknown space (0 when even the bare box touches).
+        double startClearance(const Vec3 &start, double margin) const;
         /// The best-scoring straight move of escapeDistance in one of escapeDirections directions
         /// (level or escapeClimb up or down) whose end keeps the robot box escapeMargin and whose
-        /// path, from clearFrom (m) on, margin (m) clear of mapped and unknown space (the bare box
-        /// where the path's start lacks that margin), inside the planning bounds.
+        /// path, from clearFrom (m) on, margin (m) clear of mapped and unknown space (or the
+        /// startClearance of the path's start, where that is less), inside the planning bounds.
         std::unique_ptr<trajectory::Trajectory> bestSideStep(double t, const Vec3 &position,
                                                              double yaw, double clearFrom,
                                                              double margin,
