@@ -51,6 +51,23 @@ PAPER_TABLE2 = {
 # Paper Table III, NVIDIA Orin NX (ms).
 PAPER_TABLE3 = {"frontier": 3.25, "roadmap": 25.50, "prune_ig": 10.50, "path_traj": 37.75}
 MAZE_MARGIN = 0.20  # the brief: HIRE >= 20 % better than the best baseline on the maze
+# A run stopped by the time limit is told apart as still exploring or stalled by the coverage it
+# gained over the last TAIL_FRACTION of its time; below STALLED_GAIN it had stalled.
+TAIL_FRACTION = 0.10
+STALLED_GAIN = 0.01
+
+
+def tail_note(e):
+    """How a run that hit the time limit ended: coverage gained over its last TAIL_FRACTION."""
+    prog = e["progress"]
+    if len(prog) < 2:
+        return ""
+    end = prog[-1][0]
+    start = end * (1.0 - TAIL_FRACTION)
+    before = max((c for t, c in prog if t <= start), default=prog[0][1])
+    gain = prog[-1][1] - before
+    state = "stalled" if gain < STALLED_GAIN else "still exploring"
+    return f" (+{gain:.3f} in the last {TAIL_FRACTION:.0%} of the time: {state})"
 
 
 def load_episodes(root):
@@ -346,7 +363,7 @@ def report(root, episodes, solved_cov, plots):
                 elif e["summary"]["completed"]:
                     why.append(f"{e['seed']}: declared complete at {c:.3f}")
                 else:
-                    why.append(f"{e['seed']}: time limit at {c:.3f}")
+                    why.append(f"{e['seed']}: time limit at {c:.3f}{tail_note(e)}")
             cov = mean_std([e["summary"]["coverage"] for e in s["ok"]])
             lines.append(f"| {w} | {p} | {reached} of {len(eps)} | {fmt(cov, 3)} | "
                          f"{'; '.join(why) or '-'} |")
