@@ -202,6 +202,32 @@ def db_check(root):
     return lines
 
 
+def time_limited_notes(by_world, worlds):
+    """Where most runs of some planner ended at the time limit their times are the limit, and
+    time means do not rank the planners: say so, and rank by coverage at the end and by the time
+    to 50 % and 90 % coverage instead."""
+    out = []
+    for w in worlds:
+        stats = by_world[w]
+        limited = {p: sum(1 for e in s["ok"] if not e["summary"]["completed"])
+                   for p, s in stats.items()}
+        if not any(2 * n > len(stats[p]["ok"]) for p, n in limited.items() if stats[p]["ok"]):
+            continue
+        parts = []
+        for p, s in stats.items():
+            cov = mean_std([e["summary"]["coverage"] for e in s["ok"]])
+            part = f"{p} {limited[p]} of {len(s['ok'])} at the limit, coverage {fmt(cov, 3)}"
+            for level in ("0.5", "0.9"):
+                ts = [num(e, "time_to_coverage_s", level) for e in s["ok"]]
+                hit = [t for t in ts if not math.isnan(t)]
+                part += (f", {float(level):.0%} in {len(hit)} runs"
+                         + (f" at {np.mean(hit):.0f} s" if hit else ""))
+            parts.append(part)
+        out.append(f"{w}: most runs of some planner ended at the time limit, so mean times there "
+                   "are the limit, not a ranking; by coverage instead: " + "; ".join(parts) + ".")
+    return out
+
+
 def verdict(by_world, worlds):
     """Plain statements: is HIRE's mean time and length below every baseline's everywhere?"""
     out = []
@@ -256,6 +282,7 @@ def verdict(by_world, worlds):
                 out.append(f"{w}: HIRE's mean {key} is {100 * abs(gain):.1f} % "
                            f"{'below' if gain >= 0 else 'above'} the best baseline ({name}); "
                            f">= 20 %: **{'yes' if gain >= MAZE_MARGIN else 'no'}**.")
+    out += time_limited_notes(by_world, worlds)
     for a in sorted(all_planners & ABLATIONS):
         parts = []
         for w in worlds:
