@@ -26,22 +26,8 @@ namespace hire::exploration
         return predictedGap([&position](double) { return position; }, t);
     }
 
-    bool Explorer::onWalkway(const Vec3 &p, double t) const
-    {
-        return robotHalf_ && tracker_.onWalkway(p, *robotHalf_, t);
-    }
-
-    double Explorer::hoverSafety(const trajectory::PositionAt &position, const Vec3 &end,
-                                 double t) const
-    {
-        const double gap = predictedGap(position, t);
-        return onWalkway(end, t) ? std::min(gap, params_.escapeGap) - params_.escapeGap : gap;
-    }
-
     bool Explorer::hoverThreatened(double t) const
     {
-        if (onWalkway(hoverPosition_, t))
-            return true;
         if (tracker_.empty())
             return false;
         return predictedGap(hoverPosition_, t) < params_.escapeGap;
@@ -137,17 +123,17 @@ namespace hire::exploration
         double bestGap = 0.0;
         auto best = bestSideStep(
             t, position, yaw, 0.0, params_.escapeMargin,
-            [&](const trajectory::Trajectory &c, const Vec3 &q)
-            { return hoverSafety([&](double s) { return c.sample(s).position; }, q, t); },
+            [&](const trajectory::Trajectory &c, const Vec3 &)
+            { return predictedGap([&](double s) { return c.sample(s).position; }, t); },
             bestGap);
         // Moving must beat staying, or flying on with the side-step under way.
         const trajectory::Trajectory *underWay = escaping_ ? trajectory_.get() : nullptr;
         const double current =
             underWay
-                ? hoverSafety([&](double s)
-                              { return underWay->sample(t - underWay->startTime() + s).position; },
-                              underWay->sample(underWay->duration()).position, t)
-                : hoverSafety([&position](double) { return position; }, position, t);
+                ? predictedGap([&](double s)
+                               { return underWay->sample(t - underWay->startTime() + s).position; },
+                               t)
+                : predictedGap(position, t);
         if (!best || bestGap <= current)
             return false;
         trajectory_ = std::move(best);

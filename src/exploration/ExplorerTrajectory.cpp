@@ -40,11 +40,9 @@ namespace hire::exploration
         }
     }
 
-    double Explorer::leadIn(double t, const std::vector<Vec3> &points, double startYaw,
+    double Explorer::leadIn(const std::vector<Vec3> &points, double startYaw,
                             const Vec3 &startVelocity) const
     {
-        if (onWalkway(points[0], t))
-            return 0.0;
         // The heading of the first segment that moves the robot.
         for (std::size_t i = 1; i < points.size(); ++i)
         {
@@ -71,7 +69,7 @@ namespace hire::exploration
         for (std::size_t i = 1; i < points.size(); ++i)
             length += (points[i] - points[i - 1]).norm();
         escaping_ = false;
-        const double lead = leadIn(t, points, startYaw, startVelocity);
+        const double lead = leadIn(points, startYaw, startVelocity);
         const Vec3 velocity = lead > 0.0 ? Vec3::Zero() : startVelocity;
         if (params_.optimizeTrajectory && length > map_->resolution())
         {

@@ -1,7 +1,6 @@
 #include "hire/exploration/PeopleTracker.h"
 
 #include <algorithm>
-#include <cmath>
 
 namespace hire::exploration
 {
@@ -33,15 +32,6 @@ namespace hire::exploration
                       "growth of an out-of-view box beyond the person's last speed (m/s)")
                 .real("max_stale_growth", &P::maxStaleGrowth, ParamRange::closed(0, 10),
                       "PeopleTrackerParams::maxStaleGrowth", "cap of that growth on each side (m)")
-                .real("walkway_cell", &P::walkwayCell, ParamRange::closed(0.05, 5),
-                      "PeopleTrackerParams::walkwayCell",
-                      "cell of the remembered footprints of detected people (m)")
-                .real("walkway_memory", &P::walkwayMemory, ParamRange::closed(0, 1e5),
-                      "PeopleTrackerParams::walkwayMemory",
-                      "how long a footprint is remembered as a walkway (s; 0: none)")
-                .real("walkway_clearance", &P::walkwayClearance, ParamRange::closed(0, 5),
-                      "PeopleTrackerParams::walkwayClearance",
-                      "a robot box this close to a walkway is on it (m)")
                 .include(trajectory::PeopleCheckParams::table(), &P::check);
         return t;
     }
@@ -68,7 +58,6 @@ namespace hire::exploration
                 tracks_.push_back(d);
             else if (d.stamp >= it->stamp)
                 *it = d;
-            rememberFootprint(d);
         }
         tracks_.erase(std::remove_if(tracks_.begin(), tracks_.end(),
                                      [&](const DynamicObstacle &p)
@@ -119,42 +108,6 @@ namespace hire::exploration
                 }
             }
         return out;
-    }
-
-    void PeopleTracker::rememberFootprint(const DynamicObstacle &d)
-    {
-        if (params_.walkwayMemory <= 0.0)
-            return;
-        const double c = params_.walkwayCell;
-        const Vec3 lo = d.position - 0.5 * d.size, hi = d.position + 0.5 * d.size;
-        for (auto ix = std::int64_t(std::floor(lo.x() / c)); ix <= std::floor(hi.x() / c); ++ix)
-            for (auto iy = std::int64_t(std::floor(lo.y() / c)); iy <= std::floor(hi.y() / c); ++iy)
-            {
-                auto [it, added] =
-                    walkways_.try_emplace(cellKey(ix, iy), WalkwayCell{d.stamp, hi.z()});
-                if (!added)
-                {
-                    it->second.lastSeen = std::max(it->second.lastSeen, d.stamp);
-                    it->second.top = std::max(it->second.top, hi.z());
-                }
-            }
-    }
-
-    bool PeopleTracker::onWalkway(const Vec3 &centre, const Vec3 &half, double t) const
-    {
-        if (walkways_.empty())
-            return false;
-        const double c = params_.walkwayCell, g = params_.walkwayClearance;
-        const Vec3 lo = centre - half - Vec3::Constant(g), hi = centre + half + Vec3::Constant(g);
-        for (auto ix = std::int64_t(std::floor(lo.x() / c)); ix <= std::floor(hi.x() / c); ++ix)
-            for (auto iy = std::int64_t(std::floor(lo.y() / c)); iy <= std::floor(hi.y() / c); ++iy)
-            {
-                const auto it = walkways_.find(cellKey(ix, iy));
-                if (it != walkways_.end() && t - it->second.lastSeen <= params_.walkwayMemory &&
-                    lo.z() < it->second.top)
-                    return true;
-            }
-        return false;
     }
 
     bool PeopleTracker::isOnPerson(const Vec3 &p, double t) const

@@ -418,45 +418,6 @@ BOOST_AUTO_TEST_CASE(a_side_step_keeps_the_clearance_its_start_has_past_a_wall_m
     BOOST_TEST(std::abs(rig.sim->uav().position().x() - 2.0) > 0.5);
 }
 
-// A walker crosses 1.4 m in front of a hovering robot, never within escapeGap of it while in view,
-// but its lane is within the (here generous) walkway clearance of the robot box. The robot moves
-// off the walkway as soon as the walker's footprint is seen; without walkway memory it is still
-// there 2 s later (it side-steps only once the walker, out of view, becomes a growing box).
-BOOST_AUTO_TEST_CASE(a_robot_hovering_on_a_walkway_moves_off_it)
-{
-    for (const double memory : {300.0, 0.0})
-    {
-        ExplorerParams ep = hoverParams();
-        ep.people.walkwayMemory = memory;
-        ep.people.walkwayClearance = 1.0;
-        RoomEdits edits;
-        edits.world = [](sim::World &w)
-        {
-            w.start = Vec3(2.0, 1.6, 1.0);
-            w.people[0].waypoints = {Vec3(0.5, 3.0, 0.0), Vec3(3.5, 3.0, 0.0)};
-        };
-        Rig rig = knownRoomWithWalker(ep, true, edits);
-        const Vec3 start = rig.sim->uav().position();
-        rig.run(2.0);
-        BOOST_TEST(rig.sawPeople);
-        BOOST_TEST(rig.sim->monitor().dynamicCollisions() == 0);
-        BOOST_TEST(rig.sim->monitor().staticCollisions() == 0);
-        const Vec3 end = rig.sim->uav().position();
-        if (memory > 0.0)
-        {
-            BOOST_TEST(rig.explorer->escapes() > 0);
-            // Off the walkway: the box top plus the clearance below the footprint (y 2.75).
-            BOOST_TEST(end.y() + 0.25 + 1.0 < 2.75);
-            BOOST_TEST(!rig.explorer->people().onWalkway(end, Vec3(0.25, 0.25, 0.15), 2.0));
-        }
-        else
-        {
-            BOOST_TEST(rig.explorer->escapes() == 0);
-            BOOST_TEST((end - start).norm() < 0.1);
-        }
-    }
-}
-
 BOOST_AUTO_TEST_CASE(control_without_people_the_hovering_robot_is_hit)
 {
     Rig rig = knownRoomWithWalker(hoverParams(), false);
@@ -705,39 +666,6 @@ BOOST_AUTO_TEST_CASE(tracker_fresh_detection_resets_the_growth)
     tracker.update({detection(3, 0.2, Vec3(9, 9, 0.9))}, 0.6);
     BOOST_REQUIRE(tracker.people().size() == 1u);
     BOOST_TEST(tracker.people()[0].position.isApprox(Vec3(1.3, 2, 0.9)));
-}
-
-BOOST_AUTO_TEST_CASE(tracker_remembers_walkways_after_the_track_is_dropped)
-{
-    exploration::PeopleTrackerParams p;
-    p.trackTimeout = 1.0;
-    p.walkwayMemory = 10.0;
-    p.walkwayClearance = 0.1;
-    exploration::PeopleTracker tracker(p);
-    const Vec3 robot(0.25, 0.25, 0.15);
-    // Seen at x = 1 and 2 (footprints x 0.75-1.25 and 1.75-2.25, y 1.7-2.3, top 1.8).
-    tracker.update({detection(5, 0.0, Vec3(1, 2, 0.9))}, 0.0);
-    tracker.update({detection(5, 2.0, Vec3(2, 2, 0.9))}, 2.0);
-    tracker.update({}, 4.0);
-    BOOST_TEST(tracker.people().empty());  // the track is gone, the walkway is not
-    BOOST_TEST(tracker.onWalkway(Vec3(1, 2, 1.0), robot, 4.0));
-    // Footprints are kept in cells of walkwayCell (0.25 m), so "on" is conservative by up to a
-    // cell: 0.05 m beside the footprint is on it, clearance + a cell + 0.05 m away is not.
-    BOOST_TEST(tracker.onWalkway(Vec3(1, 2.3 + 0.25 + 0.05, 1.0), robot, 4.0));
-    BOOST_TEST(!tracker.onWalkway(Vec3(1, 2.3 + 0.25 + 0.1 + 0.25 + 0.05, 1.0), robot, 4.0));
-    BOOST_TEST(tracker.onWalkway(Vec3(2, 2, 1.0), robot, 4.0));
-    // Over the person's top (1.8 m) by more than the clearance, the box is off the walkway.
-    BOOST_TEST(!tracker.onWalkway(Vec3(1, 2, 1.8 + 0.1 + 0.15 + 0.01), robot, 4.0));
-    BOOST_TEST(tracker.onWalkway(Vec3(1, 2, 1.8 + 0.1 + 0.15 - 0.01), robot, 4.0));
-    // Forgotten walkwayMemory after the last detection there.
-    BOOST_TEST(tracker.onWalkway(Vec3(1, 2, 1.0), robot, 9.9));
-    BOOST_TEST(!tracker.onWalkway(Vec3(1, 2, 1.0), robot, 10.1));
-    BOOST_TEST(tracker.onWalkway(Vec3(2, 2, 1.0), robot, 11.9));
-    // Memory 0 remembers nothing.
-    p.walkwayMemory = 0.0;
-    exploration::PeopleTracker none(p);
-    none.update({detection(5, 0.0, Vec3(1, 2, 0.9))}, 0.0);
-    BOOST_TEST(!none.onWalkway(Vec3(1, 2, 1.0), robot, 0.0));
 }
 
 BOOST_AUTO_TEST_CASE(tracker_drops_tracks_older_than_the_timeout)

@@ -60,9 +60,9 @@ namespace hire::exploration
         double blindTurn{0.6};
         double leadInMaxSpeed{0.3};
         /// Hover is unsafe when a tracked person's prediction comes closer than escapeGap (m),
-        /// [0, 5], or on a walkway (PeopleTrackerParams::walkwayMemory); the robot then side-steps
-        /// escapeDistance (m), [0.1, 5], in the best of escapeDirections, [4, 64], horizontal
-        /// directions, level or escapeClimb (m), [0, 2], up or down, through known free space.
+        /// [0, 5]; the robot then side-steps escapeDistance (m), [0.1, 5], in the best of
+        /// escapeDirections, [4, 64], horizontal directions, level or escapeClimb (m), [0, 2],
+        /// up or down, through known free space.
         double escapeGap{0.3};
         double escapeDistance{1.0};
         int escapeDirections{16};
@@ -185,12 +185,7 @@ namespace hire::exploration
         /// robot at position(s) at time t + s (or standing at position).
         double predictedGap(const trajectory::PositionAt &position, double t) const;
         double predictedGap(const Vec3 &position, double t) const;
-        /// The robot box at p is on a walkway (PeopleTracker::onWalkway).
-        bool onWalkway(const Vec3 &p, double t) const;
-        /// How safe a robot moving along position(s) to end is: the predicted gap to the people,
-        /// but at most 0 where end is on a walkway (tracked people first, then walkways).
-        double hoverSafety(const trajectory::PositionAt &position, const Vec3 &end, double t) const;
-        /// The hover point is within escapeGap of a tracked person's prediction, or on a walkway.
+        /// The hover point is within escapeGap of a tracked person's prediction.
         bool hoverThreatened(double t) const;
         /// Hover yaw and yaw rate at time t (ExplorerParams::hoverScanRate).
         std::pair<double, double> watchYaw(double t) const;
@@ -216,9 +211,8 @@ namespace hire::exploration
                                                              double margin,
                                                              const SideStepScore &score,
                                                              double &bestScore) const;
-        /// Seconds to turn on the spot before moving (ExplorerParams::blindTurn), 0 if none or
-        /// if the robot stands on a walkway (it does not stand still there).
-        double leadIn(double t, const std::vector<Vec3> &points, double startYaw,
+        /// Seconds to turn on the spot before moving (ExplorerParams::blindTurn), 0 if none.
+        double leadIn(const std::vector<Vec3> &points, double startYaw,
                       const Vec3 &startVelocity) const;
         /// The state space's position bounds: where the planner may plan from (e.g. above the
         /// floor clearance), so where trajectories and side-steps must stay.

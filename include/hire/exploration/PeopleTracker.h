@@ -1,8 +1,6 @@
 #ifndef HIRE_EXPLORATION_PEOPLE_TRACKER_H
 #define HIRE_EXPLORATION_PEOPLE_TRACKER_H
 
-#include <cstdint>
-#include <unordered_map>
 #include <vector>
 
 #include "hire/map/DynamicObstacle.h"
@@ -36,16 +34,6 @@ namespace hire::exploration
         double maxStaleGrowth{3.0};
         double mapMaskMargin{
             0.3};  ///< depth points this close to a person box are not mapped (m), [0, 2]
-        /// Walkways: people keep to their ways (a lane, a door), and a forward camera misses one
-        /// who comes back from the side or behind while the robot stands still. The footprint of
-        /// every detection is remembered on a grid of walkwayCell (m), [0.05, 5], cells for
-        /// walkwayMemory (s), [0, 1e5] (0: none); a robot box within walkwayClearance (m),
-        /// [0, 5], of a remembered footprint, below the person's top, is on a walkway. In
-        /// floorplan2_dynamic_5 (seeds 2, 4) robots turning on the spot or hovering on a walker's
-        /// lane were hit by it from outside the view, 1.5 to 7 s after it was last seen.
-        double walkwayCell{0.25};
-        double walkwayMemory{300.0};
-        double walkwayClearance{0.1};
         trajectory::PeopleCheckParams
             check;  ///< robot box, margin and prediction of the hard check
         void validate() const;
@@ -80,9 +68,6 @@ namespace hire::exploration
         std::vector<Vec3> blockedPoints(double t) const;
         /// True when p lies within mapMaskMargin of a tracked person's box at time t.
         bool isOnPerson(const Vec3 &p, double t) const;
-        /// True when the box centre +/- half, grown by walkwayClearance, overlaps the footprint of
-        /// a person detected within walkwayMemory before t and reaches below that person's top.
-        bool onWalkway(const Vec3 &centre, const Vec3 &half, double t) const;
 
         const PeopleTrackerParams &params() const { return params_; }
 
@@ -90,18 +75,6 @@ namespace hire::exploration
         PeopleTrackerParams params_;
         DynamicObstacles tracks_;  ///< latest detection per person
         DynamicObstacles people_;  ///< tracks_, those out of view as growing boxes
-        struct WalkwayCell
-        {
-            double lastSeen;  ///< stamp of the latest detection covering the cell (s)
-            double top;       ///< highest top of the people seen there (m)
-        };
-        /// Remembered footprints by cell (x index in the high, y index in the low 32 bits).
-        std::unordered_map<std::int64_t, WalkwayCell> walkways_;
-        std::int64_t cellKey(std::int64_t ix, std::int64_t iy) const
-        {
-            return (ix << 32) ^ (iy & 0xffffffffLL);
-        }
-        void rememberFootprint(const DynamicObstacle &d);
     };
 }  // namespace hire::exploration
 
