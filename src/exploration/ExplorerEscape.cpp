@@ -101,7 +101,7 @@ namespace hire::exploration
                 // a person's way: such a path keeps the clearance its start has. Not the bare box:
                 // a voxel mostly inside a thin wall can be mapped free by rays grazing the wall's
                 // face, and a bare-box side-step touched a wall's end that way
-                // (floorplan2_dynamic_5 seed 1).
+                // (floorplan2_dynamic_5 seed 1, in an experiment with grown predictions).
                 const Vec3 segmentHalf = *robotHalf_ + Vec3::Constant(startClearance(from, margin));
                 if (!map_->isSegmentFree(from, q, segmentHalf, UnknownPolicy::Occupied))
                     continue;
