@@ -377,13 +377,14 @@ BOOST_AUTO_TEST_CASE(a_robot_hovering_inside_its_margin_of_unknown_space_still_s
     BOOST_TEST(std::abs(rig.sim->uav().position().x() - 2.0) > 0.5);
 }
 
-// Regression (floorplan2_dynamic_5 seed 1, 72.8 s): a voxel mostly inside a thin wall was mapped
-// free by rays grazing the wall's face. The robot hovered inside its escape margin of other space,
-// so the side-step's path kept only the bare robot box, which the map showed clear of the wall's
-// mapped voxels, and it flew into the wall. Here the wall (y 1.43-1.51) is beside the +x
-// side-step, mapped one voxel row too far north (row 1.4-1.5 free, 1.5-1.6 occupied) where the
-// camera does not look; unknown space 0.07 m behind the robot box leaves its start 0.05 m of
-// clearance. A path that keeps that clearance reaches the mapped row; the bare box does not.
+// Regression (floorplan2_dynamic_5 seed 1, 72.8 s, with grown predictions): a voxel mostly inside
+// a thin wall was mapped free by rays grazing the wall's face. The robot hovered inside its escape
+// margin of other space, so the side-step's path kept only the bare robot box, which the map
+// showed clear of the wall's mapped voxels, and it flew into the wall. Here the wall (y 1.43-1.51)
+// is beside the +x side-step, mapped one voxel row too far north (row 1.4-1.5 free, 1.5-1.6
+// occupied) where the camera does not look; unknown space 0.07 m behind the robot box leaves its
+// start 0.05 m of clearance. A path that keeps that clearance reaches the mapped row; the bare box
+// does not.
 BOOST_AUTO_TEST_CASE(a_side_step_keeps_the_clearance_its_start_has_past_a_wall_mapped_too_thin)
 {
     ExplorerParams ep = hoverParams();
