@@ -378,7 +378,8 @@ def report(root, episodes, solved_cov, plots):
               "|---|---|---|---|---|"]
     for w in worlds:
         for p, s in by_world[w].items():
-            eps = [e for e in episodes if e["tag"] == w and e["planner"] == p]
+            eps = sorted((e for e in episodes if e["tag"] == w and e["planner"] == p),
+                         key=lambda e: int(e["seed"]))
             reached, why = 0, []
             for e in eps:
                 if e["crashed"]:
