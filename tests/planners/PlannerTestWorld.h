@@ -15,6 +15,11 @@
 
 namespace hire::test
 {
+    /// A planner honours a termination condition of B seconds when it returns within
+    /// B + kTerminationSlack: one that ignores it runs to its own limits, far longer. The slack is
+    /// scheduling on a loaded machine (nbvp took 0.27 s for 0.2 s with 4 processes on 2 cores).
+    constexpr double kTerminationSlack = 0.15;
+
     /// The planner tests' common rig: a hand-made map, the R^3 x SO(2) space over its bounds with
     /// the OctoMap validity checker, and an exploration planner P solving towards an
     /// InformativeViewGoal on its own view gain (as the Explorer wires it).

@@ -216,7 +216,7 @@ BOOST_AUTO_TEST_CASE(returns_within_the_time_budget)
         const auto t0 = std::chrono::steady_clock::now();
         const ob::PlannerStatus status = w.planner->solve(0.2);
         BOOST_TEST(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() <
-                   0.25);
+                   0.2 + test::kTerminationSlack);
         BOOST_TEST(status != ob::PlannerStatus::EXACT_SOLUTION);
         BOOST_TEST(!w.planner->explorationComplete());
     }

@@ -188,7 +188,7 @@ BOOST_AUTO_TEST_CASE(never_valid_checker_returns_within_the_time_budget)
         const ob::PlannerStatus status = w.planner->solve(0.2);
         const double s =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        BOOST_TEST(s < 0.25);
+        BOOST_TEST(s < 0.2 + test::kTerminationSlack);
         BOOST_TEST(status != ob::PlannerStatus::EXACT_SOLUTION);
     }
 }

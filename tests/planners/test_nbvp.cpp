@@ -145,7 +145,7 @@ BOOST_AUTO_TEST_CASE(returns_within_the_time_budget)
         const auto t0 = std::chrono::steady_clock::now();
         const ob::PlannerStatus status = w.planner->solve(0.2);
         BOOST_TEST(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() <
-                   0.25);
+                   0.2 + test::kTerminationSlack);
         BOOST_TEST(status != ob::PlannerStatus::EXACT_SOLUTION);
     }
     {
@@ -158,7 +158,7 @@ BOOST_AUTO_TEST_CASE(returns_within_the_time_budget)
         const double s =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         BOOST_TEST(s >= 0.2);
-        BOOST_TEST(s < 0.25);
+        BOOST_TEST(s < 0.2 + test::kTerminationSlack);
         BOOST_TEST(status == ob::PlannerStatus::TIMEOUT);
     }
 }

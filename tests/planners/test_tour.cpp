@@ -215,7 +215,8 @@ BOOST_AUTO_TEST_CASE(returns_within_the_time_budget_under_a_never_valid_checker)
     w.si->setup();
     const auto t0 = std::chrono::steady_clock::now();
     const ob::PlannerStatus status = w.planner->solve(0.2);
-    BOOST_TEST(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < 0.25);
+    BOOST_TEST(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() <
+               0.2 + test::kTerminationSlack);
     BOOST_TEST(status != ob::PlannerStatus::EXACT_SOLUTION);
     BOOST_TEST(!w.planner->explorationComplete());
     // A 1 ms budget on the real checker: returns promptly whatever stage it interrupts.
