@@ -78,6 +78,13 @@ namespace hire::exploration
         if (!robotHalf_)
             return nullptr;
         const Vec3 half = *robotHalf_ + Vec3::Constant(params_.escapeMargin);
+        // A robot closer than the margin to mapped or unknown space (hovering beside a wall not
+        // seen whole) would find every path blocked at its start and stay in a person's way: its
+        // paths keep the clearance it has. Not the bare box: a voxel mostly inside a thin wall
+        // can be mapped free by rays grazing the wall's face, and a bare-box side-step touched a
+        // wall's end that way (floorplan2_dynamic_5 seed 1, in an experiment with grown
+        // predictions). Computed once: the same for every direction.
+        const Vec3 pathHalf = *robotHalf_ + Vec3::Constant(startClearance(position, margin));
         trajectory::TrapezoidParams trapezoid;
         trapezoid.maxVel = params_.maxVelocity;
         trapezoid.maxAcc = params_.maxAcceleration;
@@ -96,14 +103,7 @@ namespace hire::exploration
                 const Vec3 from = position + clearFrom * (q - position).normalized();
                 if (!bounds.contains(q) || !map_->isBoxFree(q, half, UnknownPolicy::Occupied))
                     continue;
-                // A start closer than the margin to mapped or unknown space (hovering beside a
-                // wall not seen whole) would block every path at its start and keep the robot in
-                // a person's way: such a path keeps the clearance its start has. Not the bare box:
-                // a voxel mostly inside a thin wall can be mapped free by rays grazing the wall's
-                // face, and a bare-box side-step touched a wall's end that way
-                // (floorplan2_dynamic_5 seed 1, in an experiment with grown predictions).
-                const Vec3 segmentHalf = *robotHalf_ + Vec3::Constant(startClearance(from, margin));
-                if (!map_->isSegmentFree(from, q, segmentHalf, UnknownPolicy::Occupied))
+                if (!map_->isSegmentFree(from, q, pathHalf, UnknownPolicy::Occupied))
                     continue;
                 auto candidate =
                     std::make_unique<trajectory::Trajectory>(trajectory::Trajectory::fromWaypoints(

@@ -287,8 +287,6 @@ BOOST_AUTO_TEST_CASE(a_person_blocking_the_only_frontier_does_not_end_exploratio
 
 namespace
 {
-    /// A fully known 4 x 4 m room (nothing left to explore: the robot hovers) and a person
-    /// walking straight at the robot, which faces it.
     /// Edits of the known room before the run: its world (extra walls, the start) and its map
     /// (after the ground truth was marked known).
     struct RoomEdits
@@ -297,6 +295,8 @@ namespace
         std::function<void(OccupancyMap &)> map;
     };
 
+    /// A fully known 4 x 4 m room (nothing left to explore: the robot hovers) and a person
+    /// walking straight at the robot, which faces it.
     Rig knownRoomWithWalker(const ExplorerParams &ep, bool feedPeople,
                             const RoomEdits &edits = RoomEdits())
     {

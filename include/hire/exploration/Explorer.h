@@ -205,7 +205,7 @@ namespace hire::exploration
         /// The best-scoring straight move of escapeDistance in one of escapeDirections directions
         /// (level or escapeClimb up or down) whose end keeps the robot box escapeMargin and whose
         /// path, from clearFrom (m) on, margin (m) clear of mapped and unknown space (or the
-        /// startClearance of the path's start, where that is less), inside the planning bounds.
+        /// startClearance of position, where that is less), inside the planning bounds.
         std::unique_ptr<trajectory::Trajectory> bestSideStep(double t, const Vec3 &position,
                                                              double yaw, double clearFrom,
                                                              double margin,
