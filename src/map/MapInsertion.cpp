@@ -63,11 +63,15 @@ namespace hire
             for (int u = 0; u < k.width; ++u)
             {
                 const double d = image.at(u, v);
-                // optical ray of the pixel centre at unit z-depth
+                // optical ray of the pixel centre at unit z-depth; the ranges bound the distance
+                // along it (z-depth times its length): a no-return pixel cleared to z-depth
+                // maxRange would reach past the camera's range, through walls it never saw
                 const Vec3 ray((u + 0.5 - k.cx) / k.fx, (v + 0.5 - k.cy) / k.fy, 1.0);
-                if (!std::isfinite(d) || d == 0.0 || d > maxRange)
-                    clears.push_back(T_world_optical * (ray * maxRange));  // no return: clear
-                else if (d >= minRange)
+                const double length = ray.norm();
+                const double farDepth = maxRange / length;
+                if (!std::isfinite(d) || d == 0.0 || d > farDepth)
+                    clears.push_back(T_world_optical * (ray * farDepth));  // no return: clear
+                else if (d * length >= minRange)
                     hits.push_back(T_world_optical * (ray * d));
                 // closer than minRange: ignored
             }

@@ -133,7 +133,11 @@ BOOST_AUTO_TEST_CASE(no_return_and_far_pixels_clear_up_to_max_range_only)
     std::vector<Vec3> ends;
     for (int v = 0; v < k.height; ++v)
         for (int u = 0; u < k.width; ++u)
-            ends.push_back(pixelPoint(k, u, v, maxRange));
+        {
+            // each ray ends at range maxRange (its z-depth is shorter off the optical axis)
+            const Vec3 unit = pixelPoint(k, u, v, 1.0) - kCamera;
+            ends.push_back(pixelPoint(k, u, v, maxRange / unit.norm()));
+        }
     // clearing rays mark every cell up to (not including) their end cell, nothing occupied
     octomap::KeySet refFree;
     octomap::OcTree ref(0.1);
@@ -154,12 +158,20 @@ BOOST_AUTO_TEST_CASE(no_return_and_far_pixels_clear_up_to_max_range_only)
     BOOST_CHECK(same(gotFree, refFree));
     BOOST_CHECK(map.state(Vec3(1.5, 0, 1.5)) == VoxelState::Free);
     BOOST_CHECK(map.state(Vec3(2.2, 0, 1.5)) == VoxelState::Unknown);
+    // nothing is cleared beyond the range, not even at the image's corners (a corner ray at
+    // z-depth maxRange is 1.47 x maxRange long)
+    const double halfDiagonal = 0.5 * std::sqrt(3.0) * map.resolution();
+    for (const auto &key : gotFree)
+    {
+        const octomap::point3d c = ref.keyToCoord(key);
+        BOOST_CHECK_LE((Vec3(c.x(), c.y(), c.z()) - kCamera).norm(), maxRange + halfDiagonal);
+    }
 }
 
 BOOST_AUTO_TEST_CASE(pixels_closer_than_min_range_are_ignored)
 {
     const CameraIntrinsics k = CameraIntrinsics::fromFov(16, 12, 86.0, 57.0);
-    DepthImage img(k.width, k.height, 0.25f);
+    DepthImage img(k.width, k.height, 0.2f);  // range below 0.3 m even at the corners
     OccupancyMap map(wallParams());
     map.insertDepthImage(img, k, cameraPose(), 0.3, 5.0);
     BOOST_CHECK_EQUAL(map.knownVoxelCount(), 0u);
@@ -187,8 +199,8 @@ BOOST_AUTO_TEST_CASE(point_cloud_equals_depth_image_of_the_same_points)
     std::vector<Vec3> cloud;
     for (const Vec3 &p : pts)
     {
-        // the depth image bounds z-depth; hand the cloud only points within its range
-        if ((p - kCamera).x() <= 5.0)
+        // both bound the range; hand the cloud only points within the image's
+        if ((p - kCamera).norm() <= 5.0)
             cloud.push_back(p);
     }
     b.insertPointCloud(cloud, kCamera, 100.0);

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <random>
 
+#include "hire/map/OccupancyMap.h"
 #include "hire/sim/DepthCamera.h"
 #include "hire/sim/World.h"
 
@@ -133,6 +134,38 @@ BOOST_AUTO_TEST_CASE(wall_facing_the_camera_gives_exact_depths)
         }
     BOOST_TEST(cam.render(wallWorld(6.0), 0.0, bodyPose(Vec3(0, 0, 1), 0.0)).depth ==
                std::vector<float>(96 * 64, 0.0f));
+}
+
+BOOST_AUTO_TEST_CASE(a_wall_beside_the_camera_hides_what_is_behind_it_from_the_map)
+{
+    // A maze corridor: a 2.5 m wall 2 m to the left of a camera looking along it. Pixels that
+    // graze the wall beyond 5 m have no return; the map must clear them only up to 5 m along
+    // the ray, which stays on the camera's side (cleared to z-depth 5 m the corner rays ran 7 m
+    // and mapped a free band up to 0.8 m deep behind the wall, the maze stall of issue 6).
+    World w;
+    w.floor = true;
+    const double wallY = 2.0, thickness = 0.2;
+    w.boxes = {box(Vec3(10, wallY + 0.5 * thickness, 1.25), Vec3(20, thickness, 2.5))};
+    MapParams mp;
+    mp.bounds = Box3(Vec3(-2, -3, 0), Vec3(12, 5, 2.5));
+    OccupancyMap map(mp);
+    DepthCamera cam;
+    for (double yaw = -0.8; yaw <= 0.8; yaw += 0.1)
+    {
+        const Eigen::Isometry3d T = bodyPose(Vec3(0, 0, 1), yaw);
+        map.insertDepthImage(cam.render(w, 0.0, T), cam.intrinsics(), T * opticalToBody(), 0.1,
+                             cam.params().range);
+    }
+    std::size_t freeNear = 0, freeBehind = 0;
+    for (double x = 0.05; x < 12; x += 0.1)
+        for (double z = 0.05; z < 2.5; z += 0.1)
+        {
+            freeNear += map.state(Vec3(x, wallY - 0.15, z)) == VoxelState::Free;
+            for (double y = wallY + thickness + 0.05; y < 5; y += 0.1)
+                freeBehind += map.state(Vec3(x, y, z)) == VoxelState::Free;
+        }
+    BOOST_TEST(freeNear > 500u);   // the wall's face was seen...
+    BOOST_TEST(freeBehind == 0u);  // ...and nothing behind it
 }
 
 BOOST_AUTO_TEST_CASE(rotated_box_and_cylinder_hits)

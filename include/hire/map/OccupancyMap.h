@@ -116,10 +116,12 @@ namespace hire
 
         /// Integrates a depth image taken from T_world_optical (optical frame: x right, y down,
         /// z forward). Pixel (u, v) with z-depth d is the optical point ((u + 0.5 - cx) / fx * d,
-        /// (v + 0.5 - cy) / fy * d, d). Pixels with d in [minRange, maxRange] mark their end voxel
-        /// occupied and the voxels the ray crosses before it free; pixels with no return (0, NaN,
-        /// infinity) or d > maxRange clear the voxels up to the point at z-depth maxRange on their
-        /// ray; pixels closer than minRange are ignored. The ray casting is OctoMap's
+        /// (v + 0.5 - cy) / fy * d, d); its range is that point's distance from the camera. Pixels
+        /// with range in [minRange, maxRange] mark their end voxel occupied and the voxels the ray
+        /// crosses before it free; pixels with no return (0, NaN, infinity) or range > maxRange
+        /// clear the voxels up to the point at range maxRange on their ray (as insertPointCloud;
+        /// never farther than a camera of that range saw); pixels closer than minRange are
+        /// ignored. The ray casting is OctoMap's
         /// (computeRayKeys); a voxel that ends any ray of the image counts as a hit only, and each
         /// voxel is updated once per image. Throws InvalidInput (map unchanged) for a non-finite
         /// or non-rigid pose, invalid intrinsics, an image or depth vector whose size does not
