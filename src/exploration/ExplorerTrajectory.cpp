@@ -4,6 +4,7 @@
 
 #include "hire/exploration/Explorer.h"
 #include "hire/spaces/PositionYawStateSpace.h"
+#include "hire/trajectory/BoxSweep.h"
 #include "hire/trajectory/MapDistance.h"
 #include "hire/trajectory/YawPlanner.h"
 
@@ -88,12 +89,19 @@ namespace hire::exploration
                 trajectory_ =
                     std::make_unique<trajectory::Trajectory>(trajectory::Trajectory::fromSpline(
                         result.spline, result.waypointTimes, yaws, startYaw, t, yawParams, lead));
-                // The optimiser checked the curve; the hover at its end (arrivalHold) is checked
-                // here. The polyline ends there as well: nothing to fall back to.
-                if (!tracker_.conflicts(*trajectory_, t))
-                    return TrajectoryKind::Spline;
+                // The optimiser checked the curve's clearance (a sphere inside the robot box);
+                // the box itself is checked here, and a curve whose box cuts a known wall (past
+                // its end) gives way to the polyline, which keeps to the planner's checked edges.
+                // The hover at its end (arrivalHold) is checked here too: the polyline ends there
+                // as well, nothing to fall back to.
+                if (!pathBlocked(t))
+                {
+                    if (!tracker_.conflicts(*trajectory_, t))
+                        return TrajectoryKind::Spline;
+                    trajectory_.reset();
+                    return TrajectoryKind::Failed;
+                }
                 trajectory_.reset();
-                return TrajectoryKind::Failed;
             }
         }
         trajectory::TrapezoidParams trapezoid;
@@ -113,22 +121,15 @@ namespace hire::exploration
     bool Explorer::pathBlocked(double t) const
     {
         // The rest of the trajectory, sampled at the map resolution, must keep the robot box off
-        // voxels now known occupied. Unknown voxels do not block here: the roadmap already kept
-        // the path in known free space, and a smoothed corner may graze unknown cells.
+        // voxels now known occupied (trajectory::firstBoxContact). The first two voxels from the
+        // start are where the robot was when it set off (a contact being left, see
+        // Explorer::recover), not a new obstacle.
         if (!trajectory_ || !robotHalf_)
             return false;
-        // The first two voxels from the start are where the robot was when it set off (a contact
-        // being left, see Explorer::recover), not a new obstacle.
-        const Vec3 half = *robotHalf_;
-        const double dt = map_->resolution() / params_.maxVelocity;
-        const Vec3 start = trajectory_->sample(0.0).position;
-        for (double tau = t - trajectory_->startTime(); tau <= trajectory_->duration(); tau += dt)
-        {
-            const Vec3 p = trajectory_->sample(tau).position;
-            if ((p - start).norm() > 2.0 * map_->resolution() &&
-                !map_->isBoxFree(p, half, UnknownPolicy::Free))
-                return true;
-        }
-        return false;
+        const double from = std::max(0.0, t - trajectory_->startTime());
+        return trajectory::firstBoxContact(*trajectory_, *map_, *robotHalf_, from,
+                                           map_->resolution() / params_.maxVelocity,
+                                           2.0 * map_->resolution())
+            .has_value();
     }
 }  // namespace hire::exploration
