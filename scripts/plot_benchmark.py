@@ -228,7 +228,7 @@ def time_limited_notes(by_world, worlds):
     return out
 
 
-def verdict(by_world, worlds):
+def verdict(by_world, worlds, solved_cov):
     """Plain statements: is HIRE's mean time and length below every baseline's everywhere?"""
     out = []
     all_planners = {p for w in worlds for p in by_world[w]}
@@ -279,8 +279,15 @@ def verdict(by_world, worlds):
                     continue
                 best, name = min(vals)
                 gain = 1 - stats[HIRE][key][0] / best
+                # A baseline that stops early (declares completion with most of the world
+                # unexplored) is "best" by time and length without exploring better: say so.
+                cov = mean_std([e["summary"]["coverage"] for e in stats[name]["ok"]])
+                caveat = ""
+                if cov and cov[0] < solved_cov:
+                    caveat = (f" ({name}'s mean coverage is {cov[0]:.3f}, below {solved_cov:.2f}: "
+                              "it stops sooner, it does not explore faster)")
                 out.append(f"{w}: HIRE's mean {key} is {100 * abs(gain):.1f} % "
-                           f"{'below' if gain >= 0 else 'above'} the best baseline ({name}); "
+                           f"{'below' if gain >= 0 else 'above'} the best baseline ({name}){caveat}; "
                            f">= 20 %: **{'yes' if gain >= MAZE_MARGIN else 'no'}**.")
     out += time_limited_notes(by_world, worlds)
     for a in sorted(all_planners & ABLATIONS):
@@ -404,7 +411,7 @@ def report(root, episodes, solved_cov, plots):
             anyc = sum(1 for e in s["ok"] if e["summary"].get("collisions_static", 0) +
                        e["summary"].get("collisions_dynamic", 0) > 0)
             lines.append(f"| {w} | {p} | {st} | {dy} | {anyc} of {len(s['ok'])} |")
-    lines += ["", "## Verdict", ""] + ["- " + v for v in verdict(by_world, worlds)]
+    lines += ["", "## Verdict", ""] + ["- " + v for v in verdict(by_world, worlds, solved_cov)]
     lines += ["", "## Files", ""] + [f"- ![{p.stem}]({p.name})" for p in plots] + \
              ["- OMPL logs: " + ", ".join(f"`{w}.log`" for w in worlds) +
               "; database `results.db` (Planner Arena: plannerarena.org, or `ompl_benchmark_statistics`).", ""]
