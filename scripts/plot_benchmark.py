@@ -215,8 +215,7 @@ def time_limited_notes(by_world, worlds):
             continue
         parts = []
         for p, s in stats.items():
-            cov = mean_std([e["summary"]["coverage"] for e in s["ok"]])
-            part = f"{p} {limited[p]} of {len(s['ok'])} at the limit, coverage {fmt(cov, 3)}"
+            part = f"{p} {limited[p]} of {len(s['ok'])} at the limit, coverage {fmt(s['coverage'], 3)}"
             for level in ("0.5", "0.9"):
                 ts = [num(e, "time_to_coverage_s", level) for e in s["ok"]]
                 hit = [t for t in ts if not math.isnan(t)]
@@ -281,7 +280,7 @@ def verdict(by_world, worlds, solved_cov):
                 gain = 1 - stats[HIRE][key][0] / best
                 # A baseline that stops early (declares completion with most of the world
                 # unexplored) is "best" by time and length without exploring better: say so.
-                cov = mean_std([e["summary"]["coverage"] for e in stats[name]["ok"]])
+                cov = stats[name]["coverage"]
                 caveat = ""
                 if cov and cov[0] < solved_cov:
                     caveat = (f" ({name}'s mean coverage is {cov[0]:.3f}, below {solved_cov:.2f}: "
@@ -341,6 +340,7 @@ def report(root, episodes, solved_cov, plots):
                 "n": len(mine), "ok": ok, "solved": solved, "crashed": len(mine) - len(ok),
                 "length": mean_std([e["summary"]["trajectory_length_m"] for e in ok]),
                 "time": mean_std([e["summary"]["exploration_time_s"] for e in ok]),
+                "coverage": mean_std([e["summary"]["coverage"] for e in ok]),
                 "slength": mean_std([e["summary"]["trajectory_length_m"] for e in solved]),
                 "stime": mean_std([e["summary"]["exploration_time_s"] for e in solved]),
                 "t95": mean_std([num(e, "time_to_coverage_s", "0.95") for e in ok
@@ -399,8 +399,7 @@ def report(root, episodes, solved_cov, plots):
                     why.append(f"{e['seed']}: declared complete at {c:.3f}")
                 else:
                     why.append(f"{e['seed']}: time limit at {c:.3f}{tail_note(e)}")
-            cov = mean_std([e["summary"]["coverage"] for e in s["ok"]])
-            lines.append(f"| {w} | {p} | {reached} of {len(eps)} | {fmt(cov, 3)} | "
+            lines.append(f"| {w} | {p} | {reached} of {len(eps)} | {fmt(s['coverage'], 3)} | "
                          f"{'; '.join(why) or '-'} |")
     lines += ["", "## Collisions", "", "| World | Planner | Static | Dynamic | Runs with any |",
               "|---|---|---|---|---|"]

@@ -94,14 +94,15 @@ namespace hire::exploration
                 // its end) gives way to the polyline, which keeps to the planner's checked edges.
                 // The hover at its end (arrivalHold) is checked here too: the polyline ends there
                 // as well, nothing to fall back to.
-                if (!pathBlocked(t))
+                if (pathBlocked(t))
+                    trajectory_.reset();  // on to the polyline
+                else if (!tracker_.conflicts(*trajectory_, t))
+                    return TrajectoryKind::Spline;
+                else
                 {
-                    if (!tracker_.conflicts(*trajectory_, t))
-                        return TrajectoryKind::Spline;
                     trajectory_.reset();
                     return TrajectoryKind::Failed;
                 }
-                trajectory_.reset();
             }
         }
         trajectory::TrapezoidParams trapezoid;
