@@ -54,6 +54,8 @@ MAZE_MARGIN = 0.20  # the brief: HIRE >= 20 % better than the best baseline on t
 # A run stopped by the time limit is told apart as still exploring or stalled by the coverage it
 # gained over the last TAIL_FRACTION of its time; below STALLED_GAIN it had stalled.
 TAIL_FRACTION = 0.10
+# The coverage at which the report's second Table II stops every planner (one rule for all).
+MILESTONE = 0.99
 STALLED_GAIN = 0.01
 
 
@@ -64,10 +66,13 @@ def tail_note(e):
         return ""
     end = prog[-1][0]
     start = end * (1.0 - TAIL_FRACTION)
-    before = max((c for t, c in prog if t <= start), default=prog[0][1])
+    before = max((p[1] for p in prog if p[0] <= start), default=prog[0][1])
     gain = prog[-1][1] - before
     state = "stalled" if gain < STALLED_GAIN else "still exploring"
-    return f" (+{gain:.3f} in the last {TAIL_FRACTION:.0%} of the time: {state})"
+    late = [g for t, g in e.get("goals", []) if t > start]
+    goals = (f"; {len(late)} goals then, median predicted gain {float(np.median(late)):.2f} m³"
+             if late else "")
+    return f" (+{gain:.3f} in the last {TAIL_FRACTION:.0%} of the time: {state}{goals})"
 
 
 def load_episodes(root):
@@ -82,11 +87,20 @@ def load_episodes(root):
         if (folder / "progress.csv").exists():
             with open(folder / "progress.csv") as f:
                 for row in csv.DictReader(f):
-                    progress.append((float(row["time_s"]), float(row["coverage"])))
+                    progress.append((float(row["time_s"]), float(row["coverage"]),
+                                     float(row.get("trajectory_length_m") or "nan")))
+        goals = []  # (time, predicted gain m^3) of each trajectory started, where recorded
+        if (folder / "iterations.csv").exists():
+            with open(folder / "iterations.csv") as f:
+                for row in csv.DictReader(f):
+                    g = float(row.get("goal_gain_m3") or "nan")
+                    if math.isfinite(g):
+                        goals.append((float(row["time_s"]), g))
         crashed = run["exit_code"] != 0 or run["signal"] != 0 or summary is None
         episodes.append({"tag": run["world_tag"], "world": run["world"],
                          "planner": run["planner"], "seed": run["seed"], "run": run,
-                         "summary": summary, "progress": progress, "crashed": crashed})
+                         "summary": summary, "progress": progress, "goals": goals,
+                         "crashed": crashed})
     return episodes
 
 
@@ -133,6 +147,12 @@ def planner_order(planners):
     def key(p):
         return (0 if p == HIRE else 1 if p in ABLATIONS else 2, p)
     return sorted(planners, key=key)
+
+
+def first_reach(progress, coverage):
+    """(time, trajectory length) at the first progress sample with coverage >= the given one;
+    None when the run never reached it."""
+    return next(((t, length) for t, c, length in progress if c >= coverage), None)
 
 
 def resample(progress, grid):
@@ -227,6 +247,53 @@ def time_limited_notes(by_world, worlds):
     return out
 
 
+def milestone_table(by_world, worlds):
+    """Table II again under one stopping rule for every planner: the time and the trajectory
+    length at which coverage first reached MILESTONE (from progress.csv). The planners end by
+    different rules (HIRE: no view gains min_information_gain unknown voxels, which includes the
+    faces of objects the camera has not yet seen; frontier and tour: no frontier cluster left;
+    nbvp: best branch gain below its threshold), so "Expl. time" above compares rules as well as
+    exploration; this table does not. Explored volume (known free and occupied voxels at the end,
+    summary explored_volume_m3) shows how much of the surfaces each rule had mapped."""
+    lines = [f"### Same stopping rule for every planner: {MILESTONE:.0%} coverage", "",
+             "Expl. time above is when each planner's own completion rule fired (HIRE's counts "
+             "unseen faces of objects, the frontier planners' only free-space frontiers), so it "
+             f"compares rules as well as exploration. Here every planner stops at {MILESTONE:.0%} "
+             "coverage: mean ± std over the runs that reached it, with the trajectory length flown "
+             "by then. Explored volume: known voxels (free and occupied) at the end of the run.", "",
+             f"| World | Planner | Reached {MILESTONE:.0%} | Time (s) | Traj. length (m) | "
+             "Explored volume at the end (m³) |", "|---|---|---|---|---|---|"]
+    for w in worlds:
+        for p, s in by_world[w].items():
+            m = s["milestone"]
+            lines.append(f"| {w} | {p} | {len(m)} of {s['n']} | "
+                         f"{fmt(mean_std([t for t, _ in m]))} | "
+                         f"{fmt(mean_std([length for _, length in m]))} | {fmt(s['volume'])} |")
+    return lines + [""]
+
+
+def milestone_verdict(by_world, worlds, baselines):
+    """The same comparison under one stopping rule (MILESTONE coverage), over the runs that
+    reached it; a baseline none of whose runs reached it is not compared."""
+    parts = []
+    for w in worlds:
+        stats = by_world[w]
+        if HIRE not in stats or not stats[HIRE]["milestone"]:
+            parts.append(f"{w}: HIRE never reached it")
+            continue
+        for b in baselines:
+            if b not in stats or not stats[b]["milestone"]:
+                continue
+            for k, (key, unit) in enumerate((("time", "s"), ("length", "m"))):
+                h = mean_std([r[k] for r in stats[HIRE]["milestone"]])[0]
+                o = mean_std([r[k] for r in stats[b]["milestone"]])[0]
+                if not h < o:
+                    parts.append(f"{w}: HIRE {key} {h:.1f} {unit} not below {b}'s {o:.1f} {unit}")
+    return (f"At {MILESTONE:.0%} coverage (one stopping rule for every planner, means over the runs "
+            "that reached it), HIRE's time and length are lower than every baseline's that reached "
+            f"it: **{'no' if parts else 'yes'}**" + (": " + "; ".join(parts) if parts else "") + ".")
+
+
 def verdict(by_world, worlds, solved_cov):
     """Plain statements: is HIRE's mean time and length below every baseline's everywhere?"""
     out = []
@@ -288,6 +355,7 @@ def verdict(by_world, worlds, solved_cov):
                 out.append(f"{w}: HIRE's mean {key} is {100 * abs(gain):.1f} % "
                            f"{'below' if gain >= 0 else 'above'} the best baseline ({name}){caveat}; "
                            f">= 20 %: **{'yes' if gain >= MAZE_MARGIN else 'no'}**.")
+        out.append(milestone_verdict(by_world, worlds, baselines))
     out += time_limited_notes(by_world, worlds)
     for a in sorted(all_planners & ABLATIONS):
         parts = []
@@ -345,6 +413,8 @@ def report(root, episodes, solved_cov, plots):
                 "stime": mean_std([e["summary"]["exploration_time_s"] for e in solved]),
                 "t95": mean_std([num(e, "time_to_coverage_s", "0.95") for e in ok
                                  if not math.isnan(num(e, "time_to_coverage_s", "0.95"))]),
+                "volume": mean_std([num(e, "explored_volume_m3") for e in ok]),
+                "milestone": [r for r in (first_reach(e["progress"], MILESTONE) for e in ok) if r],
             }
     lines += ["## Table II: trajectory length and exploration time (mean ± std)", "",
               "Expl. time is the simulated time at which the planner declared exploration "
@@ -366,6 +436,7 @@ def report(root, episodes, solved_cov, plots):
                              f"{fmt(time)} | | | | |")
     lines += ["", "Paper rows are Table II of the paper (their Gazebo worlds, 10 runs each); our "
               "worlds are this project's, comparable in kind and scale, not identical geometry.", ""]
+    lines += milestone_table(by_world, worlds)
     lines += ["## Table III: planner component time (ms, median over runs of per-run medians)", "",
               "Wall-clock on the machine above (the paper's numbers: NVIDIA Orin NX). Sum = sum of "
               "the component medians, as the paper's total row.", "",

@@ -13,3 +13,9 @@ foreach(_m map spaces validity sim planners trajectory exploration e2e)
     hire_add_test(${_f} LIBS ${_libs_${_m}})
   endforeach()
 endforeach()
+
+# The benchmark report script (scripts/plot_benchmark.py), under Debian's python3 with matplotlib.
+set(HIRE_PYTHON /usr/bin/python3 CACHE FILEPATH "python3 with matplotlib and numpy (report tests)")
+add_test(NAME scripts/test_plot_benchmark
+         COMMAND ${HIRE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_plot_benchmark.py)
+set_tests_properties(scripts/test_plot_benchmark PROPERTIES LABELS scripts TIMEOUT 300)

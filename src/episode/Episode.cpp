@@ -113,8 +113,7 @@ namespace hire::episode
         std::vector<std::array<double, 8>> samples;  // t, x, y, z, yaw, vx, vy, vz
         // People's tracks: t, id, x, y, z, tracked (0: ground truth, 1: the explorer's track).
         std::vector<std::array<double, 6>> peopleRows;
-        const double thresholds[3] = {0.5, 0.9, 0.95};
-        std::optional<double> reached[3];
+        std::array<std::optional<double>, kCoverageMilestones.size()> reached;
         ReferenceState ref;
         ref.position = simulator.uav().position();
         ref.yaw = simulator.uav().yaw();
@@ -129,8 +128,8 @@ namespace hire::episode
         {
             ProgressSample s{simulator.time(), truth.coverage(*map),
                              map->exploredVolume(world.bounds), simulator.uav().flownLength()};
-            for (int k = 0; k < 3; ++k)
-                if (!reached[k] && s.coverage >= thresholds[k])
+            for (std::size_t k = 0; k < reached.size(); ++k)
+                if (!reached[k] && s.coverage >= kCoverageMilestones[k])
                     reached[k] = s.time;
             result.progress.push_back(s);
             if (onProgress)
@@ -255,10 +254,10 @@ namespace hire::episode
                                   {"prune_ig", percentile(pruneIg, 0.5)},
                                   {"path_traj", percentile(pathTraj, 0.5)}};
         nlohmann::json ttc;
-        for (int k = 0; k < 3; ++k)
+        for (std::size_t k = 0; k < reached.size(); ++k)
         {
             char key[16];
-            std::snprintf(key, sizeof key, "%.2g", thresholds[k]);
+            std::snprintf(key, sizeof key, "%.2g", kCoverageMilestones[k]);
             ttc[key] = reached[k] ? nlohmann::json(*reached[k]) : nlohmann::json(nullptr);
         }
         j["time_to_coverage_s"] = ttc;
@@ -293,11 +292,13 @@ namespace hire::episode
                            << ',' << int(r[5]) << '\n';
             }
             std::ofstream iterations(cfg.outDir + "/iterations.csv");
-            iterations << "time_s,reason,status,planner_ms,trajectory_ms,spline,reselections\n";
+            iterations << "time_s,reason,status,planner_ms,trajectory_ms,spline,reselections,"
+                          "goal_x,goal_y,goal_z,goal_gain_m3\n";
             for (const auto &r : explorer.iterations())
                 iterations << r.time << ',' << r.reason << ',' << r.status << ',' << r.plannerMs
                            << ',' << r.trajectoryMs << ',' << int(r.spline) << ',' << r.reselections
-                           << '\n';
+                           << ',' << r.goal.x() << ',' << r.goal.y() << ',' << r.goal.z() << ','
+                           << r.goalGain << '\n';
             std::ofstream prog(cfg.outDir + "/progress.csv");
             prog << "time_s,coverage,explored_volume_m3,trajectory_length_m\n";
             std::vector<std::pair<double, double>> tc;

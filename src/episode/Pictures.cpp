@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <opencv2/imgproc.hpp>
 
+#include "hire/episode/Episode.h"
+
 namespace hire::episode
 {
     namespace
@@ -96,7 +98,7 @@ namespace hire::episode
                 height - bottom - int((height - top - bottom) * std::clamp(c, 0.0, 1.0)));
         };
         cv::rectangle(img, px(0, 1), px(tMax, 0), cv::Scalar(0, 0, 0), 1);
-        for (double c : {0.5, 0.9, 0.95})
+        for (double c : kCoverageMilestones)
             cv::line(img, px(0, c), px(tMax, c), cv::Scalar(210, 210, 210), 1);
         for (std::size_t i = 1; i < tc.size(); ++i)
             cv::line(img, px(tc[i - 1].first, tc[i - 1].second), px(tc[i].first, tc[i].second),

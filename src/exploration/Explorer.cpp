@@ -276,6 +276,8 @@ namespace hire::exploration
                 rec.spline = kind == TrajectoryKind::Spline;
                 path_ = pts;
                 goalGain_ = exploration_->viewGain(path_.back()) * std::pow(map_->resolution(), 3);
+                rec.goal = path_.back();
+                rec.goalGain = goalGain_;
                 lastInformativeCheck_ = t;
                 break;
             }

@@ -7,6 +7,7 @@
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <boost/test/unit_test.hpp>
+#include <cmath>
 #include <memory>
 #include <string>
 #include <vector>
@@ -127,6 +128,22 @@ BOOST_AUTO_TEST_CASE(unproductive_goals_retire_views_but_do_not_end_the_mission)
         BOOST_TEST((rig.planner->retired[i] - kViews[i]).norm() < 0.3, "view " << i);
     for (const exploration::IterationRecord &r : rig.explorer->iterations())
         BOOST_TEST(r.status != "stalled");
+    // Each iteration that started a trajectory records its goal (the view, in order) and that
+    // goal's predicted gain; the others record none (iterations.csv's goal columns).
+    std::size_t flown = 0;
+    for (const exploration::IterationRecord &r : rig.explorer->iterations())
+    {
+        if (!r.goal.allFinite())
+        {
+            BOOST_TEST(std::isnan(r.goalGain));
+            continue;
+        }
+        BOOST_REQUIRE(flown < kViews.size());
+        BOOST_TEST((r.goal - kViews[flown]).norm() < 1e-6, "goal " << flown);
+        BOOST_TEST(std::isfinite(r.goalGain));
+        ++flown;
+    }
+    BOOST_TEST(flown == kViews.size());
 }
 
 BOOST_AUTO_TEST_CASE(the_mission_ends_when_the_planner_is_complete_complete_after_times)

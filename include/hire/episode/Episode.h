@@ -1,6 +1,7 @@
 #ifndef HIRE_EPISODE_EPISODE_H
 #define HIRE_EPISODE_EPISODE_H
 
+#include <array>
 #include <functional>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -47,6 +48,12 @@ namespace hire::episode
         /// configuration file, ConfigFile.h).
         static const ParamTable<EpisodeConfig> &table();
     };
+
+    /// The coverages whose first crossing summary.json reports (`time_to_coverage_s`) and the
+    /// coverage picture marks: DESIGN.md §6's 0.5 / 0.9 / 0.95, and 0.99, where the planners'
+    /// different completion rules (HIRE: no view above min_information_gain; the frontier
+    /// baselines: no frontier cluster) do not yet count.
+    inline constexpr std::array<double, 4> kCoverageMilestones{0.5, 0.9, 0.95, 0.99};
 
     /// A sample of the mission's progress over simulated time (the exploration-rate curves).
     struct ProgressSample

@@ -3,6 +3,7 @@
 
 #include <ompl/base/Planner.h>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -116,6 +117,10 @@ namespace hire::exploration
         bool plannerBudgetHit{false};  ///< the planner was stopped by the wall-clock safety net
         int optimizerBudgetHits{0};    ///< optimisations stopped by their wall-clock safety net
         planners::ComponentTimes components;
+        /// The goal flown to (the path's last waypoint) and its predicted gain (m^3) when the
+        /// trajectory started; NaN when the iteration started no trajectory.
+        Vec3 goal{Vec3::Constant(std::numeric_limits<double>::quiet_NaN())};
+        double goalGain{std::numeric_limits<double>::quiet_NaN()};
         std::string status;  ///< OMPL planner status
         std::string reason;  ///< why the loop replanned
     };
