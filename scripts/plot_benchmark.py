@@ -266,9 +266,8 @@ def milestone_table(by_world, worlds):
     for w in worlds:
         for p, s in by_world[w].items():
             m = s["milestone"]
-            lines.append(f"| {w} | {p} | {len(m)} of {s['n']} | "
-                         f"{fmt(mean_std([t for t, _ in m]))} | "
-                         f"{fmt(mean_std([length for _, length in m]))} | {fmt(s['volume'])} |")
+            lines.append(f"| {w} | {p} | {m['runs']} of {s['n']} | {fmt(m['time'])} | "
+                         f"{fmt(m['length'])} | {fmt(s['volume'])} |")
     return lines + [""]
 
 
@@ -278,15 +277,15 @@ def milestone_verdict(by_world, worlds, baselines):
     parts = []
     for w in worlds:
         stats = by_world[w]
-        if HIRE not in stats or not stats[HIRE]["milestone"]:
+        if HIRE not in stats or not stats[HIRE]["milestone"]["runs"]:
             parts.append(f"{w}: HIRE never reached it")
             continue
         for b in baselines:
-            if b not in stats or not stats[b]["milestone"]:
+            if b not in stats or not stats[b]["milestone"]["runs"]:
                 continue
-            for k, (key, unit) in enumerate((("time", "s"), ("length", "m"))):
-                h = mean_std([r[k] for r in stats[HIRE]["milestone"]])[0]
-                o = mean_std([r[k] for r in stats[b]["milestone"]])[0]
+            for key, unit in (("time", "s"), ("length", "m")):
+                h = stats[HIRE]["milestone"][key][0]
+                o = stats[b]["milestone"][key][0]
                 if not h < o:
                     parts.append(f"{w}: HIRE {key} {h:.1f} {unit} not below {b}'s {o:.1f} {unit}")
     return (f"At {MILESTONE:.0%} coverage (one stopping rule for every planner, means over the runs "
@@ -414,8 +413,11 @@ def report(root, episodes, solved_cov, plots):
                 "t95": mean_std([num(e, "time_to_coverage_s", "0.95") for e in ok
                                  if not math.isnan(num(e, "time_to_coverage_s", "0.95"))]),
                 "volume": mean_std([num(e, "explored_volume_m3") for e in ok]),
-                "milestone": [r for r in (first_reach(e["progress"], MILESTONE) for e in ok) if r],
             }
+            reached = [r for r in (first_reach(e["progress"], MILESTONE) for e in ok) if r]
+            by_world[w][p]["milestone"] = {"runs": len(reached),
+                                           "time": mean_std([t for t, _ in reached]),
+                                           "length": mean_std([length for _, length in reached])}
     lines += ["## Table II: trajectory length and exploration time (mean ± std)", "",
               "Expl. time is the simulated time at which the planner declared exploration "
               "complete, or the time limit; means over all runs that did not crash, then over "
