@@ -104,6 +104,8 @@ explorer:  # the exploration loop
   check_period: 0.1  # [0.01, 10]; period of trajectory-vs-map/people checks (s)
   blind_turn: 0.6  # [0, 3.2]; turn on the spot first when the first heading is farther off (rad)
   lead_in_max_speed: 0.3  # [0, 20]; turning on the spot first only below this speed (m/s)
+  look_offset: 0.55  # [0, 3.2]; once people are seen, the flight direction stays this close to the camera axis (rad; pi or more: off)
+  look_speed: 0.2  # [0, 20]; speed above which that holds (m/s)
   escape_gap: 0.3  # [0, 5]; a hover closer than this to a person's prediction side-steps (m)
   escape_distance: 1  # [0.1, 5]; length of the side-step (m)
   escape_directions: 16  # an integer in [4, 64]; horizontal directions tried for the side-step

@@ -85,6 +85,12 @@ namespace hire::exploration
                                params_.depthMaxRange);
     }
 
+    void Explorer::setPeople(const DynamicObstacles &people, double now)
+    {
+        tracker_.update(people, now);
+        peopleSeen_ = peopleSeen_ || !people.empty();
+    }
+
     void Explorer::integrateCloud(const std::vector<Vec3> &points, const Vec3 &origin)
     {
         map_->insertPointCloud(points, origin, params_.depthMaxRange);

@@ -35,6 +35,12 @@ namespace hire::exploration
                 .real("lead_in_max_speed", &E::leadInMaxSpeed, R::closed(0, 20),
                       "ExplorerParams::leadInMaxSpeed",
                       "turning on the spot first only below this speed (m/s)")
+                .real("look_offset", &E::lookOffset, R::closed(0, 3.2),
+                      "ExplorerParams::lookOffset",
+                      "once people are seen, the flight direction stays this close to the camera "
+                      "axis (rad; pi or more: off)")
+                .real("look_speed", &E::lookSpeed, R::closed(0, 20), "ExplorerParams::lookSpeed",
+                      "speed above which that holds (m/s)")
                 .real("escape_gap", &E::escapeGap, R::closed(0, 5), "ExplorerParams::escapeGap",
                       "a hover closer than this to a person's prediction side-steps (m)")
                 .real("escape_distance", &E::escapeDistance, R::closed(0.1, 5),

@@ -112,9 +112,13 @@ namespace hire::exploration
 
     bool PeopleTracker::isOnPerson(const Vec3 &p, double t) const
     {
-        for (const DynamicObstacle &o : people_)
+        // The person's own box at its constant-velocity prediction, not the reachable set of
+        // one out of view: that grows to metres and, as a mask, kept whole regions unmapped
+        // (corridor_dynamic_9 seed 7: two walkers pacing across the corridor ahead hid its end
+        // from the map; the mission ended at coverage 0.75).
+        for (const DynamicObstacle &o : tracks_)
         {
-            if (trajectory::signedDistanceToBox(p, o.predict(t), o.halfExtentsAt(t)) <=
+            if (trajectory::signedDistanceToBox(p, o.predict(t), 0.5 * o.size) <=
                 params_.mapMaskMargin)
                 return true;
         }

@@ -70,6 +70,34 @@ namespace hire::trajectory
         return Trajectory(std::move(path), std::move(yaw), startTime, leadIn);
     }
 
+    void Trajectory::keepMotionInView(double maxOffset, double minSpeed, double dt,
+                                      const YawParams &params)
+    {
+        if (empty())
+            throw InvalidInput("Trajectory::keepMotionInView: empty trajectory");
+        if (!(maxOffset >= 0.0) || !(minSpeed >= 0.0) || !(dt > 0.0) || !std::isfinite(dt) ||
+            !std::isfinite(minSpeed))
+            throw InvalidInput(
+                "Trajectory::keepMotionInView: offset and speed must be >= 0, dt > 0");
+        const double moving = leadIn_ + curveDuration();
+        std::vector<double> desired;
+        for (double t = 0.0; t < moving; t += dt)
+        {
+            const ReferenceState s = sample(t);
+            const double planned = s.yaw;
+            const Vec3 &v = s.velocity;
+            if (v.head<2>().norm() <= minSpeed)
+                desired.push_back(planned);
+            else
+            {
+                const double heading = std::atan2(v.y(), v.x());
+                desired.push_back(heading +
+                                  std::clamp(wrapAngle(planned - heading), -maxOffset, maxOffset));
+            }
+        }
+        yaw_ = YawPlanner::following(yaw_.yaw(0.0), dt, desired, yaw_.finalYaw(), params);
+    }
+
     const UniformBSpline &Trajectory::spline() const
     {
         if (!spline_)

@@ -61,6 +61,36 @@ namespace hire::trajectory
         duration_ = std::max(prevEnd, targetTimes.empty() ? 0.0 : targetTimes.back());
     }
 
+    YawPlanner YawPlanner::following(double startYaw, double dt, const std::vector<double> &desired,
+                                     double finalYaw, const YawParams &params)
+    {
+        params.validate();
+        if (!(dt > 0.0) || !std::isfinite(dt) || !std::isfinite(finalYaw))
+            throw InvalidInput("YawPlanner::following: dt must be > 0 and the final yaw finite");
+        YawPlanner out(startYaw);
+        const double step = params.maxYawRate * dt;
+        double yaw = startYaw;
+        auto turn = [&](double start, double delta, double duration)
+        {
+            if (delta == 0.0)
+                return;
+            out.turns_.push_back({start, start + duration, yaw, delta / duration});
+            yaw += delta;
+        };
+        for (std::size_t k = 0; k < desired.size(); ++k)
+        {
+            if (!std::isfinite(desired[k]))
+                throw InvalidInput("YawPlanner::following: desired yaw " + std::to_string(k) +
+                                   " is not finite");
+            turn(k * dt, std::clamp(wrapAngle(desired[k] - yaw), -step, step), dt);
+        }
+        const double end = desired.size() * dt;
+        const double last = wrapAngle(finalYaw - yaw);
+        turn(end, last, std::abs(last) / params.maxYawRate);
+        out.duration_ = out.turns_.empty() ? end : std::max(end, out.turns_.back().end);
+        return out;
+    }
+
     double YawPlanner::yaw(double t) const
     {
         if (std::isnan(t))

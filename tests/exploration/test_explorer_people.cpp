@@ -196,6 +196,78 @@ BOOST_AUTO_TEST_CASE(a_standing_person_is_not_mapped_as_an_obstacle)
     BOOST_TEST(rig.sim->monitor().dynamicCollisions() == 0);
 }
 
+namespace
+{
+    /// Largest angle (rad) between the reference's direction of flight and its yaw while the
+    /// reference moves faster than minSpeed, exploring the standing-person corridor for 40 s.
+    /// Side-steps are left out (3 s from each): they keep facing the person they avoid.
+    double worstLookOffset(double lookOffset, double minSpeed, bool &sawPeople)
+    {
+        sim::World w = walledWorld("corridor", Vec3(8, 3, 2.5));
+        w.start = Vec3(1.5, 1.5, 1.0);
+        w.people.push_back(standing(kStandingAt));
+        ExplorerParams ep;
+        ep.initialSpin = false;
+        ep.lookOffset = lookOffset;
+        Rig rig(w, ep);
+        double worst = 0.0, lastEscape = -1e9;
+        int escapes = 0;
+        rig.run(40.0,
+                [&](double t, const ReferenceState &r)
+                {
+                    if (rig.explorer->escapes() != escapes)
+                    {
+                        escapes = rig.explorer->escapes();
+                        lastEscape = t;
+                    }
+                    const Vec3 &v = r.velocity;
+                    if (t - lastEscape > 3.0 && v.head<2>().norm() > minSpeed)
+                        worst = std::max(worst, std::abs(std::remainder(
+                                                    r.yaw - std::atan2(v.y(), v.x()), 2.0 * M_PI)));
+                });
+        sawPeople = rig.sawPeople;
+        return worst;
+    }
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(a_robot_that_has_seen_people_looks_where_it_flies)
+{
+    // Checked above 0.4 m/s: the yaw follows at its rate limit, so it trails a curve that turns
+    // faster than that for a moment.
+    bool sawPeople = false;
+    const double offset = ExplorerParams().lookOffset;
+    const double looking = worstLookOffset(offset, 0.4, sawPeople);
+    BOOST_TEST(sawPeople);
+    BOOST_TEST_MESSAGE("worst flight direction off the camera axis: " << looking << " rad");
+    BOOST_TEST(looking <= offset + 0.15);
+}
+
+BOOST_AUTO_TEST_CASE(without_people_the_planned_yaw_is_flown_unchanged)
+{
+    // lookOffset applies once people have been detected: a static world flies as before.
+    std::vector<ReferenceState> refs[2];
+    for (int k = 0; k < 2; ++k)
+    {
+        sim::World w = walledWorld("corridor", Vec3(8, 3, 2.5));
+        w.start = Vec3(1.5, 1.5, 1.0);
+        ExplorerParams ep;
+        ep.lookOffset = k == 0 ? ExplorerParams().lookOffset : M_PI;
+        Rig rig(w, ep);
+        rig.run(30.0, [&](double, const ReferenceState &r) { refs[k].push_back(r); });
+        BOOST_TEST(!rig.sawPeople);
+    }
+    BOOST_TEST_REQUIRE(refs[0].size() == refs[1].size());
+    double moved = 0.0;
+    for (std::size_t i = 0; i < refs[0].size(); ++i)
+    {
+        BOOST_TEST(refs[0][i].yaw == refs[1][i].yaw);
+        BOOST_TEST((refs[0][i].position - refs[1][i].position).norm() == 0.0);
+        if (i > 0)
+            moved += (refs[0][i].position - refs[0][i - 1].position).norm();
+    }
+    BOOST_TEST(moved > 3.0);  // it explored meanwhile
+}
+
 BOOST_AUTO_TEST_CASE(control_an_untracked_standing_person_is_mapped_as_an_obstacle)
 {
     Rig rig = corridorWithStandingPerson(false);
@@ -606,9 +678,11 @@ BOOST_AUTO_TEST_CASE(tracker_turns_an_unseen_person_into_a_growing_box_up_to_the
     // The check's prediction keeps growing into the future, up to the cap (0.4 m per side).
     BOOST_TEST(o.halfExtentsAt(4.0).isApprox(Vec3(0.25 + 0.4, 0.3 + 0.3, 0.9)));
     BOOST_TEST(o.halfExtentsAt(9.0).isApprox(Vec3(0.25 + 0.4, 0.3 + 0.4, 0.9)));
-    // The grown box is what the map mask uses.
-    BOOST_TEST(tracker.isOnPerson(Vec3(1 + 0.55 + p.mapMaskMargin - 0.02, 2, 0.9), 1.5));
-    BOOST_TEST(!tracker.isOnPerson(Vec3(1 + 0.55 + p.mapMaskMargin + 0.02, 2, 0.9), 1.5));
+    // The map mask is the person's own box at the constant-velocity prediction (x = 1.25 at
+    // t = 1.5), not the grown one: a reachable set metres wide would keep whole regions unmapped.
+    BOOST_TEST(tracker.isOnPerson(Vec3(1.25 + 0.25 + p.mapMaskMargin - 0.02, 2, 0.9), 1.5));
+    BOOST_TEST(!tracker.isOnPerson(Vec3(1.25 + 0.25 + p.mapMaskMargin + 0.02, 2, 0.9), 1.5));
+    BOOST_TEST(!tracker.isOnPerson(Vec3(1 - 0.55 - p.mapMaskMargin + 0.02, 2, 0.9), 1.5));
 }
 
 BOOST_AUTO_TEST_CASE(tracker_keeps_a_person_who_turned_out_of_view_inside_its_box)

@@ -166,3 +166,66 @@ BOOST_AUTO_TEST_CASE(bad_input_throws)
     BOOST_CHECK_THROW(t.sample(kNaN), InvalidInput);
     BOOST_CHECK_THROW(Trajectory(UniformBSpline(), YawPlanner(0.0)), InvalidInput);
 }
+
+BOOST_AUTO_TEST_CASE(following_tracks_the_desired_yaw_at_the_rate_limit_then_turns_to_the_final)
+{
+    YawParams yp;
+    yp.maxYawRate = 0.8;
+    const double dt = 0.05;
+    std::vector<double> desired(60, 1.0);  // 3 s towards yaw 1
+    const YawPlanner y = YawPlanner::following(0.0, dt, desired, -1.0, yp);
+    BOOST_TEST(y.yaw(0.0) == 0.0);
+    BOOST_TEST(y.yaw(0.5) == 0.4, boost::test_tools::tolerance(1e-9));  // at the rate limit
+    BOOST_TEST(y.yaw(2.0) == 1.0, boost::test_tools::tolerance(1e-9));  // reached, held
+    BOOST_TEST(y.yaw(3.0) == 1.0, boost::test_tools::tolerance(1e-9));
+    // Then the final turn, 2 rad at 0.8 rad/s from t = 3.
+    BOOST_TEST(y.duration() == 3.0 + 2.0 / 0.8, boost::test_tools::tolerance(1e-9));
+    BOOST_TEST(y.finalYaw() == -1.0, boost::test_tools::tolerance(1e-9));
+    for (double t = 0.0; t + 0.01 <= y.duration(); t += 0.01)
+        BOOST_TEST(std::abs(y.yaw(t + 0.01) - y.yaw(t)) <= 0.8 * 0.01 + 1e-9);
+    // The shortest way round: desired pi - 0.1 from -pi + 0.1 turns by -0.2, not 2 pi - 0.2.
+    const YawPlanner w =
+        YawPlanner::following(-kPi + 0.1, dt, std::vector<double>(20, kPi - 0.1), kPi - 0.1, yp);
+    BOOST_TEST(angDist(w.finalYaw(), kPi - 0.1) < 1e-9);
+    BOOST_TEST(std::abs(w.finalYaw() - (-kPi + 0.1)) == 0.2, boost::test_tools::tolerance(1e-9));
+    BOOST_CHECK_THROW(YawPlanner::following(0.0, 0.0, desired, 0.0, yp), InvalidInput);
+    BOOST_CHECK_THROW(YawPlanner::following(0.0, dt, {0.0, kNaN}, 0.0, yp), InvalidInput);
+}
+
+BOOST_AUTO_TEST_CASE(keep_motion_in_view_turns_a_backward_flight_forward_and_keeps_the_final_yaw)
+{
+    // 6 m along +x with the camera planned backwards (yaw pi) the whole way.
+    TrapezoidParams tp;
+    tp.maxVel = 1.0;
+    tp.maxAcc = 1.0;
+    YawParams yp;
+    yp.maxYawRate = 0.8;
+    const std::vector<Vec3> pts{Vec3(0, 0, 1), Vec3(6, 0, 1)};
+    const Trajectory planned = Trajectory::fromWaypoints(pts, {kPi, kPi}, kPi, 0.0, tp, yp);
+    Trajectory looking = planned;
+    const double offset = 0.55;
+    looking.keepMotionInView(offset, 0.2, 0.05, yp);
+    double worstPlanned = 0.0, worstLooking = 0.0;
+    // The turn from pi to the cone's edge takes (pi - 0.55) / 0.8 = 3.24 s; it starts when the
+    // robot passes 0.2 m/s (0.2 s).
+    for (double t = 3.5; t < 7.0; t += 0.05)
+    {
+        const ReferenceState p = planned.sample(t), l = looking.sample(t);
+        if (l.velocity.head<2>().norm() <= 0.2)
+            continue;
+        worstPlanned = std::max(worstPlanned, angDist(p.yaw, 0.0));
+        worstLooking = std::max(worstLooking, angDist(l.yaw, 0.0));
+    }
+    BOOST_TEST(worstPlanned == kPi, boost::test_tools::tolerance(1e-9));
+    BOOST_TEST(worstLooking <= offset + 1e-6);
+    // Same curve, same start; the planned final yaw is kept, turned to after arrival.
+    BOOST_TEST((looking.sample(7.0).position - planned.sample(7.0).position).norm() < 1e-12);
+    BOOST_TEST(looking.sample(0.0).yaw == kPi);
+    BOOST_TEST(angDist(looking.sample(looking.duration()).yaw, kPi) < 1e-9);
+    BOOST_TEST(looking.duration() > planned.duration() + 2.0);
+    for (double t = 0.0; t + 0.01 <= looking.duration(); t += 0.01)
+        BOOST_TEST(std::abs(looking.sample(t + 0.01).yaw - looking.sample(t).yaw) <=
+                   0.8 * 0.01 + 1e-9);
+    BOOST_CHECK_THROW(looking.keepMotionInView(-0.1, 0.2, 0.05, yp), InvalidInput);
+    BOOST_CHECK_THROW(Trajectory().keepMotionInView(0.5, 0.2, 0.05, yp), InvalidInput);
+}

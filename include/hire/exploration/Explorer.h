@@ -60,6 +60,13 @@ namespace hire::exploration
         /// slower than leadInMaxSpeed (m/s), [0, 20], it turns on the spot before it moves.
         double blindTurn{0.6};
         double leadInMaxSpeed{0.3};
+        /// Look where it flies (IV-D, camera-only people detection): once people have been
+        /// detected, a trajectory's yaw keeps the direction of flight within lookOffset (rad),
+        /// [0, 3.2], of the camera axis while the robot moves faster than lookSpeed (m/s),
+        /// [0, 20] (trajectory::Trajectory::keepMotionInView; pi or more keeps the planned yaw).
+        /// The default leaves 0.2 rad of the camera's 0.75 rad half field of view (paper Table I).
+        double lookOffset{0.55};
+        double lookSpeed{0.2};
         /// Hover is unsafe when a tracked person's prediction comes closer than escapeGap (m),
         /// [0, 5]; the robot then side-steps escapeDistance (m), [0.1, 5], in the best of
         /// escapeDirections, [4, 64], horizontal directions, level or escapeClimb (m), [0, 2],
@@ -150,7 +157,9 @@ namespace hire::exploration
         /// Integrates a point cloud measured from origin.
         void integrateCloud(const std::vector<Vec3> &points, const Vec3 &origin);
         /// People currently detected (replaces the previous list).
-        void setPeople(const DynamicObstacles &people, double now) { tracker_.update(people, now); }
+        /// From the first detection on, the loop knows the world is dynamic
+        /// (ExplorerParams::lookOffset).
+        void setPeople(const DynamicObstacles &people, double now);
         /// The dynamic module's people tracks.
         const PeopleTracker &people() const { return tracker_; }
 
@@ -253,6 +262,7 @@ namespace hire::exploration
         /// rest: the robot would stand in the person's way).
         bool escaping_{false};
         bool started_{false};
+        bool peopleSeen_{false};  ///< a person has been detected (the world is dynamic)
         bool complete_{false};
         int emptyIterations_{0};
         std::size_t knownAtTrajectoryStart_{0};

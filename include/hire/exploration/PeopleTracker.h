@@ -66,7 +66,9 @@ namespace hire::exploration
         bool conflicts(const trajectory::Trajectory &trajectory, double t) const;
         /// Current and predicted positions (every blockedStep over the prediction horizon).
         std::vector<Vec3> blockedPoints(double t) const;
-        /// True when p lies within mapMaskMargin of a tracked person's box at time t.
+        /// True when p lies within mapMaskMargin of a tracked person's box at its constant-
+        /// velocity prediction for time t (not an out-of-view person's reachable set, which grows
+        /// to metres and would keep whole regions unmapped).
         bool isOnPerson(const Vec3 &p, double t) const;
 
         const PeopleTrackerParams &params() const { return params_; }

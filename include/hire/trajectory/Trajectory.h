@@ -48,6 +48,18 @@ namespace hire::trajectory
                                         const YawParams &yawParams = YawParams(),
                                         double leadIn = 0.0);
 
+        /**
+         * Vision-aided yaw (IV-D, camera-only people detection): re-plans the yaw so that
+         * while the robot moves horizontally faster than minSpeed (m/s) the direction of flight
+         * stays within maxOffset (rad) of the camera axis, the yaw being the planned one
+         * clamped to that cone (and the planned one while slower: the lead-in, the end). It
+         * follows that at the rate limit, sampled every dt (s), and ends with the planned final
+         * yaw (a turn at the end, where the robot hovers, when the cone kept it off). A robot
+         * flying backwards or sideways does not see the people it flies into.
+         */
+        void keepMotionInView(double maxOffset, double minSpeed, double dt,
+                              const YawParams &params = YawParams());
+
         bool empty() const { return !spline_ && !path_; }
         bool isSpline() const { return spline_.has_value(); }
         /// The spline (throws InvalidInput when this is a polyline or empty trajectory).

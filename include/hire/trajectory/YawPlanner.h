@@ -40,6 +40,16 @@ namespace hire::trajectory
         /// Unwrapped yaw and yaw rate at time t (t < 0 gives the start, beyond the end the final).
         double yaw(double t) const;
         double yawRate(double t) const;
+        /**
+         * A yaw that follows a desired yaw sampled every dt (s) from time 0, desired[k] due at
+         * k dt, as fast as the rate limit allows (each step moves by the wrapped difference,
+         * clamped to maxYawRate dt), then turns to finalYaw at the rate limit. Used to keep the
+         * camera on the direction of flight (Trajectory::keepMotionInView). dt > 0, every value
+         * finite; throws InvalidInput otherwise.
+         */
+        static YawPlanner following(double startYaw, double dt, const std::vector<double> &desired,
+                                    double finalYaw, const YawParams &params = YawParams());
+
         /// Time at which the last turn ends (>= the last target time; 0 without targets).
         double duration() const { return duration_; }
         /// Unwrapped yaw reached at the end.
