@@ -25,7 +25,8 @@ namespace hire::trajectory
      * camera keeps facing the previous heading (the direction of flight) for as long as it can,
      * but never before the previous turn has ended. A turn that cannot finish by t_k ends late
      * (still at the rate limit). The output is continuous and unwrapped (no 2 pi jumps); the
-     * rate is piecewise constant in {-maxYawRate, 0, +maxYawRate}.
+     * rate is piecewise constant in {-maxYawRate, 0, +maxYawRate} (following(): within
+     * [-maxYawRate, maxYawRate]).
      */
     class YawPlanner
     {
