@@ -15,6 +15,7 @@ progress.csv) that hire_benchmark leaves and writes
 Debian's /usr/bin/python3 carries matplotlib; another python3 first on PATH may not.
 """
 import argparse
+import bisect
 import csv
 import json
 import math
@@ -75,6 +76,46 @@ def tail_note(e):
     return f" (+{gain:.3f} in the last {TAIL_FRACTION:.0%} of the time: {state}{goals})"
 
 
+# A contact with a person is robot-led when, over the CLOSING_WINDOW (s) before it, the robot's
+# horizontal velocity toward the person exceeds the person's toward the robot; else person-led.
+CLOSING_WINDOW = 0.5
+
+
+def contact_causes(folder, events):
+    """(robot-led, person-led) counts of the dynamic contacts in events, from the episode's
+    trajectory.csv (the robot) and people.csv (ground-truth rows, tracked = 0)."""
+    dynamic = [e for e in events if e.get("kind") == "dynamic"]
+    if not dynamic or not (folder / "trajectory.csv").exists() or \
+            not (folder / "people.csv").exists():
+        return None
+    with open(folder / "trajectory.csv") as f:
+        robot = [(float(r["t"]), float(r["x"]), float(r["y"]), float(r["vx"]), float(r["vy"]))
+                 for r in csv.DictReader(f)]
+    people = {}  # id -> [(t, x, y)]
+    with open(folder / "people.csv") as f:
+        for r in csv.DictReader(f):
+            if r["tracked"] == "0":
+                people.setdefault(r["id"], []).append((float(r["t"]), float(r["x"]),
+                                                       float(r["y"])))
+
+    def at(rows, t):  # the row nearest in time (rows in time order)
+        k = bisect.bisect_left(rows, (t,))
+        return min(rows[max(k - 1, 0):k + 1], key=lambda r: abs(r[0] - t))
+
+    robot_led = 0
+    for e in dynamic:
+        _, x, y, vx, vy = at(robot, e["time_s"])
+        rows = min(people.values(), key=lambda rs: math.dist(at(rs, e["time_s"])[1:], (x, y)))
+        now, before = at(rows, e["time_s"]), at(rows, e["time_s"] - CLOSING_WINDOW)
+        dt = max(now[0] - before[0], 1e-9)
+        d = math.dist(now[1:], (x, y)) or 1e-9
+        nx, ny = (now[1] - x) / d, (now[2] - y) / d  # robot -> person
+        by_robot = vx * nx + vy * ny
+        by_person = -((now[1] - before[1]) * nx + (now[2] - before[2]) * ny) / dt
+        robot_led += by_robot > by_person
+    return robot_led, len(dynamic) - robot_led
+
+
 def load_episodes(root):
     episodes = []
     for run_file in sorted((root / "episodes").glob("*/*/seed_*/run.json")):
@@ -97,10 +138,12 @@ def load_episodes(root):
                     if math.isfinite(g):
                         goals.append((float(row["time_s"]), g))
         crashed = run["exit_code"] != 0 or run["signal"] != 0 or summary is None
+        causes = None if summary is None else \
+            contact_causes(folder, summary.get("collision_events", []))
         episodes.append({"tag": run["world_tag"], "world": run["world"],
                          "planner": run["planner"], "seed": run["seed"], "run": run,
                          "summary": summary, "progress": progress, "goals": goals,
-                         "crashed": crashed})
+                         "causes": causes, "crashed": crashed})
     return episodes
 
 
@@ -474,15 +517,21 @@ def report(root, episodes, solved_cov, plots):
                     why.append(f"{e['seed']}: time limit at {c:.3f}{tail_note(e)}")
             lines.append(f"| {w} | {p} | {reached} of {len(eps)} | {fmt(s['coverage'], 3)} | "
                          f"{'; '.join(why) or '-'} |")
-    lines += ["", "## Collisions", "", "| World | Planner | Static | Dynamic | Runs with any |",
-              "|---|---|---|---|---|"]
+    lines += ["", "## Collisions", "",
+              f"Dynamic contacts are robot-led when, in the {CLOSING_WINDOW:g} s before, the "
+              "robot's horizontal velocity toward the person exceeded the person's toward the "
+              "robot (person-led otherwise: a walker reaching a slower or hovering robot).", "",
+              "| World | Planner | Static | Dynamic | Robot-led / person-led | Runs with any |",
+              "|---|---|---|---|---|---|"]
     for w in worlds:
         for p, s in by_world[w].items():
             st = sum(int(e["summary"].get("collisions_static", 0)) for e in s["ok"])
             dy = sum(int(e["summary"].get("collisions_dynamic", 0)) for e in s["ok"])
+            led = [e["causes"] for e in s["ok"] if e["causes"]]
+            split = f"{sum(c[0] for c in led)} / {sum(c[1] for c in led)}" if dy else "-"
             anyc = sum(1 for e in s["ok"] if e["summary"].get("collisions_static", 0) +
                        e["summary"].get("collisions_dynamic", 0) > 0)
-            lines.append(f"| {w} | {p} | {st} | {dy} | {anyc} of {len(s['ok'])} |")
+            lines.append(f"| {w} | {p} | {st} | {dy} | {split} | {anyc} of {len(s['ok'])} |")
     lines += ["", "## Verdict", ""] + ["- " + v for v in verdict(by_world, worlds, solved_cov)]
     lines += ["", "## Files", ""] + [f"- ![{p.stem}]({p.name})" for p in plots] + \
              ["- OMPL logs: " + ", ".join(f"`{w}.log`" for w in worlds) +

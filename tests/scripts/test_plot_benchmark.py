@@ -102,5 +102,52 @@ class Report(unittest.TestCase):
             self.assertIn("on every world: **yes**.", report)
 
 
+def write_contact(folder, robot, person, t_contact):
+    """trajectory.csv and people.csv over 0..2 s (20 Hz) for robot(t) and person(t), (x, y)
+    each, and one dynamic contact at t_contact in summary.json."""
+    with open(folder / "trajectory.csv", "w") as f:
+        f.write("t,x,y,z,yaw,vx,vy,vz\n")
+        for k in range(41):
+            t = 0.05 * k
+            (x, y), (x1, y1) = robot(t), robot(t + 1e-3)
+            f.write(f"{t},{x},{y},1,0,{(x1 - x) / 1e-3},{(y1 - y) / 1e-3},0\n")
+    with open(folder / "people.csv", "w") as f:
+        f.write("t,id,x,y,z,tracked\n")
+        for k in range(41):
+            t = 0.05 * k
+            x, y = person(t)
+            f.write(f"{t},0,{x},{y},0.9,0\n{t},1,{x + 30},{y},0.9,0\n{t},0,0,0,0.9,1\n")
+    summary = json.loads((folder / "summary.json").read_text())
+    summary["collisions_dynamic"] = 1
+    summary["collision_events"] = [{"kind": "dynamic", "time_s": t_contact,
+                                    "position": [0, 0, 1], "velocity": [0, 0, 0]}]
+    (folder / "summary.json").write_text(json.dumps(summary))
+
+
+class ContactCauses(unittest.TestCase):
+    def test_who_closed_the_gap_leads_the_contact(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            root = Path(tmp)
+            prog = [(0, 0.1, 0), (100, 0.99, 50)]
+            # seed 1: the robot flies +x at 1 m/s into a person standing at x = 2.
+            # seed 2: a person walks -x at 0.5 m/s into the robot hovering at the origin.
+            # seed 3: both close, the robot at 0.3 m/s, the person at 0.6 m/s: person-led.
+            cases = {1: (lambda t: (t, 0.0), lambda t: (2.0, 0.0)),
+                     2: (lambda t: (0.0, 0.0), lambda t: (1.5 - 0.5 * t, 0.0)),
+                     3: (lambda t: (0.3 * t, 0.0), lambda t: (2.0 - 0.6 * t, 0.0))}
+            for seed, (robot, person) in cases.items():
+                write_episode(root, "people", "hire", seed, prog, True)
+                folder = root / "episodes" / "people" / "hire" / f"seed_{seed}"
+                write_contact(folder, robot, person, 1.5)
+            expected = {1: (1, 0), 2: (0, 1), 3: (0, 1)}
+            for seed, want in expected.items():
+                folder = root / "episodes" / "people" / "hire" / f"seed_{seed}"
+                events = json.loads((folder / "summary.json").read_text())["collision_events"]
+                self.assertEqual(pb.contact_causes(folder, events), want, f"seed {seed}")
+            self.assertIsNone(pb.contact_causes(root, [{"kind": "static", "time_s": 1.0}]))
+            report = Report.run_report(self, root)
+            self.assertIn("| people | hire | 0 | 3 | 1 / 2 | 3 of 3 |", report)
+
+
 if __name__ == "__main__":
     unittest.main()
