@@ -71,7 +71,12 @@ namespace hire::exploration
             length += (points[i] - points[i - 1]).norm();
         escaping_ = false;
         // Where people have been seen, the camera looks along the flight (keepMotionInView).
-        const bool look = peopleSeen_ && params_.lookOffset < M_PI;
+        auto lookAlong = [&](trajectory::Trajectory &traj)
+        {
+            if (peopleSeen_)
+                traj.keepMotionInView(params_.lookOffset, params_.lookSpeed, params_.checkPeriod,
+                                      yawParams);
+        };
         const double lead = leadIn(points, startYaw, startVelocity);
         const Vec3 velocity = lead > 0.0 ? Vec3::Zero() : startVelocity;
         if (params_.optimizeTrajectory && length > map_->resolution())
@@ -91,9 +96,7 @@ namespace hire::exploration
                 trajectory_ =
                     std::make_unique<trajectory::Trajectory>(trajectory::Trajectory::fromSpline(
                         result.spline, result.waypointTimes, yaws, startYaw, t, yawParams, lead));
-                if (look)
-                    trajectory_->keepMotionInView(params_.lookOffset, params_.lookSpeed,
-                                                  params_.checkPeriod, yawParams);
+                lookAlong(*trajectory_);
                 // The optimiser checked the curve's clearance (a sphere inside the robot box);
                 // the box itself is checked here, and a curve whose box cuts a known wall (past
                 // its end) gives way to the polyline, which keeps to the planner's checked edges.
@@ -116,9 +119,7 @@ namespace hire::exploration
         trajectory_ =
             std::make_unique<trajectory::Trajectory>(trajectory::Trajectory::fromWaypoints(
                 points, yaws, startYaw, t, trapezoid, yawParams, lead));
-        if (look)
-            trajectory_->keepMotionInView(params_.lookOffset, params_.lookSpeed,
-                                          params_.checkPeriod, yawParams);
+        lookAlong(*trajectory_);
         if (tracker_.conflicts(*trajectory_, t))
         {
             trajectory_.reset();

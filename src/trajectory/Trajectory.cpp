@@ -79,6 +79,8 @@ namespace hire::trajectory
             !std::isfinite(minSpeed))
             throw InvalidInput(
                 "Trajectory::keepMotionInView: offset and speed must be >= 0, dt > 0");
+        if (maxOffset >= M_PI)
+            return;  // the cone holds every direction: the planned yaw stays
         const double moving = leadIn_ + curveDuration();
         std::vector<double> desired;
         for (double t = 0.0; t < moving; t += dt)

@@ -201,15 +201,9 @@ namespace
     /// Largest angle (rad) between the reference's direction of flight and its yaw while the
     /// reference moves faster than minSpeed, exploring the standing-person corridor for 40 s.
     /// Side-steps are left out (3 s from each): they keep facing the person they avoid.
-    double worstLookOffset(double lookOffset, double minSpeed, bool &sawPeople)
+    double worstLookOffset(double minSpeed, bool &sawPeople)
     {
-        sim::World w = walledWorld("corridor", Vec3(8, 3, 2.5));
-        w.start = Vec3(1.5, 1.5, 1.0);
-        w.people.push_back(standing(kStandingAt));
-        ExplorerParams ep;
-        ep.initialSpin = false;
-        ep.lookOffset = lookOffset;
-        Rig rig(w, ep);
+        Rig rig = corridorWithStandingPerson(true);
         double worst = 0.0, lastEscape = -1e9;
         int escapes = 0;
         rig.run(40.0,
@@ -236,7 +230,7 @@ BOOST_AUTO_TEST_CASE(a_robot_that_has_seen_people_looks_where_it_flies)
     // faster than that for a moment.
     bool sawPeople = false;
     const double offset = ExplorerParams().lookOffset;
-    const double looking = worstLookOffset(offset, 0.4, sawPeople);
+    const double looking = worstLookOffset(0.4, sawPeople);
     BOOST_TEST(sawPeople);
     BOOST_TEST_MESSAGE("worst flight direction off the camera axis: " << looking << " rad");
     BOOST_TEST(looking <= offset + 0.15);

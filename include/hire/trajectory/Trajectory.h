@@ -55,7 +55,8 @@ namespace hire::trajectory
          * clamped to that cone (and the planned one while slower: the lead-in, the end). It
          * follows that at the rate limit, sampled every dt (s), and ends with the planned final
          * yaw (a turn at the end, where the robot hovers, when the cone kept it off). A robot
-         * flying backwards or sideways does not see the people it flies into.
+         * flying backwards or sideways does not see the people it flies into. maxOffset >= pi
+         * leaves the yaw as planned.
          */
         void keepMotionInView(double maxOffset, double minSpeed, double dt,
                               const YawParams &params = YawParams());
