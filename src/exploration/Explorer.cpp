@@ -143,7 +143,7 @@ namespace hire::exploration
         if (robotHalf_ && !map_->isBoxFree(position, *robotHalf_, UnknownPolicy::Free))
             map_->setBox(Box3(position - *robotHalf_, position + *robotHalf_), VoxelState::Free);
         if (complete_)
-            return guardedReference(t, position, yaw);
+            return guardedReference(t, position, velocity, yaw);
 
         std::string reason;
         if (!trajectory_)
@@ -158,7 +158,7 @@ namespace hire::exploration
             lastCheck_ = t;
             const bool conflict = tracker_.conflicts(*trajectory_, t);
             if (conflict && escaping_)
-                escapes_ += escape(t, position, yaw) ? 1 : 0;
+                escapes_ += escape(t, position, velocity, yaw) ? 1 : 0;
             else if (conflict)
                 reason = "person conflict";
             else if (pathBlocked(t))
@@ -173,7 +173,7 @@ namespace hire::exploration
         if (reason == "goal reached")
             blockedInARow_ = 0;
         if (reason == "path blocked" && ++blockedInARow_ > params_.recoverAfter &&
-            recover(t, position, yaw))
+            recover(t, position, velocity, yaw))
         {
             blockedInARow_ = 0;
             IterationRecord rec;
@@ -184,15 +184,16 @@ namespace hire::exploration
         }
         else if (!reason.empty())
             replan(t, position, velocity, yaw, reason);
-        return guardedReference(t, position, yaw);
+        return guardedReference(t, position, velocity, yaw);
     }
 
-    ReferenceState Explorer::guardedReference(double t, const Vec3 &position, double yaw)
+    ReferenceState Explorer::guardedReference(double t, const Vec3 &position, const Vec3 &velocity,
+                                              double yaw)
     {
         if (!trajectory_ && t - lastEscapeCheck_ >= params_.checkPeriod)
         {
             lastEscapeCheck_ = t;
-            if (hoverThreatened(t) && escape(t, position, yaw))
+            if (hoverThreatened(t) && escape(t, position, velocity, yaw))
                 ++escapes_;
         }
         if (trajectory_ && complete_ && t >= trajectory_->endTime())

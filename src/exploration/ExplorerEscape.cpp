@@ -68,9 +68,14 @@ namespace hire::exploration
         return m;
     }
 
+    Vec3 Explorer::stoppingPoint(const Vec3 &position, const Vec3 &velocity) const
+    {
+        return position + velocity * (velocity.norm() / (2.0 * params_.maxAcceleration));
+    }
+
     std::unique_ptr<trajectory::Trajectory> Explorer::bestSideStep(double t, const Vec3 &position,
-                                                                   double yaw, double clearFrom,
-                                                                   double margin,
+                                                                   const Vec3 &velocity, double yaw,
+                                                                   double clearFrom, double margin,
                                                                    const SideStepScore &score,
                                                                    double &bestScore) const
     {
@@ -84,7 +89,8 @@ namespace hire::exploration
         // can be mapped free by rays grazing the wall's face, and a bare-box side-step touched a
         // wall's end that way (floorplan2_dynamic_5 seed 1, in an experiment with grown
         // predictions). Computed once: the same for every direction.
-        const Vec3 pathHalf = *robotHalf_ + Vec3::Constant(startClearance(position, margin));
+        const Vec3 stop = stoppingPoint(position, velocity);
+        const Vec3 pathHalf = *robotHalf_ + Vec3::Constant(startClearance(stop, margin));
         trajectory::TrapezoidParams trapezoid;
         trapezoid.maxVel = params_.maxVelocity;
         trapezoid.maxAcc = params_.maxAcceleration;
@@ -98,16 +104,17 @@ namespace hire::exploration
             for (double dz : {0.0, params_.escapeClimb, -params_.escapeClimb})
             {
                 const double a = 2.0 * M_PI * k / params_.escapeDirections;
-                const Vec3 q = position + Vec3(params_.escapeDistance * std::cos(a),
-                                               params_.escapeDistance * std::sin(a), dz);
-                const Vec3 from = position + clearFrom * (q - position).normalized();
+                const Vec3 q = stop + Vec3(params_.escapeDistance * std::cos(a),
+                                           params_.escapeDistance * std::sin(a), dz);
+                const Vec3 from = stop + clearFrom * (q - stop).normalized();
                 if (!bounds.contains(q) || !map_->isBoxFree(q, half, UnknownPolicy::Occupied))
                     continue;
                 if (!map_->isSegmentFree(from, q, pathHalf, UnknownPolicy::Occupied))
                     continue;
                 auto candidate =
                     std::make_unique<trajectory::Trajectory>(trajectory::Trajectory::fromWaypoints(
-                        {position, q}, {yaw, yaw}, yaw, t, trapezoid, yawParams));
+                        {position, stop, q}, {yaw, yaw, yaw}, yaw, t, trapezoid, yawParams, 0.0,
+                        velocity.norm()));
                 const double value = score(*candidate, q);
                 if (value > bestScore)
                 {
@@ -118,11 +125,11 @@ namespace hire::exploration
         return best;
     }
 
-    bool Explorer::escape(double t, const Vec3 &position, double yaw)
+    bool Explorer::escape(double t, const Vec3 &position, const Vec3 &velocity, double yaw)
     {
         double bestGap = 0.0;
         auto best = bestSideStep(
-            t, position, yaw, 0.0, params_.escapeMargin,
+            t, position, velocity, yaw, 0.0, params_.escapeMargin,
             [&](const trajectory::Trajectory &c, const Vec3 &)
             { return predictedGap([&](double s) { return c.sample(s).position; }, t); },
             bestGap);
@@ -142,7 +149,7 @@ namespace hire::exploration
         return true;
     }
 
-    bool Explorer::recover(double t, const Vec3 &position, double yaw)
+    bool Explorer::recover(double t, const Vec3 &position, const Vec3 &velocity, double yaw)
     {
         // The robot box overlaps mapped obstacles (a tracking error at a wall): every path from
         // here is blocked at its start. Move to the nearby point farthest from the obstacles; the
@@ -150,7 +157,7 @@ namespace hire::exploration
         // left), its end with the escape margin.
         double clearance = 0.0;
         auto best = bestSideStep(
-            t, position, yaw, 0.5 * params_.escapeDistance, 0.0,
+            t, position, velocity, yaw, 0.5 * params_.escapeDistance, 0.0,
             [&](const trajectory::Trajectory &c, const Vec3 &q)
             {
                 const double gap =

@@ -59,13 +59,17 @@ namespace hire::trajectory
     Trajectory Trajectory::fromWaypoints(const std::vector<Vec3> &positions,
                                          const std::vector<double> &yaws, double startYaw,
                                          double startTime, const TrapezoidParams &params,
-                                         const YawParams &yawParams, double leadIn)
+                                         const YawParams &yawParams, double leadIn,
+                                         double startSpeed)
     {
         requireLeadIn(leadIn);
+        if (leadIn > 0.0 && startSpeed > 0.0)
+            throw InvalidInput("Trajectory::fromWaypoints: a lead-in starts at rest, not at " +
+                               std::to_string(startSpeed) + " m/s");
         if (positions.size() != yaws.size())
             throw InvalidInput("Trajectory::fromWaypoints: " + std::to_string(yaws.size()) +
                                " yaws for " + std::to_string(positions.size()) + " positions");
-        TrapezoidPath path(positions, params);
+        TrapezoidPath path(positions, params, startSpeed);
         YawPlanner yaw(startYaw, shifted(path.waypointTimes(), leadIn), yaws, yawParams);
         return Trajectory(std::move(path), std::move(yaw), startTime, leadIn);
     }

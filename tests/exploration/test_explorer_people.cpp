@@ -778,3 +778,47 @@ BOOST_AUTO_TEST_CASE(tracker_refuses_a_goal_a_person_walks_into_just_after_arriv
     p.arrivalHold = 10.5;
     BOOST_CHECK_THROW(exploration::PeopleTracker{p}, InvalidInput);
 }
+
+// ---------------------------------------------------------------------------------------------
+// 5. A side-step started in flight brakes first (corridor_dynamic_9, tour and hire-uniform: a
+// side-step built from rest at the robot's position while it flew at 0.9 m/s overshot by the
+// braking distance, unchecked, and met a box's corner).
+
+BOOST_AUTO_TEST_CASE(a_side_step_started_in_flight_starts_at_the_robots_velocity)
+{
+    sim::World w = walledWorld("corridor", Vec3(12, 3, 2.5));
+    w.start = Vec3(1.5, 1.5, 1.0);
+    w.startYaw = 0.0;
+    sim::Person p;
+    p.name = "oncoming";
+    p.waypoints = {Vec3(9.0, 1.5, 0.0), Vec3(0.5, 1.5, 0.0)};
+    p.speed = 1.0;
+    w.people.push_back(p);
+    ExplorerParams ep;
+    ep.initialSpin = false;
+    Rig rig(w, ep);
+    int escapes = 0, inFlight = 0;
+    double worstMismatch = 0.0;
+    rig.run(12.0,
+            [&](double t, const ReferenceState &ref)
+            {
+                if (rig.explorer->escapes() == escapes)
+                    return;
+                escapes = rig.explorer->escapes();
+                const Vec3 v = rig.sim->uav().velocity();
+                BOOST_TEST_MESSAGE("escape at " << t << ": robot velocity " << v.transpose()
+                                                << ", reference velocity "
+                                                << ref.velocity.transpose());
+                if (v.norm() > 0.3)
+                {
+                    ++inFlight;
+                    worstMismatch = std::max(worstMismatch, (ref.velocity - v).norm());
+                }
+            });
+    BOOST_TEST(rig.sawPeople);
+    BOOST_TEST(inFlight > 0);
+    // The side-step's reference starts where the robot is going, not at rest.
+    BOOST_TEST(worstMismatch < 0.1);
+    BOOST_TEST(rig.sim->monitor().staticCollisions() == 0);
+    BOOST_TEST(rig.sim->monitor().dynamicCollisions() == 0);
+}

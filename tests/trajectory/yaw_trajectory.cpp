@@ -148,6 +148,31 @@ BOOST_AUTO_TEST_CASE(lead_in_turns_on_the_spot_before_moving)
         InvalidInput);
 }
 
+BOOST_AUTO_TEST_CASE(a_polyline_started_at_speed_brakes_to_its_first_corner)
+{
+    // Flying +x at 0.8 m/s: brake over v^2 / 2a = 0.32 m to a stop, then 1 m along +y from rest.
+    const double v = 0.8;
+    TrapezoidParams tp;  // 1 m/s, 1 m/s^2
+    const Vec3 stop(v * v / (2.0 * tp.maxAcc), 0, 1);
+    const std::vector<Vec3> wps{{0, 0, 1}, stop, stop + Vec3(0, 1, 0)};
+    const Trajectory traj =
+        Trajectory::fromWaypoints(wps, {0.0, 0.0, 0.0}, 0.0, 3.0, tp, YawParams(), 0.0, v);
+    BOOST_TEST((traj.sample(0.0).velocity - Vec3(v, 0, 0)).norm() < 1e-12);
+    const double tStop = v / tp.maxAcc;
+    BOOST_TEST((traj.sample(tStop).position - stop).norm() < 1e-9);
+    BOOST_TEST(traj.sample(tStop).velocity.norm() < 1e-9);
+    BOOST_TEST(traj.duration() == tStop + 2.0, boost::test_tools::tolerance(1e-9));
+    for (double t = 0.0; t <= traj.duration(); t += 0.01)  // never past the stop in x
+        BOOST_TEST(traj.sample(t).position.x() <= stop.x() + 1e-9);
+    // A lead-in holds the start at rest: it cannot also start at speed.
+    BOOST_CHECK_THROW(
+        Trajectory::fromWaypoints(wps, {0.0, 0.0, 0.0}, 0.0, 0.0, tp, YawParams(), 1.0, v),
+        InvalidInput);
+    BOOST_CHECK_THROW(
+        Trajectory::fromWaypoints(wps, {0.0, 0.0, 0.0}, 0.0, 0.0, tp, YawParams(), 0.0, kNaN),
+        InvalidInput);
+}
+
 BOOST_AUTO_TEST_CASE(bad_input_throws)
 {
     BOOST_CHECK_THROW((void)YawPlanner(kNaN), InvalidInput);

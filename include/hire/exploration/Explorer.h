@@ -179,7 +179,8 @@ namespace hire::exploration
         ReferenceState hover(double t) const;
         /// The trajectory's reference, or the hover point; a hover threatened by a person
         /// becomes a side-step first (also after completion).
-        ReferenceState guardedReference(double t, const Vec3 &position, double yaw);
+        ReferenceState guardedReference(double t, const Vec3 &position, const Vec3 &velocity,
+                                        double yaw);
         void replan(double t, const Vec3 &position, const Vec3 &velocity, double yaw,
                     const std::string &reason);
         bool pathBlocked(double t) const;
@@ -203,26 +204,33 @@ namespace hire::exploration
         bool hoverThreatened(double t) const;
         /// Hover yaw and yaw rate at time t (ExplorerParams::hoverScanRate).
         std::pair<double, double> watchYaw(double t) const;
-        /// Side-steps from position to the reachable nearby point with the largest predicted gap
-        /// (sets the trajectory; false when no point beats staying, or beats flying on with the
-        /// side-step under way).
-        bool escape(double t, const Vec3 &position, double yaw);
-        /// Moves from position to the nearby reachable point farthest from mapped obstacles,
+        /// Side-steps from the robot (at position, moving with velocity) to the reachable nearby
+        /// point with the largest predicted gap (sets the trajectory; false when no point beats
+        /// staying, or beats flying on with the side-step under way).
+        bool escape(double t, const Vec3 &position, const Vec3 &velocity, double yaw);
+        /// Moves from the robot to the nearby reachable point farthest from mapped obstacles,
         /// clear of the people (sets the trajectory; false when there is none): the way out of a
         /// wall contact that blocks every path at its start.
-        bool recover(double t, const Vec3 &position, double yaw);
+        bool recover(double t, const Vec3 &position, const Vec3 &velocity, double yaw);
+        /// Where a robot at position moving with velocity comes to rest braking straight at
+        /// maxAcceleration (the start of a move that cannot go on from the velocity it has).
+        Vec3 stoppingPoint(const Vec3 &position, const Vec3 &velocity) const;
         using SideStepScore =
             std::function<double(const trajectory::Trajectory &, const Vec3 &target)>;
         /// The largest clearance up to margin (m), in steps of a quarter voxel, that the robot box
         /// at start keeps from mapped and unknown space (0 when even the bare box touches).
         double startClearance(const Vec3 &start, double margin) const;
-        /// The best-scoring straight move of escapeDistance in one of escapeDirections directions
-        /// (level or escapeClimb up or down) whose end keeps the robot box escapeMargin and whose
-        /// path, from clearFrom (m) on, margin (m) clear of mapped and unknown space (or the
-        /// startClearance of position, where that is less), inside the planning bounds.
+        /// The best-scoring side-step: braking from velocity to the stopping point (unavoidable,
+        /// so not a choice and not checked), then a straight move of escapeDistance in one of
+        /// escapeDirections directions (level or escapeClimb up or down) whose end keeps the
+        /// robot box escapeMargin and whose path, from clearFrom (m) on, margin (m) clear of
+        /// mapped and unknown space (or the startClearance of the stopping point, where that is
+        /// less), inside the planning bounds. A side-step built from rest where the robot flew
+        /// at speed overshot by the braking distance, unchecked, into a box's corner (tour and
+        /// hire-uniform in corridor_dynamic_9).
         std::unique_ptr<trajectory::Trajectory> bestSideStep(double t, const Vec3 &position,
-                                                             double yaw, double clearFrom,
-                                                             double margin,
+                                                             const Vec3 &velocity, double yaw,
+                                                             double clearFrom, double margin,
                                                              const SideStepScore &score,
                                                              double &bestScore) const;
         /// Seconds to turn on the spot before moving (ExplorerParams::blindTurn), 0 if none.

@@ -41,12 +41,15 @@ namespace hire::trajectory
 
         /// Fallback for a plain waypoint path: trapezoid speed profile along the polyline
         /// (stopping at corners unless params.cornerDistance > 0), yaw targets at the waypoints.
+        /// startSpeed (m/s, >= 0) is the speed along the first segment at the start (a robot
+        /// already moving that way, e.g. braking to a stop first); it excludes a lead-in (the
+        /// lead-in holds the start at rest): both > 0 throws InvalidInput.
         static Trajectory fromWaypoints(const std::vector<Vec3> &positions,
                                         const std::vector<double> &yaws, double startYaw,
                                         double startTime,
                                         const TrapezoidParams &params = TrapezoidParams(),
                                         const YawParams &yawParams = YawParams(),
-                                        double leadIn = 0.0);
+                                        double leadIn = 0.0, double startSpeed = 0.0);
 
         /**
          * Vision-aided yaw (IV-D, camera-only people detection): re-plans the yaw so that
