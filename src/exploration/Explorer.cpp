@@ -272,12 +272,20 @@ namespace hire::exploration
         // IV-D: when people block the trajectory, re-select another roadmap path (no collision
         // checks needed) rather than stopping; hover when nothing is feasible.
         const auto t1 = std::chrono::steady_clock::now();
+        std::vector<Vec3> refusedGoals;  // goals a tracked person walks into by the arrival
         for (int attempt = 0; solved && attempt <= params_.maxReselections; ++attempt)
         {
             std::vector<Vec3> pts;
             std::vector<double> yaws;
             solutionWaypoints(position, yaw, pts, yaws);
-            const TrajectoryKind kind = startTrajectory(t, pts, yaws, yaw, velocity, rec);
+            TrajectoryKind kind = startTrajectory(t, pts, yaws, yaw, velocity, rec);
+            if (kind != TrajectoryKind::Failed &&
+                tracker_.inWayAtArrival(pts.back(), trajectory_->endTime()))
+            {
+                trajectory_.reset();
+                kind = TrajectoryKind::Failed;
+                refusedGoals.push_back(pts.back());
+            }
             if (kind != TrajectoryKind::Failed)
             {
                 rec.spline = kind == TrajectoryKind::Spline;
@@ -290,8 +298,9 @@ namespace hire::exploration
             }
             ++rec.reselections;
             pdef_->clearSolutionPaths();
-            solved = exploration_->reselect(tracker_.blockedPoints(t),
-                                            tracker_.params().blockedRadius) &&
+            std::vector<Vec3> blocked = tracker_.blockedPoints(t);
+            blocked.insert(blocked.end(), refusedGoals.begin(), refusedGoals.end());
+            solved = exploration_->reselect(blocked, tracker_.params().blockedRadius) &&
                      pdef_->getSolutionPath();
         }
         rec.trajectoryMs =

@@ -32,6 +32,10 @@ namespace hire::exploration
                       "growth of an out-of-view box beyond the person's last speed (m/s)")
                 .real("max_stale_growth", &P::maxStaleGrowth, ParamRange::closed(0, 10),
                       "PeopleTrackerParams::maxStaleGrowth", "cap of that growth on each side (m)")
+                .real("arrival_horizon", &P::arrivalHorizon, ParamRange::closed(0, 60),
+                      "PeopleTrackerParams::arrivalHorizon",
+                      "goals a tracked person walks into by the robot's arrival are refused, "
+                      "the person followed this long after its detection (s); 0 = off")
                 .include(trajectory::PeopleCheckParams::table(), &P::check);
         return t;
     }
@@ -85,6 +89,25 @@ namespace hire::exploration
         return !trajectory::checkAgainstPeople(
             [&traj](double s) { return traj.sample(s).position; },  // holds past the end
             traj.duration() + params_.arrivalHold, traj.startTime(), people_, params_.check, from);
+    }
+
+    bool PeopleTracker::inWayAtArrival(const Vec3 &goal, double arrival) const
+    {
+        const Vec3 robotHalf = params_.check.robotHalfExtents;
+        for (const DynamicObstacle &o : tracks_)
+            for (double tau = 0.0; tau <= params_.arrivalHold + 1e-9; tau += params_.blockedStep)
+            {
+                const double s = arrival + tau - o.stamp;
+                if (s < 0.0 || s > params_.arrivalHorizon)
+                    continue;
+                // The person's own box: a reachable set grown over ~15 s would refuse every
+                // goal within metres of anyone standing or walking past.
+                if (trajectory::signedDistanceToBox(goal, o.predict(arrival + tau),
+                                                    0.5 * o.size + robotHalf) <
+                    params_.check.margin)
+                    return true;
+            }
+        return false;
     }
 
     std::vector<Vec3> PeopleTracker::blockedPoints(double t) const

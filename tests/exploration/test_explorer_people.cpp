@@ -779,6 +779,39 @@ BOOST_AUTO_TEST_CASE(tracker_refuses_a_goal_a_person_walks_into_just_after_arriv
     BOOST_CHECK_THROW(exploration::PeopleTracker{p}, InvalidInput);
 }
 
+// floorplan2_dynamic_5 seed 5: a goal on a pacing walker's line 7 m ahead of it, reached 14 s
+// later, just as the walker got there (the hard check predicts 2 s).
+BOOST_AUTO_TEST_CASE(tracker_refuses_a_goal_a_walker_reaches_by_the_robots_arrival)
+{
+    DynamicObstacle walker = detection(2, 10.0, Vec3(7, 8, 0.9));
+    walker.velocity = Vec3(0, -0.5, 0);
+    walker.size = Vec3(0.5, 0.5, 1.8);
+    exploration::PeopleTrackerParams p;
+    const auto inWay = [&](const Vec3 &goal, double arrival)
+    {
+        exploration::PeopleTracker tracker(p);
+        tracker.update({walker}, 10.0);
+        return tracker.inWayAtArrival(goal, arrival);
+    };
+    const Vec3 goal(7.3, 0.8, 1.5);
+    BOOST_TEST(inWay(goal, 24.4));   // the walker is at y = 0.8 at 24.4 s
+    BOOST_TEST(!inWay(goal, 12.0));  // at 12 s it is at y = 7: 6 m away
+    // Beside its line: within the boxes' half widths (0.25 + 0.25 m) + margin 0.1 m, or not.
+    BOOST_TEST(inWay(Vec3(7 + 0.55, 0.8, 1.5), 24.4));
+    BOOST_TEST(!inWay(Vec3(7 + 0.65, 0.8, 1.5), 24.4));
+    // Above its head (robot box bottom 2.2 - 0.15 > 1.8 + margin).
+    BOOST_TEST(!inWay(Vec3(7.3, 0.8, 2.2), 24.4));
+    // Beyond the horizon no claim is made: at 32 s the walker is at y = -3 (22 s on).
+    const Vec3 far(7.0, -3.0, 1.5);
+    BOOST_TEST(!inWay(far, 32.0));
+    p.arrivalHorizon = 30.0;
+    BOOST_TEST(inWay(far, 32.0));
+    p.arrivalHorizon = 0.0;  // off
+    BOOST_TEST(!inWay(goal, 24.4));
+    p.arrivalHorizon = 61.0;
+    BOOST_CHECK_THROW(exploration::PeopleTracker{p}, InvalidInput);
+}
+
 // ---------------------------------------------------------------------------------------------
 // 5. A side-step started in flight brakes first (corridor_dynamic_9, tour and hire-uniform: a
 // side-step built from rest at the robot's position while it flew at 0.9 m/s overshot by the

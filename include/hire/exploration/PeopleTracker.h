@@ -34,6 +34,13 @@ namespace hire::exploration
         double maxStaleGrowth{3.0};
         double mapMaskMargin{
             0.3};  ///< depth points this close to a person box are not mapped (m), [0, 2]
+        /// A goal a tracked person walks into while the robot hovers there is refused: the
+        /// hard check predicts people over its 2 s horizon, a goal is reached up to ~15 s
+        /// later. The person's own box is followed at constant velocity for up to
+        /// arrivalHorizon (s), [0, 60] (0: no such check), after its last detection.
+        /// floorplan2_dynamic_5 seed 5: a goal on a pacing walker's line, 7 m ahead of it,
+        /// reached 14 s later as the walker got there.
+        double arrivalHorizon{20.0};
         trajectory::PeopleCheckParams
             check;  ///< robot box, margin and prediction of the hard check
         void validate() const;
@@ -64,6 +71,10 @@ namespace hire::exploration
         /// True when the trajectory from absolute time t on, followed by a hover of arrivalHold at
         /// its end, comes closer to a predicted person box than the check margin.
         bool conflicts(const trajectory::Trajectory &trajectory, double t) const;
+        /// True when the robot box hovering at goal over [arrival, arrival + arrivalHold]
+        /// (absolute times) comes within the check margin of a tracked person followed at
+        /// constant velocity (see arrivalHorizon).
+        bool inWayAtArrival(const Vec3 &goal, double arrival) const;
         /// Current and predicted positions (every blockedStep over the prediction horizon).
         std::vector<Vec3> blockedPoints(double t) const;
         /// True when p lies within mapMaskMargin of a tracked person's box at its constant-
