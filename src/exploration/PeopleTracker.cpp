@@ -93,21 +93,16 @@ namespace hire::exploration
 
     bool PeopleTracker::inWayAtArrival(const Vec3 &goal, double arrival) const
     {
-        const Vec3 robotHalf = params_.check.robotHalfExtents;
-        for (const DynamicObstacle &o : tracks_)
-            for (double tau = 0.0; tau <= params_.arrivalHold + 1e-9; tau += params_.blockedStep)
-            {
-                const double s = arrival + tau - o.stamp;
-                if (s < 0.0 || s > params_.arrivalHorizon)
-                    continue;
-                // The person's own box: a reachable set grown over ~15 s would refuse every
-                // goal within metres of anyone standing or walking past.
-                if (trajectory::signedDistanceToBox(goal, o.predict(arrival + tau),
-                                                    0.5 * o.size + robotHalf) <
-                    params_.check.margin)
-                    return true;
-            }
-        return false;
+        if (tracks_.empty() || params_.arrivalHorizon <= 0.0)
+            return false;
+        // The hard check's sampler over the hover at the goal, with each person's own box (a
+        // reachable set grown over ~15 s would refuse every goal within metres of anyone
+        // standing or walking past) followed for arrivalHorizon, and no claim made beyond it.
+        trajectory::PeopleCheckParams check = params_.check;
+        check.prediction.horizon = params_.arrivalHorizon;
+        check.prediction.holdBeyondHorizon = false;
+        return !trajectory::checkAgainstPeople([&goal](double) { return goal; },
+                                               params_.arrivalHold, arrival, tracks_, check);
     }
 
     std::vector<Vec3> PeopleTracker::blockedPoints(double t) const

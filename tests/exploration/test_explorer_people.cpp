@@ -55,6 +55,16 @@ namespace
         return p;
     }
 
+    /// A person walking from a to b and back at speed (m/s).
+    sim::Person walking(const std::string &name, const Vec3 &a, const Vec3 &b, double speed)
+    {
+        sim::Person p;
+        p.name = name;
+        p.waypoints = {a, b};
+        p.speed = speed;
+        return p;
+    }
+
     /// Marks the ground truth of `world` inside `region` as known in the map: free where the
     /// world is free, occupied where it is solid (the floor included). Models space that was
     /// observed before a person stepped into it.
@@ -369,11 +379,7 @@ namespace
         sim::World w = walledWorld("room", Vec3(4, 4, 2.5));
         w.start = Vec3(2.0, 1.2, 1.0);
         w.startYaw = M_PI / 2;
-        sim::Person p;
-        p.name = "walker";
-        p.waypoints = {Vec3(2.0, 3.5, 0.0), Vec3(2.0, 0.4, 0.0)};
-        p.speed = 0.5;
-        w.people.push_back(p);
+        w.people.push_back(walking("walker", Vec3(2.0, 3.5, 0.0), Vec3(2.0, 0.4, 0.0), 0.5));
         if (edits.world)
             edits.world(w);
         Rig rig(w, ep,
@@ -549,11 +555,7 @@ BOOST_AUTO_TEST_CASE(a_hovering_robot_keeps_a_person_walking_out_of_its_view_in_
         sim::World w = walledWorld("room", Vec3(4, 4, 2.5));
         w.start = Vec3(1.5, 2.0, 1.0);
         w.startYaw = 0.0;
-        sim::Person p;
-        p.name = "crosser";
-        p.waypoints = {Vec3(2.3, 3.5, 0.0), Vec3(2.3, 0.4, 0.0)};
-        p.speed = 0.5;
-        w.people.push_back(p);
+        w.people.push_back(walking("crosser", Vec3(2.3, 3.5, 0.0), Vec3(2.3, 0.4, 0.0), 0.5));
         ExplorerParams ep = hoverParams();
         ep.hoverScanRate = 0.0;
         ep.escapeGap = 0.0;  // it passes 0.3 m from the robot box: no side-step, only watching
@@ -822,11 +824,7 @@ BOOST_AUTO_TEST_CASE(a_side_step_started_in_flight_starts_at_the_robots_velocity
     sim::World w = walledWorld("corridor", Vec3(12, 3, 2.5));
     w.start = Vec3(1.5, 1.5, 1.0);
     w.startYaw = 0.0;
-    sim::Person p;
-    p.name = "oncoming";
-    p.waypoints = {Vec3(9.0, 1.5, 0.0), Vec3(0.5, 1.5, 0.0)};
-    p.speed = 1.0;
-    w.people.push_back(p);
+    w.people.push_back(walking("oncoming", Vec3(9.0, 1.5, 0.0), Vec3(0.5, 1.5, 0.0), 1.0));
     ExplorerParams ep;
     ep.initialSpin = false;
     Rig rig(w, ep);
