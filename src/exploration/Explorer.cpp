@@ -3,6 +3,7 @@
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/geometric/PathGeometric.h>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <tuple>
@@ -229,6 +230,10 @@ namespace hire::exploration
             if (gained < std::max(params_.stallVolume, params_.stallFraction * goalGain_))
                 exploration_->retireViewsNear(path_.back(), params_.stallRadius);
         }
+        if (reason == "person conflict" && !path_.empty())
+            noteConflict(t, path_.back());
+        else if (reason == "goal reached" && !path_.empty())
+            conflictsAtGoal_ = 0;
         if (t - lastEnclosed_ >= params_.enclosed.period)
         {
             lastEnclosed_ = t;
@@ -272,13 +277,19 @@ namespace hire::exploration
         // IV-D: when people block the trajectory, re-select another roadmap path (no collision
         // checks needed) rather than stopping; hover when nothing is feasible.
         const auto t1 = std::chrono::steady_clock::now();
-        std::vector<Vec3> refusedGoals;  // goals a tracked person walks into by the arrival
+        // Goals refused: those on cool-down and those a tracked person walks into by the arrival.
+        std::vector<Vec3> refusedGoals = cooledGoals(t);
+        const double sameGoal = tracker_.params().blockedRadius;
         for (int attempt = 0; solved && attempt <= params_.maxReselections; ++attempt)
         {
             std::vector<Vec3> pts;
             std::vector<double> yaws;
             solutionWaypoints(position, yaw, pts, yaws);
-            TrajectoryKind kind = startTrajectory(t, pts, yaws, yaw, velocity, rec);
+            const bool cooling =
+                std::any_of(refusedGoals.begin(), refusedGoals.end(),
+                            [&](const Vec3 &g) { return (g - pts.back()).norm() <= sameGoal; });
+            TrajectoryKind kind = cooling ? TrajectoryKind::Failed
+                                          : startTrajectory(t, pts, yaws, yaw, velocity, rec);
             if (kind != TrajectoryKind::Failed &&
                 tracker_.inWayAtArrival(pts.back(), trajectory_->endTime()))
             {
@@ -307,5 +318,33 @@ namespace hire::exploration
             std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t1)
                 .count();
         records_.push_back(rec);
+    }
+
+    void Explorer::noteConflict(double t, const Vec3 &goal)
+    {
+        if (conflictsAtGoal_ > 0 &&
+            (goal - conflictGoal_).norm() <= tracker_.params().blockedRadius)
+            ++conflictsAtGoal_;
+        else
+        {
+            conflictGoal_ = goal;
+            conflictsAtGoal_ = 1;
+        }
+        if (conflictsAtGoal_ < params_.conflictRepeats || params_.conflictCooldown <= 0.0)
+            return;
+        cooled_.emplace_back(goal, t + params_.conflictCooldown);
+        ++goalCooldowns_;
+        conflictsAtGoal_ = 0;
+    }
+
+    std::vector<Vec3> Explorer::cooledGoals(double t)
+    {
+        cooled_.erase(std::remove_if(cooled_.begin(), cooled_.end(),
+                                     [t](const auto &c) { return c.second <= t; }),
+                      cooled_.end());
+        std::vector<Vec3> goals;
+        for (const auto &c : cooled_)
+            goals.push_back(c.first);
+        return goals;
     }
 }  // namespace hire::exploration

@@ -66,6 +66,12 @@ namespace hire::exploration
                 .integer("max_reselections", &E::maxReselections, R::closed(0, 100),
                          "ExplorerParams::maxReselections",
                          "path re-selections when people block the trajectory")
+                .integer("conflict_repeats", &E::conflictRepeats, R::closed(1, 100),
+                         "ExplorerParams::conflictRepeats",
+                         "person conflicts in a row on one goal that put it on cool-down")
+                .real("conflict_cooldown", &E::conflictCooldown, R::closed(0, 600),
+                      "ExplorerParams::conflictCooldown",
+                      "time a goal on cool-down is not flown to (s; 0: off)")
                 .real("stall_fraction", &E::stallFraction, R::closed(0, 1),
                       "ExplorerParams::stallFraction",
                       "a goal adding less than this fraction of its predicted gain is unproductive")

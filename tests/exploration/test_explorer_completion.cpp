@@ -6,9 +6,12 @@
 #include <ompl/base/Planner.h>
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/geometric/PathGeometric.h>
+#include <algorithm>
 #include <boost/test/unit_test.hpp>
 #include <cmath>
+#include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -40,22 +43,27 @@ namespace
                 complete_ = true;
                 return ompl::base::PlannerStatus::ABORT;
             }
-            const ompl::base::State *start = pdef_->getStartState(pdef_->getStartStateCount() - 1);
-            auto path = std::make_shared<ompl::geometric::PathGeometric>(si_);
-            path->append(start);
-            ompl::base::State *s = si_->allocState();
-            PositionYawStateSpace::set(s, views_[next_++], 0.0);
-            path->append(s);
-            si_->freeState(s);
-            pdef_->clearSolutionPaths();
-            pdef_->addSolutionPath(path, false, 0.0, getName());
+            publish(views_[next_++]);
             return ompl::base::PlannerStatus::EXACT_SOLUTION;
+        }
+
+        /// Once, when the view just published is blocked: a path to `alternative` instead.
+        void offerAlternative(const Vec3 &alternative) { alternative_ = alternative; }
+        bool reselect(const std::vector<Vec3> &blocked, double radius) override
+        {
+            const bool lastBlocked =
+                std::any_of(blocked.begin(), blocked.end(),
+                            [&](const Vec3 &b) { return (b - last_).norm() <= radius; });
+            if (!alternative_ || !lastBlocked)
+                return false;
+            publish(*alternative_);
+            alternative_.reset();
+            return true;
         }
 
         void notifyMapChanges(const std::vector<VoxelChange> &) override {}
         void notifyFlownPath(const std::vector<Vec3> &) override {}
         bool explorationComplete() const override { return complete_; }
-        bool reselect(const std::vector<Vec3> &, double) override { return false; }
         planners::ComponentTimes componentTimes() const override { return {}; }
         /// Every view stays informative (1 m^3 at 0.1 m), so no goal is abandoned on the way.
         double viewGain(const Vec3 &) const override { return 1000.0; }
@@ -66,7 +74,24 @@ namespace
         std::vector<Vec3> retired;  ///< every retireViewsNear() call's point
 
     private:
+        /// A straight path from the latest start state to goal, as the solution.
+        void publish(const Vec3 &goal)
+        {
+            const ompl::base::State *start = pdef_->getStartState(pdef_->getStartStateCount() - 1);
+            auto path = std::make_shared<ompl::geometric::PathGeometric>(si_);
+            path->append(start);
+            ompl::base::State *s = si_->allocState();
+            PositionYawStateSpace::set(s, goal, 0.0);
+            path->append(s);
+            si_->freeState(s);
+            pdef_->clearSolutionPaths();
+            pdef_->addSolutionPath(path, false, 0.0, getName());
+            last_ = goal;
+        }
+
         std::vector<Vec3> views_;
+        std::optional<Vec3> alternative_;
+        Vec3 last_{Vec3::Zero()};
         std::size_t next_{0};
         bool complete_{false};
     };
@@ -96,17 +121,24 @@ namespace
             ref.position = Vec3(1.0, 2.0, 1.0);
         }
 
-        /// Runs until the explorer declares completion or simulated time `until`.
-        void run(double until)
+        /// Runs until the explorer declares completion or simulated time `until`; beforeUpdate
+        /// (if any) runs before each update (e.g. to report people).
+        void run(double until, const std::function<void(double)> &beforeUpdate = nullptr)
         {
             for (double t = 0.0; t < until && !explorer->complete(); t += 0.05)
+            {
+                if (beforeUpdate)
+                    beforeUpdate(t);
                 ref = explorer->update(t, ref.position, ref.velocity, ref.yaw);
+            }
         }
     };
 
     const std::vector<Vec3> kViews = {Vec3(3, 2, 1),   Vec3(5, 2, 1),   Vec3(7, 2, 1),
                                       Vec3(9, 2, 1),   Vec3(7, 2, 1.8), Vec3(5, 2, 1.8),
                                       Vec3(3, 2, 1.8), Vec3(1, 2, 1.8)};
+
+    const Vec3 kGoal(5, 2, 1), kAlternative(2, 3, 2);
 
     ExplorerParams quietLoop()
     {
@@ -171,4 +203,80 @@ BOOST_AUTO_TEST_CASE(the_mission_ends_when_the_planner_is_complete_complete_afte
     endless.run(60.0);
     BOOST_TEST(!endless.explorer->complete());
     BOOST_TEST(endless.planner->retired.size() >= 5);
+}
+
+namespace
+{
+    constexpr double kCooldown = 5.0;
+
+    /// A planner that always chooses the goal (5, 2, 1), and (2, 3, 2) once when re-selection
+    /// blocks that goal; a person appears on the way for 0.2 s every 2 s (a pacing walker who
+    /// turns back into the path), cutting off each trajectory to the goal.
+    Rig goalBehindABlinkingPerson(double cooldown, std::vector<double> &conflicts)
+    {
+        ExplorerParams ep = quietLoop();
+        ep.conflictRepeats = 3;
+        ep.conflictCooldown = cooldown;
+        ep.people.trackTimeout = 0.2;
+        Rig rig(std::vector<Vec3>(200, kGoal), ep);
+        rig.planner->offerAlternative(kAlternative);
+        rig.run(20.0,
+                [&rig](double t)
+                {
+                    DynamicObstacles seen;
+                    if (std::fmod(t, 2.0) >= 1.0 && std::fmod(t, 2.0) < 1.2)
+                    {
+                        DynamicObstacle person;
+                        person.id = 1;
+                        person.position = Vec3(4.0, 2.0, 0.9);
+                        person.stamp = t;
+                        seen.push_back(person);
+                    }
+                    rig.explorer->setPeople(seen, t);
+                });
+        for (const exploration::IterationRecord &r : rig.explorer->iterations())
+            if (r.reason == "person conflict")
+                conflicts.push_back(r.time);
+        return rig;
+    }
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(a_goal_people_keep_cutting_off_cools_down_and_is_flown_to_again_after)
+{
+    std::vector<double> conflicts;
+    Rig rig = goalBehindABlinkingPerson(kCooldown, conflicts);
+    BOOST_REQUIRE(conflicts.size() >= 3);
+    const double cooledAt = conflicts[2];
+    BOOST_TEST(rig.explorer->goalCooldowns() >= 1);
+    bool alternativeFlown = false, goalAgain = false;
+    for (const exploration::IterationRecord &r : rig.explorer->iterations())
+    {
+        BOOST_TEST_MESSAGE("t " << r.time << " " << r.reason << ": goal " << r.goal.transpose()
+                                << " reselections " << r.reselections);
+        if (!r.goal.allFinite() || r.time < cooledAt)
+            continue;
+        if ((r.goal - kAlternative).norm() < 1e-6)
+        {
+            alternativeFlown = true;
+            BOOST_TEST(r.time < cooledAt + kCooldown);
+        }
+        else if ((r.goal - kGoal).norm() < 1e-6)
+        {
+            // Not flown to during its cool-down; flown to again after it.
+            BOOST_TEST(r.time >= cooledAt + kCooldown - 1e-9);
+            goalAgain = true;
+        }
+    }
+    BOOST_TEST(alternativeFlown);
+    BOOST_TEST(goalAgain);
+}
+
+BOOST_AUTO_TEST_CASE(control_without_a_cooldown_the_cut_off_goal_is_chosen_again_and_again)
+{
+    std::vector<double> conflicts;
+    Rig rig = goalBehindABlinkingPerson(0.0, conflicts);
+    BOOST_TEST(conflicts.size() >= 5);
+    BOOST_TEST(rig.explorer->goalCooldowns() == 0);
+    for (const exploration::IterationRecord &r : rig.explorer->iterations())
+        BOOST_TEST(!(r.goal.allFinite() && (r.goal - kAlternative).norm() < 1e-6));
 }

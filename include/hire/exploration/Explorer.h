@@ -90,6 +90,12 @@ namespace hire::exploration
         double informativeCheckPeriod{
             1.0};                ///< period of "goal still informative" checks (s), [0.05, 60]
         int maxReselections{5};  ///< path re-selections when people block the trajectory, [0, 100]
+        /// A goal whose trajectories a person cut off ("person conflict") conflictRepeats times in
+        /// a row, [1, 100], is not flown to for conflictCooldown (s), [0, 600] (0: never cooled):
+        /// re-selection (IV-D) treats it as blocked meanwhile. Without it a goal beside a pacing
+        /// walker was chosen again every second for 500-1000 s (tour in corridor_dynamic_9).
+        int conflictRepeats{3};
+        double conflictCooldown{30.0};
         PeopleTrackerParams people;
         EnclosedUnknownParams enclosed;  ///< fills unknown space enclosed by observed surfaces ///<
                                          ///< dynamic module: tracks, prediction, hard people check
@@ -169,6 +175,9 @@ namespace hire::exploration
         bool complete() const { return complete_; }
         /// Side-steps made because a person walked towards the hovering robot.
         int escapes() const { return escapes_; }
+        /// Goals put on cool-down because people kept cutting off their trajectories
+        /// (ExplorerParams::conflictCooldown).
+        int goalCooldowns() const { return goalCooldowns_; }
         const std::vector<IterationRecord> &iterations() const { return records_; }
         const OccupancyMap &map() const { return *map_; }
         const ompl::base::PlannerPtr &planner() const { return planner_; }
@@ -236,6 +245,11 @@ namespace hire::exploration
         /// Seconds to turn on the spot before moving (ExplorerParams::blindTurn), 0 if none.
         double leadIn(const std::vector<Vec3> &points, double startYaw,
                       const Vec3 &startVelocity) const;
+        /// Counts a person conflict on the trajectory to goal; the conflictRepeats-th in a row on
+        /// the same goal (within PeopleTrackerParams::blockedRadius) starts its cool-down.
+        void noteConflict(double t, const Vec3 &goal);
+        /// The goals on cool-down at time t (expired ones are dropped).
+        std::vector<Vec3> cooledGoals(double t);
         /// The state space's position bounds: where the planner may plan from (e.g. above the
         /// floor clearance), so where trajectories and side-steps must stay.
         Box3 planningBounds() const;
@@ -264,7 +278,11 @@ namespace hire::exploration
         double lastCheck_{-1e9}, lastInformativeCheck_{-1e9}, lastPlan_{-1e9},
             lastEscapeCheck_{-1e9};
         int escapes_{0};
-        int blockedInARow_{0};  ///< consecutive "path blocked" replans
+        int blockedInARow_{0};             ///< consecutive "path blocked" replans
+        Vec3 conflictGoal_{Vec3::Zero()};  ///< goal of the last person conflict
+        int conflictsAtGoal_{0};           ///< person conflicts in a row on conflictGoal_
+        std::vector<std::pair<Vec3, double>> cooled_;  ///< goals on cool-down, with its end
+        int goalCooldowns_{0};
         /// The trajectory is an escape side-step: a person conflict makes it escape again (if
         /// that beats flying on), not replan (a replan stops it, and the next escape restarts from
         /// rest: the robot would stand in the person's way).
