@@ -159,8 +159,6 @@ people:  # the dynamic module: people tracks and the hard check
   stale_growth: 0.2  # [0, 10]; growth of an out-of-view box beyond the person's last speed (m/s)
   max_stale_growth: 3  # [0, 10]; cap of that growth on each side (m)
   arrival_horizon: 20  # [0, 60]; goals a tracked person walks into by the robot's arrival are refused, the person followed this long after its detection (s); 0 = off
-  remember_lanes: false  # true or false; remember where people walked; no goals or hovers on those lanes
-  lane_cell: 0.25  # [0.05, 2]; grid cell of the lane memory (m)
   robot_half_extents: [0.25, 0.25, 0.15]  # 3 numbers, each in (0, 10]; robot box half extents in the people check (m)
   margin: 0.1  # [0, 10]; required gap between robot and person box (m)
   check_interval: 0.05  # (0, 1]; sampling interval along the trajectory (s)

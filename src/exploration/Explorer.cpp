@@ -194,8 +194,7 @@ namespace hire::exploration
         if (!trajectory_ && t - lastEscapeCheck_ >= params_.checkPeriod)
         {
             lastEscapeCheck_ = t;
-            if ((hoverThreatened(t) || tracker_.onLane(hoverPosition_)) &&
-                escape(t, position, velocity, yaw))
+            if (hoverThreatened(t) && escape(t, position, velocity, yaw))
                 ++escapes_;
         }
         if (trajectory_ && complete_ && t >= trajectory_->endTime())
@@ -292,8 +291,7 @@ namespace hire::exploration
             TrajectoryKind kind = cooling ? TrajectoryKind::Failed
                                           : startTrajectory(t, pts, yaws, yaw, velocity, rec);
             if (kind != TrajectoryKind::Failed &&
-                (tracker_.inWayAtArrival(pts.back(), trajectory_->endTime()) ||
-                 tracker_.onLane(pts.back())))
+                tracker_.inWayAtArrival(pts.back(), trajectory_->endTime()))
             {
                 trajectory_.reset();
                 kind = TrajectoryKind::Failed;

@@ -1,7 +1,6 @@
 // The dynamic module's last resort (paper IV-D "hover safely when nothing is feasible"): a
 // hovering robot is not safe when a tracked person walks into it, so it side-steps to the nearby
 // known-free point that keeps the largest predicted gap to the people.
-#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -128,27 +127,20 @@ namespace hire::exploration
 
     bool Explorer::escape(double t, const Vec3 &position, const Vec3 &velocity, double yaw)
     {
-        // A side-step's value: the smallest predicted gap to the people on the way, or, if less,
-        // its end's gap to a remembered lane (PeopleTrackerParams::rememberLanes).
         double bestGap = 0.0;
         auto best = bestSideStep(
             t, position, velocity, yaw, 0.0, params_.escapeMargin,
-            [&](const trajectory::Trajectory &c, const Vec3 &q)
-            {
-                return std::min(predictedGap([&](double s) { return c.sample(s).position; }, t),
-                                tracker_.laneGap(q));
-            },
+            [&](const trajectory::Trajectory &c, const Vec3 &)
+            { return predictedGap([&](double s) { return c.sample(s).position; }, t); },
             bestGap);
         // Moving must beat staying, or flying on with the side-step under way.
         const trajectory::Trajectory *underWay = escaping_ ? trajectory_.get() : nullptr;
         const double current =
             underWay
-                ? std::min(predictedGap(
-                               [&](double s)
+                ? predictedGap([&](double s)
                                { return underWay->sample(t - underWay->startTime() + s).position; },
-                               t),
-                           tracker_.laneGap(underWay->sample(underWay->duration()).position))
-                : std::min(predictedGap(position, t), tracker_.laneGap(position));
+                               t)
+                : predictedGap(position, t);
         if (!best || bestGap <= current)
             return false;
         trajectory_ = std::move(best);

@@ -1,8 +1,6 @@
 #include "hire/exploration/PeopleTracker.h"
 
 #include <algorithm>
-#include <cmath>
-#include <limits>
 
 namespace hire::exploration
 {
@@ -38,10 +36,6 @@ namespace hire::exploration
                       "PeopleTrackerParams::arrivalHorizon",
                       "goals a tracked person walks into by the robot's arrival are refused, "
                       "the person followed this long after its detection (s); 0 = off")
-                .flag("remember_lanes", &P::rememberLanes, "PeopleTrackerParams::rememberLanes",
-                      "remember where people walked; no goals or hovers on those lanes")
-                .real("lane_cell", &P::laneCell, ParamRange::closed(0.05, 2),
-                      "PeopleTrackerParams::laneCell", "grid cell of the lane memory (m)")
                 .include(trajectory::PeopleCheckParams::table(), &P::check);
         return t;
     }
@@ -61,8 +55,6 @@ namespace hire::exploration
         trajectory::validateObstacles(detections);
         for (const DynamicObstacle &d : detections)
         {
-            if (params_.rememberLanes)
-                rememberLane(d);
             auto it =
                 std::find_if(tracks_.begin(), tracks_.end(),
                              [&](const DynamicObstacle &p) { return d.id >= 0 && p.id == d.id; });
@@ -134,51 +126,6 @@ namespace hire::exploration
                 }
             }
         return out;
-    }
-
-    std::int64_t PeopleTracker::laneKey(std::int64_t ix, std::int64_t iy)
-    {
-        return (ix << 32) ^ (iy & 0xffffffff);
-    }
-
-    void PeopleTracker::rememberLane(const DynamicObstacle &d)
-    {
-        const auto ix = std::int64_t(std::floor(d.position.x() / params_.laneCell));
-        const auto iy = std::int64_t(std::floor(d.position.y() / params_.laneCell));
-        LaneCell &c = lanes_[laneKey(ix, iy)];
-        c.halfWidth = std::max(c.halfWidth, 0.5 * std::max(d.size.x(), d.size.y()));
-        c.top = std::max(c.top, d.position.z() + 0.5 * d.size.z());
-        widestLane_ = std::max(widestLane_, c.halfWidth);
-    }
-
-    double PeopleTracker::laneGap(const Vec3 &p) const
-    {
-        double gap = std::numeric_limits<double>::infinity();
-        if (lanes_.empty())
-            return gap;
-        // A person anywhere in a cell: its centre is within half a cell of the cell's centre.
-        const double cell = params_.laneCell;
-        const Vec3 &robot = params_.check.robotHalfExtents;
-        const double reach = widestLane_ + robot.head<2>().maxCoeff() + cell + params_.check.margin;
-        const auto lo = [&](double v) { return std::int64_t(std::floor((v - reach) / cell)); };
-        const auto hi = [&](double v) { return std::int64_t(std::floor((v + reach) / cell)); };
-        for (std::int64_t ix = lo(p.x()); ix <= hi(p.x()); ++ix)
-            for (std::int64_t iy = lo(p.y()); iy <= hi(p.y()); ++iy)
-            {
-                const auto it = lanes_.find(laneKey(ix, iy));
-                if (it == lanes_.end())
-                    continue;
-                const LaneCell &c = it->second;
-                // Box-to-box gap: the largest separation along an axis (the person's box may
-                // stand anywhere in the cell, so half a cell is taken off horizontally).
-                const double dx = std::abs(p.x() - (ix + 0.5) * cell) - 0.5 * cell;
-                const double dy = std::abs(p.y() - (iy + 0.5) * cell) - 0.5 * cell;
-                const double sep =
-                    std::max({dx - c.halfWidth - robot.x(), dy - c.halfWidth - robot.y(),
-                              p.z() - robot.z() - c.top});
-                gap = std::min(gap, sep);
-            }
-        return gap;
     }
 
     bool PeopleTracker::isOnPerson(const Vec3 &p, double t) const

@@ -425,42 +425,6 @@ BOOST_AUTO_TEST_CASE(a_hovering_robot_side_steps_a_person_walking_into_it)
                        << rig.sim->uav().position().transpose());
 }
 
-// With lane memory a hovering robot does not wait on a walker's lane for the walker to come back
-// (corridor_dynamic_9: hovers on pacing lanes, the walkers last seen 6-81 s before). Here the
-// walker starts just ahead of the robot and walks away along its line (x = 2) and turns at
-// y = 3.6 at 3.4 s.
-BOOST_AUTO_TEST_CASE(with_lane_memory_a_hovering_robot_leaves_a_walkers_lane_at_once)
-{
-    const auto lastOnLane = [](bool remember)
-    {
-        ExplorerParams ep = hoverParams();
-        ep.people.rememberLanes = remember;
-        RoomEdits edits;
-        edits.world = [](sim::World &w) {
-            w.people[0].waypoints = {Vec3(2.0, 1.9, 0.0), Vec3(2.0, 3.6, 0.0)};
-        };
-        Rig rig = knownRoomWithWalker(ep, true, edits);
-        const double half = validity::CollisionBox().halfExtents().x();
-        double last = -1.0;
-        rig.run(8.0,
-                [&](double t, const ReferenceState &)
-                {
-                    if (std::abs(rig.sim->uav().position().x() - 2.0) < 0.25 + half)
-                        last = t;
-                });
-        BOOST_TEST(rig.sawPeople);
-        BOOST_TEST(rig.sim->monitor().dynamicCollisions() == 0);
-        BOOST_TEST(rig.sim->monitor().staticCollisions() == 0);
-        BOOST_TEST_MESSAGE("remember " << remember << ": " << rig.explorer->escapes()
-                                       << " escapes, last on the lane at " << last
-                                       << " s, robot at " << rig.sim->uav().position().transpose());
-        return last;
-    };
-    BOOST_TEST(lastOnLane(true) < 1.5);
-    // Control: without it the robot stays until the walker turns back towards it.
-    BOOST_TEST(lastOnLane(false) > 2.5);
-}
-
 // Regression (corridor_dynamic_9 seed 2, 118.9 s): a robot hovering beside space it had not
 // seen, closer than escapeMargin, found every side-step blocked at its start by that margin and
 // stayed on a tracked walker's line until it was hit. The patch here is unknown space 0.05-0.25 m
@@ -790,41 +754,6 @@ BOOST_AUTO_TEST_CASE(tracker_drops_tracks_older_than_the_timeout)
     tracker.update({}, 2.6);  // track 2 unseen 1.6 s
     BOOST_TEST(tracker.empty());
     BOOST_TEST(tracker.blockedPoints(2.6).empty());
-}
-
-BOOST_AUTO_TEST_CASE(tracker_remembers_a_walkers_lane_after_its_track_is_dropped)
-{
-    // A 0.5 x 0.6 x 1.8 m walker detected from x = 1 to x = 4 along y = 2, then never again.
-    const auto tracker = [](bool remember)
-    {
-        exploration::PeopleTrackerParams p;
-        p.rememberLanes = remember;
-        exploration::PeopleTracker t(p);
-        for (double s = 0.0; s <= 6.0 + 1e-9; s += 0.1)
-            t.update({detection(1, s, Vec3(1.0 + 0.5 * s, 2, 0.9))}, s);
-        t.update({}, 6.0 + p.trackTimeout + 1.0);
-        BOOST_TEST(t.empty());
-        return t;
-    };
-    const exploration::PeopleTracker off = tracker(false), on = tracker(true);
-    const Vec3 onLane(2.5, 2.0, 1.0);
-    BOOST_TEST(!off.onLane(onLane));
-    BOOST_TEST(off.laneGap(onLane) == std::numeric_limits<double>::infinity());
-    BOOST_TEST(on.onLane(onLane));
-    BOOST_TEST(on.laneGap(onLane) < 0.0);
-    // Beside it: a person's half width (0.3 m, its larger one) + the robot's 0.25 m + half a cell
-    // (the person stood anywhere in it) + the 0.1 m margin = 0.775 m from the line's cells.
-    const double cell = on.params().laneCell;
-    const double lineY = (std::floor(2.0 / cell) + 0.5) * cell;
-    BOOST_TEST(on.onLane(Vec3(2.5, lineY + 0.75, 1.0)));
-    BOOST_TEST(!on.onLane(Vec3(2.5, lineY + 0.80, 1.0)));
-    // Past its end (x = 4) by as much, and above its head (robot bottom 0.1 m over 1.8 m).
-    BOOST_TEST(!on.onLane(Vec3(4.0 + cell + 0.8, 2.0, 1.0)));
-    BOOST_TEST(on.onLane(Vec3(2.5, 2.0, 1.8 + 0.15 + 0.05)));
-    BOOST_TEST(!on.onLane(Vec3(2.5, 2.0, 1.8 + 0.15 + 0.15)));
-    exploration::PeopleTrackerParams bad;
-    bad.laneCell = 0.0;
-    BOOST_CHECK_THROW(exploration::PeopleTracker{bad}, InvalidInput);
 }
 
 BOOST_AUTO_TEST_CASE(tracker_refuses_a_goal_a_person_walks_into_just_after_arrival)

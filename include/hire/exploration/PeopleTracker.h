@@ -1,8 +1,6 @@
 #ifndef HIRE_EXPLORATION_PEOPLE_TRACKER_H
 #define HIRE_EXPLORATION_PEOPLE_TRACKER_H
 
-#include <cstdint>
-#include <unordered_map>
 #include <vector>
 
 #include "hire/map/DynamicObstacle.h"
@@ -43,14 +41,6 @@ namespace hire::exploration
         /// floorplan2_dynamic_5 seed 5: a goal on a pacing walker's line, 7 m ahead of it,
         /// reached 14 s later as the walker got there.
         double arrivalHorizon{20.0};
-        /// Lane memory (off by default; not yet measured in the people sweeps): the tracker
-        /// remembers, on a horizontal grid of laneCell (m), [0.05, 2], where each detected person
-        /// stood, for the whole mission. Pacing walkers come back to their lanes from out of view
-        /// long after their tracks are dropped: of the 7 HIRE contacts with people in a 10-run
-        /// corridor_dynamic_9 sweep, all were with people out of view, 4 with the robot hovering
-        /// or starting from a hover on such a lane (last detections 6-81 s before).
-        bool rememberLanes{false};
-        double laneCell{0.25};
         trajectory::PeopleCheckParams
             check;  ///< robot box, margin and prediction of the hard check
         void validate() const;
@@ -92,28 +82,10 @@ namespace hire::exploration
         /// to metres and would keep whole regions unmapped).
         bool isOnPerson(const Vec3 &p, double t) const;
 
-        /// Smallest gap (m) between the robot box (check.robotHalfExtents) at p and a person box
-        /// standing in any remembered lane cell (negative: overlap); +infinity without lane
-        /// memory or lanes.
-        double laneGap(const Vec3 &p) const;
-        /// True when the robot box at p comes within the check margin of a remembered lane.
-        bool onLane(const Vec3 &p) const { return laneGap(p) < params_.check.margin; }
-
         const PeopleTrackerParams &params() const { return params_; }
 
     private:
-        /// What a lane cell remembers: the widest and tallest person seen standing in it.
-        struct LaneCell
-        {
-            double halfWidth{0.0};
-            double top{0.0};
-        };
-        static std::int64_t laneKey(std::int64_t ix, std::int64_t iy);
-        void rememberLane(const DynamicObstacle &d);
-
         PeopleTrackerParams params_;
-        std::unordered_map<std::int64_t, LaneCell> lanes_;
-        double widestLane_{0.0};   ///< largest halfWidth in lanes_
         DynamicObstacles tracks_;  ///< latest detection per person
         DynamicObstacles people_;  ///< tracks_, those out of view as growing boxes
     };
