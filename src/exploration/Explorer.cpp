@@ -279,16 +279,15 @@ namespace hire::exploration
         const auto t1 = std::chrono::steady_clock::now();
         // Goals refused: those on cool-down and those a tracked person walks into by the arrival.
         std::vector<Vec3> refusedGoals = cooledGoals(t);
-        const double sameGoal = tracker_.params().blockedRadius;
         for (int attempt = 0; solved && attempt <= params_.maxReselections; ++attempt)
         {
             std::vector<Vec3> pts;
             std::vector<double> yaws;
             solutionWaypoints(position, yaw, pts, yaws);
-            const bool cooling =
+            const bool refused =
                 std::any_of(refusedGoals.begin(), refusedGoals.end(),
-                            [&](const Vec3 &g) { return (g - pts.back()).norm() <= sameGoal; });
-            TrajectoryKind kind = cooling ? TrajectoryKind::Failed
+                            [&](const Vec3 &g) { return sameGoal(g, pts.back()); });
+            TrajectoryKind kind = refused ? TrajectoryKind::Failed
                                           : startTrajectory(t, pts, yaws, yaw, velocity, rec);
             if (kind != TrajectoryKind::Failed &&
                 tracker_.inWayAtArrival(pts.back(), trajectory_->endTime()))
@@ -322,8 +321,7 @@ namespace hire::exploration
 
     void Explorer::noteConflict(double t, const Vec3 &goal)
     {
-        if (conflictsAtGoal_ > 0 &&
-            (goal - conflictGoal_).norm() <= tracker_.params().blockedRadius)
+        if (conflictsAtGoal_ > 0 && sameGoal(goal, conflictGoal_))
             ++conflictsAtGoal_;
         else
         {
@@ -335,6 +333,11 @@ namespace hire::exploration
         cooled_.emplace_back(goal, t + params_.conflictCooldown);
         ++goalCooldowns_;
         conflictsAtGoal_ = 0;
+    }
+
+    bool Explorer::sameGoal(const Vec3 &a, const Vec3 &b) const
+    {
+        return (a - b).norm() <= tracker_.params().blockedRadius;
     }
 
     std::vector<Vec3> Explorer::cooledGoals(double t)

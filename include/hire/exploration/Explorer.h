@@ -246,8 +246,11 @@ namespace hire::exploration
         double leadIn(const std::vector<Vec3> &points, double startYaw,
                       const Vec3 &startVelocity) const;
         /// Counts a person conflict on the trajectory to goal; the conflictRepeats-th in a row on
-        /// the same goal (within PeopleTrackerParams::blockedRadius) starts its cool-down.
+        /// the same goal starts its cool-down.
         void noteConflict(double t, const Vec3 &goal);
+        /// Goals within PeopleTrackerParams::blockedRadius are the same goal (the radius
+        /// re-selection keeps from a blocked point).
+        bool sameGoal(const Vec3 &a, const Vec3 &b) const;
         /// The goals on cool-down at time t (expired ones are dropped).
         std::vector<Vec3> cooledGoals(double t);
         /// The state space's position bounds: where the planner may plan from (e.g. above the
