@@ -24,6 +24,7 @@ namespace hire::episode
         map.sensor.validate();
         robot.validate();
         requireInRange(floorClearance, 0.0, 5.0, "robot floor clearance (m)");
+        requireInRange(robotInflation, 0.0, 1.0, "robot inflation (m)");
         explorer.validate();
         simulator.validate();
         worldOptions.validate();
@@ -36,6 +37,13 @@ namespace hire::episode
         if (world.floor && low < b.max().z())
             b.min().z() = std::max(b.min().z(), low);
         return b;
+    }
+
+    validity::CollisionBox plannedRobot(const EpisodeConfig &cfg)
+    {
+        validity::CollisionBox box = cfg.robot;
+        box.size += Vec3::Constant(2.0 * cfg.robotInflation);
+        return box;
     }
 
     namespace
@@ -77,7 +85,8 @@ namespace hire::episode
         const auto wall0 = std::chrono::steady_clock::now();
         sim::WorldOptions wopt = cfg.worldOptions;
         wopt.seed = std::uint64_t(cfg.seed);
-        wopt.robotSize = cfg.robot.size;
+        const validity::CollisionBox planned = plannedRobot(cfg);
+        wopt.robotSize = planned.size;
         if (cfg.start)
             wopt.start = cfg.start;
         sim::World world = sim::loadWorld(cfg.world, wopt);
@@ -94,7 +103,7 @@ namespace hire::episode
         auto map = std::make_shared<OccupancyMap>(mp);
         auto space = std::make_shared<spaces::PositionYawStateSpace>(planningBounds(world, cfg));
         auto si = std::make_shared<ompl::base::SpaceInformation>(space);
-        validity::installOctomapValidity(si, map, cfg.robot, cfg.unknown);
+        validity::installOctomapValidity(si, map, planned, cfg.unknown);
         si->setup();
         ompl::base::PlannerPtr planner =
             planners::makeExplorationPlanner(cfg.planner, si, map, cfg.seed);

@@ -11,14 +11,34 @@
 
 namespace hire::exploration
 {
+    double Explorer::predictedGap(const trajectory::PositionAt &position, double t,
+                                  const DynamicObstacles &people, double horizon) const
+    {
+        // position(s) is where the robot is at t + s, over the horizon.
+        trajectory::PeopleCheckParams check = tracker_.params().check;
+        check.prediction.horizon = horizon;
+        double gap = std::numeric_limits<double>::infinity();
+        trajectory::checkAgainstPeople(position, horizon, t, people, check, 0.0, nullptr, &gap);
+        return gap;
+    }
+
     double Explorer::predictedGap(const trajectory::PositionAt &position, double t) const
     {
-        // position(s) is where the robot is at t + s, over the people's prediction horizon.
-        double gap = std::numeric_limits<double>::infinity();
-        trajectory::checkAgainstPeople(position, tracker_.params().check.prediction.horizon, t,
-                                       tracker_.people(), tracker_.params().check, 0.0, nullptr,
-                                       &gap);
-        return gap;
+        return predictedGap(position, t, tracker_.people(),
+                            tracker_.params().check.prediction.horizon);
+    }
+
+    double Explorer::sideStepGap(const trajectory::PositionAt &position, double t) const
+    {
+        // Everyone over the hard check's horizon; the people in view (constant velocity, not a
+        // reachable set: grown over escapeHorizon that covers every step, and the robot kept
+        // stepping, 27 times in 12 s, as a walker left its view) over escapeHorizon too.
+        DynamicObstacles inView;
+        for (const DynamicObstacle &o : tracker_.people())
+            if (o.spread.isZero())
+                inView.push_back(o);
+        return std::min(predictedGap(position, t),
+                        predictedGap(position, t, inView, params_.escapeHorizon));
     }
 
     double Explorer::predictedGap(const Vec3 &position, double t) const
@@ -100,28 +120,29 @@ namespace hire::exploration
         // Only where the planner may plan from next.
         const Box3 bounds = planningBounds();
         std::unique_ptr<trajectory::Trajectory> best;
-        for (int k = 0; k < params_.escapeDirections; ++k)
-            for (double dz : {0.0, params_.escapeClimb, -params_.escapeClimb})
-            {
-                const double a = 2.0 * M_PI * k / params_.escapeDirections;
-                const Vec3 q = stop + Vec3(params_.escapeDistance * std::cos(a),
-                                           params_.escapeDistance * std::sin(a), dz);
-                const Vec3 from = stop + clearFrom * (q - stop).normalized();
-                if (!bounds.contains(q) || !map_->isBoxFree(q, half, UnknownPolicy::Occupied))
-                    continue;
-                if (!map_->isSegmentFree(from, q, pathHalf, UnknownPolicy::Occupied))
-                    continue;
-                auto candidate =
-                    std::make_unique<trajectory::Trajectory>(trajectory::Trajectory::fromWaypoints(
-                        {position, stop, q}, {yaw, yaw, yaw}, yaw, t, trapezoid, yawParams, 0.0,
-                        velocity.norm()));
-                const double value = score(*candidate, q);
-                if (value > bestScore)
+        for (int n = 1; n <= params_.escapeLengths; ++n)
+            for (int k = 0; k < params_.escapeDirections; ++k)
+                for (double dz : {0.0, params_.escapeClimb, -params_.escapeClimb})
                 {
-                    bestScore = value;
-                    best = std::move(candidate);
+                    const double a = 2.0 * M_PI * k / params_.escapeDirections;
+                    const double length = n * params_.escapeDistance;
+                    const Vec3 q = stop + Vec3(length * std::cos(a), length * std::sin(a), dz);
+                    const Vec3 from = stop + clearFrom * (q - stop).normalized();
+                    if (!bounds.contains(q) || !map_->isBoxFree(q, half, UnknownPolicy::Occupied))
+                        continue;
+                    if (!map_->isSegmentFree(from, q, pathHalf, UnknownPolicy::Occupied))
+                        continue;
+                    auto candidate = std::make_unique<trajectory::Trajectory>(
+                        trajectory::Trajectory::fromWaypoints({position, stop, q}, {yaw, yaw, yaw},
+                                                              yaw, t, trapezoid, yawParams, 0.0,
+                                                              velocity.norm()));
+                    const double value = score(*candidate, q);
+                    if (value > bestScore)
+                    {
+                        bestScore = value;
+                        best = std::move(candidate);
+                    }
                 }
-            }
         return best;
     }
 
@@ -131,16 +152,16 @@ namespace hire::exploration
         auto best = bestSideStep(
             t, position, velocity, yaw, 0.0, params_.escapeMargin,
             [&](const trajectory::Trajectory &c, const Vec3 &)
-            { return predictedGap([&](double s) { return c.sample(s).position; }, t); },
+            { return sideStepGap([&](double s) { return c.sample(s).position; }, t); },
             bestGap);
         // Moving must beat staying, or flying on with the side-step under way.
         const trajectory::Trajectory *underWay = escaping_ ? trajectory_.get() : nullptr;
         const double current =
             underWay
-                ? predictedGap([&](double s)
-                               { return underWay->sample(t - underWay->startTime() + s).position; },
-                               t)
-                : predictedGap(position, t);
+                ? sideStepGap([&](double s)
+                              { return underWay->sample(t - underWay->startTime() + s).position; },
+                              t)
+                : sideStepGap([&position](double) { return position; }, t);
         if (!best || bestGap <= current)
             return false;
         trajectory_ = std::move(best);

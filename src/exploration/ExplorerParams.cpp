@@ -54,6 +54,12 @@ namespace hire::exploration
                 .real("escape_margin", &E::escapeMargin, R::closed(0, 1),
                       "ExplorerParams::escapeMargin",
                       "clearance of the side-step's path beyond the robot box (m)")
+                .real("escape_horizon", &E::escapeHorizon, R::closed(0.1, 60),
+                      "ExplorerParams::escapeHorizon",
+                      "side-steps are compared by their gap to the people predicted this long (s)")
+                .integer("escape_lengths", &E::escapeLengths, R::closed(1, 4),
+                         "ExplorerParams::escapeLengths",
+                         "side-steps of escape_distance times 1 to this are tried")
                 .integer("recover_after", &E::recoverAfter, R::closed(1, 1000),
                          "ExplorerParams::recoverAfter",
                          "consecutive 'path blocked' replans before moving away from a contact")

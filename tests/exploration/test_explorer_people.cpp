@@ -500,6 +500,66 @@ BOOST_AUTO_TEST_CASE(control_without_people_the_hovering_robot_is_hit)
     BOOST_TEST(rig.sim->monitor().dynamicCollisions() > 0);
 }
 
+namespace
+{
+    /// A robot hovering on a walker's line in a long known room (free 2.5 m on either side, 4.5 m
+    /// behind it), facing the walker: how far it ran ahead on the line (down the room while its
+    /// box overlapped the walker's lane) and the dynamic contacts over the walk.
+    struct LineEscape
+    {
+        double ranAhead{0.0};
+        int contacts{0};
+        int escapes{0};
+    };
+
+    LineEscape escapeFromAWalkersLine(double escapeHorizon)
+    {
+        ExplorerParams ep = hoverParams();
+        ep.escapeHorizon = escapeHorizon;
+        ep.hoverScanRate = 0.0;  // keep facing the walker: it stays in view
+        sim::World w = walledWorld("hall", Vec3(6, 10, 2.5));
+        w.start = Vec3(3.0, 5.0, 1.0);
+        w.startYaw = M_PI / 2;
+        w.people.push_back(walking("walker", Vec3(3.0, 9.5, 0.0), Vec3(3.0, 0.4, 0.0), 0.5));
+        Rig rig(w, ep,
+                [](OccupancyMap &m, const sim::World &world)
+                { markKnown(m, world, world.bounds); });
+        LineEscape out;
+        const double laneHalfWidth = 0.5;  // the robot's and the walker's half widths
+        rig.run(20.0,
+                [&](double, const ReferenceState &)
+                {
+                    const Vec3 p = rig.sim->uav().position();
+                    if (std::abs(p.x() - 3.0) < laneHalfWidth)
+                        out.ranAhead = std::max(out.ranAhead, w.start.y() - p.y());
+                });
+        out.contacts = rig.sim->monitor().dynamicCollisions();
+        out.escapes = rig.explorer->escapes();
+        BOOST_TEST(rig.sawPeople);
+        BOOST_TEST(rig.sim->monitor().staticCollisions() == 0);
+        return out;
+    }
+}  // namespace
+
+// Regression (floorplan2_dynamic_5 seed 4, 123.4 s): side-steps scored over the hard check's 2 s
+// went along a walker's line, ahead of it (the step keeps the gap for 2 s while the walker
+// gains), step after step, and the walker caught the robot. Scored over escapeHorizon the step
+// leaves the line.
+BOOST_AUTO_TEST_CASE(a_side_step_leaves_a_walkers_line_rather_than_running_ahead_on_it)
+{
+    const LineEscape across = escapeFromAWalkersLine(ExplorerParams().escapeHorizon);
+    BOOST_TEST_MESSAGE("ran " << across.ranAhead << " m ahead on the line, " << across.escapes
+                              << " escapes");
+    BOOST_TEST(across.escapes > 0);
+    BOOST_TEST(across.ranAhead < 0.5);
+    BOOST_TEST(across.contacts == 0);
+    // Control: scored over 2 s, each step runs ahead on the line.
+    const LineEscape along = escapeFromAWalkersLine(2.0);
+    BOOST_TEST_MESSAGE("control: ran " << along.ranAhead << " m ahead on the line, "
+                                       << along.escapes << " escapes");
+    BOOST_TEST(along.ranAhead > 2.0);
+}
+
 BOOST_AUTO_TEST_CASE(escape_gap_zero_still_escapes_a_predicted_overlap)
 {
     // escapeGap is a required gap; 0 still side-steps when the prediction overlaps the robot.

@@ -78,6 +78,16 @@ namespace hire::exploration
         /// The side-step's path keeps the robot box escapeMargin (m), [0, 1], clear of mapped and
         /// unknown space (the UAV's tracking error while it changes direction).
         double escapeMargin{0.15};
+        /// Side-steps are compared by their smallest gap to the people in view predicted over
+        /// escapeHorizon (s), [0.1, 60], the robot holding at the step's end (and to everyone
+        /// over the hard check's horizon): longer than the check's 2 s, so a step along a
+        /// walker's line (which keeps the gap for 2 s while the walker catches up) loses to one
+        /// across it (floorplan2_dynamic_5 seed 4: two 1 m steps ahead of a walker, caught at
+        /// the second). Steps of escapeDistance times 1 to escapeLengths, [1, 4], are tried (2:
+        /// a longer step can outrun a walker where only its line is free, but 1 m more of
+        /// flight the camera does not face; not better in 10 corridor runs).
+        double escapeHorizon{8.0};
+        int escapeLengths{1};
         /// After recoverAfter, [1, 1000], consecutive "path blocked" replans without reaching a
         /// goal the robot first moves away from what it touches (Explorer::recover).
         int recoverAfter{3};
@@ -209,6 +219,12 @@ namespace hire::exploration
         /// robot at position(s) at time t + s (or standing at position).
         double predictedGap(const trajectory::PositionAt &position, double t) const;
         double predictedGap(const Vec3 &position, double t) const;
+        /// The same against the given people predicted over horizon (s).
+        double predictedGap(const trajectory::PositionAt &position, double t,
+                            const DynamicObstacles &people, double horizon) const;
+        /// What side-steps are compared by: the smaller of the predicted gap to everyone and the
+        /// gap to the people in view predicted over escapeHorizon.
+        double sideStepGap(const trajectory::PositionAt &position, double t) const;
         /// The hover point is within escapeGap of a tracked person's prediction.
         bool hoverThreatened(double t) const;
         /// Hover yaw and yaw rate at time t (ExplorerParams::hoverScanRate).
