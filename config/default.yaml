@@ -50,7 +50,6 @@ map:  # the occupancy map (bounds come from the world)
 
 robot:  # the robot's collision box and how unknown space is treated
   size: [0.5, 0.5, 0.3]  # 3 numbers, each in (0, 10]; collision box edges x, y, z (m), axis-aligned
-  inflation: 0.05  # [0, 1]; the planner and the loop check the box grown this much on each side; the simulated robot is the bare box (m)
   unknown_space: occupied  # occupied or free; unknown voxels block (occupied) or not (free)
   floor_clearance: 0.3  # [0, 5]; planned states keep the robot box this far above the floor (m)
 
@@ -112,7 +111,7 @@ explorer:  # the exploration loop
   escape_directions: 16  # an integer in [4, 64]; horizontal directions tried for the side-step
   escape_climb: 0.3  # [0, 2]; height change also tried for the side-step (m)
   escape_margin: 0.15  # [0, 1]; clearance of the side-step's path beyond the robot box (m)
-  escape_horizon: 8  # [0.1, 60]; side-steps are compared by their gap to the people predicted this long (s)
+  escape_horizon: 8  # [0.1, 60]; side-steps are compared by their gap to the people in view predicted this long (s)
   escape_lengths: 1  # an integer in [1, 4]; side-steps of escape_distance times 1 to this are tried
   recover_after: 3  # an integer in [1, 1000]; consecutive 'path blocked' replans before moving away from a contact
   hover_scan_rate: 0.4  # [0, 20]; yaw rate of a hovering robot looking for people, none tracked (rad/s)

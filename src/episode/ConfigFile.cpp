@@ -102,10 +102,6 @@ namespace hire::episode
                 {"robot", "the robot's collision box and how unknown space is treated",
                  ParamTable<C>()
                      .include(validity::CollisionBox::table(), &C::robot)
-                     .real("inflation", &C::robotInflation, ParamRange::closed(0, 1),
-                           "robotInflation",
-                           "the planner and the loop check the box grown this much on each side; "
-                           "the simulated robot is the bare box (m)")
                      .choice("unknown_space", &C::unknown,
                              {{"occupied", UnknownPolicy::Occupied}, {"free", UnknownPolicy::Free}},
                              "unknown", "unknown voxels block (occupied) or not (free)")

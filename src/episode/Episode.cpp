@@ -24,7 +24,6 @@ namespace hire::episode
         map.sensor.validate();
         robot.validate();
         requireInRange(floorClearance, 0.0, 5.0, "robot floor clearance (m)");
-        requireInRange(robotInflation, 0.0, 1.0, "robot inflation (m)");
         explorer.validate();
         simulator.validate();
         worldOptions.validate();
@@ -37,13 +36,6 @@ namespace hire::episode
         if (world.floor && low < b.max().z())
             b.min().z() = std::max(b.min().z(), low);
         return b;
-    }
-
-    validity::CollisionBox plannedRobot(const EpisodeConfig &cfg)
-    {
-        validity::CollisionBox box = cfg.robot;
-        box.size += Vec3::Constant(2.0 * cfg.robotInflation);
-        return box;
     }
 
     namespace
@@ -85,8 +77,7 @@ namespace hire::episode
         const auto wall0 = std::chrono::steady_clock::now();
         sim::WorldOptions wopt = cfg.worldOptions;
         wopt.seed = std::uint64_t(cfg.seed);
-        const validity::CollisionBox planned = plannedRobot(cfg);
-        wopt.robotSize = planned.size;
+        wopt.robotSize = cfg.robot.size;
         if (cfg.start)
             wopt.start = cfg.start;
         sim::World world = sim::loadWorld(cfg.world, wopt);
@@ -103,7 +94,7 @@ namespace hire::episode
         auto map = std::make_shared<OccupancyMap>(mp);
         auto space = std::make_shared<spaces::PositionYawStateSpace>(planningBounds(world, cfg));
         auto si = std::make_shared<ompl::base::SpaceInformation>(space);
-        validity::installOctomapValidity(si, map, planned, cfg.unknown);
+        validity::installOctomapValidity(si, map, cfg.robot, cfg.unknown);
         si->setup();
         ompl::base::PlannerPtr planner =
             planners::makeExplorationPlanner(cfg.planner, si, map, cfg.seed);

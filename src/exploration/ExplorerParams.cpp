@@ -56,7 +56,8 @@ namespace hire::exploration
                       "clearance of the side-step's path beyond the robot box (m)")
                 .real("escape_horizon", &E::escapeHorizon, R::closed(0.1, 60),
                       "ExplorerParams::escapeHorizon",
-                      "side-steps are compared by their gap to the people predicted this long (s)")
+                      "side-steps are compared by their gap to the people in view predicted this "
+                      "long (s)")
                 .integer("escape_lengths", &E::escapeLengths, R::closed(1, 4),
                          "ExplorerParams::escapeLengths",
                          "side-steps of escape_distance times 1 to this are tried")

@@ -2,7 +2,6 @@
 // partial applied), and hire_explore --config / --print-config.
 #define BOOST_TEST_MODULE config
 #include <boost/test/unit_test.hpp>
-#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -234,19 +233,6 @@ BOOST_AUTO_TEST_CASE(planning_bounds_keep_the_robot_above_the_floor)
     c.floorClearance = 3.0;  // no room left: the world's bounds
     BOOST_TEST(planningBounds(w, c).min().z() == 0.0);
     c.floorClearance = -0.1;
-    BOOST_CHECK_THROW(c.validate(), InvalidInput);
-}
-
-BOOST_AUTO_TEST_CASE(the_planned_robot_box_is_the_inflated_one)
-{
-    EpisodeConfig c;  // robot 0.5 x 0.5 x 0.3 m, inflation 0.05 m (half a voxel)
-    BOOST_TEST(c.robotInflation == 0.05);
-    BOOST_TEST(plannedRobot(c).size.isApprox(Vec3(0.6, 0.6, 0.4)));
-    c.robotInflation = 0.0;
-    BOOST_TEST(plannedRobot(c).size.isApprox(c.robot.size));
-    c.robotInflation = 1.5;
-    BOOST_CHECK_THROW(c.validate(), InvalidInput);
-    c.robotInflation = std::nan("");
     BOOST_CHECK_THROW(c.validate(), InvalidInput);
 }
 

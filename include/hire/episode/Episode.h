@@ -33,12 +33,6 @@ namespace hire::episode
         bool pictures{true};
         MapParams map;  ///< bounds are taken from the world
         validity::CollisionBox robot;
-        /// The planner and the loop check a box grown by robotInflation (m), [0, 1], on every
-        /// side; the simulator's robot is the bare box. A voxel only partly inside an obstacle
-        /// can be mapped free by the rays through its free part: trajectories cleared against
-        /// the map grazed box corners by 2-9 mm (corridor_dynamic_9: hire seed 1 at 636.9 s,
-        /// frontier seed 1 at 539.8 s). Half a 0.1 m voxel.
-        double robotInflation{0.05};
         UnknownPolicy unknown{UnknownPolicy::Occupied};
         /// In worlds with a floor, planned states keep the robot box at least this far above it
         /// (m), [0, 5]: the state space's lower z bound. A UAV braking from a descent overshoots
@@ -83,10 +77,6 @@ namespace hire::episode
     /// one) by the robot's half height plus EpisodeConfig::floorClearance, unless that leaves no
     /// room to fly.
     Box3 planningBounds(const sim::World &world, const EpisodeConfig &config);
-
-    /// The collision box the planner, the loop and the start search check: the robot's box grown
-    /// by EpisodeConfig::robotInflation on every side (the simulator's robot is the bare box).
-    validity::CollisionBox plannedRobot(const EpisodeConfig &config);
 
     /// Runs one episode in the simulator and, when outDir is set, writes summary.json, map.bt,
     /// trajectory.csv, progress.csv and pictures there. Throws InvalidInput for bad configuration
