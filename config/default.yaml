@@ -152,7 +152,7 @@ trajectory:  # the B-spline optimiser (limits: explorer section)
   max_retiming_rounds: 2  # an integer in [0, 10]; re-solves after time re-scaling
 
 people:  # the dynamic module: people tracks and the hard check
-  track_timeout: 4  # [0, 60]; a track unseen this long is dropped (s)
+  track_timeout: 12  # [0, 60]; a track unseen this long is dropped (s)
   blocked_step: 0.5  # [0.05, 10]; spacing of predicted points that block waypoints (s)
   blocked_radius: 0.9  # [0, 10]; roadmap nodes this close to a blocked point are avoided (m)
   arrival_hold: 1  # [0, 10]; hover at a trajectory's end that the people check covers too (s)

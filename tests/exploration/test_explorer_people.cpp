@@ -762,22 +762,33 @@ BOOST_AUTO_TEST_CASE(tracker_keeps_a_person_who_turned_out_of_view_inside_its_bo
     }
 }
 
-BOOST_AUTO_TEST_CASE(tracker_defaults_keep_a_walker_who_walks_on_inside_its_box_while_tracked)
+BOOST_AUTO_TEST_CASE(tracker_defaults_keep_a_walker_who_walks_on_inside_its_box_until_its_cap)
 {
     // With the default parameters a 0.5 m/s walker that leaves the view and walks straight on
-    // stays inside its out-of-view box for the whole time its track is kept (the 1.5 m cap of
-    // earlier sessions let it out after ~2 s: floorplan2_dynamic_5 seeds 3 and 5).
+    // stays inside its out-of-view box until the box reaches its 3 m cap (0.7 m/s growth: the
+    // 1.5 m cap of earlier sessions let it out after ~2 s, floorplan2_dynamic_5 seeds 3 and 5);
+    // the box then stays at the cap, around where the walker was last seen (a pacing walker turns
+    // back into it), until the track times out.
     exploration::PeopleTracker tracker;
-    const double timeout = tracker.params().trackTimeout;
+    const exploration::PeopleTrackerParams &p = tracker.params();
+    const double walker = 0.5, halfLength = 0.25;
+    // The walker's centre is inside while 0.5 t < 0.25 + 3 (the capped box's half length).
+    const double inside = (p.maxStaleGrowth + halfLength) / walker;
+    BOOST_TEST(inside > 6.0);
+    BOOST_TEST(p.trackTimeout > inside);
     tracker.update({detection(5, 0.0)}, 0.0);  // at x = 1 walking +x
-    for (double t = 0.1; t < timeout; t += 0.1)
+    for (double t = 0.1; t < p.trackTimeout; t += 0.1)
     {
         tracker.update({}, t);
         BOOST_REQUIRE(tracker.people().size() == 1u);
         const Box3 box = tracker.people()[0].boxAt(t);
-        BOOST_TEST(box.contains(Vec3(1.0 + 0.5 * t, 2, 0.9)), "t = " << t);
+        if (t < inside - 0.05)
+            BOOST_TEST(box.contains(Vec3(1.0 + walker * t, 2, 0.9)), "t = " << t);
+        if (t > (p.maxStaleGrowth / (walker + p.staleGrowth)) + 0.05)  // at the cap
+            BOOST_TEST(box.sizes().x() == 2.0 * (halfLength + p.maxStaleGrowth),
+                       boost::test_tools::tolerance(1e-9));
     }
-    tracker.update({}, timeout + 0.1);
+    tracker.update({}, p.trackTimeout + 0.1);
     BOOST_TEST(tracker.people().empty());
 }
 

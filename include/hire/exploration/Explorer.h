@@ -83,9 +83,11 @@ namespace hire::exploration
         /// over the hard check's horizon): longer than the check's 2 s, so a step along a
         /// walker's line (which keeps the gap for 2 s while the walker catches up) loses to one
         /// across it (floorplan2_dynamic_5 seed 4: two 1 m steps ahead of a walker, caught at
-        /// the second). Steps of escapeDistance times 1 to escapeLengths, [1, 4], are tried (2:
-        /// a longer step can outrun a walker where only its line is free, but 1 m more of
-        /// flight the camera does not face; not better in 10 corridor runs).
+        /// the second). In 20 corridor_dynamic_9 runs it changed neither the contacts (19 with
+        /// people, as at 74ac22e) nor, much, the time (697 s, 673 s). Steps of escapeDistance
+        /// times 1 to escapeLengths, [1, 4], are tried (2: a longer step can outrun a walker where
+        /// only its line is free, but flies 1 m more the camera does not face; worse in 10 runs
+        /// with an earlier scoring).
         double escapeHorizon{8.0};
         int escapeLengths{1};
         /// After recoverAfter, [1, 1000], consecutive "path blocked" replans without reaching a

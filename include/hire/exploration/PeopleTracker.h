@@ -12,7 +12,12 @@ namespace hire::exploration
     /// Tunables of the dynamic-obstacle side of the loop (paper IV-D, "dynamic module").
     struct PeopleTrackerParams
     {
-        double trackTimeout{4.0};  ///< a track unseen this long is dropped (s), [0, 60]
+        /// A track unseen for trackTimeout (s), [0, 60], is dropped. Out of view it is a reachable
+        /// set (below), at its 3 m cap after about 4 s. With 4 s, 10 of the 19 contacts with
+        /// people in 20 HIRE corridor_dynamic_9 runs (74ac22e) were with walkers last detected
+        /// more than 4 s before; with 12 s, 40 runs in the two people worlds had 22 contacts with
+        /// people instead of 37 (missions 5 % longer).
+        double trackTimeout{12.0};
         double blockedStep{
             0.5};  ///< spacing of predicted points that block waypoints (s), [0.05, 10]
         /// Roadmap nodes this close to a blocked point are avoided (m), [0, 10].
@@ -26,9 +31,10 @@ namespace hire::exploration
         /// it becomes a reachable set, a box at its last detected position that grows along
         /// each axis at its last speed on that axis plus staleGrowth (m/s), [0, 10], in both
         /// directions, at most maxStaleGrowth (m), [0, 10], on each side. The 3 m cap is what
-        /// a 0.5 m/s walker's box (0.7 m/s) reaches in about the track's lifetime (4 s): the box
-        /// stays a reachable set for as long as the track is kept. With 1.5 m, people walked out
-        /// of their boxes after 2 s and into hovering robots (floorplan2_dynamic_5 seeds 3, 5).
+        /// a 0.5 m/s walker's box (0.7 m/s) reaches in about 4 s; a walker out of view longer may
+        /// be outside it (the track is kept, at the cap, until trackTimeout). With 1.5 m, people
+        /// walked out of their boxes after 2 s and into hovering robots (floorplan2_dynamic_5 seeds
+        /// 3, 5).
         double staleAfter{0.3};
         double staleGrowth{0.2};
         double maxStaleGrowth{3.0};
