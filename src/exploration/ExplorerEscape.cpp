@@ -33,12 +33,8 @@ namespace hire::exploration
         // Everyone over the hard check's horizon; the people in view (constant velocity, not a
         // reachable set: grown over escapeHorizon that covers every step, and the robot kept
         // stepping, 27 times in 12 s, as a walker left its view) over escapeHorizon too.
-        DynamicObstacles inView;
-        for (const DynamicObstacle &o : tracker_.people())
-            if (o.spread.isZero())
-                inView.push_back(o);
         return std::min(predictedGap(position, t),
-                        predictedGap(position, t, inView, params_.escapeHorizon));
+                        predictedGap(position, t, tracker_.inView(), params_.escapeHorizon));
     }
 
     double Explorer::predictedGap(const Vec3 &position, double t) const

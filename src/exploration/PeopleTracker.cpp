@@ -71,6 +71,7 @@ namespace hire::exploration
         // a constant-velocity guess it is a box at its last position that grows, in both
         // directions, at its last speed along each horizontal axis (plus staleGrowth).
         people_ = tracks_;
+        inView_.clear();
         for (DynamicObstacle &p : people_)
             if (now - p.stamp > params_.staleAfter)
             {
@@ -79,6 +80,8 @@ namespace hire::exploration
                 p.maxGrowth = params_.maxStaleGrowth;
                 p.velocity.setZero();
             }
+            else
+                inView_.push_back(p);
     }
 
     bool PeopleTracker::conflicts(const trajectory::Trajectory &traj, double t) const

@@ -792,6 +792,19 @@ BOOST_AUTO_TEST_CASE(tracker_defaults_keep_a_walker_who_walks_on_inside_its_box_
     BOOST_TEST(tracker.people().empty());
 }
 
+BOOST_AUTO_TEST_CASE(tracker_in_view_holds_the_people_not_grown)
+{
+    exploration::PeopleTracker tracker;
+    tracker.update({detection(3, 0.0), detection(4, 0.0, Vec3(4, 2, 0.9))}, 0.0);
+    BOOST_TEST(tracker.inView().size() == 2u);
+    tracker.update({detection(4, 0.6, Vec3(4.3, 2, 0.9))}, 0.6);  // 3 out of view since 0.3 s
+    BOOST_REQUIRE(tracker.people().size() == 2u);
+    BOOST_REQUIRE(tracker.inView().size() == 1u);
+    BOOST_TEST(tracker.inView()[0].id == 4);
+    BOOST_TEST(tracker.inView()[0].spread.isZero());
+    BOOST_TEST(tracker.inView()[0].velocity.isApprox(Vec3(0.5, 0, 0)));
+}
+
 BOOST_AUTO_TEST_CASE(tracker_fresh_detection_resets_the_growth)
 {
     exploration::PeopleTracker tracker;

@@ -72,6 +72,8 @@ namespace hire::exploration
         const DynamicObstacles &people() const { return people_; }
         /// The latest detection of each person (constant-velocity, not grown).
         const DynamicObstacles &tracks() const { return tracks_; }
+        /// The people in view: those of people() predicted at constant velocity (not grown).
+        const DynamicObstacles &inView() const { return inView_; }
         bool empty() const { return people_.empty(); }
 
         /// True when the trajectory from absolute time t on, followed by a hover of arrivalHold at
@@ -94,6 +96,7 @@ namespace hire::exploration
         PeopleTrackerParams params_;
         DynamicObstacles tracks_;  ///< latest detection per person
         DynamicObstacles people_;  ///< tracks_, those out of view as growing boxes
+        DynamicObstacles inView_;  ///< the members of people_ in view
     };
 }  // namespace hire::exploration
 
