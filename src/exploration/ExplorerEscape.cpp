@@ -116,29 +116,28 @@ namespace hire::exploration
         // Only where the planner may plan from next.
         const Box3 bounds = planningBounds();
         std::unique_ptr<trajectory::Trajectory> best;
-        for (int n = 1; n <= params_.escapeLengths; ++n)
-            for (int k = 0; k < params_.escapeDirections; ++k)
-                for (double dz : {0.0, params_.escapeClimb, -params_.escapeClimb})
+        for (int k = 0; k < params_.escapeDirections; ++k)
+            for (double dz : {0.0, params_.escapeClimb, -params_.escapeClimb})
+            {
+                const double a = 2.0 * M_PI * k / params_.escapeDirections;
+                const Vec3 q = stop + Vec3(params_.escapeDistance * std::cos(a),
+                                           params_.escapeDistance * std::sin(a), dz);
+                const Vec3 from = stop + clearFrom * (q - stop).normalized();
+                if (!bounds.contains(q) || !map_->isBoxFree(q, half, UnknownPolicy::Occupied))
+                    continue;
+                if (!map_->isSegmentFree(from, q, pathHalf, UnknownPolicy::Occupied))
+                    continue;
+                auto candidate =
+                    std::make_unique<trajectory::Trajectory>(trajectory::Trajectory::fromWaypoints(
+                        {position, stop, q}, {yaw, yaw, yaw}, yaw, t, trapezoid, yawParams, 0.0,
+                        velocity.norm()));
+                const double value = score(*candidate, q);
+                if (value > bestScore)
                 {
-                    const double a = 2.0 * M_PI * k / params_.escapeDirections;
-                    const double length = n * params_.escapeDistance;
-                    const Vec3 q = stop + Vec3(length * std::cos(a), length * std::sin(a), dz);
-                    const Vec3 from = stop + clearFrom * (q - stop).normalized();
-                    if (!bounds.contains(q) || !map_->isBoxFree(q, half, UnknownPolicy::Occupied))
-                        continue;
-                    if (!map_->isSegmentFree(from, q, pathHalf, UnknownPolicy::Occupied))
-                        continue;
-                    auto candidate = std::make_unique<trajectory::Trajectory>(
-                        trajectory::Trajectory::fromWaypoints({position, stop, q}, {yaw, yaw, yaw},
-                                                              yaw, t, trapezoid, yawParams, 0.0,
-                                                              velocity.norm()));
-                    const double value = score(*candidate, q);
-                    if (value > bestScore)
-                    {
-                        bestScore = value;
-                        best = std::move(candidate);
-                    }
+                    bestScore = value;
+                    best = std::move(candidate);
                 }
+            }
         return best;
     }
 

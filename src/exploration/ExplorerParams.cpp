@@ -58,9 +58,6 @@ namespace hire::exploration
                       "ExplorerParams::escapeHorizon",
                       "side-steps are compared by their gap to the people in view predicted this "
                       "long (s)")
-                .integer("escape_lengths", &E::escapeLengths, R::closed(1, 4),
-                         "ExplorerParams::escapeLengths",
-                         "side-steps of escape_distance times 1 to this are tried")
                 .integer("recover_after", &E::recoverAfter, R::closed(1, 1000),
                          "ExplorerParams::recoverAfter",
                          "consecutive 'path blocked' replans before moving away from a contact")

@@ -84,12 +84,8 @@ namespace hire::exploration
         /// walker's line (which keeps the gap for 2 s while the walker catches up) loses to one
         /// across it (floorplan2_dynamic_5 seed 4: two 1 m steps ahead of a walker, caught at
         /// the second). In 20 corridor_dynamic_9 runs it changed neither the contacts (19 with
-        /// people, as at 74ac22e) nor, much, the time (697 s, 673 s). Steps of escapeDistance
-        /// times 1 to escapeLengths, [1, 4], are tried (2: a longer step can outrun a walker where
-        /// only its line is free, but flies 1 m more the camera does not face; worse in 10 runs
-        /// with an earlier scoring).
+        /// people, as at 74ac22e) nor, much, the time (697 s, 673 s).
         double escapeHorizon{8.0};
-        int escapeLengths{1};
         /// After recoverAfter, [1, 1000], consecutive "path blocked" replans without reaching a
         /// goal the robot first moves away from what it touches (Explorer::recover).
         int recoverAfter{3};
