@@ -159,6 +159,9 @@ people:  # the dynamic module: people tracks and the hard check
   stale_after: 0.3  # [0, 60]; a person undetected this long is out of view: a growing box (s)
   stale_growth: 0.2  # [0, 10]; growth of an out-of-view box beyond the person's last speed (m/s)
   max_stale_growth: 3  # [0, 10]; cap of that growth on each side (m)
+  observe_range: 0  # [0, 50]; out-of-view boxes shrink to what the camera has not seen empty within this range (m); 0 = off
+  reach_step: 0.25  # [0.05, 5]; walking time across one cell of an out-of-view person's set (s)
+  reach_max_cells: 100  # an integer in [1, 1000]; cells of that set on each side of the last detection
   arrival_horizon: 20  # [0, 60]; goals a tracked person walks into by the robot's arrival are refused, the person followed this long after its detection (s); 0 = off
   robot_half_extents: [0.25, 0.25, 0.15]  # 3 numbers, each in (0, 10]; robot box half extents in the people check (m)
   margin: 0.1  # [0, 10]; required gap between robot and person box (m)

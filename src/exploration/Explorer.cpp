@@ -61,6 +61,7 @@ namespace hire::exploration
                                   const Eigen::Isometry3d &T_world_body, double t)
     {
         const Eigen::Isometry3d T_world_optical = T_world_body * opticalToBody();
+        tracker_.observe(image, intrinsics, T_world_optical, t, params_.depthMaxRange);
         if (!tracker_.empty() && params_.depthMinRange > 0.0 && image.width == intrinsics.width &&
             image.height == intrinsics.height &&
             image.depth.size() == std::size_t(image.width) * image.height)

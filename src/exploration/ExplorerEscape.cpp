@@ -51,20 +51,38 @@ namespace hire::exploration
 
     std::pair<double, double> Explorer::watchYaw(double t) const
     {
-        // The nearest person out of view is the one to look for, where it would be had it walked
-        // on (the best guess to look at, though not trusted for safety).
+        // The nearest person out of view is the one to look for. Where the camera's views shrink
+        // the reachable sets (people.observe_range), at the centre of its set: a look there
+        // re-detects it or shrinks the set. Otherwise where it would be had it walked on (the
+        // best guess to look at, though not trusted for safety).
         std::optional<Vec3> watched;
         double nearest = params_.depthMaxRange;
-        for (const DynamicObstacle &o : tracker_.tracks())
+        auto consider = [&](const Vec3 &target, double distance)
         {
-            const Vec3 guess = o.predict(t);
-            const double d = (guess - hoverPosition_).head<2>().norm();
-            if (t - o.stamp > tracker_.params().staleAfter && d < nearest)
+            if (distance < nearest)
             {
-                nearest = d;
-                watched = guess;
+                nearest = distance;
+                watched = target;
             }
+        };
+        if (tracker_.params().observeRange > 0.0)
+        {
+            for (const DynamicObstacle &o : tracker_.people())
+                if (!o.spread.isZero())  // out of view
+                {
+                    const Box3 box = o.boxAt(t);
+                    consider(box.center(),
+                             box.exteriorDistance(
+                                 Vec3(hoverPosition_.x(), hoverPosition_.y(), box.center().z())));
+                }
         }
+        else
+            for (const DynamicObstacle &o : tracker_.tracks())
+                if (t - o.stamp > tracker_.params().staleAfter)
+                {
+                    const Vec3 guess = o.predict(t);
+                    consider(guess, (guess - hoverPosition_).head<2>().norm());
+                }
         if (watched)
         {
             const Vec3 to = *watched - hoverPosition_;

@@ -1,6 +1,7 @@
 #include "hire/exploration/PeopleTracker.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace hire::exploration
 {
@@ -32,6 +33,16 @@ namespace hire::exploration
                       "growth of an out-of-view box beyond the person's last speed (m/s)")
                 .real("max_stale_growth", &P::maxStaleGrowth, ParamRange::closed(0, 10),
                       "PeopleTrackerParams::maxStaleGrowth", "cap of that growth on each side (m)")
+                .real("observe_range", &P::observeRange, ParamRange::closed(0, 50),
+                      "PeopleTrackerParams::observeRange",
+                      "out-of-view boxes shrink to what the camera has not seen empty within this "
+                      "range (m); 0 = off")
+                .real("reach_step", &P::reachStep, ParamRange::closed(0.05, 5),
+                      "PeopleTrackerParams::reachStep",
+                      "walking time across one cell of an out-of-view person's set (s)")
+                .integer("reach_max_cells", &P::reachMaxCells, ParamRange::closed(1, 1000),
+                         "PeopleTrackerParams::reachMaxCells",
+                         "cells of that set on each side of the last detection")
                 .real("arrival_horizon", &P::arrivalHorizon, ParamRange::closed(0, 60),
                       "PeopleTrackerParams::arrivalHorizon",
                       "goals a tracked person walks into by the robot's arrival are refused, "
@@ -59,29 +70,114 @@ namespace hire::exploration
                 std::find_if(tracks_.begin(), tracks_.end(),
                              [&](const DynamicObstacle &p) { return d.id >= 0 && p.id == d.id; });
             if (it == tracks_.end())
+            {
                 tracks_.push_back(d);
+                reach_.emplace_back();
+            }
             else if (d.stamp >= it->stamp)
+            {
                 *it = d;
+                reach_[std::size_t(it - tracks_.begin())].reset();
+            }
         }
-        tracks_.erase(std::remove_if(tracks_.begin(), tracks_.end(),
-                                     [&](const DynamicObstacle &p)
-                                     { return now - p.stamp > params_.trackTimeout; }),
-                      tracks_.end());
+        keepTracks([&](std::size_t i) { return now - tracks_[i].stamp <= params_.trackTimeout; });
+        rebuild(now);
+    }
+
+    void PeopleTracker::observe(const DepthImage &image, const CameraIntrinsics &k,
+                                const Eigen::Isometry3d &T_world_optical, double t,
+                                double cameraRange)
+    {
+        if (params_.observeRange <= 0.0 || image.width != k.width || image.height != k.height ||
+            image.depth.size() != std::size_t(k.width) * std::size_t(k.height) ||
+            !T_world_optical.matrix().allFinite() || !std::isfinite(t))
+            return;
+        const Eigen::Isometry3d T_optical_world = T_world_optical.inverse();
+        // A person centred at p would be detected: p is in the image, within range, and the
+        // pixel's surface (none: free out to the camera's range) lies beyond it.
+        auto seen = [&](const Vec3 &p)
+        {
+            const Vec3 q = T_optical_world * p;
+            const double range = q.norm();
+            if (!(q.z() > 0.0) || range > params_.observeRange)
+                return false;
+            const double u = k.fx * q.x() / q.z() + k.cx, v = k.fy * q.y() / q.z() + k.cy;
+            if (!(u >= 0.0 && v >= 0.0 && u < k.width && v < k.height))
+                return false;
+            const float d = image.at(int(u), int(v));
+            if (!std::isfinite(d) || d <= 0.0f)
+                return range <= cameraRange;
+            return double(d) >= q.z();
+        };
+        bool changed = false;
+        for (std::optional<ReachableSet> &r : reach_)
+            changed = (r && r->clear(t, seen)) || changed;
+        if (!changed)
+            return;
+        // Seen everywhere it could be: the track no longer describes anyone.
+        keepTracks([&](std::size_t i) { return !reach_[i] || !reach_[i]->empty(t); });
+        rebuild(t);
+    }
+
+    void PeopleTracker::keepTracks(const std::function<bool(std::size_t)> &keep)
+    {
+        std::size_t kept = 0;
+        for (std::size_t i = 0; i < tracks_.size(); ++i)
+        {
+            if (!keep(i))
+                continue;
+            if (kept != i)  // (a self-move would empty the set)
+            {
+                tracks_[kept] = tracks_[i];
+                reach_[kept] = std::move(reach_[i]);
+            }
+            ++kept;
+        }
+        tracks_.resize(kept);
+        reach_.resize(kept);
+    }
+
+    void PeopleTracker::rebuild(double now)
+    {
         // A person out of view may have stopped or turned at the end of its walk: instead of
         // a constant-velocity guess it is a box at its last position that grows, in both
-        // directions, at its last speed along each horizontal axis (plus staleGrowth).
-        people_ = tracks_;
+        // directions, at its last speed along each horizontal axis (plus staleGrowth), less
+        // the places seen empty since (observe).
+        people_.clear();
         inView_.clear();
-        for (DynamicObstacle &p : people_)
-            if (now - p.stamp > params_.staleAfter)
+        for (std::size_t i = 0; i < tracks_.size(); ++i)
+        {
+            DynamicObstacle p = tracks_[i];
+            if (now - p.stamp <= params_.staleAfter)
             {
-                p.spread = p.velocity.cwiseAbs() + Vec3::Constant(params_.staleGrowth);
-                p.spread.z() = 0.0;
-                p.maxGrowth = params_.maxStaleGrowth;
-                p.velocity.setZero();
-            }
-            else
+                people_.push_back(p);
                 inView_.push_back(p);
+                continue;
+            }
+            p.spread = p.velocity.cwiseAbs() + Vec3::Constant(params_.staleGrowth);
+            p.spread.z() = 0.0;
+            p.maxGrowth = Vec3::Constant(params_.maxStaleGrowth);
+            p.velocity.setZero();
+            if (params_.observeRange > 0.0 && params_.maxStaleGrowth > 0.0)
+            {
+                if (!reach_[i])
+                    reach_[i].emplace(p.position, p.stamp, p.spread, params_.maxStaleGrowth,
+                                      params_.reachStep, params_.reachMaxCells);
+                const Box3 centres = reach_[i]->centreBounds(now);
+                if (centres.isEmpty())
+                    continue;
+                // The box of the centres now, growing from now on until the cap around the
+                // last detection on its farther side (one growth per axis: the nearer side may
+                // pass the cap).
+                const Vec3 capLow = p.position - p.maxGrowth, capHigh = p.position + p.maxGrowth;
+                p.maxGrowth = (centres.min() - capLow).cwiseMax(capHigh - centres.max());
+                p.maxGrowth = p.maxGrowth.cwiseMax(Vec3::Zero());
+                p.position.head<2>() = centres.center().head<2>();
+                p.size.head<2>() += centres.sizes().head<2>();
+                p.stamp = now;
+            }
+            people_.push_back(p);
+        }
     }
 
     bool PeopleTracker::conflicts(const trajectory::Trajectory &traj, double t) const

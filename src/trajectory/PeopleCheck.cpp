@@ -61,7 +61,7 @@ namespace hire::trajectory
             if (!(o.size.minCoeff() > 0.0))
                 throw InvalidInput(name + " size must be positive in every axis");
             requireFinite(o.spread, name + " spread");
-            if (!(o.spread.minCoeff() >= 0.0) || !(o.maxGrowth >= 0.0))
+            if (!(o.spread.minCoeff() >= 0.0) || !(o.maxGrowth.array() >= 0.0).all())
                 throw InvalidInput(name + " spread and max growth must not be negative");
         }
     }

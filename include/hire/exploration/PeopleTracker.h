@@ -1,8 +1,12 @@
 #ifndef HIRE_EXPLORATION_PEOPLE_TRACKER_H
 #define HIRE_EXPLORATION_PEOPLE_TRACKER_H
 
+#include <functional>
+#include <optional>
 #include <vector>
 
+#include "hire/exploration/ReachableSet.h"
+#include "hire/map/DepthImage.h"
 #include "hire/map/DynamicObstacle.h"
 #include "hire/trajectory/PeopleCheck.h"
 #include "hire/trajectory/Trajectory.h"
@@ -38,6 +42,20 @@ namespace hire::exploration
         double staleAfter{0.3};
         double staleGrowth{0.2};
         double maxStaleGrowth{3.0};
+        /// Negative information (ReachableSet): an out-of-view person's box shrinks to the
+        /// places the camera has not seen empty. A place counts as seen when a person centred
+        /// there is in the depth image, unoccluded and no farther than observeRange (m),
+        /// [0, 50] (0: off, the boxes only grow); 4.5 m, the people detector's 5 m range (paper
+        /// Table I camera) less a margin, is the value to use. Off by default: in 40 HIRE runs
+        /// (corridor_dynamic_9 and floorplan2_dynamic_5, seeds 1-20) it was neutral, 19 contacts
+        /// with people instead of 20 and missions 0.9 % longer (faster on the floor plan seeds
+        /// 1-10, 434 s against 473 s, slower in the corridor); with it, tracks kept 30 s and
+        /// sets capped at 6 m made corridor missions far longer (seeds 1-4: 921 s).
+        double observeRange{0.0};
+        /// The set's cells are reachStep (s), [0.05, 5], of walking long on each axis, at most
+        /// reachMaxCells, [1, 1000], on each side of the last detection.
+        double reachStep{0.25};
+        int reachMaxCells{100};
         double mapMaskMargin{
             0.3};  ///< depth points this close to a person box are not mapped (m), [0, 2]
         /// A goal a tracked person walks into while the robot hovers there is refused: the
@@ -56,7 +74,8 @@ namespace hire::exploration
 
     /**
      * Keeps the people an onboard detector reports (by track id, dropping stale tracks), predicts
-     * those in view at constant velocity and those out of view as reachable sets, and answers the
+     * those in view at constant velocity and those out of view as reachable sets (shrunk by what
+     * the depth camera sees empty, observe), and answers the
      * loop's safety questions: does the remaining trajectory conflict with someone, which points
      * are blocked (for path re-selection), which depth points belong to a person (so people never
      * become map obstacles).
@@ -69,6 +88,13 @@ namespace hire::exploration
         /// Merges detections (stamped) into the tracks; drops tracks older than trackTimeout at
         /// now.
         void update(const DynamicObstacles &detections, double now);
+        /// Negative information from a depth image taken at time t (see observeRange): the
+        /// reachable sets of the people out of view lose the places the image shows empty; a
+        /// track whose set empties is dropped. No-return pixels are free out to cameraRange
+        /// (m), as the map takes them. An image that does not match the intrinsics changes
+        /// nothing.
+        void observe(const DepthImage &image, const CameraIntrinsics &intrinsics,
+                     const Eigen::Isometry3d &T_world_optical, double t, double cameraRange);
         const DynamicObstacles &people() const { return people_; }
         /// The latest detection of each person (constant-velocity, not grown).
         const DynamicObstacles &tracks() const { return tracks_; }
@@ -93,8 +119,15 @@ namespace hire::exploration
         const PeopleTrackerParams &params() const { return params_; }
 
     private:
+        /// people_ and inView_ from the tracks at now.
+        void rebuild(double now);
+        /// Keeps the tracks (and their sets) whose index keep accepts, in order.
+        void keepTracks(const std::function<bool(std::size_t)> &keep);
+
         PeopleTrackerParams params_;
         DynamicObstacles tracks_;  ///< latest detection per person
+        /// Where each person of tracks_ out of view can be (empty while in view).
+        std::vector<std::optional<ReachableSet>> reach_;
         DynamicObstacles people_;  ///< tracks_, those out of view as growing boxes
         DynamicObstacles inView_;  ///< the members of people_ in view
     };

@@ -13,7 +13,7 @@ namespace hire
     /// the given size centred at position, moving at velocity. Paper IV-D / DESIGN.md §4: people
     /// are predicted at constant velocity over a short horizon. A person out of view is a
     /// reachable set instead: its box grows by spread per second since the stamp (at most
-    /// maxGrowth on each side), so a turn at the end of its walk stays inside.
+    /// maxGrowth on each side, per axis), so a turn at the end of its walk stays inside.
     struct DynamicObstacle
     {
         int id{-1};  ///< track id (stable over time for the same person), -1 if unknown
@@ -24,8 +24,8 @@ namespace hire
         /// Growth of the half extents per second after stamp (m/s, each >= 0); zero for a person
         /// in view.
         Vec3 spread{Vec3::Zero()};
-        /// Cap of that growth on each side (m, >= 0).
-        double maxGrowth{std::numeric_limits<double>::infinity()};
+        /// Cap of that growth on each side, per axis (m, each >= 0).
+        Vec3 maxGrowth{Vec3::Constant(std::numeric_limits<double>::infinity())};
 
         /// Centre predicted at time t (constant velocity from stamp).
         Vec3 predict(double t) const { return position + velocity * (t - stamp); }
