@@ -166,9 +166,9 @@ namespace hire::exploration
                 const Box3 centres = reach_[i]->centreBounds(now);
                 if (centres.isEmpty())
                     continue;
-                // The box of the centres now, growing from now on until the cap around the
-                // last detection on its farther side (one growth per axis: the nearer side may
-                // pass the cap).
+                // The box of the centres now, growing from now on up to the cap around the
+                // last detection on the side with more room left (one growth per axis: the
+                // other side may pass the cap, a larger set, never a smaller one).
                 const Vec3 capLow = p.position - p.maxGrowth, capHigh = p.position + p.maxGrowth;
                 p.maxGrowth = (centres.min() - capLow).cwiseMax(capHigh - centres.max());
                 p.maxGrowth = p.maxGrowth.cwiseMax(Vec3::Zero());
