@@ -24,6 +24,10 @@ using planners::FrontierExploration;
 using spaces::PositionYawStateSpace;
 namespace ob = ompl::base;
 
+/// A solve's wall-clock safety net, not a claim (returns_within_the_time_budget makes those):
+/// each solve returns when done; under ASan on CI's shared 2 cores one took over 1 s (5ec0ddd).
+constexpr double kSolveBudget = 10.0;
+
 namespace
 {
     /// 14 x 6 x 3 m world: known free for x < knownX (a pillar at x = 3), unknown beyond.
@@ -138,7 +142,7 @@ BOOST_AUTO_TEST_CASE(path_is_collision_free_and_ends_facing_the_nearest_frontier
     {
         World w;
         w.setStart(Vec3(4.5, y, 1.5), M_PI);
-        BOOST_TEST(w.planner->solve(1.0) == ob::PlannerStatus::EXACT_SOLUTION);
+        BOOST_TEST(w.planner->solve(kSolveBudget) == ob::PlannerStatus::EXACT_SOLUTION);
         auto path = w.path();
         BOOST_REQUIRE(path);
         BOOST_TEST(path->check());
@@ -160,7 +164,7 @@ BOOST_AUTO_TEST_CASE(path_is_collision_free_and_ends_facing_the_nearest_frontier
 BOOST_AUTO_TEST_CASE(fully_known_map_means_exploration_complete)
 {
     World w(14.0);
-    BOOST_TEST(w.planner->solve(1.0) == ob::PlannerStatus::ABORT);
+    BOOST_TEST(w.planner->solve(kSolveBudget) == ob::PlannerStatus::ABORT);
     BOOST_TEST(w.planner->explorationComplete());
     BOOST_TEST(!w.path());
 }
@@ -175,7 +179,7 @@ BOOST_AUTO_TEST_CASE(unobservable_frontiers_are_retired_and_exploration_ends)
     while (iterations < 200)
     {
         ++iterations;
-        const ob::PlannerStatus s = w.planner->solve(1.0);
+        const ob::PlannerStatus s = w.planner->solve(kSolveBudget);
         if (s != ob::PlannerStatus::EXACT_SOLUTION)
             break;
         const Vec3 goal = endOf(*w.path());
@@ -193,7 +197,7 @@ BOOST_AUTO_TEST_CASE(reselection_avoids_blocked_points)
 {
     World w;
     w.setStart(Vec3(4.5, 3.0, 1.5), 0.0);
-    BOOST_TEST(w.planner->solve(1.0) == ob::PlannerStatus::EXACT_SOLUTION);
+    BOOST_TEST(w.planner->solve(kSolveBudget) == ob::PlannerStatus::EXACT_SOLUTION);
     const Vec3 first = endOf(*w.path());
     BOOST_TEST(w.planner->reselect({first}, 0.6));
     const auto path = w.path();
@@ -235,8 +239,8 @@ BOOST_AUTO_TEST_CASE(returns_within_the_time_budget)
 BOOST_AUTO_TEST_CASE(same_input_gives_the_same_path_and_other_goals_are_refused)
 {
     World a, b;
-    BOOST_TEST(a.planner->solve(1.0) == ob::PlannerStatus::EXACT_SOLUTION);
-    BOOST_TEST(b.planner->solve(1.0) == ob::PlannerStatus::EXACT_SOLUTION);
+    BOOST_TEST(a.planner->solve(kSolveBudget) == ob::PlannerStatus::EXACT_SOLUTION);
+    BOOST_TEST(b.planner->solve(kSolveBudget) == ob::PlannerStatus::EXACT_SOLUTION);
     BOOST_REQUIRE(a.path()->getStateCount() == b.path()->getStateCount());
     for (std::size_t i = 0; i < a.path()->getStateCount(); ++i)
         BOOST_TEST(a.si->distance(a.path()->getState(i), b.path()->getState(i)) == 0.0);
@@ -246,14 +250,14 @@ BOOST_AUTO_TEST_CASE(same_input_gives_the_same_path_and_other_goals_are_refused)
     PositionYawStateSpace::set(g.get(), Vec3(2, 2, 1), 0);
     goal->setState(g);
     a.pdef->setGoal(goal);
-    BOOST_TEST(a.planner->solve(1.0) == ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE);
+    BOOST_TEST(a.planner->solve(kSolveBudget) == ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE);
 }
 
 BOOST_AUTO_TEST_CASE(bad_input_is_refused)
 {
     World w;
     w.setStart(Vec3(std::nan(""), 1, 1), 0.0);
-    BOOST_TEST(w.planner->solve(1.0) == ob::PlannerStatus::INVALID_START);
+    BOOST_TEST(w.planner->solve(kSolveBudget) == ob::PlannerStatus::INVALID_START);
     BOOST_CHECK_THROW(FrontierExploration(w.si, nullptr), InvalidInput);
     BOOST_TEST(!w.planner->params().setParam("view_radius", "0"));
     BOOST_TEST(!w.planner->params().setParam("grid_stride", "17"));
