@@ -11,6 +11,7 @@ namespace hire::exploration
     {
         constexpr double kInf = std::numeric_limits<double>::infinity();
         constexpr double kTimeRounding = 1e-9;  ///< s, far below any step
+        constexpr double kCellRounding = 1e-9;  ///< cells: cap an exact multiple of the cell
     }                                           // namespace
 
     ReachableSet::Axis ReachableSet::makeAxis(double speed, double cap, double step, int maxCells)
@@ -22,7 +23,7 @@ namespace hire::exploration
             return a;
         }
         a.cell = std::max(speed * step, cap / maxCells);
-        a.half = int(std::ceil(cap / a.cell - 1e-9));
+        a.half = int(std::ceil(cap / a.cell - kCellRounding));
         a.time = a.cell / speed;
         return a;
     }

@@ -25,7 +25,7 @@ using spaces::PositionYawStateSpace;
 namespace ob = ompl::base;
 
 /// A solve's wall-clock safety net, not a claim (returns_within_the_time_budget makes those):
-/// each solve returns when done; under ASan on CI's shared 2 cores one took over 1 s (5ec0ddd).
+/// each solve returns when done; under ASan on CI's shared 2 cores one took over 1 s (5f82b2b).
 constexpr double kSolveBudget = 10.0;
 
 namespace

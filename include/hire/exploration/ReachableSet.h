@@ -53,9 +53,6 @@ namespace hire::exploration
         /// inside the box model's box for t; empty (isEmpty()) when empty(t).
         Box3 centreBounds(double t) const;
 
-        const Vec3 &origin() const { return origin_; }
-        double stamp() const { return stamp_; }
-
     private:
         /// Grid of one axis: cells on each side of the origin's, their length and walking time.
         struct Axis
