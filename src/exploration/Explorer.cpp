@@ -1,4 +1,5 @@
 #include "hire/exploration/Explorer.h"
+#include "hire/map/Stopwatch.h"
 
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/ProblemDefinition.h>
@@ -254,12 +255,10 @@ namespace hire::exploration
         // The scans since the last plan reach the distance field here, not inside the planner's
         // and the optimiser's wall-clock budgets (in the maze a deferred update took 1.7 s).
         map_->updateDistanceField();
-        const auto t0 = std::chrono::steady_clock::now();
+        const auto t0 = SteadyClock::now();
         const ompl::base::PlannerStatus status = planner_->solve(
             ompl::base::timedPlannerTerminationCondition(params_.plannerTimeBudget));
-        rec.plannerMs =
-            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
-                .count();
+        rec.plannerMs = millisecondsSince(t0);
         rec.plannerBudgetHit = rec.plannerMs >= 1e3 * params_.plannerTimeBudget;
         rec.components = exploration_->componentTimes();
         rec.status = status.asString();
@@ -277,7 +276,7 @@ namespace hire::exploration
             complete_ = true;
         // IV-D: when people block the trajectory, re-select another roadmap path (no collision
         // checks needed) rather than stopping; hover when nothing is feasible.
-        const auto t1 = std::chrono::steady_clock::now();
+        const auto t1 = SteadyClock::now();
         // Goals refused: those on cool-down and those a tracked person walks into by the arrival.
         std::vector<Vec3> refusedGoals = cooledGoals(t);
         for (int attempt = 0; solved && attempt <= params_.maxReselections; ++attempt)
@@ -314,9 +313,7 @@ namespace hire::exploration
             solved = exploration_->reselect(blocked, tracker_.params().blockedRadius) &&
                      pdef_->getSolutionPath();
         }
-        rec.trajectoryMs =
-            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t1)
-                .count();
+        rec.trajectoryMs = millisecondsSince(t1);
         records_.push_back(rec);
     }
 

@@ -9,7 +9,6 @@ namespace hire::exploration
 {
     namespace
     {
-        constexpr double kInf = std::numeric_limits<double>::infinity();
         constexpr double kTimeRounding = 1e-9;  ///< s, far below any step
         constexpr double kCellRounding = 1e-9;  ///< cells: cap an exact multiple of the cell
     }                                           // namespace
@@ -19,7 +18,7 @@ namespace hire::exploration
         Axis a;
         if (speed == 0.0)
         {
-            a.time = kInf;  // no growth on this axis: the origin's cell only
+            a.time = kInfinity;  // no growth on this axis: the origin's cell only
             return a;
         }
         a.cell = std::max(speed * step, cap / maxCells);
@@ -80,7 +79,7 @@ namespace hire::exploration
     {
         const std::size_t n = arrival_.size();
         // Seeds: the cells the person can be in at t and that were not seen empty.
-        std::vector<double> d(n, kInf);
+        std::vector<double> d(n, kInfinity);
         bool changed = false;
         for (int j = 0; j < int(ny_); ++j)
             for (int i = 0; i < int(nx_); ++i)

@@ -57,7 +57,7 @@ namespace hire::sim
                                             : world.distanceStatic(position, robotHalfExtents, t,
                                                                    params_.staticClearanceHorizon);
         bool inDynamic = false;
-        double clearDynamic = kInf;
+        double clearDynamic = kInfinity;
         for (const Person &p : world.people)
         {
             const Box3 box = p.boxAt(t);

@@ -12,7 +12,6 @@ namespace hire::sim
 {
     namespace
     {
-        constexpr double kInf = std::numeric_limits<double>::infinity();
         /// Depth (m) of the plane that clips primitives before projection. Any positive value
         /// gives the same images: primitives reaching in front of it are tested on every pixel.
         constexpr double kNearPlane = 0.01;
@@ -41,7 +40,7 @@ namespace hire::sim
                   range_(range),
                   r_(T_world_optical.linear()),
                   o_(T_world_optical.translation()),
-                  buf_(tMax.size(), kInf)
+                  buf_(tMax.size(), kInfinity)
             {
                 const double ax = std::max(std::abs(xn.front()), std::abs(xn.back()));
                 const double ay = std::max(std::abs(yn.front()), std::abs(yn.back()));
@@ -71,7 +70,7 @@ namespace hire::sim
                 std::array<Vec3, 8> c;
                 for (int i = 0; i < 8; ++i)
                     c[std::size_t(i)] = opt.corner(i);
-                double umin = kInf, umax = -kInf, vmin = kInf, vmax = -kInf;
+                double umin = kInfinity, umax = -kInfinity, vmin = kInfinity, vmax = -kInfinity;
                 auto add = [&](const Vec3 &p)
                 {
                     const double u = k_.fx * p.x() / p.z() + k_.cx,

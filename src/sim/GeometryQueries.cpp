@@ -17,7 +17,6 @@ namespace hire::sim::geom
         constexpr double kVerticalTolerance = 1e-12;
         /// Edge cross products shorter than this are parallel edges; the face axes cover them.
         constexpr double kDegenerateAxis = 1e-9;
-        constexpr double kInf = std::numeric_limits<double>::infinity();
 
         /// Slab test of one axis; false when the ray misses the slab [lo, hi].
         inline bool slab(double o, double d, double lo, double hi, double &tEnter, double &tExit)
@@ -145,7 +144,7 @@ namespace hire::sim::geom
     {
         const Vec3 o = box.rotation.transpose() * (origin - box.center);
         const Vec3 d = box.rotation.transpose() * dir;
-        double tEnter = -kInf, tExit = kInf;
+        double tEnter = -kInfinity, tExit = kInfinity;
         for (int i = 0; i < 3; ++i)
             if (!slab(o[i], d[i], -box.half[i], box.half[i], tEnter, tExit))
                 return false;
@@ -154,7 +153,7 @@ namespace hire::sim::geom
 
     bool rayAabb(const Vec3 &origin, const Vec3 &dir, const Box3 &box, double &s)
     {
-        double tEnter = -kInf, tExit = kInf;
+        double tEnter = -kInfinity, tExit = kInfinity;
         for (int i = 0; i < 3; ++i)
             if (!slab(origin[i], dir[i], box.min()[i], box.max()[i], tEnter, tExit))
                 return false;
@@ -163,7 +162,7 @@ namespace hire::sim::geom
 
     bool rayCylinder(const Vec3 &origin, const Vec3 &dir, const UprightCylinder &cyl, double &s)
     {
-        double tEnter = -kInf, tExit = kInf;
+        double tEnter = -kInfinity, tExit = kInfinity;
         if (!slab(origin.z(), dir.z(), cyl.center.z() - cyl.halfHeight,
                   cyl.center.z() + cyl.halfHeight, tEnter, tExit))
             return false;
@@ -300,7 +299,7 @@ namespace hire::sim::geom
                 separated(u) || separated(v))
             {
                 // Disjoint convex polygons: the closest pair includes a vertex of one of them.
-                d2 = kInf;
+                d2 = kInfinity;
                 for (int s = 0; s < 4; ++s)
                 {
                     const double su = (s & 1) ? hu : -hu, sv = (s & 2) ? hv : -hv;
@@ -315,7 +314,7 @@ namespace hire::sim::geom
             const double dz = gap(a.min().z(), a.max().z(), b.center.z() - hz, b.center.z() + hz);
             return std::hypot(d2, dz);
         }
-        double best = kInf;
+        double best = kInfinity;
         std::array<Vec3, 8> ca, cb;
         for (int k = 0; k < 8; ++k)
         {

@@ -6,11 +6,6 @@
 
 namespace hire::sim
 {
-    namespace
-    {
-        constexpr double kInf = std::numeric_limits<double>::infinity();
-    }  // namespace
-
     void SceneParams::validate() const
     {
         requireInRange(cellSize, 0.05, 100.0, "scene index cell size (m)");
@@ -136,20 +131,20 @@ namespace hire::sim
 
     double StaticScene::rayItem(std::uint32_t item, const Vec3 &o, const Vec3 &d) const
     {
-        double s = kInf;
+        double s = kInfinity;
         if (item < boxes_.size())
         {
             if (!geom::rayObb(o, d, boxes_[item], s))
-                return kInf;
+                return kInfinity;
         }
         else if (!geom::rayCylinder(o, d, cylinders_[item - boxes_.size()], s))
-            return kInf;
+            return kInfinity;
         return s;
     }
 
     double StaticScene::raycast(const Vec3 &o, const Vec3 &d, double maxRange) const
     {
-        double best = kInf;
+        double best = kInfinity;
         double s;
         if (floor_ && geom::rayFloor(o, d, s))
             best = s;
@@ -188,10 +183,10 @@ namespace hire::sim
                 {
                     c[i] = std::clamp(long(std::floor(g[i] + dd[i] * tEnter)), 0L, n[i] - 1);
                     step[i] = dd[i] > 0.0 ? 1 : (dd[i] < 0.0 ? -1 : 0);
-                    tDelta[i] = dd[i] != 0.0 ? std::abs(1.0 / dd[i]) : kInf;
+                    tDelta[i] = dd[i] != 0.0 ? std::abs(1.0 / dd[i]) : kInfinity;
                     tMax[i] = dd[i] > 0.0   ? (double(c[i] + 1) - g[i]) / dd[i]
                               : dd[i] < 0.0 ? (double(c[i]) - g[i]) / dd[i]
-                                            : kInf;
+                                            : kInfinity;
                 }
                 while (true)
                 {
@@ -213,7 +208,7 @@ namespace hire::sim
                 }
             }
         }
-        return best <= maxRange ? best : kInf;
+        return best <= maxRange ? best : kInfinity;
     }
 
     bool StaticScene::isOccupied(const Vec3 &p) const
@@ -252,7 +247,7 @@ namespace hire::sim
 
     double StaticScene::distance(const Box3 &box, double maxDistance) const
     {
-        double best = floor_ ? geom::distanceToFloor(box) : kInf;
+        double best = floor_ ? geom::distanceToFloor(box) : kInfinity;
         if (voxels_ && best > 0.0)
             best = std::min(best, voxels_->distance(box, std::min(best, maxDistance)));
         const double pad = std::min(best, maxDistance);
@@ -269,6 +264,6 @@ namespace hire::sim
                                            : geom::distance(box, cylinders_[item - boxes_.size()]));
                     return best > 0.0;
                 });
-        return best <= maxDistance ? best : kInf;
+        return best <= maxDistance ? best : kInfinity;
     }
 }  // namespace hire::sim

@@ -10,7 +10,6 @@ namespace hire::sim
 {
     namespace
     {
-        constexpr double kInf = std::numeric_limits<double>::infinity();
         constexpr long kWordBits = 64;
         /// octomap's key of world cell index 0 (tree_max_val for the 16-level tree).
         constexpr long kKeyOrigin = 32768;
@@ -196,14 +195,14 @@ namespace hire::sim
             if (unknownIsObstacle_)
                 return 0.0;
             // Clip the ray to the grid box [0, dims] and start at its entry.
-            double tEnter = 0.0, tExit = kInf;
+            double tEnter = 0.0, tExit = kInfinity;
             for (int i = 0; i < 3; ++i)
             {
                 const double d = unitDir[i] * invRes_;
                 if (d == 0.0)
                 {
                     if (g[i] < 0.0 || g[i] >= double(dims_[i]))
-                        return kInf;
+                        return kInfinity;
                     continue;
                 }
                 double t1 = (0.0 - g[i]) / d, t2 = (double(dims_[i]) - g[i]) / d;
@@ -213,7 +212,7 @@ namespace hire::sim
                 tExit = std::min(tExit, t2);
             }
             if (tEnter >= tExit || tEnter > maxRange)
-                return kInf;
+                return kInfinity;
             t = tEnter;
             for (int i = 0; i < 3; ++i)
                 c[i] =
@@ -239,8 +238,8 @@ namespace hire::sim
             else
             {
                 step[i] = 0;
-                tMax[i] = kInf;
-                tDelta[i] = kInf;
+                tMax[i] = kInfinity;
+                tDelta[i] = kInfinity;
             }
         }
         while (true)
@@ -251,17 +250,17 @@ namespace hire::sim
                 (tMax[0] < tMax[1]) ? (tMax[0] < tMax[2] ? 0 : 2) : (tMax[1] < tMax[2] ? 1 : 2);
             t = tMax[a];
             if (t > maxRange)
-                return kInf;
+                return kInfinity;
             c[a] += step[a];
             if (c[a] < 0 || c[a] >= dims_[a])
-                return unknownIsObstacle_ ? t : kInf;
+                return unknownIsObstacle_ ? t : kInfinity;
             tMax[a] += tDelta[a];
         }
     }
 
     double VoxelObstacleGrid::distance(const Box3 &box, double maxDistance) const
     {
-        double best = kInf;
+        double best = kInfinity;
         const Box3 ext = extent();
         if (unknownIsObstacle_)
         {
@@ -272,7 +271,7 @@ namespace hire::sim
                 best = std::min({best, box.min()[i] - ext.min()[i], ext.max()[i] - box.max()[i]});
         }
         if (bits_.empty())
-            return best <= maxDistance ? best : kInf;
+            return best <= maxDistance ? best : kInfinity;
         Index lo, hi;
         const Vec3 pad = Vec3::Constant(std::min(maxDistance, best));
         cellRange(box.min() - pad, box.max() + pad, lo, hi);
@@ -281,7 +280,7 @@ namespace hire::sim
             lo[i] = std::max(lo[i], 0L);
             hi[i] = std::min(hi[i], dims_[i] - 1);
             if (hi[i] < lo[i])
-                return best <= maxDistance ? best : kInf;
+                return best <= maxDistance ? best : kInfinity;
         }
         double best2 = best * best;
         for (long z = lo[2]; z <= hi[2]; ++z)
@@ -306,6 +305,6 @@ namespace hire::sim
             }
         }
         best = std::sqrt(best2);
-        return best <= maxDistance ? best : kInf;
+        return best <= maxDistance ? best : kInfinity;
     }
 }  // namespace hire::sim

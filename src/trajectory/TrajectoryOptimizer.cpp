@@ -1,4 +1,5 @@
 #include "hire/trajectory/TrajectoryOptimizer.h"
+#include "hire/map/Stopwatch.h"
 
 #include <algorithm>
 #include <chrono>
@@ -17,18 +18,11 @@ namespace hire::trajectory
         /// Window (iterations) of the relative cost-decrease stopping test.
         constexpr int kCostTestWindow = 3;
 
-        using Clock = std::chrono::steady_clock;
-
         std::string fmt(double v)
         {
             char buf[32];
             std::snprintf(buf, sizeof(buf), "%.2f", v);
             return buf;
-        }
-
-        double elapsedMs(Clock::time_point start)
-        {
-            return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
         }
 
         struct BudgetExceeded
@@ -108,7 +102,7 @@ namespace hire::trajectory
         struct Objective
         {
             Objective(const CostModel &m, const FreeVariables &v, const Eigen::Matrix3Xd &initial,
-                      Clock::time_point t0, double budget)
+                      SteadyClock::time_point t0, double budget)
                 : model(m), vars(v), P(initial), start(t0), budgetMs(budget)
             {
             }
@@ -116,7 +110,7 @@ namespace hire::trajectory
             const CostModel &model;
             const FreeVariables &vars;
             Eigen::Matrix3Xd P, G;
-            Clock::time_point start;
+            SteadyClock::time_point start;
             double budgetMs;
             int evaluations{0}, improvements{0};
             double best{std::numeric_limits<double>::infinity()};
@@ -124,7 +118,7 @@ namespace hire::trajectory
 
             double operator()(const Eigen::VectorXd &x, Eigen::VectorXd &grad)
             {
-                if (evaluations > 0 && elapsedMs(start) > budgetMs)
+                if (evaluations > 0 && millisecondsSince(start) > budgetMs)
                     throw BudgetExceeded{};
                 vars.unpack(x, P);
                 const double f = model.evaluate(P, G);
@@ -304,7 +298,7 @@ namespace hire::trajectory
                                                      const std::vector<double> &waypointTimes,
                                                      const TrajectoryProblem &problem) const
     {
-        const Clock::time_point start = Clock::now();
+        const SteadyClock::time_point start = SteadyClock::now();
         validateProblem(problem);
         if (initial.numControlPoints() < kFixedPoints + kTiedEndPoints)
             throw InvalidInput(
@@ -352,7 +346,7 @@ namespace hire::trajectory
             result.reason = "time budget exceeded; " + result.reason;
         result.success = result.reason.empty();
         result.spline = std::move(spline);
-        result.elapsedMs = elapsedMs(start);
+        result.elapsedMs = millisecondsSince(start);
         return result;
     }
 

@@ -2,6 +2,7 @@
 #define HIRE_MAP_TYPES_H
 
 #include <Eigen/Geometry>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -11,6 +12,8 @@ namespace hire
     using Vec3 = Eigen::Vector3d;
     /// An axis-aligned box in the world frame, metres.
     using Box3 = Eigen::AlignedBox3d;
+    /// Positive infinity: "no hit", "no limit", the start of a minimum.
+    inline constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
     /// Thrown for every bad input (NaN pose, malformed file, out-of-range parameter...). The
     /// message names the problem; the object that threw is left unchanged.

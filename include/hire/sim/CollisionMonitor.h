@@ -75,12 +75,11 @@ namespace hire::sim
         void reset();
 
     private:
-        static constexpr double kInf = std::numeric_limits<double>::infinity();
         CollisionMonitorParams params_;
-        double minStatic_{kInf};
-        double minDynamic_{kInf};
-        double lastStatic_{kInf};
-        double lastDynamic_{kInf};
+        double minStatic_{kInfinity};
+        double minDynamic_{kInfinity};
+        double lastStatic_{kInfinity};
+        double lastDynamic_{kInfinity};
         bool inStatic_{false};
         bool inDynamic_{false};
         long checks_{0};

@@ -1,4 +1,5 @@
 #include "hire/planners/frontier/FrontierExploration.h"
+#include "hire/map/Stopwatch.h"
 
 #include <algorithm>
 #include <chrono>
@@ -30,8 +31,7 @@ namespace hire::planners
     std::optional<FrontierTarget> FrontierExploration::chooseTarget(
         const ompl::base::PlannerTerminationCondition &ptc)
     {
-        using Clock = std::chrono::steady_clock;
-        auto t0 = Clock::now();
+        auto t0 = SteadyClock::now();
         // View point of each cluster: among the reachable cells from which the level camera,
         // turned toward the centroid, has it inside its vertical field of view and range, the
         // one with the most clearance (up to the wanted one, in whole voxels), then nearest the
@@ -65,10 +65,10 @@ namespace hire::planners
             if (bestInView || bestAny)
                 views_[i] = std::get<2>(bestInView ? *bestInView : *bestAny);
         }
-        times_.pruneGainMs += std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+        times_.pruneGainMs += millisecondsSince(t0);
 
         // The nearest cluster by path length (Yamauchi: "the nearest accessible frontier").
-        t0 = Clock::now();
+        t0 = SteadyClock::now();
         std::optional<FrontierTarget> best;
         double bestDistance = std::numeric_limits<double>::infinity();
         for (std::size_t i = 0; i < clusters_.size(); ++i)
@@ -87,7 +87,7 @@ namespace hire::planners
             const Vec3 view = grid_->center(best->cell);
             best->yaw = facingYaw(clusters_[best->cluster], view, 0.0);
         }
-        times_.pathMs += std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+        times_.pathMs += millisecondsSince(t0);
         return best;
     }
 }  // namespace hire::planners

@@ -1,4 +1,5 @@
 #include "hire/planners/frontier/FrontierPlannerBase.h"
+#include "hire/map/Stopwatch.h"
 
 #include <ompl/base/PlannerData.h>
 #include <ompl/geometric/PathGeometric.h>
@@ -21,15 +22,6 @@ namespace hire::planners
         requireInRange(maxWaypointSpacing, 0.1, 20, "frontier max_waypoint_spacing");
         requireInRange(minInformationGain, 0, 1e6, "frontier min_information_gain");
     }
-
-    namespace
-    {
-        double msSince(std::chrono::steady_clock::time_point t0)
-        {
-            return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
-                .count();
-        }
-    }  // namespace
 
     FrontierPlannerBase::FrontierPlannerBase(const ompl::base::SpaceInformationPtr &si,
                                              std::shared_ptr<const OccupancyMap> map,
@@ -167,9 +159,9 @@ namespace hire::planners
         lastPath_.clear();
         updateStrikes();
 
-        auto t0 = std::chrono::steady_clock::now();
+        auto t0 = SteadyClock::now();
         const bool detected = clusterer_.detect(*map_, ptc, clusters_);
-        times_.frontierMs = msSince(t0);
+        times_.frontierMs = millisecondsSince(t0);
         views_.assign(clusters_.size(), FreeSpaceGrid::kNone);
         if (!detected)
             return ompl::base::PlannerStatus::TIMEOUT;
@@ -179,9 +171,9 @@ namespace hire::planners
             return ompl::base::PlannerStatus::ABORT;
         }
 
-        t0 = std::chrono::steady_clock::now();
+        t0 = SteadyClock::now();
         const bool started = planFromRobot(ptc);
-        times_.roadmapMs = msSince(t0);
+        times_.roadmapMs = millisecondsSince(t0);
         if (!started)
         {
             OMPL_WARN("%s: no valid lattice cell within %g m of the robot", getName().c_str(),
@@ -199,9 +191,9 @@ namespace hire::planners
             return ompl::base::PlannerStatus::ABORT;
         }
         complete_ = false;
-        t0 = std::chrono::steady_clock::now();
+        t0 = SteadyClock::now();
         publish(*target);
-        times_.pathMs += msSince(t0);
+        times_.pathMs += millisecondsSince(t0);
         return lastPath_.empty() ? ompl::base::PlannerStatus::ABORT
                                  : ompl::base::PlannerStatus::EXACT_SOLUTION;
     }

@@ -1,4 +1,5 @@
 #include "hire/planners/hire/HIRE.h"
+#include "hire/map/Stopwatch.h"
 
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/goals/GoalSampleableRegion.h>
@@ -166,15 +167,6 @@ namespace hire::planners
         stats_ = HIREIterationStats();
     }
 
-    namespace
-    {
-        double msSince(std::chrono::steady_clock::time_point t0)
-        {
-            return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
-                .count();
-        }
-    }  // namespace
-
     ompl::base::PlannerStatus HIRE::solve(const ompl::base::PlannerTerminationCondition &ptc)
     {
         checkValidity();
@@ -193,31 +185,31 @@ namespace hire::planners
         stats_ = HIREIterationStats();
         newNodes_.clear();
 
-        auto t0 = std::chrono::steady_clock::now();
+        auto t0 = SteadyClock::now();
         if (params_.heuristicSampling)
             frontiers_ = detector_->detect(*map_);
         else
             frontiers_.clear();
         stats_.frontiers = frontiers_.size();
-        stats_.frontierMs = msSince(t0);
+        stats_.frontierMs = millisecondsSince(t0);
 
-        t0 = std::chrono::steady_clock::now();
+        t0 = SteadyClock::now();
         startNode_ = connectStart(robot);
         if (startNode_ == Roadmap::kNone)
             return ompl::base::PlannerStatus::INVALID_START;
         growRoadmap(robot, ptc);
         connectNewNodes(ptc);
         stats_.added = newNodes_.size();
-        stats_.roadmapMs = msSince(t0);
+        stats_.roadmapMs = millisecondsSince(t0);
 
-        t0 = std::chrono::steady_clock::now();
+        t0 = SteadyClock::now();
         pruneChanged();
         updateGains(ptc);
-        stats_.pruneGainMs = msSince(t0);
+        stats_.pruneGainMs = millisecondsSince(t0);
 
-        t0 = std::chrono::steady_clock::now();
+        t0 = SteadyClock::now();
         const bool found = selectPath(startNode_, startYaw_, {});
-        stats_.pathMs = msSince(t0);
+        stats_.pathMs = millisecondsSince(t0);
         if (found)
             return ompl::base::PlannerStatus::EXACT_SOLUTION;
         if (ptc)

@@ -1,4 +1,5 @@
 #include "hire/planners/nbvp/NBVP.h"
+#include "hire/map/Stopwatch.h"
 
 #include <algorithm>
 #include <chrono>
@@ -174,10 +175,9 @@ namespace hire::planners
         n.yaw = yaw;
         n.parent = parent;
         n.cost = tree_[parent].cost + (p - tree_[parent].position).norm();
-        const auto t0 = std::chrono::steady_clock::now();
+        const auto t0 = SteadyClock::now();
         n.viewGain = gain_->evaluate(*map_, p).at(yaw);
-        gainMs_ += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
-                       .count();
+        gainMs_ += millisecondsSince(t0);
         ++stats_.gainsEvaluated;
         n.gain = tree_[parent].gain + n.viewGain * std::exp(-params_.lambda * n.cost);
         tree_.push_back(n);
@@ -269,7 +269,7 @@ namespace hire::planners
         tree_.clear();
         branch_.clear();
 
-        const auto t0 = std::chrono::steady_clock::now();
+        const auto t0 = SteadyClock::now();
         Vec3 root;
         if (!findRoot(start_, root))
         {
@@ -284,14 +284,12 @@ namespace hire::planners
         tree_.push_back(r);
         reuseBranch(ptc);
         grow(ptc);
-        const double treeMs =
-            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
-                .count();
+        const double treeMs = millisecondsSince(t0);
         stats_.roadmapMs = treeMs - gainMs_;
         stats_.pruneGainMs = gainMs_;
         stats_.nodes = tree_.size();
 
-        const auto t1 = std::chrono::steady_clock::now();
+        const auto t1 = SteadyClock::now();
         std::size_t best = 0;
         for (std::size_t i = 1; i < tree_.size(); ++i)
             if (tree_[i].gain > tree_[best].gain || best == 0)
@@ -304,9 +302,7 @@ namespace hire::planners
             complete_ = false;
             publish(branchTo(best));
         }
-        stats_.pathMs =
-            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t1)
-                .count();
+        stats_.pathMs = millisecondsSince(t1);
         if (informative)
             return ompl::base::PlannerStatus::EXACT_SOLUTION;
         // No informative branch within the node budget (or the time budget): Bircher et al. stop

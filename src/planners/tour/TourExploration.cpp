@@ -1,4 +1,5 @@
 #include "hire/planners/tour/TourExploration.h"
+#include "hire/map/Stopwatch.h"
 
 #include <algorithm>
 #include <chrono>
@@ -147,14 +148,11 @@ namespace hire::planners
     std::optional<FrontierTarget> TourExploration::chooseTarget(
         const ompl::base::PlannerTerminationCondition &ptc)
     {
-        using Clock = std::chrono::steady_clock;
-        auto ms = [](Clock::time_point t0)
-        { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); };
         tour_.clear();
         tourLength_ = 0.0;
         matrixSearches_ = 0;
 
-        auto t0 = Clock::now();
+        auto t0 = SteadyClock::now();
         views_.assign(clusters_.size(), FreeSpaceGrid::kNone);
         viewYaws_.assign(clusters_.size(), 0.0);
         std::vector<std::size_t> idx;
@@ -181,20 +179,20 @@ namespace hire::planners
             idx.push_back(i);
         }
         viewCache_ = std::move(cache);
-        times_.pruneGainMs += ms(t0);
+        times_.pruneGainMs += millisecondsSince(t0);
         if (idx.empty())
             return std::nullopt;
 
-        t0 = Clock::now();
+        t0 = SteadyClock::now();
         const Eigen::MatrixXd cost = distanceMatrix(idx, ptc);
-        times_.roadmapMs += ms(t0);
+        times_.roadmapMs += millisecondsSince(t0);
 
-        t0 = Clock::now();
+        t0 = SteadyClock::now();
         const std::vector<int> order = TourSolver::solve(cost, params_.maxTwoOptPasses, ptc);
         tourLength_ = TourSolver::length(cost, order);
         for (std::size_t k = 1; k < order.size(); ++k)
             tour_.push_back(idx[std::size_t(order[k] - 1)]);
-        times_.pathMs += ms(t0);
+        times_.pathMs += millisecondsSince(t0);
         const std::size_t first = tour_.front();
         return FrontierTarget{first, views_[first], viewYaws_[first]};
     }

@@ -42,7 +42,6 @@ namespace hire::planners
         const Vec3 corner = map.indexCenter(cur) - Vec3::Constant(0.5 * r);
         Eigen::Vector3i step;
         Vec3 tMax, tDelta;
-        constexpr double kInf = std::numeric_limits<double>::infinity();
         for (int i = 0; i < 3; ++i)
         {
             if (d[i] > 0)
@@ -60,8 +59,8 @@ namespace hire::planners
             else
             {
                 step[i] = 0;
-                tMax[i] = kInf;
-                tDelta[i] = kInf;
+                tMax[i] = kInfinity;
+                tDelta[i] = kInfinity;
             }
         }
         const Eigen::Vector3i size = map.gridSize();
