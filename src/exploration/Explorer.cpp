@@ -5,7 +5,6 @@
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <tuple>
 

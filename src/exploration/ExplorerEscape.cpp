@@ -2,7 +2,6 @@
 // hovering robot is not safe when a tracked person walks into it, so it side-steps to the nearby
 // known-free point that keeps the largest predicted gap to the people.
 #include <cmath>
-#include <limits>
 #include <optional>
 
 #include "hire/exploration/Explorer.h"
@@ -17,7 +16,7 @@ namespace hire::exploration
         // position(s) is where the robot is at t + s, over the horizon.
         trajectory::PeopleCheckParams check = tracker_.params().check;
         check.prediction.horizon = horizon;
-        double gap = std::numeric_limits<double>::infinity();
+        double gap = kInfinity;
         trajectory::checkAgainstPeople(position, horizon, t, people, check, 0.0, nullptr, &gap);
         return gap;
     }
@@ -113,7 +112,7 @@ namespace hire::exploration
                                                                    const SideStepScore &score,
                                                                    double &bestScore) const
     {
-        bestScore = -std::numeric_limits<double>::infinity();
+        bestScore = -kInfinity;
         if (!robotHalf_)
             return nullptr;
         const Vec3 half = *robotHalf_ + Vec3::Constant(params_.escapeMargin);
@@ -196,7 +195,7 @@ namespace hire::exploration
             {
                 const double gap =
                     tracker_.empty()
-                        ? std::numeric_limits<double>::infinity()
+                        ? kInfinity
                         : predictedGap([&](double s) { return c.sample(s).position; }, t);
                 return gap < tracker_.params().check.margin ? -1.0 : map_->distance(q);
             },

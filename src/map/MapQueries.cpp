@@ -8,7 +8,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <limits>
 
 #include "MapGrid.h"
 #include "hire/map/OccupancyMap.h"
@@ -34,13 +33,13 @@ namespace hire
             bool grows{false};  ///< a step adds a slab of cells (leading face) or removes one
             double s0{0.0}, ds{0.0};
             int originCell{0};
-            double t{std::numeric_limits<double>::infinity()};
+            double t{kInfinity};
 
             void schedule()
             {
                 if (cell == end)
                 {
-                    t = std::numeric_limits<double>::infinity();
+                    t = kInfinity;
                     return;
                 }
                 // moving up: enter cell + 1 at its lower boundary; down: leave at own boundary

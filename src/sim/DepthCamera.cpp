@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <limits>
 
 #include "hire/sim/GeometryQueries.h"
 #include "hire/sim/StaticScene.h"

@@ -181,7 +181,7 @@ namespace hire::sim
         };
         std::vector<Eigen::Vector3i> layer{Eigen::Vector3i::Zero()}, next;
         seen[key(layer[0])] = 1;
-        double best2 = std::numeric_limits<double>::infinity();
+        double best2 = kInfinity;
         Vec3 best = want;
         const Eigen::Vector3i dirs[6] = {{1, 0, 0},  {-1, 0, 0}, {0, 1, 0},
                                          {0, -1, 0}, {0, 0, 1},  {0, 0, -1}};

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 namespace hire::trajectory
 {
@@ -139,7 +138,7 @@ namespace hire::trajectory
             throw InvalidInput(
                 "checkAgainstPeople: start time, duration and from time must be finite");
 
-        double best = std::numeric_limits<double>::infinity();
+        double best = kInfinity;
         const double end = std::max(0.0, duration);
         const double begin = std::clamp(fromTime, 0.0, end);
         const int steps = static_cast<int>(std::ceil((end - begin) / params.checkInterval));

@@ -5,7 +5,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <limits>
 
 #include <LBFGS.h>
 
@@ -113,7 +112,7 @@ namespace hire::trajectory
             SteadyClock::time_point start;
             double budgetMs;
             int evaluations{0}, improvements{0};
-            double best{std::numeric_limits<double>::infinity()};
+            double best{kInfinity};
             Eigen::VectorXd bestX;
 
             double operator()(const Eigen::VectorXd &x, Eigen::VectorXd &grad)
@@ -361,7 +360,7 @@ namespace hire::trajectory
         const auto add = [&reason](const std::string &r)
         { reason += (reason.empty() ? "" : "; ") + r; };
 
-        double minStatic = std::numeric_limits<double>::infinity();
+        double minStatic = kInfinity;
         if (problem.distance)
         {
             const double T = spline.duration(), step = params_.people.checkInterval;
@@ -381,7 +380,7 @@ namespace hire::trajectory
             }
         }
         PeopleConflict conflict;
-        double gap = std::numeric_limits<double>::infinity();
+        double gap = kInfinity;
         if (!checkAgainstPeople(spline, problem.startTime, problem.people, params_.people, 0.0,
                                 &conflict, &gap))
             add("person conflict at t=" + fmt(conflict.time) + " s with obstacle id " +

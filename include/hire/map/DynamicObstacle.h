@@ -2,7 +2,6 @@
 #define HIRE_MAP_DYNAMIC_OBSTACLE_H
 
 #include <algorithm>
-#include <limits>
 #include <vector>
 
 #include "hire/map/Types.h"
@@ -25,7 +24,7 @@ namespace hire
         /// in view.
         Vec3 spread{Vec3::Zero()};
         /// Cap of that growth on each side, per axis (m, each >= 0).
-        Vec3 maxGrowth{Vec3::Constant(std::numeric_limits<double>::infinity())};
+        Vec3 maxGrowth{Vec3::Constant(kInfinity)};
 
         /// Centre predicted at time t (constant velocity from stamp).
         Vec3 predict(double t) const { return position + velocity * (t - stamp); }

@@ -1,7 +1,6 @@
 #ifndef HIRE_SIM_COLLISION_MONITOR_H
 #define HIRE_SIM_COLLISION_MONITOR_H
 
-#include <limits>
 #include <vector>
 
 #include "hire/map/ParamTable.h"

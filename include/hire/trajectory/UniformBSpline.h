@@ -1,7 +1,6 @@
 #ifndef HIRE_TRAJECTORY_UNIFORM_B_SPLINE_H
 #define HIRE_TRAJECTORY_UNIFORM_B_SPLINE_H
 
-#include <limits>
 #include <vector>
 
 #include <Eigen/Core>
@@ -99,8 +98,7 @@ namespace hire::trajectory
          */
         static UniformBSpline fit(const std::vector<Vec3> &waypoints, const Vec3 &startVel,
                                   const Vec3 &startAcc, const Vec3 &endVel, double controlSpacing,
-                                  double maxVel,
-                                  double maxAcc = std::numeric_limits<double>::infinity(),
+                                  double maxVel, double maxAcc = kInfinity,
                                   std::vector<double> *waypointTimes = nullptr);
 
         /// Writes the first three control points of ctrl so that a spline of interval h starts

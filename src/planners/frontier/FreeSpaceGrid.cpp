@@ -204,7 +204,7 @@ namespace hire::planners
     FreeSpaceGrid::Cell FreeSpaceGrid::nearestValid(const Vec3 &p, double radius) const
     {
         Cell best = kNone;
-        double bestD = std::numeric_limits<double>::infinity();
+        double bestD = kInfinity;
         for (Cell c : cellsWithin(p, radius))
         {
             const double d = (center(c) - p).squaredNorm();

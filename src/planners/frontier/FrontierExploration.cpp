@@ -2,9 +2,7 @@
 #include "hire/map/Stopwatch.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
-#include <limits>
 #include <optional>
 #include <tuple>
 
@@ -70,7 +68,7 @@ namespace hire::planners
         // The nearest cluster by path length (Yamauchi: "the nearest accessible frontier").
         t0 = SteadyClock::now();
         std::optional<FrontierTarget> best;
-        double bestDistance = std::numeric_limits<double>::infinity();
+        double bestDistance = kInfinity;
         for (std::size_t i = 0; i < clusters_.size(); ++i)
         {
             if (views_[i] == FreeSpaceGrid::kNone)

@@ -3,7 +3,6 @@
 
 #include <ompl/base/PlannerData.h>
 #include <ompl/geometric/PathGeometric.h>
-#include <chrono>
 #include <cmath>
 
 #include "hire/planners/hire/InformativeViewGoal.h"

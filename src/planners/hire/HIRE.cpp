@@ -3,7 +3,6 @@
 
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/goals/GoalSampleableRegion.h>
-#include <chrono>
 
 #include "hire/planners/hire/FrontierValidStateSampler.h"
 #include "hire/spaces/PositionYawStateSpace.h"

@@ -106,7 +106,7 @@ namespace hire::planners
                                 const std::unordered_set<std::size_t> *avoid) const
     {
         const std::size_t n = boost::num_vertices(graph_);
-        distance.assign(n, std::numeric_limits<double>::infinity());
+        distance.assign(n, kInfinity);
         predecessor.resize(n);
         auto keep = [avoid, source](std::size_t v)
         { return avoid == nullptr || v == source || !avoid->count(v); };
@@ -119,7 +119,7 @@ namespace hire::planners
                 .distance_map(boost::make_iterator_property_map(distance.begin(), index))
                 .weight_map(boost::get(boost::edge_weight, graph_))
                 .vertex_index_map(index)
-                .distance_inf(std::numeric_limits<double>::infinity()));
+                .distance_inf(kInfinity));
     }
 
     std::vector<std::size_t> Roadmap::extractPath(std::size_t source, std::size_t target,

@@ -2,9 +2,7 @@
 #include "hire/map/Stopwatch.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
-#include <limits>
 #include <type_traits>
 
 #include "hire/planners/hire/InformativeViewGoal.h"
@@ -153,7 +151,7 @@ namespace hire::planners
         // Nearest valid point of the voxel lattice around the robot (ties: scan order).
         const double r = map_->resolution();
         const int k = int(std::floor(params_.startSearchRadius / r));
-        double best = std::numeric_limits<double>::infinity();
+        double best = kInfinity;
         for (int dz = -k; dz <= k; ++dz)
             for (int dy = -k; dy <= k; ++dy)
                 for (int dx = -k; dx <= k; ++dx)
@@ -188,7 +186,7 @@ namespace hire::planners
     {
         // Linear scan: the tree has at most max_nodes nodes and is rebuilt every iteration.
         std::size_t best = 0;
-        double bestD = std::numeric_limits<double>::infinity();
+        double bestD = kInfinity;
         for (std::size_t i = 0; i < tree_.size(); ++i)
         {
             const double d = (tree_[i].position - p).squaredNorm();

@@ -2,7 +2,6 @@
 #include "hire/map/Stopwatch.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdint>
 

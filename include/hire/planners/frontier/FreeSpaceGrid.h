@@ -181,8 +181,7 @@ namespace hire::planners
         /// Path cost to c (m, clearance-weighted), infinity when c was not settled.
         double distance(FreeSpaceGrid::Cell c) const
         {
-            return settled_.empty() || !settled_[c] ? std::numeric_limits<double>::infinity()
-                                                    : double(dist_[c]);
+            return settled_.empty() || !settled_[c] ? kInfinity : double(dist_[c]);
         }
         /// Cells source..target (empty when target was not settled).
         std::vector<FreeSpaceGrid::Cell> path(FreeSpaceGrid::Cell target) const;
