@@ -245,6 +245,7 @@ namespace hire::episode
                  {"velocity", {ev.velocity.x(), ev.velocity.y(), ev.velocity.z()}}});
         j["collision_events"] = events;
         j["people_escapes"] = explorer.escapes();
+        j["people_refuges"] = explorer.refuges();
         j["people_goal_cooldowns"] = explorer.goalCooldowns();
         j["planner_iterations"] = plannerMs.size();
         j["planner_time_ms"] = {{"median", percentile(plannerMs, 0.5)},

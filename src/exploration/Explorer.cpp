@@ -91,6 +91,8 @@ namespace hire::exploration
     {
         tracker_.update(people, now);
         peopleSeen_ = peopleSeen_ || !people.empty();
+        for (const DynamicObstacle &o : people)
+            peopleTop_ = std::max(peopleTop_, o.position.z() + 0.5 * o.size.z());
     }
 
     void Explorer::integrateCloud(const std::vector<Vec3> &points, const Vec3 &origin)

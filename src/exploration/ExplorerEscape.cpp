@@ -106,6 +106,20 @@ namespace hire::exploration
         return position + velocity * (velocity.norm() / (2.0 * params_.maxAcceleration));
     }
 
+    std::unique_ptr<trajectory::Trajectory> Explorer::brakeAndMove(double t, const Vec3 &position,
+                                                                   const Vec3 &velocity, double yaw,
+                                                                   const Vec3 &target) const
+    {
+        trajectory::TrapezoidParams trapezoid;
+        trapezoid.maxVel = params_.maxVelocity;
+        trapezoid.maxAcc = params_.maxAcceleration;
+        trajectory::YawParams yawParams;
+        yawParams.maxYawRate = params_.maxYawRate;
+        return std::make_unique<trajectory::Trajectory>(trajectory::Trajectory::fromWaypoints(
+            {position, stoppingPoint(position, velocity), target}, {yaw, yaw, yaw}, yaw, t,
+            trapezoid, yawParams, 0.0, velocity.norm()));
+    }
+
     std::unique_ptr<trajectory::Trajectory> Explorer::bestSideStep(double t, const Vec3 &position,
                                                                    const Vec3 &velocity, double yaw,
                                                                    double clearFrom, double margin,
@@ -124,12 +138,6 @@ namespace hire::exploration
         // predictions). Computed once: the same for every direction.
         const Vec3 stop = stoppingPoint(position, velocity);
         const Vec3 pathHalf = *robotHalf_ + Vec3::Constant(startClearance(stop, margin));
-        trajectory::TrapezoidParams trapezoid;
-        trapezoid.maxVel = params_.maxVelocity;
-        trapezoid.maxAcc = params_.maxAcceleration;
-        trajectory::YawParams yawParams;
-        yawParams.maxYawRate = params_.maxYawRate;
-
         // Only where the planner may plan from next.
         const Box3 bounds = planningBounds();
         std::unique_ptr<trajectory::Trajectory> best;
@@ -144,10 +152,7 @@ namespace hire::exploration
                     continue;
                 if (!map_->isSegmentFree(from, q, pathHalf, UnknownPolicy::Occupied))
                     continue;
-                auto candidate =
-                    std::make_unique<trajectory::Trajectory>(trajectory::Trajectory::fromWaypoints(
-                        {position, stop, q}, {yaw, yaw, yaw}, yaw, t, trapezoid, yawParams, 0.0,
-                        velocity.norm()));
+                auto candidate = brakeAndMove(t, position, velocity, yaw, q);
                 const double value = score(*candidate, q);
                 if (value > bestScore)
                 {
@@ -166,6 +171,17 @@ namespace hire::exploration
             [&](const trajectory::Trajectory &c, const Vec3 &)
             { return sideStepGap([&](double s) { return c.sample(s).position; }, t); },
             bestGap);
+        bool climbing = false;  // above the people (ExplorerParams::refugeClearance)
+        if (auto climb = climbOverPeople(t, position, velocity, yaw))
+        {
+            const double gap = sideStepGap([&](double s) { return climb->sample(s).position; }, t);
+            if (gap > bestGap)
+            {
+                bestGap = gap;
+                best = std::move(climb);
+                climbing = true;
+            }
+        }
         // Moving must beat staying, or flying on with the side-step under way.
         const trajectory::Trajectory *underWay = escaping_ ? trajectory_.get() : nullptr;
         const double current =
@@ -178,8 +194,31 @@ namespace hire::exploration
             return false;
         trajectory_ = std::move(best);
         escaping_ = true;
+        refuges_ += climbing ? 1 : 0;
         path_.clear();  // no goal: the next iteration plans afresh from where it ends
         return true;
+    }
+
+    std::unique_ptr<trajectory::Trajectory> Explorer::climbOverPeople(double t,
+                                                                      const Vec3 &position,
+                                                                      const Vec3 &velocity,
+                                                                      double yaw) const
+    {
+        if (params_.refugeClearance <= 0.0 || !peopleSeen_ || !robotHalf_)
+            return nullptr;
+        const Vec3 stop = stoppingPoint(position, velocity);
+        const Vec3 q(stop.x(), stop.y(), peopleTop_ + params_.refugeClearance + robotHalf_->z());
+        if (stop.z() >= q.z() || !planningBounds().contains(q))
+            return nullptr;
+        // The escape margin beside the climb, not above it: the refuge lies between the people's
+        // heads and the top of the bounds, where there may be little more than the robot's height.
+        const Vec3 margin(params_.escapeMargin, params_.escapeMargin, 0.0);
+        const Vec3 half =
+            *robotHalf_ +
+            margin.cwiseMin(Vec3::Constant(startClearance(stop, params_.escapeMargin)));
+        if (!map_->isSegmentFree(stop, q, half, UnknownPolicy::Occupied))
+            return nullptr;
+        return brakeAndMove(t, position, velocity, yaw, q);
     }
 
     bool Explorer::recover(double t, const Vec3 &position, const Vec3 &velocity, double yaw)

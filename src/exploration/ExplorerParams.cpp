@@ -58,6 +58,10 @@ namespace hire::exploration
                       "ExplorerParams::escapeHorizon",
                       "side-steps are compared by their gap to the people in view predicted this "
                       "long (s)")
+                .real("refuge_clearance", &E::refugeClearance, R::closed(0, 2),
+                      "ExplorerParams::refugeClearance",
+                      "a hovering robot may escape a person by climbing until its box is this "
+                      "far above the tallest person seen (m); 0 = off")
                 .integer("recover_after", &E::recoverAfter, R::closed(1, 1000),
                          "ExplorerParams::recoverAfter",
                          "consecutive 'path blocked' replans before moving away from a contact")

@@ -502,6 +502,62 @@ BOOST_AUTO_TEST_CASE(control_without_people_the_hovering_robot_is_hit)
 
 namespace
 {
+    constexpr double kRefugeClearance =
+        0.35;  // the value measured (ExplorerParams::refugeClearance)
+
+    /// The known room with walls that leave a 1.1 m lane along the walker's line (x 1.45-2.55):
+    /// no side-step fits (the robot box with its escape margin is 0.8 m wide), only up.
+    Rig walkerInANarrowLane(double refugeClearance)
+    {
+        ExplorerParams ep = hoverParams();
+        ep.refugeClearance = refugeClearance;
+        RoomEdits edits;
+        edits.world = [](sim::World &w)
+        {
+            w.boxes.push_back(solid("lane west", Vec3(1.3, 0.0, 0.0), Vec3(1.45, 4.0, 2.5)));
+            w.boxes.push_back(solid("lane east", Vec3(2.55, 0.0, 0.0), Vec3(2.7, 4.0, 2.5)));
+        };
+        return knownRoomWithWalker(ep, true, edits);
+    }
+}  // namespace
+
+// IV-D "hover safely when nothing is feasible": with refugeClearance on, a hovering robot that a
+// walker comes at along a lane too narrow to side-step in climbs above the walker's head, and the
+// walker passes underneath.
+BOOST_AUTO_TEST_CASE(a_hovering_robot_with_no_side_step_climbs_over_a_walker)
+{
+    Rig rig = walkerInANarrowLane(kRefugeClearance);
+    double lowestOverWalker = kInfinity;  // robot height while the boxes overlap in x and y
+    rig.run(kWalkDuration,
+            [&](double, const ReferenceState &)
+            {
+                const Vec3 p = rig.sim->uav().position();
+                const Vec3 walker = rig.sim->world().peopleAt(rig.sim->time()).front().position;
+                if ((p - walker).head<2>().cwiseAbs().maxCoeff() < 0.5)
+                    lowestOverWalker = std::min(lowestOverWalker, p.z());
+            });
+    BOOST_TEST(rig.sawPeople);
+    BOOST_TEST(rig.explorer->refuges() > 0);
+    BOOST_TEST(rig.sim->monitor().dynamicCollisions() == 0);
+    BOOST_TEST(rig.sim->monitor().staticCollisions() == 0);
+    // The walker passed underneath: the robot box's bottom about refugeClearance above its 1.8 m.
+    const double refuge = 1.8 + kRefugeClearance + validity::CollisionBox().halfExtents().z();
+    BOOST_TEST(lowestOverWalker < kInfinity);
+    BOOST_TEST(lowestOverWalker >= refuge - 0.05);
+}
+
+// Control: with it off, the robot in that lane has nowhere to go and the walker hits it.
+BOOST_AUTO_TEST_CASE(control_with_no_climb_the_robot_in_the_lane_is_hit)
+{
+    Rig rig = walkerInANarrowLane(0.0);
+    rig.run(kWalkDuration);
+    BOOST_TEST(rig.sawPeople);
+    BOOST_TEST(rig.explorer->refuges() == 0);
+    BOOST_TEST(rig.sim->monitor().dynamicCollisions() > 0);
+}
+
+namespace
+{
     /// A robot hovering on a walker's line in a long known room (free 2.5 m on either side, 4.5 m
     /// behind it), facing the walker: how far it ran ahead on the line (down the room while its
     /// box overlapped the walker's lane) and the dynamic contacts over the walk.

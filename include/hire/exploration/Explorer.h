@@ -86,6 +86,15 @@ namespace hire::exploration
         /// the second). In 20 corridor_dynamic_9 runs it changed neither the contacts (19 with
         /// people, as at 74ac22e) nor, much, the time (697 s, 673 s).
         double escapeHorizon{8.0};
+        /// Hover above the people (IV-D "hover safely when nothing is feasible"): a hovering robot
+        /// a person comes at may also escape straight up, through known free space, until its
+        /// box is refugeClearance (m), [0, 2], above the tallest person detected, when that
+        /// keeps a larger gap than every side-step; 0 = off (the default). Set it above escapeGap
+        /// (0.35 was measured), so that a person passing underneath does not make the robot
+        /// side-step again. Measured neutral over seeds 1-20 of both dynamic worlds (README):
+        /// 17 contacts with people instead of 20, missions 4 % longer; escaping up in preference
+        /// to any safe side-step was worse on the floor plan.
+        double refugeClearance{0.0};
         /// After recoverAfter, [1, 1000], consecutive "path blocked" replans without reaching a
         /// goal the robot first moves away from what it touches (Explorer::recover).
         int recoverAfter{3};
@@ -183,6 +192,8 @@ namespace hire::exploration
         bool complete() const { return complete_; }
         /// Side-steps made because a person walked towards the hovering robot.
         int escapes() const { return escapes_; }
+        /// Side-steps that climbed above the people (ExplorerParams::refugeClearance).
+        int refuges() const { return refuges_; }
         /// Goals put on cool-down because people kept cutting off their trajectories
         /// (ExplorerParams::conflictCooldown).
         int goalCooldowns() const { return goalCooldowns_; }
@@ -235,9 +246,21 @@ namespace hire::exploration
         /// clear of the people (sets the trajectory; false when there is none): the way out of a
         /// wall contact that blocks every path at its start.
         bool recover(double t, const Vec3 &position, const Vec3 &velocity, double yaw);
+        /// The climb from the robot's stopping point straight up to refugeClearance above the
+        /// tallest person detected (nullptr when it is off, the robot is already that high, or
+        /// the climb is not through known free space inside the bounds): escape's candidate
+        /// beside the side-steps.
+        std::unique_ptr<trajectory::Trajectory> climbOverPeople(double t, const Vec3 &position,
+                                                                const Vec3 &velocity,
+                                                                double yaw) const;
         /// Where a robot at position moving with velocity comes to rest braking straight at
         /// maxAcceleration (the start of a move that cannot go on from the velocity it has).
         Vec3 stoppingPoint(const Vec3 &position, const Vec3 &velocity) const;
+        /// Brakes straight from velocity to the stopping point, then flies straight to target at
+        /// the limits, keeping yaw (the side-steps' and the climb's trajectory; unchecked).
+        std::unique_ptr<trajectory::Trajectory> brakeAndMove(double t, const Vec3 &position,
+                                                             const Vec3 &velocity, double yaw,
+                                                             const Vec3 &target) const;
         using SideStepScore =
             std::function<double(const trajectory::Trajectory &, const Vec3 &target)>;
         /// The largest clearance up to margin (m), in steps of a quarter voxel, that the robot box
@@ -295,6 +318,7 @@ namespace hire::exploration
         double lastCheck_{-1e9}, lastInformativeCheck_{-1e9}, lastPlan_{-1e9},
             lastEscapeCheck_{-1e9};
         int escapes_{0};
+        int refuges_{0};
         int blockedInARow_{0};             ///< consecutive "path blocked" replans
         Vec3 conflictGoal_{Vec3::Zero()};  ///< goal of the last person conflict
         int conflictsAtGoal_{0};           ///< person conflicts in a row on conflictGoal_
@@ -305,7 +329,8 @@ namespace hire::exploration
         /// rest: the robot would stand in the person's way).
         bool escaping_{false};
         bool started_{false};
-        bool peopleSeen_{false};  ///< a person has been detected (the world is dynamic)
+        bool peopleSeen_{false};        ///< a person has been detected (the world is dynamic)
+        double peopleTop_{-kInfinity};  ///< the highest top of a person box detected (m)
         bool complete_{false};
         int emptyIterations_{0};
         std::size_t knownAtTrajectoryStart_{0};
