@@ -233,6 +233,18 @@ namespace hire::exploration
             if (gained < std::max(params_.stallVolume, params_.stallFraction * goalGain_))
                 exploration_->retireViewsNear(path_.back(), params_.stallRadius);
         }
+        // A goal cancelled because its view gain fell below the threshold, and chosen again at
+        // once, retires the views around it: frontier's goal choice does not use that gain, and
+        // chose and cancelled one 0.027 m^3 view 1555 times in a row (floorplan2_dynamic_5, every
+        // seed, at cf57bd0). Not at the first cancel: retiring then changed HIRE, which does not
+        // choose such a goal again, for the worse (10 runs per dynamic world: 13 contacts with
+        // people instead of 8).
+        if (reason == "goal no longer informative" && !path_.empty())
+        {
+            if (uninformativeGoal_ && sameGoal(*uninformativeGoal_, path_.back()))
+                exploration_->retireViewsNear(path_.back(), params_.stallRadius);
+            uninformativeGoal_ = path_.back();
+        }
         if (reason == "person conflict" && !path_.empty())
             noteConflict(t, path_.back());
         else if (reason == "goal reached" && !path_.empty())

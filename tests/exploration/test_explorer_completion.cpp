@@ -65,13 +65,18 @@ namespace
         void notifyFlownPath(const std::vector<Vec3> &) override {}
         bool explorationComplete() const override { return complete_; }
         planners::ComponentTimes componentTimes() const override { return {}; }
-        /// Every view stays informative (1 m^3 at 0.1 m), so no goal is abandoned on the way.
-        double viewGain(const Vec3 &) const override { return 1000.0; }
+        /// Every view stays informative (1 m^3 at 0.1 m), so no goal is abandoned on the way,
+        /// except the one made uninformative (below minInformationGain).
+        double viewGain(const Vec3 &p) const override
+        {
+            return uninformative && (p - *uninformative).norm() < 1e-6 ? 10.0 : 1000.0;
+        }
         double minInformationGain() const override { return 50.0; }
         void retireViewsNear(const Vec3 &p, double /*radius*/) override { retired.push_back(p); }
 
         std::size_t flownTo() const { return next_; }
-        std::vector<Vec3> retired;  ///< every retireViewsNear() call's point
+        std::vector<Vec3> retired;          ///< every retireViewsNear() call's point
+        std::optional<Vec3> uninformative;  ///< a view whose gain is below the threshold
 
     private:
         /// A straight path from the latest start state to goal, as the solution.
@@ -176,6 +181,36 @@ BOOST_AUTO_TEST_CASE(unproductive_goals_retire_views_but_do_not_end_the_mission)
         ++flown;
     }
     BOOST_TEST(flown == kViews.size());
+}
+
+// Regression (frontier, floorplan2_dynamic_5, every seed at cf57bd0): a goal cancelled because its
+// view gain fell below the threshold was chosen again at once, 1555 times in a row. Chosen again
+// after such a cancel, it now retires the views around it; one cancel alone does not.
+BOOST_AUTO_TEST_CASE(a_goal_cancelled_twice_as_no_longer_informative_retires_its_views)
+{
+    const Vec3 dull(7, 2, 1), next(3, 2, 1.8);
+    auto cancels = [](const Rig &rig)
+    {
+        const auto &its = rig.explorer->iterations();
+        return std::count_if(its.begin(), its.end(),
+                             [](const exploration::IterationRecord &r)
+                             { return r.reason == "goal no longer informative"; });
+    };
+    Rig twice({dull, dull, next}, quietLoop());
+    twice.planner->uninformative = dull;
+    twice.run(300.0);
+    BOOST_TEST(cancels(twice) == 2);
+    BOOST_REQUIRE(!twice.planner->retired.empty());
+    BOOST_TEST((twice.planner->retired.front() - dull).norm() < 1e-6);
+    BOOST_TEST(twice.planner->flownTo() == 3u);
+    // Control: cancelled once, then another view: nothing retired for the cancel (the only
+    // retirement is the unproductive arrival at the next view).
+    Rig once({dull, next}, quietLoop());
+    once.planner->uninformative = dull;
+    once.run(300.0);
+    BOOST_TEST(cancels(once) == 1);
+    for (const Vec3 &p : once.planner->retired)
+        BOOST_TEST((p - dull).norm() > 1.0);
 }
 
 BOOST_AUTO_TEST_CASE(the_mission_ends_when_the_planner_is_complete_complete_after_times)

@@ -324,6 +324,7 @@ namespace hire::exploration
         int conflictsAtGoal_{0};           ///< person conflicts in a row on conflictGoal_
         std::vector<std::pair<Vec3, double>> cooled_;  ///< goals on cool-down, with its end
         int goalCooldowns_{0};
+        std::optional<Vec3> uninformativeGoal_;  ///< the last goal cancelled as not informative
         /// The trajectory is an escape side-step: a person conflict makes it escape again (if
         /// that beats flying on), not replan (a replan stops it, and the next escape restarts from
         /// rest: the robot would stand in the person's way).
