@@ -90,7 +90,6 @@ namespace hire::exploration
     void Explorer::setPeople(const DynamicObstacles &people, double now)
     {
         tracker_.update(people, now);
-        peopleSeen_ = peopleSeen_ || !people.empty();
         for (const DynamicObstacle &o : people)
             peopleTop_ = std::max(peopleTop_, o.position.z() + 0.5 * o.size.z());
     }

@@ -165,16 +165,16 @@ namespace hire::exploration
 
     bool Explorer::escape(double t, const Vec3 &position, const Vec3 &velocity, double yaw)
     {
+        auto gapOf = [&](const trajectory::Trajectory &c)
+        { return sideStepGap([&](double s) { return c.sample(s).position; }, t); };
         double bestGap = 0.0;
         auto best = bestSideStep(
             t, position, velocity, yaw, 0.0, params_.escapeMargin,
-            [&](const trajectory::Trajectory &c, const Vec3 &)
-            { return sideStepGap([&](double s) { return c.sample(s).position; }, t); },
-            bestGap);
+            [&](const trajectory::Trajectory &c, const Vec3 &) { return gapOf(c); }, bestGap);
         bool climbing = false;  // above the people (ExplorerParams::refugeClearance)
         if (auto climb = climbOverPeople(t, position, velocity, yaw))
         {
-            const double gap = sideStepGap([&](double s) { return climb->sample(s).position; }, t);
+            const double gap = gapOf(*climb);
             if (gap > bestGap)
             {
                 bestGap = gap;
@@ -204,7 +204,7 @@ namespace hire::exploration
                                                                       const Vec3 &velocity,
                                                                       double yaw) const
     {
-        if (params_.refugeClearance <= 0.0 || !peopleSeen_ || !robotHalf_)
+        if (params_.refugeClearance <= 0.0 || !peopleSeen() || !robotHalf_)
             return nullptr;
         const Vec3 stop = stoppingPoint(position, velocity);
         const Vec3 q(stop.x(), stop.y(), peopleTop_ + params_.refugeClearance + robotHalf_->z());

@@ -73,7 +73,7 @@ namespace hire::exploration
         // Where people have been seen, the camera looks along the flight (keepMotionInView).
         auto lookAlong = [&](trajectory::Trajectory &traj)
         {
-            if (peopleSeen_)
+            if (peopleSeen())
                 traj.keepMotionInView(params_.lookOffset, params_.lookSpeed, params_.checkPeriod,
                                       yawParams);
         };

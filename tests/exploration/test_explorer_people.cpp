@@ -502,8 +502,8 @@ BOOST_AUTO_TEST_CASE(control_without_people_the_hovering_robot_is_hit)
 
 namespace
 {
-    constexpr double kRefugeClearance =
-        0.35;  // the value measured (ExplorerParams::refugeClearance)
+    /// The value measured (ExplorerParams::refugeClearance).
+    constexpr double kRefugeClearance = 0.35;
 
     /// The known room with walls that leave a 1.1 m lane along the walker's line (x 1.45-2.55):
     /// no side-step fits (the robot box with its escape margin is 0.8 m wide), only up.

@@ -330,8 +330,10 @@ namespace hire::exploration
         /// rest: the robot would stand in the person's way).
         bool escaping_{false};
         bool started_{false};
-        bool peopleSeen_{false};        ///< a person has been detected (the world is dynamic)
-        double peopleTop_{-kInfinity};  ///< the highest top of a person box detected (m)
+        /// The highest top of a person box detected (m); -infinity until a person is detected.
+        double peopleTop_{-kInfinity};
+        /// A person has been detected (the world is dynamic).
+        bool peopleSeen() const { return peopleTop_ > -kInfinity; }
         bool complete_{false};
         int emptyIterations_{0};
         std::size_t knownAtTrajectoryStart_{0};
