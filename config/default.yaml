@@ -119,6 +119,7 @@ explorer:  # the exploration loop
   max_reselections: 5  # an integer in [0, 100]; path re-selections when people block the trajectory
   conflict_repeats: 3  # an integer in [1, 100]; person conflicts in a row on one goal that put it on cool-down
   conflict_cooldown: 30  # [0, 600]; time a goal on cool-down is not flown to (s; 0: off)
+  freeze_timeout: 30  # [0, 600]; after this long without a trajectory to a goal, the next is checked against the people's own boxes, not the out-of-view reachable sets (s; 0: off)
   stall_fraction: 0.25  # [0, 1]; a goal adding less than this fraction of its predicted gain is unproductive
   stall_volume: 0.3  # [0, 1000]; a goal adding less known volume is unproductive (m^3)
   stall_radius: 2  # [0, 20]; views this close to an unproductive goal are retired (m)

@@ -246,6 +246,7 @@ namespace hire::episode
         j["collision_events"] = events;
         j["people_escapes"] = explorer.escapes();
         j["people_refuges"] = explorer.refuges();
+        j["people_unfreezes"] = explorer.unfreezes();
         j["people_goal_cooldowns"] = explorer.goalCooldowns();
         j["planner_iterations"] = plannerMs.size();
         j["planner_time_ms"] = {{"median", percentile(plannerMs, 0.5)},

@@ -123,6 +123,7 @@ namespace hire::exploration
                 Box3(position - params_.takeoffClearance, position + params_.takeoffClearance),
                 VoxelState::Free);
             started_ = true;
+            lastGoalFlight_ = t;
             hoverPosition_ = position;
             hoverYaw_ = yaw;
             hoverSince_ = t;
@@ -145,6 +146,8 @@ namespace hire::exploration
         // or a grazing measurement, mapped onto it must not block every path from here.
         if (robotHalf_ && !map_->isBoxFree(position, *robotHalf_, UnknownPolicy::Free))
             map_->setBox(Box3(position - *robotHalf_, position + *robotHalf_), VoxelState::Free);
+        if (trajectory_ && !path_.empty() && !unfrozen_)
+            lastGoalFlight_ = t;
         if (complete_)
             return guardedReference(t, position, velocity, yaw);
 
@@ -159,7 +162,7 @@ namespace hire::exploration
         else if (t - lastCheck_ >= params_.checkPeriod)
         {
             lastCheck_ = t;
-            const bool conflict = tracker_.conflicts(*trajectory_, t);
+            const bool conflict = tracker_.conflicts(*trajectory_, t, checkedPeople());
             if (conflict && escaping_)
                 escapes_ += escape(t, position, velocity, yaw) ? 1 : 0;
             else if (conflict)
@@ -244,6 +247,8 @@ namespace hire::exploration
                 exploration_->retireViewsNear(path_.back(), params_.stallRadius);
             uninformativeGoal_ = path_.back();
         }
+        if (reason == "goal reached" && !path_.empty())
+            lastGoalFlight_ = t;  // also the end of flying against the people's own boxes
         if (reason == "person conflict" && !path_.empty())
             noteConflict(t, path_.back());
         else if (reason == "goal reached" && !path_.empty())
@@ -291,6 +296,7 @@ namespace hire::exploration
         const auto t1 = SteadyClock::now();
         // Goals refused: those on cool-down and those a tracked person walks into by the arrival.
         std::vector<Vec3> refusedGoals = cooledGoals(t);
+        unfrozen_ = params_.freezeTimeout > 0.0 && t - lastGoalFlight_ >= params_.freezeTimeout;
         for (int attempt = 0; solved && attempt <= params_.maxReselections; ++attempt)
         {
             std::vector<Vec3> pts;
@@ -316,6 +322,7 @@ namespace hire::exploration
                 rec.goal = path_.back();
                 rec.goalGain = goalGain_;
                 lastInformativeCheck_ = t;
+                unfreezes_ += unfrozen_ ? 1 : 0;
                 break;
             }
             ++rec.reselections;
@@ -325,6 +332,8 @@ namespace hire::exploration
             solved = exploration_->reselect(blocked, tracker_.params().blockedRadius) &&
                      pdef_->getSolutionPath();
         }
+        if (!trajectory_)
+            unfrozen_ = false;  // side-steps are checked against everyone's prediction
         rec.trajectoryMs = millisecondsSince(t1);
         records_.push_back(rec);
     }

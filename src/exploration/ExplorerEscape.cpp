@@ -194,6 +194,7 @@ namespace hire::exploration
             return false;
         trajectory_ = std::move(best);
         escaping_ = true;
+        unfrozen_ = false;
         refuges_ += climbing ? 1 : 0;
         path_.clear();  // no goal: the next iteration plans afresh from where it ends
         return true;
@@ -243,6 +244,7 @@ namespace hire::exploration
             return false;
         trajectory_ = std::move(best);
         escaping_ = false;
+        unfrozen_ = false;
         path_.clear();
         return true;
     }

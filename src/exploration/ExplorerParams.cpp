@@ -80,6 +80,11 @@ namespace hire::exploration
                 .real("conflict_cooldown", &E::conflictCooldown, R::closed(0, 600),
                       "ExplorerParams::conflictCooldown",
                       "time a goal on cool-down is not flown to (s; 0: off)")
+                .real("freeze_timeout", &E::freezeTimeout, R::closed(0, 600),
+                      "ExplorerParams::freezeTimeout",
+                      "after this long without a trajectory to a goal, the next is checked "
+                      "against the people's own boxes, not the out-of-view reachable sets (s; 0: "
+                      "off)")
                 .real("stall_fraction", &E::stallFraction, R::closed(0, 1),
                       "ExplorerParams::stallFraction",
                       "a goal adding less than this fraction of its predicted gain is unproductive")

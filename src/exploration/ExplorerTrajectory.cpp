@@ -88,7 +88,7 @@ namespace hire::exploration
             problem.distance = trajectory::boundedDistanceFunction(
                 trajectory::mapDistanceFunction(*map_), planningBounds(),
                 optimizer_.params().staticHardMargin);
-            problem.people = tracker_.people();
+            problem.people = checkedPeople();
             const trajectory::OptimizationResult result = optimizer_.plan(problem);
             rec.optimizerBudgetHits += result.budgetExceeded ? 1 : 0;
             if (result.success)
@@ -104,7 +104,7 @@ namespace hire::exploration
                 // as well, nothing to fall back to.
                 if (pathBlocked(t))
                     trajectory_.reset();  // on to the polyline
-                else if (!tracker_.conflicts(*trajectory_, t))
+                else if (!tracker_.conflicts(*trajectory_, t, checkedPeople()))
                     return TrajectoryKind::Spline;
                 else
                 {
@@ -120,7 +120,7 @@ namespace hire::exploration
             std::make_unique<trajectory::Trajectory>(trajectory::Trajectory::fromWaypoints(
                 points, yaws, startYaw, t, trapezoid, yawParams, lead));
         lookAlong(*trajectory_);
-        if (tracker_.conflicts(*trajectory_, t))
+        if (tracker_.conflicts(*trajectory_, t, checkedPeople()))
         {
             trajectory_.reset();
             return TrajectoryKind::Failed;

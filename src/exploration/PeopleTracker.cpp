@@ -182,12 +182,18 @@ namespace hire::exploration
 
     bool PeopleTracker::conflicts(const trajectory::Trajectory &traj, double t) const
     {
-        if (people_.empty() || traj.empty())
+        return conflicts(traj, t, people_);
+    }
+
+    bool PeopleTracker::conflicts(const trajectory::Trajectory &traj, double t,
+                                  const DynamicObstacles &people) const
+    {
+        if (people.empty() || traj.empty())
             return false;
         const double from = std::max(0.0, t - traj.startTime());
         return !trajectory::checkAgainstPeople(
             [&traj](double s) { return traj.sample(s).position; },  // holds past the end
-            traj.duration() + params_.arrivalHold, traj.startTime(), people_, params_.check, from);
+            traj.duration() + params_.arrivalHold, traj.startTime(), people, params_.check, from);
     }
 
     bool PeopleTracker::inWayAtArrival(const Vec3 &goal, double arrival) const

@@ -315,3 +315,66 @@ BOOST_AUTO_TEST_CASE(control_without_a_cooldown_the_cut_off_goal_is_chosen_again
     for (const exploration::IterationRecord &r : rig.explorer->iterations())
         BOOST_TEST(!(r.goal.allFinite() && (r.goal - kAlternative).norm() < 1e-6));
 }
+
+namespace
+{
+    /// One goal, 4 m ahead, behind a walker last detected 8 s before every update (at (3, 2),
+    /// walking along +y): out of view, its reachable set spans the 4 m wide box and every path
+    /// to the goal, while the track is never dropped (PeopleTrackerParams::trackTimeout 12 s).
+    /// Its own box, held where its constant-velocity prediction ends (2 s on, at (3, 3)), leaves
+    /// the straight path at y = 2 clear.
+    Rig goalBehindAnOutOfViewWalker(double freezeTimeout, double &closest)
+    {
+        closest = kInfinity;  // the robot's closest approach to the goal
+        ExplorerParams ep = quietLoop();
+        ep.freezeTimeout = freezeTimeout;
+        Rig rig(std::vector<Vec3>(200, kGoal), ep);  // offered at every replan (one per view)
+        rig.run(60.0,
+                [&](double t)
+                {
+                    closest = std::min(closest, (rig.ref.position - kGoal).norm());
+                    DynamicObstacle walker;
+                    walker.id = 0;
+                    walker.position = Vec3(3.0, 2.0, 0.9);
+                    walker.velocity = Vec3(0.0, 0.5, 0.0);
+                    walker.stamp = t - 8.0;
+                    rig.explorer->setPeople({walker}, t);
+                });
+        return rig;
+    }
+
+    /// Time of the first iteration that started a trajectory to the goal (infinity if none).
+    double firstFlightToGoal(const Rig &rig)
+    {
+        for (const exploration::IterationRecord &r : rig.explorer->iterations())
+            if (r.goal.allFinite() && (r.goal - kGoal).norm() < 1e-6)
+                return r.time;
+        return kInfinity;
+    }
+}  // namespace
+
+// The freezing robot: with every path inside an out-of-view walker's reachable set, the robot
+// hovers; after freezeTimeout it flies against the walker's own box and reaches the goal (inside
+// the set too, so it side-steps from there, and flies back after the next freezeTimeout).
+BOOST_AUTO_TEST_CASE(a_robot_frozen_by_reachable_sets_flies_on_after_the_freeze_timeout)
+{
+    constexpr double kFreeze = 10.0;
+    double closest = kInfinity;
+    Rig rig = goalBehindAnOutOfViewWalker(kFreeze, closest);
+    const double flown = firstFlightToGoal(rig);
+    BOOST_TEST(flown >= kFreeze - 1e-9);
+    BOOST_TEST(flown < kFreeze + 1.0);
+    BOOST_TEST(rig.explorer->unfreezes() >= 1);
+    BOOST_TEST(rig.explorer->unfreezes() <= int(60.0 / kFreeze));
+    BOOST_TEST(closest < 0.1);
+}
+
+// Control: with it off, the robot never sets off.
+BOOST_AUTO_TEST_CASE(control_with_no_freeze_timeout_the_robot_hovers_for_good)
+{
+    double closest = kInfinity;
+    Rig rig = goalBehindAnOutOfViewWalker(0.0, closest);
+    BOOST_TEST(firstFlightToGoal(rig) == kInfinity);
+    BOOST_TEST(rig.explorer->unfreezes() == 0);
+    BOOST_TEST(closest > 3.5);
+}

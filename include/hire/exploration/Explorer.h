@@ -113,6 +113,17 @@ namespace hire::exploration
         /// walker was chosen again every second for 500-1000 s (tour in corridor_dynamic_9).
         int conflictRepeats{3};
         double conflictCooldown{30.0};
+        /// The freezing robot (IV-D "hover safely when nothing is feasible", made live): after
+        /// freezeTimeout (s), [0, 600], without flying to a goal (hovering or side-stepping),
+        /// trajectories are optimised and checked against each tracked person's own box at
+        /// constant velocity (held beyond the prediction horizon), not against the reachable
+        /// sets of the people out of view, until one reaches its goal; the people in view are
+        /// predicted as always. 0 = off. HIRE hovered that long in 2 of 20 runs of the two people
+        /// worlds (65 s and 87 s, corridor seeds 10 and 9). frontier in corridor_dynamic_9
+        /// (every seed at 0aef9a9) hovered from 672 s to the 1800 s limit: two walkers out of
+        /// view, whose 3 m sets covered the corridor's width, refused every path, while a third,
+        /// untracked, walked through the hovering robot 98 times.
+        double freezeTimeout{30.0};
         PeopleTrackerParams people;
         EnclosedUnknownParams enclosed;  ///< fills unknown space enclosed by observed surfaces ///<
                                          ///< dynamic module: tracks, prediction, hard people check
@@ -197,6 +208,8 @@ namespace hire::exploration
         /// Goals put on cool-down because people kept cutting off their trajectories
         /// (ExplorerParams::conflictCooldown).
         int goalCooldowns() const { return goalCooldowns_; }
+        /// Trajectories started against the people's own boxes only (freezeTimeout).
+        int unfreezes() const { return unfreezes_; }
         const std::vector<IterationRecord> &iterations() const { return records_; }
         const OccupancyMap &map() const { return *map_; }
         const ompl::base::PlannerPtr &planner() const { return planner_; }
@@ -290,6 +303,13 @@ namespace hire::exploration
         bool sameGoal(const Vec3 &a, const Vec3 &b) const;
         /// The goals on cool-down at time t (expired ones are dropped).
         std::vector<Vec3> cooledGoals(double t);
+        /// The people the trajectory is optimised and checked against: everyone's prediction
+        /// (reachable sets for those out of view), or, for a trajectory started after
+        /// freezeTimeout, each person's own box (PeopleTracker::tracks) until one arrives.
+        const DynamicObstacles &checkedPeople() const
+        {
+            return unfrozen_ ? tracker_.tracks() : tracker_.people();
+        }
         /// The state space's position bounds: where the planner may plan from (e.g. above the
         /// floor clearance), so where trajectories and side-steps must stay.
         Box3 planningBounds() const;
@@ -324,6 +344,11 @@ namespace hire::exploration
         int conflictsAtGoal_{0};           ///< person conflicts in a row on conflictGoal_
         std::vector<std::pair<Vec3, double>> cooled_;  ///< goals on cool-down, with its end
         int goalCooldowns_{0};
+        /// Last time the robot flew to a goal checked against everyone's prediction, or arrived
+        /// at one (or took off).
+        double lastGoalFlight_{0.0};
+        bool unfrozen_{false};  ///< trajectories are checked against the people's own boxes
+        int unfreezes_{0};
         std::optional<Vec3> uninformativeGoal_;  ///< the last goal cancelled as not informative
         /// The trajectory is an escape side-step: a person conflict makes it escape again (if
         /// that beats flying on), not replan (a replan stops it, and the next escape restarts from

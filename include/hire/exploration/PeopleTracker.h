@@ -105,6 +105,9 @@ namespace hire::exploration
         /// True when the trajectory from absolute time t on, followed by a hover of arrivalHold at
         /// its end, comes closer to a predicted person box than the check margin.
         bool conflicts(const trajectory::Trajectory &trajectory, double t) const;
+        /// The same against the given people (e.g. tracks(): each person's own box).
+        bool conflicts(const trajectory::Trajectory &trajectory, double t,
+                       const DynamicObstacles &people) const;
         /// True when the robot box hovering at goal over [arrival, arrival + arrivalHold]
         /// (absolute times) comes within the check margin of a tracked person followed at
         /// constant velocity (see arrivalHorizon).
