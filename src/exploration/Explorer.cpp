@@ -227,8 +227,11 @@ namespace hire::exploration
         // choose views around it again. That is all: the mission ends when the planner finds
         // nothing informative (below), not after a count of such goals, which cut missions short
         // where predicted gains overrate what a view sees (the maze's thin unseen walls).
-        if (reason == "goal reached" && !path_.empty())
+        const bool arrived = reason == "goal reached" && !path_.empty();  // not a side-step's end
+        if (arrived)
         {
+            conflictsAtGoal_ = 0;
+            lastGoalFlight_ = t;  // also the end of flying against the people's own boxes
             const double gained =
                 (double(map_->knownVoxelCount()) - double(knownAtTrajectoryStart_)) *
                 std::pow(map_->resolution(), 3);
@@ -247,12 +250,8 @@ namespace hire::exploration
                 exploration_->retireViewsNear(path_.back(), params_.stallRadius);
             uninformativeGoal_ = path_.back();
         }
-        if (reason == "goal reached" && !path_.empty())
-            lastGoalFlight_ = t;  // also the end of flying against the people's own boxes
         if (reason == "person conflict" && !path_.empty())
             noteConflict(t, path_.back());
-        else if (reason == "goal reached" && !path_.empty())
-            conflictsAtGoal_ = 0;
         if (t - lastEnclosed_ >= params_.enclosed.period)
         {
             lastEnclosed_ = t;

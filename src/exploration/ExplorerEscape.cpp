@@ -163,6 +163,14 @@ namespace hire::exploration
         return best;
     }
 
+    void Explorer::flySideStep(std::unique_ptr<trajectory::Trajectory> step, bool escaping)
+    {
+        trajectory_ = std::move(step);
+        escaping_ = escaping;
+        unfrozen_ = false;  // checked against everyone's prediction
+        path_.clear();      // no goal: the next iteration plans afresh from where it ends
+    }
+
     bool Explorer::escape(double t, const Vec3 &position, const Vec3 &velocity, double yaw)
     {
         auto gapOf = [&](const trajectory::Trajectory &c)
@@ -192,11 +200,8 @@ namespace hire::exploration
                 : sideStepGap([&position](double) { return position; }, t);
         if (!best || bestGap <= current)
             return false;
-        trajectory_ = std::move(best);
-        escaping_ = true;
-        unfrozen_ = false;
+        flySideStep(std::move(best), true);
         refuges_ += climbing ? 1 : 0;
-        path_.clear();  // no goal: the next iteration plans afresh from where it ends
         return true;
     }
 
@@ -242,10 +247,7 @@ namespace hire::exploration
             clearance);
         if (!best || clearance < 0.0)
             return false;
-        trajectory_ = std::move(best);
-        escaping_ = false;
-        unfrozen_ = false;
-        path_.clear();
+        flySideStep(std::move(best), false);
         return true;
     }
 }  // namespace hire::exploration

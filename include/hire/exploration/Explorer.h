@@ -255,6 +255,9 @@ namespace hire::exploration
         /// point with the largest predicted gap (sets the trajectory; false when no point beats
         /// staying, or beats flying on with the side-step under way).
         bool escape(double t, const Vec3 &position, const Vec3 &velocity, double yaw);
+        /// Flies step (a side-step or the climb: no goal, checked against everyone's prediction);
+        /// escaping marks it as made away from a person (escaping_).
+        void flySideStep(std::unique_ptr<trajectory::Trajectory> step, bool escaping);
         /// Moves from the robot to the nearby reachable point farthest from mapped obstacles,
         /// clear of the people (sets the trajectory; false when there is none): the way out of a
         /// wall contact that blocks every path at its start.
