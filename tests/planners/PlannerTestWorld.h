@@ -26,6 +26,15 @@ namespace hire::test
     template <class P>
     struct PlannerTestWorld
     {
+        /// A map over bounds, known free in knownFree and unknown elsewhere; obstacles may be added
+        /// before makeSpace().
+        void makeMap(const Box3 &bounds, const Box3 &knownFree)
+        {
+            MapParams p;
+            p.bounds = bounds;
+            map = std::make_shared<OccupancyMap>(p);
+            map->setBox(knownFree, VoxelState::Free);
+        }
         /// Space and validity over the map's bounds; call once the map is built.
         void makeSpace()
         {

@@ -23,10 +23,7 @@ namespace
     {
         World()
         {
-            MapParams p;
-            p.bounds = Box3(Vec3(0, 0, 0), Vec3(14, 6, 3));
-            map = std::make_shared<OccupancyMap>(p);
-            map->setBox(Box3(Vec3(0, 0, 0), Vec3(6, 6, 3)), VoxelState::Free);
+            makeMap(Box3(Vec3(0, 0, 0), Vec3(14, 6, 3)), Box3(Vec3(0, 0, 0), Vec3(6, 6, 3)));
             map->takeChanges();
             makeSpace();
             attach(std::make_shared<HIRE>(si, map), Vec3(1, 1, 1.2), 50.0);

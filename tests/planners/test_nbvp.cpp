@@ -30,10 +30,7 @@ namespace
     {
         explicit World(double knownX = 6.0, int seed = 1)
         {
-            MapParams p;
-            p.bounds = Box3(Vec3(0, 0, 0), Vec3(14, 6, 3));
-            map = std::make_shared<OccupancyMap>(p);
-            map->setBox(Box3(Vec3(0, 0, 0), Vec3(knownX, 6, 3)), VoxelState::Free);
+            makeMap(Box3(Vec3(0, 0, 0), Vec3(14, 6, 3)), Box3(Vec3(0, 0, 0), Vec3(knownX, 6, 3)));
             map->setBox(Box3(Vec3(3, 2.5, 0), Vec3(3.5, 3.5, 3)), VoxelState::Occupied);
             map->takeChanges();
             makeSpace();

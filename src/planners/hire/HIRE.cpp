@@ -28,6 +28,8 @@ namespace hire::planners
         requireInRange(alpha, 0, 1, "HIRE alpha");
         requireInRange(maxCandidates, 1, 1000, "HIRE max_candidates");
         requireInRange(gainUpdateRadius, 0, 50, "HIRE gain_update_radius");
+        requireInRange(reconnectFailures, 0, 1e5, "HIRE reconnect_failures");
+        requireInRange(reconnectHorizontal, 0, 1, "HIRE reconnect_horizontal");
         requireInRange(maxGainRefresh, 0, 10000, "HIRE max_gain_refresh");
         requireInRange(minInformationGain, 0, 1e6, "HIRE min_information_gain");
         requireInRange(maxVelocity, 0.01, 20, "HIRE max_velocity");
@@ -115,6 +117,8 @@ namespace hire::planners
         real("alpha", &HIREParams::alpha, "0:0.05:1");
         integer("max_candidates", &HIREParams::maxCandidates, "1:1:1000");
         real("gain_update_radius", &HIREParams::gainUpdateRadius, "0:0.1:50");
+        integer("reconnect_failures", &HIREParams::reconnectFailures, "0:1:100000");
+        real("reconnect_horizontal", &HIREParams::reconnectHorizontal, "0:0.05:1");
         integer("max_gain_refresh", &HIREParams::maxGainRefresh, "0:1:10000");
         real("min_information_gain", &HIREParams::minInformationGain, "0:1:1000000");
         real("max_velocity", &HIREParams::maxVelocity, "0.01:0.01:20");
@@ -207,13 +211,16 @@ namespace hire::planners
         stats_.pruneGainMs = millisecondsSince(t0);
 
         t0 = SteadyClock::now();
-        const bool found = selectPath(startNode_, startYaw_, {});
+        bool found = selectPath(startNode_, startYaw_, {});
+        if (!found && !ptc && reconnectStart(ptc))
+            found = selectPath(startNode_, startYaw_, {});
         stats_.pathMs = millisecondsSince(t0);
         if (found)
             return ompl::base::PlannerStatus::EXACT_SOLUTION;
         if (ptc)
             return ompl::base::PlannerStatus::TIMEOUT;
-        // No informative view is reachable: exploration is complete. OMPL 1.5 has no "infeasible"
+        // No informative view is reachable, even after growing the start's component toward the
+        // others: exploration is complete. OMPL 1.5 has no "infeasible"
         // status; ABORT ("no solution for another reason") with explorationComplete() says it.
         return ompl::base::PlannerStatus::ABORT;
     }
@@ -288,5 +295,19 @@ namespace hire::planners
         return Vec3(rng_.uniformReal(box.min().x(), box.max().x()),
                     rng_.uniformReal(box.min().y(), box.max().y()),
                     rng_.uniformReal(box.min().z(), box.max().z()));
+    }
+
+    Vec3 HIRE::uniformInBall(const Vec3 &centre, double radius)
+    {
+        // Rejection from the enclosing cube (accepts pi / 6 of the draws). Not
+        // ompl::RNG::uniformInBall: its sphere sampler keeps a reference to the generator of the
+        // RNG it was made by, which setup()'s `rng_ = ompl::RNG(seed)` destroys.
+        const Vec3 half = Vec3::Constant(radius);
+        while (true)
+        {
+            const Vec3 p = uniformIn(Box3(centre - half, centre + half));
+            if ((p - centre).squaredNorm() <= radius * radius)
+                return p;
+        }
     }
 }  // namespace hire::planners

@@ -1,4 +1,6 @@
 // Paper Sec. IV-B, Alg. 1: heuristic incremental roadmap construction.
+#include <cmath>
+
 #include "hire/planners/hire/FrontierValidStateSampler.h"
 #include "hire/planners/hire/HIRE.h"
 
@@ -111,5 +113,75 @@ namespace hire::planners
             if ((q - p).norm() <= params_.maxEdgeLength && isEdgeFree(p, q))
                 roadmap_.addEdge(i, n);
         }
+    }
+
+    bool HIRE::reconnectStart(const ompl::base::PlannerTerminationCondition &ptc)
+    {
+        // Ours, beyond Alg. 1: the start's component can hold no goal while others do, after
+        // pruning cut the edges the robot came by (a box top seen from above turned the voxels
+        // beside an edge occupied) and left it in a pocket too thin for the uniform stages to
+        // sample. Grow that component as an RRT grows its tree: a sample within d_max of one of
+        // its nodes joins it when the motion is free, and connects to its neighbourhood, until a
+        // goal candidate is reachable or reconnect_failures samples have failed.
+        const PathSelector goals(params_);
+        goalVisits_.resize(roadmap_.nodeCount(), 0);
+        std::vector<double> distance;
+        std::vector<std::size_t> predecessor;
+        std::vector<std::size_t> component;
+        auto findComponent = [&]
+        {
+            roadmap_.shortestPaths(startNode_, distance, predecessor);
+            component.clear();
+            bool elsewhere = false;
+            for (std::size_t i = 0; i < roadmap_.nodeCount(); ++i)
+                if (std::isfinite(distance[i]))
+                    component.push_back(i);
+                else if (goals.isGoalCandidate(roadmap_, i, goalVisits_))
+                    elsewhere = true;
+            return elsewhere;
+        };
+        if (!findComponent())
+            return false;  // no goal anywhere: nothing to reconnect to
+        const std::size_t before = roadmap_.nodeCount();
+        int failures = 0;
+        while (failures < params_.reconnectFailures && !ptc)
+        {
+            const std::size_t from =
+                component[std::size_t(rng_.uniformInt(0, int(component.size()) - 1))];
+            const Vec3 a = roadmap_.node(from).position;
+            Vec3 p = uniformInBall(a, params_.maxEdgeLength);
+            if (rng_.uniform01() < params_.reconnectHorizontal)
+                p.z() = a.z();  // a level step: the pockets are slabs (above a box, under a table)
+            if (!map_->bounds().contains(p) || !isEdgeFree(a, p) || !tryInsert(p))
+            {
+                ++failures;
+                continue;
+            }
+            const std::size_t i = newNodes_.back();
+            roadmap_.addEdge(from, i);
+            connectNode(i);
+            evaluateGain(i);
+            bool joined = false;
+            for (std::size_t n : roadmap_.neighbours(i))
+                joined = joined || !std::isfinite(distance[n]);
+            if (!joined)
+            {
+                distance.resize(roadmap_.nodeCount(), 0.0);
+                distance[i] = 0.0;  // in the component (the value is not used as a distance)
+                component.push_back(i);
+                continue;
+            }
+            const bool elsewhere = findComponent();
+            for (std::size_t n : component)
+                if (goals.isGoalCandidate(roadmap_, n, goalVisits_))
+                {
+                    stats_.reconnected = roadmap_.nodeCount() - before;
+                    return true;
+                }
+            if (!elsewhere)
+                break;
+        }
+        stats_.reconnected = roadmap_.nodeCount() - before;
+        return false;
     }
 }  // namespace hire::planners

@@ -38,6 +38,15 @@ namespace hire::planners
         return gain / std::max(time, params_.minPathTime);
     }
 
+    bool PathSelector::isGoalCandidate(const Roadmap &roadmap, std::size_t i,
+                                       const std::vector<unsigned> &goalVisits) const
+    {
+        const RoadmapNode &n = roadmap.node(i);
+        return n.alive &&
+               (i >= goalVisits.size() || goalVisits[i] < unsigned(params_.maxGoalVisits)) &&
+               n.bestGain >= params_.minInformationGain;
+    }
+
     std::optional<SelectedPath> PathSelector::select(
         const Roadmap &roadmap, std::size_t start, double startYaw,
         const std::unordered_set<std::size_t> &excluded, const std::vector<unsigned> &goalVisits,
@@ -48,10 +57,8 @@ namespace hire::planners
         roadmap.shortestPaths(start, distance, predecessor, &excluded);
         auto eligible = [&](std::size_t i)
         {
-            const RoadmapNode &n = roadmap.node(i);
-            return n.alive && std::isfinite(distance[i]) && !excluded.count(i) &&
-                   (i >= goalVisits.size() || goalVisits[i] < unsigned(params_.maxGoalVisits)) &&
-                   n.bestGain >= params_.minInformationGain;
+            return std::isfinite(distance[i]) && !excluded.count(i) &&
+                   isGoalCandidate(roadmap, i, goalVisits);
         };
         using Entry = std::pair<double, std::size_t>;
         std::priority_queue<Entry> pq;  // PQ_ig

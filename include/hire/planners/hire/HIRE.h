@@ -32,8 +32,12 @@ namespace hire::planners
         double localRegionXY{5.0};      ///< local sampling half side in x, y (m), [0.5, 100]
         double localRegionZ{2.0};       ///< local sampling half side in z (m), [0.1, 100]
         double gainUpdateRadius{1.0};   ///< IG update radius around the flown path (m), [0, 50]
-        bool heuristicSampling{true};   ///< frontier stage on (false = the hire-uniform ablation)
-        int seed{1};                    ///< planner random seed, [0, 2^31)
+        /// Failed samples of the start-component expansion (reconnectStart), [0, 100000]; 0 = off.
+        int reconnectFailures{500};
+        /// Share of those samples moved to the height of their node (level steps), [0, 1].
+        double reconnectHorizontal{0.5};
+        bool heuristicSampling{true};  ///< frontier stage on (false = the hire-uniform ablation)
+        int seed{1};                   ///< planner random seed, [0, 2^31)
         void validate() const;
     };
 
@@ -41,6 +45,7 @@ namespace hire::planners
     struct HIREIterationStats : ComponentTimes
     {
         std::size_t frontiers{0}, added{0}, pruned{0}, gainsEvaluated{0}, candidates{0};
+        std::size_t reconnected{0};  ///< nodes the start-component expansion added
         double bestGain{0}, bestScore{0};
     };
 
@@ -114,6 +119,7 @@ namespace hire::planners
                             const ompl::base::PlannerTerminationCondition &ptc);
         void connectNewNodes(const ompl::base::PlannerTerminationCondition &ptc);
         void connectNode(std::size_t i);
+        bool reconnectStart(const ompl::base::PlannerTerminationCondition &ptc);
         // IV-C
         void pruneChanged();
         void updateGains(const ompl::base::PlannerTerminationCondition &ptc);
@@ -130,6 +136,7 @@ namespace hire::planners
         bool isFree(const Vec3 &p) const;
         bool isEdgeFree(const Vec3 &a, const Vec3 &b) const;
         Vec3 uniformIn(const Box3 &box);
+        Vec3 uniformInBall(const Vec3 &centre, double radius);
 
         std::shared_ptr<const OccupancyMap> map_;
         HIREParams params_;

@@ -60,6 +60,11 @@ namespace hire::planners
                                            const std::vector<unsigned> &goalVisits,
                                            const GainAt &gainAt, const RefreshFunction &refresh);
 
+        /// True when node i may be a goal: alive, not retired by goalVisits, IG >= the minimum.
+        /// (select() also requires it reachable and not excluded.)
+        bool isGoalCandidate(const Roadmap &roadmap, std::size_t i,
+                             const std::vector<unsigned> &goalVisits) const;
+
         /// Score S of a node path (yaws: heading per node, last at its best yaw).
         double score(const Roadmap &roadmap, const std::vector<std::size_t> &path, double startYaw,
                      const GainAt &gainAt, std::vector<double> &yaws) const;
