@@ -119,6 +119,7 @@ explorer:  # the exploration loop
   hover_scan_rate: 0.4  # [0, 20]; yaw rate of a hovering robot looking for people, none tracked (rad/s)
   informative_check_period: 1  # [0.05, 60]; period of goal-still-informative checks (s)
   max_reselections: 5  # an integer in [0, 100]; path re-selections when people block the trajectory
+  avoid_conflict_points: true  # true or false; re-selection also avoids where the refused trajectories met a person
   conflict_repeats: 3  # an integer in [1, 100]; person conflicts in a row on one goal that put it on cool-down
   conflict_cooldown: 30  # [0, 600]; time a goal on cool-down is not flown to (s; 0: off)
   freeze_timeout: 30  # [0, 600]; after this long without a trajectory to a goal, the next is checked against the people's own boxes, not the out-of-view reachable sets (s; 0: off)

@@ -295,6 +295,7 @@ namespace hire::exploration
         const auto t1 = SteadyClock::now();
         // Goals refused: those on cool-down and those a tracked person walks into by the arrival.
         std::vector<Vec3> refusedGoals = cooledGoals(t);
+        conflictPoints_.clear();
         unfrozen_ = params_.freezeTimeout > 0.0 && t - lastGoalFlight_ >= params_.freezeTimeout;
         for (int attempt = 0; solved && attempt <= params_.maxReselections; ++attempt)
         {
@@ -326,8 +327,11 @@ namespace hire::exploration
             }
             ++rec.reselections;
             pdef_->clearSolutionPaths();
+            // The people's predicted positions, and where the refused trajectories met them.
             std::vector<Vec3> blocked = tracker_.blockedPoints(t);
             blocked.insert(blocked.end(), refusedGoals.begin(), refusedGoals.end());
+            if (params_.avoidConflictPoints)
+                blocked.insert(blocked.end(), conflictPoints_.begin(), conflictPoints_.end());
             solved = exploration_->reselect(blocked, tracker_.params().blockedRadius) &&
                      pdef_->getSolutionPath();
         }

@@ -74,6 +74,9 @@ namespace hire::exploration
                 .integer("max_reselections", &E::maxReselections, R::closed(0, 100),
                          "ExplorerParams::maxReselections",
                          "path re-selections when people block the trajectory")
+                .flag("avoid_conflict_points", &E::avoidConflictPoints,
+                      "ExplorerParams::avoidConflictPoints",
+                      "re-selection also avoids where the refused trajectories met a person")
                 .integer("conflict_repeats", &E::conflictRepeats, R::closed(1, 100),
                          "ExplorerParams::conflictRepeats",
                          "person conflicts in a row on one goal that put it on cool-down")

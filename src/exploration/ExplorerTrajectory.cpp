@@ -104,13 +104,10 @@ namespace hire::exploration
                 // as well, nothing to fall back to.
                 if (pathBlocked(t))
                     trajectory_.reset();  // on to the polyline
-                else if (!tracker_.conflicts(*trajectory_, t, checkedPeople()))
+                else if (!personConflict(t))
                     return TrajectoryKind::Spline;
                 else
-                {
-                    trajectory_.reset();
                     return TrajectoryKind::Failed;
-                }
             }
         }
         trajectory::TrapezoidParams trapezoid;
@@ -120,12 +117,17 @@ namespace hire::exploration
             std::make_unique<trajectory::Trajectory>(trajectory::Trajectory::fromWaypoints(
                 points, yaws, startYaw, t, trapezoid, yawParams, lead));
         lookAlong(*trajectory_);
-        if (tracker_.conflicts(*trajectory_, t, checkedPeople()))
-        {
-            trajectory_.reset();
-            return TrajectoryKind::Failed;
-        }
-        return TrajectoryKind::Polyline;
+        return personConflict(t) ? TrajectoryKind::Failed : TrajectoryKind::Polyline;
+    }
+
+    bool Explorer::personConflict(double t)
+    {
+        Vec3 where;
+        if (!tracker_.conflicts(*trajectory_, t, checkedPeople(), &where))
+            return false;
+        trajectory_.reset();
+        conflictPoints_.push_back(where);
+        return true;
     }
 
     bool Explorer::pathBlocked(double t) const

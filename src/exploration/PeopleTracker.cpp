@@ -186,14 +186,20 @@ namespace hire::exploration
     }
 
     bool PeopleTracker::conflicts(const trajectory::Trajectory &traj, double t,
-                                  const DynamicObstacles &people) const
+                                  const DynamicObstacles &people, Vec3 *where) const
     {
         if (people.empty() || traj.empty())
             return false;
         const double from = std::max(0.0, t - traj.startTime());
-        return !trajectory::checkAgainstPeople(
-            [&traj](double s) { return traj.sample(s).position; },  // holds past the end
-            traj.duration() + params_.arrivalHold, traj.startTime(), people, params_.check, from);
+        auto position = [&traj](double s) { return traj.sample(s).position; };  // holds past end
+        trajectory::PeopleConflict conflict;
+        if (trajectory::checkAgainstPeople(position, traj.duration() + params_.arrivalHold,
+                                           traj.startTime(), people, params_.check, from,
+                                           &conflict))
+            return false;
+        if (where != nullptr)
+            *where = position(conflict.time);
+        return true;
     }
 
     bool PeopleTracker::inWayAtArrival(const Vec3 &goal, double arrival) const

@@ -51,6 +51,7 @@ namespace
         void offerAlternative(const Vec3 &alternative) { alternative_ = alternative; }
         bool reselect(const std::vector<Vec3> &blocked, double radius) override
         {
+            blockedSeen.insert(blockedSeen.end(), blocked.begin(), blocked.end());
             const bool lastBlocked =
                 std::any_of(blocked.begin(), blocked.end(),
                             [&](const Vec3 &b) { return (b - last_).norm() <= radius; });
@@ -76,6 +77,7 @@ namespace
 
         std::size_t flownTo() const { return next_; }
         std::vector<Vec3> retired;          ///< every retireViewsNear() call's point
+        std::vector<Vec3> blockedSeen;      ///< every point reselect() was told to avoid
         std::optional<Vec3> uninformative;  ///< a view whose gain is below the threshold
 
     private:
@@ -377,4 +379,60 @@ BOOST_AUTO_TEST_CASE(control_with_no_freeze_timeout_the_robot_hovers_for_good)
     BOOST_TEST(firstFlightToGoal(rig) == kInfinity);
     BOOST_TEST(rig.explorer->unfreezes() == 0);
     BOOST_TEST(closest > 3.5);
+}
+
+namespace
+{
+    /// The polyline from (1, 2, 1) to (9, 2, 1) meets a person standing at (5, 2) when the
+    /// robot box comes within the check margin of the person's, at x = conflictX(); returns how
+    /// many points given to reselect() lie there, and the robot's x at the end.
+    double conflictX(const ExplorerParams &ep)
+    {
+        return 5.0 - 0.5 * DynamicObstacle().size.x() - ep.people.check.robotHalfExtents.x() -
+               ep.people.check.margin;
+    }
+
+    long blockedAtTheConflict(bool avoidConflictPoints, double &robotX)
+    {
+        ExplorerParams ep = quietLoop();
+        ep.optimizeTrajectory = false;  // the polyline: a known conflict point
+        ep.avoidConflictPoints = avoidConflictPoints;
+        Rig rig(std::vector<Vec3>(50, Vec3(9, 2, 1)), ep);
+        rig.run(2.0,
+                [&rig](double t)
+                {
+                    DynamicObstacle person;
+                    person.id = 1;
+                    person.position = Vec3(5.0, 2.0, 0.9);
+                    person.stamp = t;
+                    rig.explorer->setPeople({person}, t);
+                });
+        const auto &seen = rig.planner->blockedSeen;
+        BOOST_REQUIRE(!seen.empty());
+        robotX = rig.ref.position.x();
+        return std::count_if(seen.begin(), seen.end(),
+                             [&](const Vec3 &b)
+                             {
+                                 return std::abs(b.x() - conflictX(ep)) < 0.1 &&
+                                        std::abs(b.y() - 2.0) < 1e-6 &&
+                                        std::abs(b.z() - 1.0) < 1e-6;
+                             });
+    }
+}  // namespace
+
+// Re-selection is told where the refused trajectory met the person, not only where the person
+// is (the robot never flies into the person either way).
+BOOST_AUTO_TEST_CASE(reselection_avoids_where_the_refused_path_met_a_person)
+{
+    double robotX = 0.0;
+    BOOST_TEST(blockedAtTheConflict(true, robotX) > 0);
+    BOOST_TEST(robotX < conflictX(quietLoop()));
+}
+
+// Control: with explorer.avoid_conflict_points off, only the person's predicted positions.
+BOOST_AUTO_TEST_CASE(control_without_conflict_points_only_the_person_is_blocked)
+{
+    double robotX = 0.0;
+    BOOST_TEST(blockedAtTheConflict(false, robotX) == 0);
+    BOOST_TEST(robotX < conflictX(quietLoop()));
 }

@@ -967,6 +967,9 @@ BOOST_AUTO_TEST_CASE(a_side_step_started_in_flight_starts_at_the_robots_velocity
     w.people.push_back(walking("oncoming", Vec3(9.0, 1.5, 0.0), Vec3(0.5, 1.5, 0.0), 1.0));
     ExplorerParams ep;
     ep.initialSpin = false;
+    // The scenario needs the robot flying into the walker's way; re-selection that avoids where
+    // the refused paths met the walker routes it away before any side-step is needed.
+    ep.avoidConflictPoints = false;
     Rig rig(w, ep);
     int escapes = 0, inFlight = 0;
     double worstMismatch = 0.0;

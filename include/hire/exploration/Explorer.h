@@ -107,6 +107,10 @@ namespace hire::exploration
         double informativeCheckPeriod{
             1.0};                ///< period of "goal still informative" checks (s), [0.05, 60]
         int maxReselections{5};  ///< path re-selections when people block the trajectory, [0, 100]
+        /// Re-selection also avoids where each refused trajectory first met a person (not only
+        /// the people's predicted positions): an out-of-view person's reachable set grows to
+        /// metres, and its edge, where the paths meet it, is far from its centre.
+        bool avoidConflictPoints{true};
         /// A goal whose trajectories a person cut off ("person conflict") conflictRepeats times in
         /// a row, [1, 100], is not flown to for conflictCooldown (s), [0, 600] (0: never cooled):
         /// re-selection (IV-D) treats it as blocked meanwhile. Without it a goal beside a pacing
@@ -237,6 +241,9 @@ namespace hire::exploration
         TrajectoryKind startTrajectory(double t, const std::vector<Vec3> &points,
                                        const std::vector<double> &yaws, double startYaw,
                                        const Vec3 &startVelocity, IterationRecord &rec);
+        /// True when the new trajectory meets a person (checkedPeople()): drops it and notes
+        /// where in conflictPoints_.
+        bool personConflict(double t);
         /// Smallest predicted box gap (m) to the tracked people over the prediction horizon of a
         /// robot at position(s) at time t + s (or standing at position).
         double predictedGap(const trajectory::PositionAt &position, double t) const;
@@ -345,6 +352,8 @@ namespace hire::exploration
         int blockedInARow_{0};             ///< consecutive "path blocked" replans
         Vec3 conflictGoal_{Vec3::Zero()};  ///< goal of the last person conflict
         int conflictsAtGoal_{0};           ///< person conflicts in a row on conflictGoal_
+        /// Where this replan's refused trajectories met a person: re-selection avoids them.
+        std::vector<Vec3> conflictPoints_;
         std::vector<std::pair<Vec3, double>> cooled_;  ///< goals on cool-down, with its end
         int goalCooldowns_{0};
         /// Last time the robot flew to a goal checked against everyone's prediction, or arrived

@@ -105,9 +105,10 @@ namespace hire::exploration
         /// True when the trajectory from absolute time t on, followed by a hover of arrivalHold at
         /// its end, comes closer to a predicted person box than the check margin.
         bool conflicts(const trajectory::Trajectory &trajectory, double t) const;
-        /// The same against the given people (e.g. tracks(): each person's own box).
+        /// The same against the given people (e.g. tracks(): each person's own box); on a
+        /// conflict, where (if given) receives the trajectory's position at the first one.
         bool conflicts(const trajectory::Trajectory &trajectory, double t,
-                       const DynamicObstacles &people) const;
+                       const DynamicObstacles &people, Vec3 *where = nullptr) const;
         /// True when the robot box hovering at goal over [arrival, arrival + arrivalHold]
         /// (absolute times) comes within the check margin of a tracked person followed at
         /// constant velocity (see arrivalHorizon).

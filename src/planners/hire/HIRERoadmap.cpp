@@ -121,8 +121,9 @@ namespace hire::planners
         // pruning cut the edges the robot came by (a box top seen from above turned the voxels
         // beside an edge occupied) and left it in a pocket too thin for the uniform stages to
         // sample. Grow that component as an RRT grows its tree: a sample within d_max of one of
-        // its nodes joins it when the motion is free, and connects to its neighbourhood, until a
-        // goal candidate is reachable or reconnect_failures samples have failed.
+        // its nodes (a share of them level with it) joins it when the motion is free and it keeps
+        // d_min from the component's nodes, and connects to its neighbourhood, until a goal
+        // candidate is reachable or reconnect_failures samples have failed.
         const PathSelector goals(params_);
         goalVisits_.resize(roadmap_.nodeCount(), 0);
         std::vector<double> distance;
@@ -152,12 +153,20 @@ namespace hire::planners
             Vec3 p = uniformInBall(a, params_.maxEdgeLength);
             if (rng_.uniform01() < params_.reconnectHorizontal)
                 p.z() = a.z();  // a level step: the pockets are slabs (above a box, under a table)
-            if (!map_->bounds().contains(p) || !isEdgeFree(a, p) || !tryInsert(p))
+            // d_min spaces the component's own nodes only: the sample may (and should) come
+            // close to the other components' nodes, which the motions it bridges lead to.
+            bool crowded = false;
+            for (std::size_t n : roadmap_.kNearest(p, std::size_t(params_.neighbours)))
+                crowded =
+                    crowded || (std::isfinite(distance[n]) &&
+                                (roadmap_.node(n).position - p).norm() < params_.minNodeDistance);
+            if (crowded || !map_->bounds().contains(p) || !isEdgeFree(a, p))
             {
                 ++failures;
                 continue;
             }
-            const std::size_t i = newNodes_.back();
+            const std::size_t i = roadmap_.addNode(p);
+            newNodes_.push_back(i);
             roadmap_.addEdge(from, i);
             connectNode(i);
             evaluateGain(i);
