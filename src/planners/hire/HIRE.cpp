@@ -220,8 +220,8 @@ namespace hire::planners
         if (ptc)
             return ompl::base::PlannerStatus::TIMEOUT;
         // No informative view is reachable, even after growing the start's component toward the
-        // others: exploration is complete. OMPL 1.5 has no "infeasible"
-        // status; ABORT ("no solution for another reason") with explorationComplete() says it.
+        // others: exploration is complete. OMPL 1.5 has no "infeasible" status; ABORT ("no
+        // solution for another reason") with explorationComplete() says it.
         return ompl::base::PlannerStatus::ABORT;
     }
 
@@ -300,8 +300,9 @@ namespace hire::planners
     Vec3 HIRE::uniformInBall(const Vec3 &centre, double radius)
     {
         // Rejection from the enclosing cube (accepts pi / 6 of the draws). Not
-        // ompl::RNG::uniformInBall: its sphere sampler keeps a reference to the generator of the
-        // RNG it was made by, which setup()'s `rng_ = ompl::RNG(seed)` destroys.
+        // ompl::RNG::uniformInBall: after setup()'s `rng_ = ompl::RNG(seed)` it crashed HIRE (its
+        // sphere sampler belongs to the RNG object it was made in; on a copy-assigned RNG it gave
+        // different numbers for the same seed from run to run).
         const Vec3 half = Vec3::Constant(radius);
         while (true)
         {
