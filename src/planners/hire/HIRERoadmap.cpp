@@ -126,26 +126,31 @@ namespace hire::planners
         // candidate is reachable or reconnect_failures samples have failed.
         const PathSelector goals(params_);
         goalVisits_.resize(roadmap_.nodeCount(), 0);
-        std::vector<double> distance;
-        std::vector<std::size_t> predecessor;
+        std::vector<char> member;  // in the start's component, by node
         std::vector<std::size_t> component;
+        bool reached = false;    // a goal candidate in the component
+        bool elsewhere = false;  // a goal candidate outside it
         auto findComponent = [&]
         {
+            std::vector<double> distance;
+            std::vector<std::size_t> predecessor;
             roadmap_.shortestPaths(startNode_, distance, predecessor);
+            member.assign(roadmap_.nodeCount(), 0);
             component.clear();
-            bool elsewhere = false;
+            reached = elsewhere = false;
             for (std::size_t i = 0; i < roadmap_.nodeCount(); ++i)
-                if (std::isfinite(distance[i]))
+            {
+                member[i] = std::isfinite(distance[i]);
+                if (member[i])
                     component.push_back(i);
-                else if (goals.isGoalCandidate(roadmap_, i, goalVisits_))
-                    elsewhere = true;
-            return elsewhere;
+                const bool goal = goals.isGoalCandidate(roadmap_, i, goalVisits_);
+                (member[i] ? reached : elsewhere) |= goal;
+            }
         };
-        if (!findComponent())
-            return false;  // no goal anywhere: nothing to reconnect to
+        findComponent();
         const std::size_t before = roadmap_.nodeCount();
         int failures = 0;
-        while (failures < params_.reconnectFailures && !ptc)
+        while (!reached && elsewhere && failures < params_.reconnectFailures && !ptc)
         {
             const std::size_t from =
                 component[std::size_t(rng_.uniformInt(0, int(component.size()) - 1))];
@@ -157,9 +162,8 @@ namespace hire::planners
             // close to the other components' nodes, which the motions it bridges lead to.
             bool crowded = false;
             for (std::size_t n : roadmap_.kNearest(p, std::size_t(params_.neighbours)))
-                crowded =
-                    crowded || (std::isfinite(distance[n]) &&
-                                (roadmap_.node(n).position - p).norm() < params_.minNodeDistance);
+                crowded = crowded || (member[n] && (roadmap_.node(n).position - p).norm() <
+                                                       params_.minNodeDistance);
             if (crowded || !map_->bounds().contains(p) || !isEdgeFree(a, p))
             {
                 ++failures;
@@ -170,27 +174,15 @@ namespace hire::planners
             roadmap_.addEdge(from, i);
             connectNode(i);
             evaluateGain(i);
+            member.push_back(1);
+            component.push_back(i);
             bool joined = false;
             for (std::size_t n : roadmap_.neighbours(i))
-                joined = joined || !std::isfinite(distance[n]);
-            if (!joined)
-            {
-                distance.resize(roadmap_.nodeCount(), 0.0);
-                distance[i] = 0.0;  // in the component (the value is not used as a distance)
-                component.push_back(i);
-                continue;
-            }
-            const bool elsewhere = findComponent();
-            for (std::size_t n : component)
-                if (goals.isGoalCandidate(roadmap_, n, goalVisits_))
-                {
-                    stats_.reconnected = roadmap_.nodeCount() - before;
-                    return true;
-                }
-            if (!elsewhere)
-                break;
+                joined = joined || !member[n];
+            if (joined)
+                findComponent();
         }
         stats_.reconnected = roadmap_.nodeCount() - before;
-        return false;
+        return reached;
     }
 }  // namespace hire::planners
