@@ -128,7 +128,7 @@ explorer:  # the exploration loop
   stall_radius: 2  # [0, 20]; views this close to an unproductive goal are retired (m)
   complete_after: 3  # an integer in [1, 100]; consecutive empty iterations (the planner reporting completion) that end exploration
   idle_replan_period: 0.5  # [0.01, 60]; wait between iterations that found no path (s)
-  takeoff_clearance: [0.6, 0.6, 0.4]  # 3 numbers, each in [0, 100]; half extents cleared around the start (m)
+  takeoff_clearance: [0.3, 0.3, 0.2]  # 3 numbers, each in [0, 100]; half extents of the box set free around the start at take-off, M_init (m)
 
 trajectory:  # the B-spline optimiser (limits: explorer section)
   control_spacing: 0.25  # (0, 5]; B-spline control-point spacing at cruise (m); interval = spacing / max_vel

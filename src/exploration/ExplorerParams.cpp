@@ -106,7 +106,7 @@ namespace hire::exploration
                       "wait between iterations that found no path (s)")
                 .vec3("takeoff_clearance", &E::takeoffClearance, R::closed(0, 100),
                       "ExplorerParams::takeoffClearance",
-                      "half extents cleared around the start (m)");
+                      "half extents of the box set free around the start at take-off, M_init (m)");
         return t;
     }
 

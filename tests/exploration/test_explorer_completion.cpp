@@ -1,7 +1,8 @@
 // Who ends an exploration mission: the planner (ExplorationPlanner::explorationComplete() for
 // ExplorerParams::completeAfter iterations in a row), not a count of unproductive goals. An
 // unproductive goal (reached, and the map hardly grew) only retires the views around it
-// (ExplorationPlanner::retireViewsNear).
+// (ExplorationPlanner::retireViewsNear). And what a mission starts from: M_init, the space set
+// free at take-off.
 #define BOOST_TEST_MODULE ExplorerCompletion
 #include <ompl/base/Planner.h>
 #include <ompl/base/SpaceInformation.h>
@@ -435,4 +436,38 @@ BOOST_AUTO_TEST_CASE(control_without_conflict_points_only_the_person_is_blocked)
     double robotX = 0.0;
     BOOST_TEST(blockedAtTheConflict(false, robotX) == 0);
     BOOST_TEST(robotX < conflictX(quietLoop()));
+}
+
+namespace
+{
+    /// The map after the first update of a robot at (1, 2, 1) in an unknown map, the wall the
+    /// corridor worlds have 0.425 m west of their start (face at x = 0.575) not yet seen.
+    std::shared_ptr<OccupancyMap> afterTakeOff(const ExplorerParams &params)
+    {
+        Rig rig({}, params);
+        rig.map->setBox(rig.map->params().bounds, VoxelState::Unknown);
+        rig.explorer->update(0.0, rig.ref.position, Vec3::Zero(), 0.0);
+        return rig.map;
+    }
+}  // namespace
+
+// M_init (paper Sec. III): the take-off frees the space the robot stands in, not space beyond
+// what it knows; here the voxel that holds the wall's face (x 0.5-0.6) stays unknown.
+BOOST_AUTO_TEST_CASE(take_off_frees_the_robot_box_and_not_a_wall_beside_it)
+{
+    const auto map = afterTakeOff(quietLoop());
+    const Vec3 start(1.0, 2.0, 1.0);
+    BOOST_TEST(
+        map->isBoxFree(start, validity::CollisionBox().halfExtents(), UnknownPolicy::Occupied));
+    BOOST_TEST((map->state(Vec3(0.55, 2.0, 1.0)) == VoxelState::Unknown));
+    BOOST_TEST((map->state(Vec3(0.65, 2.0, 1.0)) == VoxelState::Unknown));
+    BOOST_TEST((map->state(Vec3(1.0, 2.0, 0.75)) == VoxelState::Unknown));
+}
+
+// Control: the former 0.6 m half side maps the wall's voxel free.
+BOOST_AUTO_TEST_CASE(control_a_wider_take_off_box_maps_the_wall_free)
+{
+    ExplorerParams wide = quietLoop();
+    wide.takeoffClearance = Vec3(0.6, 0.6, 0.4);
+    BOOST_TEST((afterTakeOff(wide)->state(Vec3(0.55, 2.0, 1.0)) == VoxelState::Free));
 }

@@ -970,6 +970,9 @@ BOOST_AUTO_TEST_CASE(a_side_step_started_in_flight_starts_at_the_robots_velocity
     // The scenario needs the robot flying into the walker's way; re-selection that avoids where
     // the refused paths met the walker routes it away before any side-step is needed.
     ep.avoidConflictPoints = false;
+    // The start is 1.5 m from every wall, so a take-off box of 0.6 m half side is true here; it
+    // gets the robot flying (toward the walker) before the first frames have mapped its room.
+    ep.takeoffClearance = Vec3(0.6, 0.6, 0.4);
     Rig rig(w, ep);
     int escapes = 0, inFlight = 0;
     double worstMismatch = 0.0;

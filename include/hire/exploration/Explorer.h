@@ -144,7 +144,12 @@ namespace hire::exploration
         int completeAfter{3};
         double idleReplanPeriod{
             0.5};  ///< wait between iterations that found no path (s), [0.01, 60]
-        Vec3 takeoffClearance{0.6, 0.6, 0.4};  ///< half extents cleared around the start (m)
+        /// M_init (paper Sec. III): half extents of the box set free around the start at the
+        /// first update (m), each in [0, 100]. The default is the collision box's (0.25, 0.25,
+        /// 0.15) plus half a 0.1 m voxel: only the space the robot stands in is known free. A
+        /// larger box claims space nobody has seen (0.6 m mapped the corridor's west wall, 0.425 m
+        /// from its start, free).
+        Vec3 takeoffClearance{0.3, 0.3, 0.2};
         void validate() const;
         /// Keys, ranges and meanings of the loop's own fields (optimizer, people and enclosed
         /// have tables of their own).
