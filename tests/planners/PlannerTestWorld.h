@@ -20,6 +20,11 @@ namespace hire::test
     /// scheduling on a loaded machine (nbvp took 0.27 s for 0.2 s with 4 processes on 2 cores).
     constexpr double kTerminationSlack = 0.15;
 
+    /// Wall-clock budget (s) for an iteration whose outcome, not its time, a test checks. HIRE's
+    /// iteration ends when its stages' failure counts are used up, so a large budget costs nothing;
+    /// 1 s timed out under the sanitizers with two tests running on 2 cores.
+    constexpr double kIterationBudget = 60.0;
+
     /// The planner tests' common rig: a hand-made map, the R^3 x SO(2) space over its bounds with
     /// the OctoMap validity checker, and an exploration planner P solving towards an
     /// InformativeViewGoal on its own view gain (as the Explorer wires it).

@@ -45,7 +45,7 @@ BOOST_AUTO_TEST_CASE(roadmap_stays_on_free_space_and_respects_spacing)
 {
     World w;
     for (int i = 0; i < 3; ++i)
-        BOOST_TEST(w.planner->solve(1.0) == ob::PlannerStatus::EXACT_SOLUTION);
+        BOOST_TEST(w.planner->solve(test::kIterationBudget) == ob::PlannerStatus::EXACT_SOLUTION);
     const auto &rm = w.planner->roadmap();
     const auto &params = w.planner->hireParams();
     BOOST_TEST(rm.aliveCount() > 10u);
@@ -71,7 +71,7 @@ BOOST_AUTO_TEST_CASE(roadmap_stays_on_free_space_and_respects_spacing)
 BOOST_AUTO_TEST_CASE(exploration_path_heads_for_the_unknown_and_carries_yaws)
 {
     World w;
-    BOOST_TEST(w.planner->solve(1.0) == ob::PlannerStatus::EXACT_SOLUTION);
+    BOOST_TEST(w.planner->solve(test::kIterationBudget) == ob::PlannerStatus::EXACT_SOLUTION);
     auto path =
         std::dynamic_pointer_cast<ompl::geometric::PathGeometric>(w.pdef->getSolutionPath());
     BOOST_REQUIRE(path);
@@ -86,13 +86,13 @@ BOOST_AUTO_TEST_CASE(exploration_path_heads_for_the_unknown_and_carries_yaws)
 BOOST_AUTO_TEST_CASE(solve_clear_cycles_keep_working)
 {
     World w;
-    BOOST_TEST(w.planner->solve(1.0) == ob::PlannerStatus::EXACT_SOLUTION);
+    BOOST_TEST(w.planner->solve(test::kIterationBudget) == ob::PlannerStatus::EXACT_SOLUTION);
     const std::size_t first = w.planner->roadmap().nodeCount();
-    BOOST_TEST(w.planner->solve(1.0) == ob::PlannerStatus::EXACT_SOLUTION);
+    BOOST_TEST(w.planner->solve(test::kIterationBudget) == ob::PlannerStatus::EXACT_SOLUTION);
     BOOST_TEST(w.planner->roadmap().nodeCount() >= first);  // the roadmap persists
     w.planner->clear();
     BOOST_TEST(w.planner->roadmap().nodeCount() == 0u);
-    BOOST_TEST(w.planner->solve(1.0) == ob::PlannerStatus::EXACT_SOLUTION);
+    BOOST_TEST(w.planner->solve(test::kIterationBudget) == ob::PlannerStatus::EXACT_SOLUTION);
     ob::PlannerData data(w.si);
     w.planner->getPlannerData(data);
     BOOST_TEST(data.numVertices() == w.planner->roadmap().aliveCount());
@@ -103,7 +103,7 @@ BOOST_AUTO_TEST_CASE(pruning_removes_exactly_the_nodes_under_a_new_obstacle)
 {
     World w;
     for (int i = 0; i < 3; ++i)
-        w.planner->solve(1.0);
+        w.planner->solve(test::kIterationBudget);
     const auto &rm = w.planner->roadmap();
     std::vector<std::size_t> before;
     for (std::size_t i = 0; i < rm.nodeCount(); ++i)
@@ -112,7 +112,7 @@ BOOST_AUTO_TEST_CASE(pruning_removes_exactly_the_nodes_under_a_new_obstacle)
     // A table moved into the known part of the room.
     w.map->setBox(Box3(Vec3(1.5, 3.5, 0), Vec3(3.0, 5.5, 1.5)), VoxelState::Occupied);
     w.planner->notifyMapChanges(w.map->takeChanges());
-    w.planner->solve(1.0);
+    w.planner->solve(test::kIterationBudget);
     std::size_t expectGone = 0, gone = 0;
     for (std::size_t i : before)
     {
@@ -136,7 +136,7 @@ BOOST_AUTO_TEST_CASE(point_to_point_query_on_a_known_map)
     PositionYawStateSpace::set(g.get(), Vec3(12, 5, 1.5), 1.0);
     goal->setState(g);
     w.pdef->setGoal(goal);
-    BOOST_TEST(w.planner->solve(5.0) == ob::PlannerStatus::EXACT_SOLUTION);
+    BOOST_TEST(w.planner->solve(test::kIterationBudget) == ob::PlannerStatus::EXACT_SOLUTION);
     auto path =
         std::dynamic_pointer_cast<ompl::geometric::PathGeometric>(w.pdef->getSolutionPath());
     BOOST_REQUIRE(path);

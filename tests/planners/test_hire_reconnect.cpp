@@ -34,7 +34,8 @@ namespace
             makeSpace();
             attach(std::make_shared<HIRE>(si, map), Vec3(5, 3, 1.2), 50.0);
             for (int i = 0; i < 3; ++i)
-                BOOST_REQUIRE(planner->solve(1.0) == ob::PlannerStatus::EXACT_SOLUTION);
+                BOOST_REQUIRE(planner->solve(test::kIterationBudget) ==
+                              ob::PlannerStatus::EXACT_SOLUTION);
 
             map->setBox(Box3(Vec3(0, 0, 0), Vec3(kTableEnd, 6, kTableTop)), VoxelState::Occupied);
             planner->notifyMapChanges(map->takeChanges());
@@ -54,7 +55,7 @@ namespace
 BOOST_AUTO_TEST_CASE(a_start_cut_off_from_every_goal_is_reconnected)
 {
     World w(500);
-    BOOST_TEST(w.planner->solve(5.0) == ob::PlannerStatus::EXACT_SOLUTION);
+    BOOST_TEST(w.planner->solve(test::kIterationBudget) == ob::PlannerStatus::EXACT_SOLUTION);
     BOOST_TEST(!w.planner->explorationComplete());
     BOOST_TEST(w.planner->lastStats().reconnected > 0u);
     const auto path = w.path();
@@ -81,7 +82,7 @@ BOOST_AUTO_TEST_CASE(without_the_expansion_the_same_pocket_reads_as_complete)
     // The control: HIRE as it was, whose "no informative view reachable" was met by a two-node
     // component (hire-uniform, corridor_dynamic_9 seed 9, coverage 0.884 at 142 s).
     World w(0);
-    BOOST_TEST(w.planner->solve(5.0) == ob::PlannerStatus::ABORT);
+    BOOST_TEST(w.planner->solve(test::kIterationBudget) == ob::PlannerStatus::ABORT);
     BOOST_TEST(w.planner->explorationComplete());
     BOOST_TEST(w.planner->lastStats().reconnected == 0u);
 }
@@ -91,7 +92,7 @@ BOOST_AUTO_TEST_CASE(no_goal_anywhere_stays_complete_without_sampling)
     // Goals retired everywhere: nothing to reconnect to, so the expansion adds no node.
     World w(500);
     w.planner->retireViewsNear(Vec3(7, 3, 1.5), 20.0);
-    BOOST_TEST(w.planner->solve(5.0) == ob::PlannerStatus::ABORT);
+    BOOST_TEST(w.planner->solve(test::kIterationBudget) == ob::PlannerStatus::ABORT);
     BOOST_TEST(w.planner->explorationComplete());
     BOOST_TEST(w.planner->lastStats().reconnected == 0u);
 }

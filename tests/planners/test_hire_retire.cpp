@@ -46,7 +46,7 @@ BOOST_AUTO_TEST_CASE(a_retired_region_also_retires_nodes_added_later)
     w.planner->retireViewsNear(centre, radius);
     for (int i = 0; i < 4; ++i)
     {
-        const ob::PlannerStatus s = w.planner->solve(1.0);
+        const ob::PlannerStatus s = w.planner->solve(test::kIterationBudget);
         if (s != ob::PlannerStatus::EXACT_SOLUTION)
             break;
         BOOST_TEST((w.goal() - centre).norm() > radius, "goal " << w.goal().transpose());
@@ -63,12 +63,12 @@ BOOST_AUTO_TEST_CASE(everything_retired_means_exploration_complete_until_clear)
 {
     World w;
     w.planner->retireViewsNear(Vec3(7, 3, 1.5), 20.0);
-    BOOST_TEST(w.planner->solve(5.0) == ob::PlannerStatus::ABORT);
+    BOOST_TEST(w.planner->solve(test::kIterationBudget) == ob::PlannerStatus::ABORT);
     BOOST_TEST(w.planner->explorationComplete());
     w.planner->clear();  // forgets the retired regions with the roadmap
-    BOOST_TEST(w.planner->solve(1.0) == ob::PlannerStatus::EXACT_SOLUTION);
+    BOOST_TEST(w.planner->solve(test::kIterationBudget) == ob::PlannerStatus::EXACT_SOLUTION);
     BOOST_TEST(!w.planner->explorationComplete());
     // A point that is not finite retires nothing.
     w.planner->retireViewsNear(Vec3(std::numeric_limits<double>::quiet_NaN(), 0, 0), 20.0);
-    BOOST_TEST(w.planner->solve(1.0) == ob::PlannerStatus::EXACT_SOLUTION);
+    BOOST_TEST(w.planner->solve(test::kIterationBudget) == ob::PlannerStatus::EXACT_SOLUTION);
 }
