@@ -52,6 +52,7 @@ map:  # the occupancy map (bounds come from the world)
 
 robot:  # the robot's collision box and how unknown space is treated
   size: [0.5, 0.5, 0.3]  # 3 numbers, each in (0, 10]; collision box edges x, y, z (m), axis-aligned
+  planning_margin: 0.05  # [0, 0.5]; the planner's state and motion checks grow the box by this on every side (m; a voxel a wall reaches partly into may be mapped free)
   unknown_space: occupied  # occupied or free; unknown voxels block (occupied) or not (free)
   floor_clearance: 0.3  # [0, 5]; planned states keep the robot box this far above the floor (m)
 
@@ -128,7 +129,7 @@ explorer:  # the exploration loop
   stall_radius: 2  # [0, 20]; views this close to an unproductive goal are retired (m)
   complete_after: 3  # an integer in [1, 100]; consecutive empty iterations (the planner reporting completion) that end exploration
   idle_replan_period: 0.5  # [0.01, 60]; wait between iterations that found no path (s)
-  takeoff_clearance: [0.3, 0.3, 0.2]  # 3 numbers, each in [0, 100]; half extents of the box set free around the start at take-off, M_init (m)
+  takeoff_clearance: [0.35, 0.35, 0.25]  # 3 numbers, each in [0, 100]; half extents of the box set free around the start at take-off, M_init (m)
 
 trajectory:  # the B-spline optimiser (limits: explorer section)
   control_spacing: 0.25  # (0, 5]; B-spline control-point spacing at cruise (m); interval = spacing / max_vel

@@ -52,7 +52,10 @@ namespace hire::exploration
         planner_->setProblemDefinition(pdef_);
         if (const auto *checker = dynamic_cast<const validity::OctomapValidityChecker *>(
                 si_->getStateValidityChecker().get()))
+        {
             robotHalf_ = checker->box().halfExtents();
+            plannerHalf_ = checker->checkedHalfExtents();
+        }
         if (!planner_->isSetup())
             planner_->setup();
     }
@@ -118,10 +121,12 @@ namespace hire::exploration
         flown_.push_back(position);
         if (!started_)
         {
-            // M_init: the space the robot occupies at take-off is free (it stands there).
-            map_->setBox(
-                Box3(position - params_.takeoffClearance, position + params_.takeoffClearance),
-                VoxelState::Free);
+            // M_init: the space the robot occupies at take-off is free (it stands there), at
+            // least the box the planner checks its start with, and half a voxel more (so that no
+            // voxel the start's box touches is left unknown by rounding at its faces).
+            const Vec3 half = params_.takeoffClearance.cwiseMax(
+                plannerHalf_ + Vec3::Constant(0.5 * map_->resolution()));
+            map_->setBox(Box3(position - half, position + half), VoxelState::Free);
             started_ = true;
             lastGoalFlight_ = t;
             hoverPosition_ = position;
@@ -338,6 +343,12 @@ namespace hire::exploration
         if (!trajectory_)
             unfrozen_ = false;  // side-steps are checked against everyone's prediction
         rec.trajectoryMs = millisecondsSince(t1);
+        // A start the planner cannot use (its box, grown by the planning margin, touches a wall
+        // the robot drifted to, and no roadmap node is near to plan from instead): move away
+        // from the obstacles as after a contact, or the robot would hover there for good.
+        if (status == ompl::base::PlannerStatus::INVALID_START && !trajectory_ &&
+            recover(t, position, velocity, yaw))
+            rec.status = "recovery";
         records_.push_back(rec);
     }
 

@@ -28,7 +28,7 @@ namespace hire::validity
         }
         const bool ok = checker_->map().isSegmentFree(
             PositionYawStateSpace::position(s1), PositionYawStateSpace::position(s2),
-            checker_->box().halfExtents(), checker_->unknownPolicy());
+            checker_->checkedHalfExtents(), checker_->unknownPolicy());
         ok ? ++valid_ : ++invalid_;
         return ok;
     }

@@ -9,14 +9,20 @@ namespace hire::validity
 {
     namespace
     {
-        constexpr double kMaxBoxEdge = 10.0;  ///< largest accepted collision box edge (m)
-    }
+        constexpr double kMaxBoxEdge = 10.0;        ///< largest accepted collision box edge (m)
+        constexpr double kMaxPlanningMargin = 0.5;  ///< largest accepted planning margin (m)
+    }                                               // namespace
 
     const ParamTable<CollisionBox> &CollisionBox::table()
     {
-        static const ParamTable<CollisionBox> t = ParamTable<CollisionBox>().vec3(
-            "size", &CollisionBox::size, ParamRange::openClosed(0.0, kMaxBoxEdge),
-            "CollisionBox::size", "collision box edges x, y, z (m), axis-aligned");
+        static const ParamTable<CollisionBox> t =
+            ParamTable<CollisionBox>()
+                .vec3("size", &CollisionBox::size, ParamRange::openClosed(0.0, kMaxBoxEdge),
+                      "CollisionBox::size", "collision box edges x, y, z (m), axis-aligned")
+                .real("planning_margin", &CollisionBox::planningMargin,
+                      ParamRange::closed(0.0, kMaxPlanningMargin), "CollisionBox::planningMargin",
+                      "the planner's state and motion checks grow the box by this on every side "
+                      "(m; a voxel a wall reaches partly into may be mapped free)");
         return t;
     }
 
@@ -33,7 +39,7 @@ namespace hire::validity
         if (!map_)
             throw InvalidInput("OctomapValidityChecker needs a map");
         box_.validate();
-        half_ = box_.halfExtents();
+        half_ = box_.checkedHalfExtents();
         specs_.clearanceComputationType = ompl::base::StateValidityCheckerSpecs::APPROXIMATE;
     }
 

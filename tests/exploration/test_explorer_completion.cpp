@@ -460,8 +460,19 @@ BOOST_AUTO_TEST_CASE(take_off_frees_the_robot_box_and_not_a_wall_beside_it)
     BOOST_TEST(
         map->isBoxFree(start, validity::CollisionBox().halfExtents(), UnknownPolicy::Occupied));
     BOOST_TEST((map->state(Vec3(0.55, 2.0, 1.0)) == VoxelState::Unknown));
-    BOOST_TEST((map->state(Vec3(0.65, 2.0, 1.0)) == VoxelState::Unknown));
-    BOOST_TEST((map->state(Vec3(1.0, 2.0, 0.75)) == VoxelState::Unknown));
+    BOOST_TEST((map->state(Vec3(1.0, 2.0, 0.65)) == VoxelState::Unknown));
+    BOOST_TEST((map->state(Vec3(1.45, 2.0, 1.0)) == VoxelState::Unknown));
+}
+
+// The planner's start box (robot box + planning margin) is free even when takeoff_clearance is
+// set smaller: a start it cannot check would leave the robot where it is.
+BOOST_AUTO_TEST_CASE(take_off_frees_at_least_the_box_the_planner_checks_the_start_with)
+{
+    ExplorerParams tight = quietLoop();
+    tight.takeoffClearance = Vec3::Zero();
+    const auto map = afterTakeOff(tight);
+    BOOST_TEST(map->isBoxFree(Vec3(1.0, 2.0, 1.0), validity::CollisionBox().checkedHalfExtents(),
+                              UnknownPolicy::Occupied));
 }
 
 // Control: the former 0.6 m half side maps the wall's voxel free.

@@ -961,7 +961,8 @@ BOOST_AUTO_TEST_CASE(tracker_refuses_a_goal_a_walker_reaches_by_the_robots_arriv
 
 BOOST_AUTO_TEST_CASE(a_side_step_started_in_flight_starts_at_the_robots_velocity)
 {
-    sim::World w = walledWorld("corridor", Vec3(12, 3, 2.5));
+    // A 2.2 m ceiling: no room above the 1.8 m walker (with 2.5 m the robot flew over it).
+    sim::World w = walledWorld("corridor", Vec3(12, 3, 2.2));
     w.start = Vec3(1.5, 1.5, 1.0);
     w.startYaw = 0.0;
     w.people.push_back(walking("oncoming", Vec3(9.0, 1.5, 0.0), Vec3(0.5, 1.5, 0.0), 1.0));

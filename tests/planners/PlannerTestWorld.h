@@ -40,12 +40,13 @@ namespace hire::test
             map = std::make_shared<OccupancyMap>(p);
             map->setBox(knownFree, VoxelState::Free);
         }
-        /// Space and validity over the map's bounds; call once the map is built.
-        void makeSpace()
+        /// Space and validity (with the given robot box) over the map's bounds; call once the
+        /// map is built.
+        void makeSpace(const validity::CollisionBox &box = validity::CollisionBox())
         {
             space = std::make_shared<spaces::PositionYawStateSpace>(map->bounds());
             si = std::make_shared<ompl::base::SpaceInformation>(space);
-            checker = validity::installOctomapValidity(si, map);
+            checker = validity::installOctomapValidity(si, map, box);
             si->setup();
         }
         /// Problem definition with the start and the view goal; sets the planner up.

@@ -31,7 +31,10 @@ namespace
         {
             makeMap(Box3(Vec3(0, 0, 0), Vec3(14, 6, 3)), Box3(Vec3(0, 0, 0), Vec3(6, 6, 3)));
             map->takeChanges();
-            makeSpace();
+            // The pocket is sized for the bare box (the corridor's was 0.13 m high for the centre).
+            validity::CollisionBox bare;
+            bare.planningMargin = 0.0;
+            makeSpace(bare);
             attach(std::make_shared<HIRE>(si, map), Vec3(5, 3, 1.2), 50.0);
             for (int i = 0; i < 3; ++i)
                 BOOST_REQUIRE(planner->solve(test::kIterationBudget) ==

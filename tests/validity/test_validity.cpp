@@ -63,7 +63,7 @@ BOOST_FIXTURE_TEST_CASE(validity_agrees_with_the_map_box_query_on_random_states,
 {
     std::mt19937_64 rng(7);
     std::uniform_real_distribution<double> ux(0.3, 9.7), uy(0.3, 5.7), uz(0.2, 2.8);
-    const Vec3 half = CollisionBox().halfExtents();
+    const Vec3 half = CollisionBox().checkedHalfExtents();
     int disagreements = 0;
     for (int i = 0; i < 1000; ++i)
     {
@@ -72,6 +72,26 @@ BOOST_FIXTURE_TEST_CASE(validity_agrees_with_the_map_box_query_on_random_states,
             si->isValid(state(p).get()) != map->isBoxFree(p, half, UnknownPolicy::Occupied);
     }
     BOOST_TEST(disagreements == 0);
+}
+
+// The planning margin (robot.planning_margin, 0.05 m): a box whose face is 0.02 m from the wall
+// is free bare but not with the margin; the loop's bare-box checks still see it free.
+BOOST_FIXTURE_TEST_CASE(the_planning_margin_keeps_states_off_a_wall_the_bare_box_misses, Fixture)
+{
+    const Vec3 near(4.0 - 0.25 - 0.02, 3, 1);
+    BOOST_TEST(map->isBoxFree(near, CollisionBox().halfExtents(), UnknownPolicy::Occupied));
+    BOOST_TEST(!si->isValid(state(near).get()));
+    BOOST_TEST(si->isValid(state(Vec3(4.0 - 0.25 - 0.06, 3, 1)).get()));
+    BOOST_TEST(!si->checkMotion(state(Vec3(2, 3, 1)).get(), state(near).get()));
+    // Control: with no margin the same state is valid.
+    CollisionBox bare;
+    bare.planningMargin = 0.0;
+    auto si2 = std::make_shared<ompl::base::SpaceInformation>(space);
+    validity::installOctomapValidity(si2, map, bare);
+    si2->setup();
+    BOOST_TEST(si2->isValid(state(near).get()));
+    bare.planningMargin = 0.6;
+    BOOST_CHECK_THROW(validity::installOctomapValidity(si2, map, bare), InvalidInput);
 }
 
 BOOST_FIXTURE_TEST_CASE(motion_through_the_wall_is_invalid_and_stops_before_it, Fixture)
@@ -92,7 +112,8 @@ BOOST_FIXTURE_TEST_CASE(motion_through_the_wall_is_invalid_and_stops_before_it, 
 BOOST_FIXTURE_TEST_CASE(clearance_is_distance_minus_half_diagonal, Fixture)
 {
     const Vec3 p(2.0, 3.0, 1.5);
-    const double expected = std::max(0.0, map->distance(p) - CollisionBox().halfExtents().norm());
+    const double expected =
+        std::max(0.0, map->distance(p) - CollisionBox().checkedHalfExtents().norm());
     BOOST_TEST(std::abs(checker->clearance(state(p).get()) - expected) < 1e-9);
     BOOST_TEST(checker->clearance(state(Vec3(4.1, 3, 1)).get()) == 0.0);
 }

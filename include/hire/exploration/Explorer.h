@@ -145,11 +145,12 @@ namespace hire::exploration
         double idleReplanPeriod{
             0.5};  ///< wait between iterations that found no path (s), [0.01, 60]
         /// M_init (paper Sec. III): half extents of the box set free around the start at the
-        /// first update (m), each in [0, 100]. The default is the collision box's (0.25, 0.25,
-        /// 0.15) plus half a 0.1 m voxel: only the space the robot stands in is known free. A
-        /// larger box claims space nobody has seen (0.6 m mapped the corridor's west wall, 0.425 m
-        /// from its start, free).
-        Vec3 takeoffClearance{0.3, 0.3, 0.2};
+        /// first update (m), each in [0, 100]; never less than the box the planner checks the
+        /// start with (robot box + planning margin) plus half a voxel. The default is that
+        /// least box for the default robot (0.25, 0.25, 0.15 + 0.05 + 0.05): only the space the
+        /// robot stands in is known free. A larger box claims space nobody has seen (0.6 m mapped
+        /// the corridor's west wall, 0.425 m from its start, free).
+        Vec3 takeoffClearance{0.35, 0.35, 0.25};
         void validate() const;
         /// Keys, ranges and meanings of the loop's own fields (optimizer, people and enclosed
         /// have tables of their own).
@@ -344,7 +345,8 @@ namespace hire::exploration
         PeopleTracker tracker_;
         EnclosedUnknownFilter enclosed_;
         double lastEnclosed_{-1e9};
-        std::optional<Vec3> robotHalf_;  ///< the validity checker's robot box (if octomap-based)
+        std::optional<Vec3> robotHalf_;   ///< the validity checker's robot box (if octomap-based)
+        Vec3 plannerHalf_{Vec3::Zero()};  ///< the box it checks states with (box + margin)
         std::vector<Vec3> path_;
         Vec3 hoverPosition_{Vec3::Zero()};
         double hoverYaw_{0};

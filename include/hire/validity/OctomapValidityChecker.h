@@ -13,7 +13,15 @@ namespace hire::validity
     struct CollisionBox
     {
         Vec3 size{0.5, 0.5, 0.3};  ///< full edge lengths (m), each in (0, 10]
+        /// The planner's checks (this checker and OctomapMotionValidator) grow the box by this
+        /// on every side (m), [0, 0.5]; half a 0.1 m voxel by default. A voxel that a wall reaches
+        /// only partly into can be mapped free by rays grazing the wall's face, and paths planned
+        /// with the bare box grazed box corners by 2-20 mm there. The loop's own checks
+        /// (side-steps, the trajectory's box check) keep the bare box.
+        double planningMargin{0.05};
         Vec3 halfExtents() const { return 0.5 * size; }
+        /// Half extents the planner's checks use: halfExtents() + planningMargin.
+        Vec3 checkedHalfExtents() const { return halfExtents() + Vec3::Constant(planningMargin); }
         void validate() const;  ///< throws InvalidInput naming the bad edge
         static const ParamTable<CollisionBox> &table();  ///< keys, ranges and meanings
     };
@@ -47,6 +55,8 @@ namespace hire::validity
 
         const OccupancyMap &map() const { return *map_; }
         const CollisionBox &box() const { return box_; }
+        /// The box the checks use (CollisionBox::checkedHalfExtents).
+        const Vec3 &checkedHalfExtents() const { return half_; }
         UnknownPolicy unknownPolicy() const { return unknown_; }
         void setUnknownPolicy(UnknownPolicy p) { unknown_ = p; }
 
