@@ -113,7 +113,8 @@ namespace
         static constexpr double kControlPeriod = 0.05;
 
         Rig(sim::World w, const ExplorerParams &params,
-            const std::function<void(OccupancyMap &, const sim::World &)> &prefill = nullptr)
+            const std::function<void(OccupancyMap &, const sim::World &)> &prefill = nullptr,
+            const validity::CollisionBox &box = validity::CollisionBox())
             : world(std::move(w))
         {
             MapParams mp;
@@ -123,8 +124,7 @@ namespace
                 prefill(*map, world);
             auto space = std::make_shared<spaces::PositionYawStateSpace>(world.bounds);
             si = std::make_shared<ompl::base::SpaceInformation>(space);
-            validity::installOctomapValidity(si, map, validity::CollisionBox(),
-                                             UnknownPolicy::Occupied);
+            validity::installOctomapValidity(si, map, box, UnknownPolicy::Occupied);
             si->setup();
             auto planner = planners::makeExplorationPlanner("hire", si, map, 1);
             explorer = std::make_unique<exploration::Explorer>(map, si, planner, params);
@@ -961,8 +961,7 @@ BOOST_AUTO_TEST_CASE(tracker_refuses_a_goal_a_walker_reaches_by_the_robots_arriv
 
 BOOST_AUTO_TEST_CASE(a_side_step_started_in_flight_starts_at_the_robots_velocity)
 {
-    // A 2.2 m ceiling: no room above the 1.8 m walker (with 2.5 m the robot flew over it).
-    sim::World w = walledWorld("corridor", Vec3(12, 3, 2.2));
+    sim::World w = walledWorld("corridor", Vec3(12, 3, 2.5));
     w.start = Vec3(1.5, 1.5, 1.0);
     w.startYaw = 0.0;
     w.people.push_back(walking("oncoming", Vec3(9.0, 1.5, 0.0), Vec3(0.5, 1.5, 0.0), 1.0));
@@ -974,7 +973,11 @@ BOOST_AUTO_TEST_CASE(a_side_step_started_in_flight_starts_at_the_robots_velocity
     // The start is 1.5 m from every wall, so a take-off box of 0.6 m half side is true here; it
     // gets the robot flying (toward the walker) before the first frames have mapped its room.
     ep.takeoffClearance = Vec3(0.6, 0.6, 0.4);
-    Rig rig(w, ep);
+    // The planner with the bare box: with robot.planning_margin's roadmap it routed the robot
+    // over the walker's head, and no side-step came in flight.
+    validity::CollisionBox bare;
+    bare.planningMargin = 0.0;
+    Rig rig(w, ep, nullptr, bare);
     int escapes = 0, inFlight = 0;
     double worstMismatch = 0.0;
     rig.run(12.0,
