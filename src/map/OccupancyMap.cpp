@@ -7,6 +7,7 @@
 #include <octomap/OcTree.h>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "MapGrid.h"
 #include "MapTree.h"
@@ -351,10 +352,39 @@ namespace hire
         Eigen::Vector3i idx;
         if (!edt_ || !toIndex(p, idx))
             return params_.maxDistance;
+        return fieldDistance(idx);
+    }
+
+    double OccupancyMap::fieldDistance(const Eigen::Vector3i &idx) const
+    {
         const int sq = edt_->getSquaredDistanceInCells(grid::toPoint(indexCenter(idx)));
         if (sq < 0)  // DynamicEDTOctomap's "outside the map" value
             return params_.maxDistance;
         return std::min(std::sqrt(double(sq)) * params_.resolution, params_.maxDistance);
+    }
+
+    void OccupancyMap::distanceStencil(const Vec3 &p, double c[2][2][2], Vec3 &f) const
+    {
+        requireFinite(p, "distance query point");
+        updateDistanceField();
+        const Vec3 u = p / params_.resolution - Vec3::Constant(0.5);
+        const Vec3 base = u.array().floor();
+        f = u - base;
+        // Voxel floor(u) as a grid cell: toIndex of its centre (floor((k + 1/2)) = k exactly).
+        // (Clamped first: far outside the grid, the int conversion would overflow.)
+        const double far = double(std::numeric_limits<int>::max() / 2);
+        const Eigen::Vector3i first =
+            base.cwiseMax(Vec3::Constant(-far)).cwiseMin(Vec3::Constant(far)).cast<int>() -
+            originCell_;
+        for (int ix = 0; ix < 2; ++ix)
+            for (int iy = 0; iy < 2; ++iy)
+                for (int iz = 0; iz < 2; ++iz)
+                {
+                    const Eigen::Vector3i idx = first + Eigen::Vector3i(ix, iy, iz);
+                    const bool inside =
+                        (idx.array() >= 0).all() && (idx.array() < size_.array()).all();
+                    c[ix][iy][iz] = edt_ && inside ? fieldDistance(idx) : params_.maxDistance;
+                }
     }
 
     Vec3 OccupancyMap::distanceGradient(const Vec3 &p) const

@@ -15,16 +15,11 @@ namespace hire::trajectory
             if (!p.allFinite())
                 throw InvalidInput("map distance query point must be finite");
             const double res = m->resolution();
-            const Vec3 u = p / res - Vec3::Constant(0.5);  // in voxel-centre units
-            const Vec3 base = u.array().floor();
-            const Vec3 f = u - base;
-            // Distances at the 8 surrounding voxel centres, c[ix][iy][iz].
+            // Distances at the 8 surrounding voxel centres, c[ix][iy][iz], and p's place among
+            // them (OccupancyMap::distanceStencil).
             double c[2][2][2];
-            for (int ix = 0; ix < 2; ++ix)
-                for (int iy = 0; iy < 2; ++iy)
-                    for (int iz = 0; iz < 2; ++iz)
-                        c[ix][iy][iz] =
-                            m->distance((base + Vec3(ix + 0.5, iy + 0.5, iz + 0.5)) * res);
+            Vec3 f;
+            m->distanceStencil(p, c, f);
             const double wx[2] = {1.0 - f.x(), f.x()}, wy[2] = {1.0 - f.y(), f.y()};
             const double wz[2] = {1.0 - f.z(), f.z()};
             double d = 0.0;

@@ -87,6 +87,43 @@ BOOST_AUTO_TEST_CASE(distance_agrees_with_brute_force_nearest_occupied_voxel)
     BOOST_CHECK_EQUAL(map.distance(Vec3(50, 0, 1)), map.params().maxDistance);
 }
 
+BOOST_AUTO_TEST_CASE(the_distance_stencil_equals_eight_distance_reads)
+{
+    // The trilinear stencil's values are distance() at the 8 voxel centres around p, inside the
+    // grid, across its faces and far outside; f is p's place among them.
+    OccupancyMap map(distanceParams());
+    test::fillRandom(map, 31, 12);
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> coord(-2.3, 2.3), height(-0.3, 2.3);
+    std::vector<Vec3> points{Vec3(-2.0, -2.0, 0.0), Vec3(1.95, 1.95, 1.95), Vec3(50.0, 0.0, 1.0),
+                             Vec3(1e12, -1e12, 1e15)};
+    for (int i = 0; i < 300; ++i)
+        points.emplace_back(coord(rng), coord(rng), height(rng));
+    const double res = map.resolution();
+    int mismatches = 0;
+    for (const Vec3 &p : points)
+    {
+        double c[2][2][2];
+        Vec3 f;
+        map.distanceStencil(p, c, f);
+        const Vec3 u = p / res - Vec3::Constant(0.5);
+        const Vec3 base = u.array().floor();
+        BOOST_TEST((f - (u - base)).norm() == 0.0);
+        BOOST_TEST(((f.array() >= 0.0).all() && (f.array() < 1.0).all()));
+        for (int ix = 0; ix < 2; ++ix)
+            for (int iy = 0; iy < 2; ++iy)
+                for (int iz = 0; iz < 2; ++iz)
+                    mismatches += c[ix][iy][iz] !=
+                                  map.distance((base + Vec3(ix + 0.5, iy + 0.5, iz + 0.5)) * res);
+    }
+    BOOST_TEST(mismatches == 0);
+    double c[2][2][2];
+    Vec3 f;
+    BOOST_CHECK_THROW(
+        map.distanceStencil(Vec3(std::numeric_limits<double>::quiet_NaN(), 0, 1), c, f),
+        InvalidInput);
+}
+
 BOOST_AUTO_TEST_CASE(distance_follows_insertions_and_removals)
 {
     OccupancyMap map(distanceParams());

@@ -180,6 +180,16 @@ namespace hire
         /// maxDistance; maxDistance when the field is disabled or p is outside the grid.
         double distance(const Vec3 &p) const;
 
+        /**
+         * The stencil of a trilinear interpolation of distance() at p: with u = p / resolution -
+         * 1/2 (p in voxel-centre units), c[ix][iy][iz] is distance() at the centre of voxel
+         * floor(u) + (ix, iy, iz) and f = u - floor(u), each in [0, 1). The same values as eight
+         * distance() calls, read with one finiteness check and one field update check (the
+         * trajectory optimiser reads it thousands of times per call). Throws InvalidInput for a
+         * non-finite p.
+         */
+        void distanceStencil(const Vec3 &p, double c[2][2][2], Vec3 &f) const;
+
         /// Brings the distance field up to date with every change since it was last read; each
         /// read does this first, so the first read after many scans pays for them all. Call it
         /// before a section with a wall-clock budget (a planner's solve, an optimisation) so the
@@ -214,6 +224,8 @@ namespace hire
         }
 
     private:
+        /// distance() of grid cell idx, inside the grid, with the field up to date.
+        double fieldDistance(const Eigen::Vector3i &idx) const;
         std::size_t linear(const Eigen::Vector3i &idx) const
         {
             return (std::size_t(idx.z()) * size_.y() + idx.y()) * size_.x() + idx.x();
