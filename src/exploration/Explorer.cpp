@@ -344,9 +344,10 @@ namespace hire::exploration
             unfrozen_ = false;  // side-steps are checked against everyone's prediction
         rec.trajectoryMs = millisecondsSince(t1);
         // A start the planner cannot use (its box, grown by the planning margin, touches a wall
-        // the robot drifted to, and no roadmap node is near to plan from instead): move away
-        // from the obstacles as after a contact, or the robot would hover there for good.
-        if (status == ompl::base::PlannerStatus::INVALID_START && !trajectory_ &&
+        // the robot drifted to, and no roadmap node is near to plan from instead): no trajectory
+        // came of it, so move away from the obstacles as after a contact, or the robot would
+        // hover there for good.
+        if (status == ompl::base::PlannerStatus::INVALID_START &&
             recover(t, position, velocity, yaw))
             rec.status = "recovery";
         records_.push_back(rec);

@@ -12,8 +12,6 @@ namespace hire::trajectory
         const OccupancyMap *m = &map;
         return [m](const Vec3 &p, Vec3 *grad)
         {
-            if (!p.allFinite())
-                throw InvalidInput("map distance query point must be finite");
             const double res = m->resolution();
             // Distances at the 8 surrounding voxel centres, c[ix][iy][iz], and p's place among
             // them (OccupancyMap::distanceStencil).
