@@ -33,8 +33,14 @@ namespace hire::episode
     {
         Box3 b = world.bounds;
         const double low = b.min().z() + cfg.robot.halfExtents().z() + cfg.floorClearance;
+        // The planner's box stays below the top of the bounds (the map knows nothing above it):
+        // no valid state lies higher, and a trajectory bounded by these (the optimiser's
+        // boundedDistanceFunction) stays where the map can tell whether it is free.
+        const double high = b.max().z() - cfg.robot.checkedHalfExtents().z();
         if (world.floor && low < b.max().z())
             b.min().z() = std::max(b.min().z(), low);
+        if (high > b.min().z())
+            b.max().z() = high;
         return b;
     }
 
@@ -246,6 +252,7 @@ namespace hire::episode
         j["collision_events"] = events;
         j["people_escapes"] = explorer.escapes();
         j["people_refuges"] = explorer.refuges();
+        j["people_overfly_climbs"] = explorer.overflyClimbs();
         j["people_unfreezes"] = explorer.unfreezes();
         j["people_goal_cooldowns"] = explorer.goalCooldowns();
         j["planner_iterations"] = plannerMs.size();

@@ -95,6 +95,7 @@ namespace hire::exploration
         tracker_.update(people, now);
         for (const DynamicObstacle &o : people)
             peopleTop_ = std::max(peopleTop_, o.position.z() + 0.5 * o.size.z());
+        noteOverflyAltitude();
     }
 
     void Explorer::integrateCloud(const std::vector<Vec3> &points, const Vec3 &origin)
@@ -154,6 +155,8 @@ namespace hire::exploration
         if (trajectory_ && !path_.empty() && !unfrozen_)
             lastGoalFlight_ = t;
         if (complete_)
+            return guardedReference(t, position, velocity, yaw);
+        if (overfly(t, position, velocity, yaw))
             return guardedReference(t, position, velocity, yaw);
 
         std::string reason;
@@ -270,7 +273,7 @@ namespace hire::exploration
         pdef_->clearStartStates();
         pdef_->clearSolutionPaths();
         ompl::base::ScopedState<PositionYawStateSpace> start(si_);
-        PositionYawStateSpace::set(start.get(), position, yaw);
+        PositionYawStateSpace::set(start.get(), plannerStart(position), yaw);
         pdef_->addStartState(start);
 
         // The scans since the last plan reach the distance field here, not inside the planner's
@@ -347,8 +350,12 @@ namespace hire::exploration
         // the robot drifted to, and no roadmap node is near to plan from instead): no trajectory
         // came of it, so move away from the obstacles as after a contact, or the robot would
         // hover there for good.
+        // Over the people the side-steps' 1 m may not reach a usable start (the planner's box,
+        // 0.3 m from a wall voxel mapped after the climb, hung corridor_dynamic_9 seed 10 there
+        // for the rest of the mission): the moves to the altitude reach farther.
         if (status == ompl::base::PlannerStatus::INVALID_START &&
-            recover(t, position, velocity, yaw))
+            (recover(t, position, velocity, yaw) ||
+             (overflying_ && moveToAltitude(t, position, velocity, yaw))))
             rec.status = "recovery";
         records_.push_back(rec);
     }

@@ -1,6 +1,7 @@
 // The dynamic module's last resort (paper IV-D "hover safely when nothing is feasible"): a
 // hovering robot is not safe when a tracked person walks into it, so it side-steps to the nearby
 // known-free point that keeps the largest predicted gap to the people.
+#include <algorithm>
 #include <cmath>
 #include <optional>
 
@@ -120,8 +121,22 @@ namespace hire::exploration
             trapezoid, yawParams, 0.0, velocity.norm()));
     }
 
+    std::vector<Vec3> Explorer::sideStepMoves() const
+    {
+        std::vector<Vec3> moves;
+        for (int k = 0; k < params_.escapeDirections; ++k)
+            for (double dz : {0.0, params_.escapeClimb, -params_.escapeClimb})
+            {
+                const double a = 2.0 * M_PI * k / params_.escapeDirections;
+                moves.emplace_back(params_.escapeDistance * std::cos(a),
+                                   params_.escapeDistance * std::sin(a), dz);
+            }
+        return moves;
+    }
+
     std::unique_ptr<trajectory::Trajectory> Explorer::bestSideStep(double t, const Vec3 &position,
                                                                    const Vec3 &velocity, double yaw,
+                                                                   const std::vector<Vec3> &moves,
                                                                    double clearFrom, double margin,
                                                                    const SideStepScore &score,
                                                                    double &bestScore) const
@@ -141,25 +156,35 @@ namespace hire::exploration
         // Only where the planner may plan from next.
         const Box3 bounds = planningBounds();
         std::unique_ptr<trajectory::Trajectory> best;
-        for (int k = 0; k < params_.escapeDirections; ++k)
-            for (double dz : {0.0, params_.escapeClimb, -params_.escapeClimb})
+        for (const Vec3 &move : moves)
+        {
+            // A robot above or below the bounds (a trajectory overshooting them) steps back
+            // into them.
+            Vec3 q = stop + move;
+            q.z() = std::clamp(q.z(), bounds.min().z(), bounds.max().z());
+            if (!bounds.contains(q) || (q - stop).norm() <= 0.0)
+                continue;
+            const Vec3 from = stop + clearFrom * (q - stop).normalized();
+            // Above the end, the margin stops half a voxel short of the top of the map's bounds
+            // (unknown beyond them; a box face on theirs reads the voxel beyond): over the
+            // people (overflyClearance) the robot flies closer to it than the margin, and no
+            // step there was possible, not even the way out of a contact.
+            const double room =
+                map_->bounds().max().z() - 0.5 * map_->resolution() - q.z() - robotHalf_->z();
+            const Vec3 endHalf(half.x(), half.y(),
+                               robotHalf_->z() + std::clamp(room, 0.0, params_.escapeMargin));
+            if (!map_->isBoxFree(q, endHalf, UnknownPolicy::Occupied))
+                continue;
+            if (!map_->isSegmentFree(from, q, pathHalf, UnknownPolicy::Occupied))
+                continue;
+            auto candidate = brakeAndMove(t, position, velocity, yaw, q);
+            const double value = score(*candidate, q);
+            if (value > bestScore)
             {
-                const double a = 2.0 * M_PI * k / params_.escapeDirections;
-                const Vec3 q = stop + Vec3(params_.escapeDistance * std::cos(a),
-                                           params_.escapeDistance * std::sin(a), dz);
-                const Vec3 from = stop + clearFrom * (q - stop).normalized();
-                if (!bounds.contains(q) || !map_->isBoxFree(q, half, UnknownPolicy::Occupied))
-                    continue;
-                if (!map_->isSegmentFree(from, q, pathHalf, UnknownPolicy::Occupied))
-                    continue;
-                auto candidate = brakeAndMove(t, position, velocity, yaw, q);
-                const double value = score(*candidate, q);
-                if (value > bestScore)
-                {
-                    bestScore = value;
-                    best = std::move(candidate);
-                }
+                bestScore = value;
+                best = std::move(candidate);
             }
+        }
         return best;
     }
 
@@ -177,7 +202,7 @@ namespace hire::exploration
         { return sideStepGap([&](double s) { return c.sample(s).position; }, t); };
         double bestGap = 0.0;
         auto best = bestSideStep(
-            t, position, velocity, yaw, 0.0, params_.escapeMargin,
+            t, position, velocity, yaw, sideStepMoves(), 0.0, params_.escapeMargin,
             [&](const trajectory::Trajectory &c, const Vec3 &) { return gapOf(c); }, bestGap);
         bool climbing = false;  // above the people (ExplorerParams::refugeClearance)
         if (auto climb = climbOverPeople(t, position, velocity, yaw))
@@ -235,7 +260,7 @@ namespace hire::exploration
         // left), its end with the escape margin.
         double clearance = 0.0;
         auto best = bestSideStep(
-            t, position, velocity, yaw, 0.5 * params_.escapeDistance, 0.0,
+            t, position, velocity, yaw, sideStepMoves(), 0.5 * params_.escapeDistance, 0.0,
             [&](const trajectory::Trajectory &c, const Vec3 &q)
             {
                 const double gap =

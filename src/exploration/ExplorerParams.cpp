@@ -62,6 +62,13 @@ namespace hire::exploration
                       "ExplorerParams::refugeClearance",
                       "a hovering robot may escape a person by climbing until its box is this "
                       "far above the tallest person seen (m); 0 = off")
+                .real("overfly_clearance", &E::overflyClearance, R::closed(0, 2),
+                      "ExplorerParams::overflyClearance",
+                      "once people are seen, plan with the robot box this far above the tallest "
+                      "person, where the bounds leave room (m); 0 = off")
+                .real("overfly_reach", &E::overflyReach, R::closed(0, 10),
+                      "ExplorerParams::overflyReach",
+                      "farthest horizontal move of the climb to that altitude (m)")
                 .integer("recover_after", &E::recoverAfter, R::closed(1, 1000),
                          "ExplorerParams::recoverAfter",
                          "consecutive 'path blocked' replans before moving away from a contact")

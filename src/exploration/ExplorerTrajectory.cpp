@@ -1,6 +1,7 @@
 // The exploration loop's trajectory side (paper IV-D): waypoints from the planner's path, the
 // optimised B-spline or the polyline fallback, and the checks of the remaining trajectory.
 #include <ompl/geometric/PathGeometric.h>
+#include <cmath>
 
 #include "hire/exploration/Explorer.h"
 #include "hire/spaces/PositionYawStateSpace.h"
@@ -15,6 +16,37 @@ namespace hire::exploration
     Box3 Explorer::planningBounds() const
     {
         return si_->getStateSpace()->as<PositionYawStateSpace>()->bounds();
+    }
+
+    Vec3 Explorer::plannerStart(const Vec3 &position) const
+    {
+        ompl::base::ScopedState<PositionYawStateSpace> state(si_);
+        auto valid = [&](const Vec3 &p)
+        {
+            PositionYawStateSpace::set(state.get(), p, 0.0);
+            return si_->isValid(state.get());
+        };
+        if (valid(position))
+            return position;
+        // The nearest point, in 26 directions and quarter-voxel steps, out to the planning margin
+        // plus half a voxel.
+        const double step = 0.25 * map_->resolution();
+        const double reach = (plannerHalf_ - robotHalf_.value_or(plannerHalf_)).maxCoeff() +
+                             0.5 * map_->resolution();
+        const int steps = int(std::ceil(reach / step));
+        for (int k = 1; k <= steps; ++k)
+            for (int dx = -1; dx <= 1; ++dx)
+                for (int dy = -1; dy <= 1; ++dy)
+                    for (int dz = -1; dz <= 1; ++dz)
+                    {
+                        const Vec3 dir(dx, dy, dz);
+                        if (dir.isZero())
+                            continue;
+                        const Vec3 p = position + k * step * dir.normalized();
+                        if (valid(p))
+                            return p;
+                    }
+        return position;
     }
 
     void Explorer::solutionWaypoints(const Vec3 &position, double yaw, std::vector<Vec3> &pts,

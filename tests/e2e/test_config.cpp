@@ -217,15 +217,17 @@ BOOST_AUTO_TEST_CASE(validate_uses_the_tables)
     BOOST_TEST(MapParams::table().find("resolution")->range.text() == "(0, 10]");
 }
 
-BOOST_AUTO_TEST_CASE(planning_bounds_keep_the_robot_above_the_floor)
+BOOST_AUTO_TEST_CASE(planning_bounds_keep_the_robot_above_the_floor_and_below_the_top)
 {
     sim::World w;
     w.bounds = Box3(Vec3(0, 0, 0), Vec3(10, 5, 2.5));
     w.floor = true;
-    EpisodeConfig c;  // robot 0.5 x 0.5 x 0.3 m, floor clearance 0.3 m
+    EpisodeConfig c;  // robot 0.5 x 0.5 x 0.3 m, floor clearance 0.3 m, planning margin 0.05 m
     const Box3 b = planningBounds(w, c);
     BOOST_TEST(b.min().z() == 0.15 + 0.3, boost::test_tools::tolerance(1e-12));
-    BOOST_TEST(b.max().isApprox(w.bounds.max()));
+    // The planner's box (half height 0.15 + 0.05) stays inside the bounds' top.
+    BOOST_TEST(b.max().z() == 2.5 - 0.2, boost::test_tools::tolerance(1e-12));
+    BOOST_TEST(b.max().head<2>().isApprox(w.bounds.max().head<2>()));
     BOOST_TEST(b.min().head<2>().isApprox(w.bounds.min().head<2>()));
     w.floor = false;  // nothing to keep away from
     BOOST_TEST(planningBounds(w, c).min().z() == 0.0);

@@ -39,6 +39,8 @@ namespace
         using ompl::base::Planner::solve;
         ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition &) override
         {
+            starts.push_back(PositionYawStateSpace::position(
+                pdef_->getStartState(pdef_->getStartStateCount() - 1)));
             if (next_ >= views_.size())
             {
                 complete_ = true;
@@ -77,6 +79,7 @@ namespace
         void retireViewsNear(const Vec3 &p, double /*radius*/) override { retired.push_back(p); }
 
         std::size_t flownTo() const { return next_; }
+        std::vector<Vec3> starts;           ///< every solve() call's start position
         std::vector<Vec3> retired;          ///< every retireViewsNear() call's point
         std::vector<Vec3> blockedSeen;      ///< every point reselect() was told to avoid
         std::optional<Vec3> uninformative;  ///< a view whose gain is below the threshold
@@ -152,6 +155,9 @@ namespace
     {
         ExplorerParams ep;
         ep.initialSpin = false;
+        // The people here test the module at their height (cool-down, freeze, re-selection); the
+        // 3 m box would leave room to fly over them (test_explorer_overfly).
+        ep.overflyClearance = 0.0;
         return ep;
     }
 }  // namespace
@@ -481,4 +487,41 @@ BOOST_AUTO_TEST_CASE(control_a_wider_take_off_box_maps_the_wall_free)
     ExplorerParams wide = quietLoop();
     wide.takeoffClearance = Vec3(0.6, 0.6, 0.4);
     BOOST_TEST((afterTakeOff(wide)->state(Vec3(0.55, 2.0, 1.0)) == VoxelState::Free));
+}
+
+// A robot that drifted into the planning margin of a wall (its bare box clear, the planner's box
+// not) plans from the nearest point just outside the margin, not from where the planner refuses
+// to start (Explorer::plannerStart).
+BOOST_AUTO_TEST_CASE(a_start_inside_the_planning_margin_plans_from_just_outside_it)
+{
+    const Vec3 hover(1.0, 2.0, 1.4);
+    Rig rig({hover, Vec3(5, 2, 1)}, quietLoop());
+    Vec3 position = rig.ref.position;
+    double t = 0.0;
+    rig.ref = rig.explorer->update(t, position, Vec3::Zero(), 0.0);
+    BOOST_TEST_REQUIRE(rig.planner->starts.size() == 1u);
+    BOOST_TEST(rig.planner->starts[0].isApprox(position));  // a free start is used as it is
+    // A wall voxel whose face lies 0.05 m beyond the bare box's at the hover point: inside the
+    // box grown by the 0.05 m planning margin (a face on a voxel boundary reads that voxel).
+    rig.map->setBox(Box3(Vec3(1.3, 1.5, 0.9), Vec3(1.4, 2.5, 1.9)), VoxelState::Occupied);
+    while (rig.planner->starts.size() < 2u && t < 20.0)
+    {
+        t += 0.05;
+        position = rig.ref.position;
+        rig.ref = rig.explorer->update(t, position, rig.ref.velocity, rig.ref.yaw);
+    }
+    BOOST_TEST_REQUIRE(rig.planner->starts.size() == 2u);
+    const Vec3 start = rig.planner->starts[1];
+    BOOST_TEST_MESSAGE("robot at " << position.transpose() << ", planner start "
+                                   << start.transpose());
+    BOOST_TEST((position - hover).norm() < 0.01);  // at the hover point (it flew there)
+    ompl::base::ScopedState<PositionYawStateSpace> robotState(rig.si), startState(rig.si);
+    PositionYawStateSpace::set(robotState.get(), position, 0.0);
+    PositionYawStateSpace::set(startState.get(), start, 0.0);
+    BOOST_TEST(!rig.si->isValid(robotState.get()));  // the planner refuses the robot's position
+    BOOST_TEST(rig.si->isValid(startState.get()));
+    const double margin = validity::CollisionBox().planningMargin;
+    BOOST_TEST((start - position).norm() > 0.0);
+    BOOST_TEST((start - position).norm() <= margin + 0.5 * rig.map->resolution() + 1e-9);
+    BOOST_TEST(start.x() < position.x());  // away from the wall
 }

@@ -75,7 +75,8 @@ namespace hire::episode
 
     /// The planner's state-space bounds: the world's bounds, raised above its floor (when it has
     /// one) by the robot's half height plus EpisodeConfig::floorClearance, unless that leaves no
-    /// room to fly.
+    /// room to fly, and lowered from their top by the planner's box half height (robot +
+    /// planning margin), unless that leaves none.
     Box3 planningBounds(const sim::World &world, const EpisodeConfig &config);
 
     /// Runs one episode in the simulator and, when outDir is set, writes summary.json, map.bt,

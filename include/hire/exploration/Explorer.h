@@ -95,6 +95,24 @@ namespace hire::exploration
         /// 17 contacts with people instead of 20, missions 4 % longer; escaping up in preference
         /// to any safe side-step was worse on the floor plan.
         double refugeClearance{0.0};
+        /// Fly over the people (ours, beyond the paper's IV-D): once a person is detected, and
+        /// where the bounds leave room for the planner's robot box above the tallest person
+        /// detected plus overflyClearance (m), [0, 2] (0: off), at least a voxel below the top
+        /// of the bounds, the robot climbs there and the planner plans above that altitude
+        /// only: the state space's lower z bound is raised to it and the planner is cleared.
+        /// The climb is a straight move from the stopping point, through known free space and
+        /// clear of the people's predictions, to a point at most overflyReach (m), [0, 10], away
+        /// horizontally (the shortest such move; the space straight above the robot is often
+        /// unseen, the camera looking level), tried every checkPeriod until one is free; it
+        /// interrupts a flight to a goal below the altitude, not the take-off turn or a
+        /// side-step, and is flown as a side-step (a person conflict on the way side-steps if
+        /// that beats climbing on). A person cannot walk into a robot above its head: the
+        /// side-steps, the re-selection and the trajectory's people check remain for the climb, for
+        /// people taller than the room allows, and with it off. The default keeps the bare box 0.15
+        /// m above the people (0.1 + the 0.05 m planning margin), beyond the people check's 0.1 m
+        /// margin.
+        double overflyClearance{0.1};
+        double overflyReach{3.0};
         /// After recoverAfter, [1, 1000], consecutive "path blocked" replans without reaching a
         /// goal the robot first moves away from what it touches (Explorer::recover).
         int recoverAfter{3};
@@ -215,6 +233,10 @@ namespace hire::exploration
         int escapes() const { return escapes_; }
         /// Side-steps that climbed above the people (ExplorerParams::refugeClearance).
         int refuges() const { return refuges_; }
+        /// Climbs to the overflight altitude (ExplorerParams::overflyClearance).
+        int overflyClimbs() const { return overflyClimbs_; }
+        /// The lowest z the planner plans at above the people, once there is one.
+        std::optional<double> overflyAltitude() const { return overflyAltitude_; }
         /// Goals put on cool-down because people kept cutting off their trajectories
         /// (ExplorerParams::conflictCooldown).
         int goalCooldowns() const { return goalCooldowns_; }
@@ -282,6 +304,18 @@ namespace hire::exploration
         std::unique_ptr<trajectory::Trajectory> climbOverPeople(double t, const Vec3 &position,
                                                                 const Vec3 &velocity,
                                                                 double yaw) const;
+        /// ExplorerParams::overflyClearance: the altitude above the tallest person detected, where
+        /// the bounds leave room for it (called on every detection; the altitude only rises).
+        void noteOverflyAltitude();
+        /// Below the overflight altitude, starts the climb to it when one is free (true); at it,
+        /// raises the planner's bounds to it and clears the planner (once per altitude).
+        bool overfly(double t, const Vec3 &position, const Vec3 &velocity, double yaw);
+        /// Starts the shortest straight move from the stopping point to a point half a voxel above
+        /// the overflight altitude, at most overflyReach away horizontally, whose end keeps the
+        /// robot box escapeMargin from mapped and unknown space, through known free space and
+        /// clear of the people (false when there is none): the climb, and the way back to a
+        /// start the planner can use when its box touches something up there.
+        bool moveToAltitude(double t, const Vec3 &position, const Vec3 &velocity, double yaw);
         /// Where a robot at position moving with velocity comes to rest braking straight at
         /// maxAcceleration (the start of a move that cannot go on from the velocity it has).
         Vec3 stoppingPoint(const Vec3 &position, const Vec3 &velocity) const;
@@ -295,9 +329,12 @@ namespace hire::exploration
         /// The largest clearance up to margin (m), in steps of a quarter voxel, that the robot box
         /// at start keeps from mapped and unknown space (0 when even the bare box touches).
         double startClearance(const Vec3 &start, double margin) const;
+        /// The side-steps' moves from the stopping point: escapeDistance in each of
+        /// escapeDirections directions, level or escapeClimb up or down.
+        std::vector<Vec3> sideStepMoves() const;
         /// The best-scoring side-step: braking from velocity to the stopping point (unavoidable,
-        /// so not a choice and not checked), then a straight move of escapeDistance in one of
-        /// escapeDirections directions (level or escapeClimb up or down) whose end keeps the
+        /// so not a choice and not checked), then a straight move by one of moves (from the
+        /// stopping point; e.g. sideStepMoves()) whose end keeps the
         /// robot box escapeMargin and whose path, from clearFrom (m) on, margin (m) clear of
         /// mapped and unknown space (or the startClearance of the stopping point, where that is
         /// less), inside the planning bounds. A side-step built from rest where the robot flew
@@ -305,6 +342,7 @@ namespace hire::exploration
         /// hire-uniform in corridor_dynamic_9).
         std::unique_ptr<trajectory::Trajectory> bestSideStep(double t, const Vec3 &position,
                                                              const Vec3 &velocity, double yaw,
+                                                             const std::vector<Vec3> &moves,
                                                              double clearFrom, double margin,
                                                              const SideStepScore &score,
                                                              double &bestScore) const;
@@ -329,6 +367,14 @@ namespace hire::exploration
         /// The state space's position bounds: where the planner may plan from (e.g. above the
         /// floor clearance), so where trajectories and side-steps must stay.
         Box3 planningBounds() const;
+        /// Where the planner plans from: the robot's position, or, when the planner's state
+        /// check refuses it (the robot drifted into the planning margin of a wall, or below
+        /// the raised floor over the people by its tracking error), the nearest point within
+        /// the planning margin plus half a voxel that passes it (the trajectory starts at the
+        /// robot and reaches it first). Without it a robot 0.3 m from a wall voxel mapped after
+        /// it arrived, out of reach of every side-step, hovered there for the rest of the
+        /// mission (corridor_dynamic_9 seed 10, over the people).
+        Vec3 plannerStart(const Vec3 &position) const;
         /// The planner's solution path as waypoints from the robot position, with yaws.
         void solutionWaypoints(const Vec3 &position, double yaw, std::vector<Vec3> &pts,
                                std::vector<double> &yaws) const;
@@ -356,6 +402,10 @@ namespace hire::exploration
             lastEscapeCheck_{-1e9};
         int escapes_{0};
         int refuges_{0};
+        std::optional<double> overflyAltitude_;  ///< see overflyAltitude()
+        bool overflying_{false};                 ///< the planner's bounds are raised to it
+        double lastClimbTry_{-1e9};
+        int overflyClimbs_{0};
         int blockedInARow_{0};             ///< consecutive "path blocked" replans
         Vec3 conflictGoal_{Vec3::Zero()};  ///< goal of the last person conflict
         int conflictsAtGoal_{0};           ///< person conflicts in a row on conflictGoal_

@@ -1,8 +1,10 @@
 #include "hire/planners/frontier/FreeSpaceGrid.h"
+#include "hire/planners/HeightBand.h"
 
 #include <algorithm>
 #include <cmath>
 #include <queue>
+#include <tuple>
 
 #include "hire/spaces/PositionYawStateSpace.h"
 
@@ -39,8 +41,7 @@ namespace hire::planners
             while (size_[i] > 1 && first[i] + (size_[i] - 1) * stride_ >= voxels[i])
                 --size_[i];
         valid_.assign(std::size_t(size_.x()) * size_.y() * size_.z(), -1);
-        zMin_ = map.bounds().min().z() + cost_.heightMargin;
-        zMax_ = map.bounds().max().z() - cost_.heightMargin;
+        std::tie(zMin_, zMax_) = heightBand(map.bounds(), *si_, cost_.heightMargin);
         clearance_.assign(valid_.size(), -1.0f);
         masks_.assign(valid_.size(), kMaskUnknown);
         factor_.assign(valid_.size(), 0.0f);

@@ -290,6 +290,12 @@ namespace hire::planners
         return si_->checkMotion(scratchA_, scratchB_);
     }
 
+    Box3 HIRE::samplingBounds() const
+    {
+        return map_->bounds().intersection(
+            si_->getStateSpace()->as<PositionYawStateSpace>()->bounds());
+    }
+
     Vec3 HIRE::uniformIn(const Box3 &box)
     {
         return Vec3(rng_.uniformReal(box.min().x(), box.max().x()),

@@ -144,7 +144,7 @@ namespace hire::planners
             if (ptc)
                 return ompl::base::PlannerStatus::TIMEOUT;
             newNodes_.clear();
-            regionSampling(map_->bounds(), params_.globalFailures, ptc);
+            regionSampling(samplingBounds(), params_.globalFailures, ptc);
             connectNewNodes(ptc);
         }
         const std::vector<std::size_t> path = Roadmap::extractPath(s, g, predecessor);

@@ -55,10 +55,15 @@ namespace hire::planners
         // ends when all extensions fall in occupied or unknown space).
         if (!frontiers_.empty())
         {
+            // A frontier on a slice outside the sampling bounds (below a raised floor) is
+            // approached from the nearest height inside them.
+            const Box3 bounds = samplingBounds();
             int failures = 0;
             while (failures < params_.frontierFailures && !ptc)
             {
-                const Vec3 target = FrontierValidStateSampler::samplePoint(frontiers_, rng_);
+                const Vec3 target = FrontierValidStateSampler::samplePoint(frontiers_, rng_)
+                                        .cwiseMax(bounds.min())
+                                        .cwiseMin(bounds.max());
                 for (std::size_t n : roadmap_.kNearest(target, std::size_t(params_.neighbours)))
                 {
                     const Vec3 from = roadmap_.node(n).position;
@@ -75,10 +80,10 @@ namespace hire::planners
         // Local (line 14) and global (line 15) region sampling.
         const Vec3 half(params_.localRegionXY, params_.localRegionXY, params_.localRegionZ);
         Box3 local(robot - half, robot + half);
-        local = local.intersection(map_->bounds());
+        local = local.intersection(samplingBounds());
         if (!local.isEmpty())
             regionSampling(local, params_.localFailures, ptc);
-        regionSampling(map_->bounds(), params_.globalFailures, ptc);
+        regionSampling(samplingBounds(), params_.globalFailures, ptc);
     }
 
     void HIRE::regionSampling(const Box3 &region, int maxFailures,

@@ -3,8 +3,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 #include <type_traits>
 
+#include "hire/planners/HeightBand.h"
 #include "hire/planners/hire/InformativeViewGoal.h"
 #include "hire/spaces/PositionYawStateSpace.h"
 
@@ -218,8 +220,7 @@ namespace hire::planners
     {
         Box3 bounds = map_->bounds();
         const double margin = std::min(params_.heightMargin, 0.5 * bounds.sizes().z());
-        bounds.min().z() += margin;
-        bounds.max().z() -= margin;
+        std::tie(bounds.min().z(), bounds.max().z()) = heightBand(map_->bounds(), *si_, margin);
         int failures = 0;
         double best = 0.0;
         for (const NBVPNode &n : tree_)

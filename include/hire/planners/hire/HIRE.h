@@ -134,6 +134,9 @@ namespace hire::planners
             const ompl::base::PlannerTerminationCondition &ptc);
 
         bool isFree(const Vec3 &p) const;
+        /// Where nodes are sampled: the map's bounds within the state space's position bounds
+        /// (a node outside the latter is never valid; e.g. below a raised floor).
+        Box3 samplingBounds() const;
         bool isEdgeFree(const Vec3 &a, const Vec3 &b) const;
         Vec3 uniformIn(const Box3 &box);
         Vec3 uniformInBall(const Vec3 &centre, double radius);

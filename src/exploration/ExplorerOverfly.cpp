@@ -1,0 +1,100 @@
+// Altitude separation from the people (ExplorerParams::overflyClearance; ours, beyond the paper's
+// IV-D): a person walks on the floor and cannot walk into a robot above its head, so once people
+// are seen and the bounds leave room, the robot climbs over the tallest of them and the planner
+// plans only there.
+#include <cmath>
+
+#include "hire/exploration/Explorer.h"
+#include "hire/spaces/PositionYawStateSpace.h"
+
+namespace hire::exploration
+{
+    using spaces::PositionYawStateSpace;
+
+    namespace
+    {
+        /// Horizontal distances of the climb's end from the stopping point: straight up, then
+        /// this many rings out to overflyReach.
+        constexpr int kClimbRings = 6;
+    }  // namespace
+
+    void Explorer::noteOverflyAltitude()
+    {
+        if (params_.overflyClearance <= 0.0 || !peopleSeen() || !robotHalf_)
+            return;
+        // The planner's box (robot + planning margin) overflyClearance above the tallest person,
+        // below the top of the bounds by a voxel at least (room to plan in).
+        const double altitude = peopleTop_ + params_.overflyClearance + plannerHalf_.z();
+        const double top =
+            std::min(planningBounds().max().z(), map_->bounds().max().z() - plannerHalf_.z()) -
+            map_->resolution();
+        if (altitude > top || (overflyAltitude_ && altitude <= *overflyAltitude_))
+            return;
+        overflyAltitude_ = altitude;
+        overflying_ = false;
+    }
+
+    bool Explorer::overfly(double t, const Vec3 &position, const Vec3 &velocity, double yaw)
+    {
+        if (!overflyAltitude_ || !robotHalf_)
+            return false;
+        const double altitude = *overflyAltitude_;
+        // Half a voxel of tracking error below the altitude still counts as at it (the planner's
+        // start is lifted to the bound, Explorer::replan; the climb ends half a voxel above it).
+        const double tolerance = 0.5 * map_->resolution();
+        if (!overflying_ && position.z() >= altitude - tolerance)
+        {
+            auto *space = si_->getStateSpace()->as<PositionYawStateSpace>();
+            Box3 bounds = space->bounds();
+            bounds.min().z() = std::max(bounds.min().z(), altitude);
+            space->setBounds(bounds);
+            planner_->clear();  // its roadmap or tree holds states below the new bound
+            overflying_ = true;
+        }
+        // Not while the take-off turn, a side-step or a climb is under way.
+        if (position.z() >= altitude - tolerance || (trajectory_ && path_.empty()) ||
+            t - lastClimbTry_ < params_.checkPeriod)
+            return false;
+        lastClimbTry_ = t;
+        if (!moveToAltitude(t, position, velocity, yaw))
+            return false;
+        ++overflyClimbs_;
+        IterationRecord rec;
+        rec.time = t;
+        rec.reason = "overfly";
+        rec.status = "climb";
+        records_.push_back(rec);
+        return true;
+    }
+
+    bool Explorer::moveToAltitude(double t, const Vec3 &position, const Vec3 &velocity, double yaw)
+    {
+        if (!overflyAltitude_ || !robotHalf_)
+            return false;
+        const Vec3 stop = stoppingPoint(position, velocity);
+        const double rise = *overflyAltitude_ + 0.5 * map_->resolution() - stop.z();
+        std::vector<Vec3> moves{Vec3(0.0, 0.0, rise)};
+        for (int ring = 1; ring <= kClimbRings && params_.overflyReach > 0.0; ++ring)
+            for (int k = 0; k < params_.escapeDirections; ++k)
+            {
+                const double r = params_.overflyReach * ring / kClimbRings;
+                const double a = 2.0 * M_PI * k / params_.escapeDirections;
+                moves.emplace_back(r * std::cos(a), r * std::sin(a), rise);
+            }
+        // The shortest move that passes the loop's people check (it is checked, like a side-step,
+        // against everyone's prediction).
+        double score = -kInfinity;
+        auto move = bestSideStep(
+            t, position, velocity, yaw, moves, 0.0, params_.escapeMargin,
+            [&](const trajectory::Trajectory &c, const Vec3 &q)
+            { return tracker_.conflicts(c, t) ? -kInfinity : -(q - stop).norm(); },
+            score);
+        if (!move || !std::isfinite(score))
+            return false;
+        // Flown as a side-step is: a person conflict on the way makes the robot side-step if that
+        // beats flying on, not replan (a replan stopped a climb halfway up, in the people's
+        // height band, and a walker reached it: corridor_dynamic_9 seed 7 at 18.2 s).
+        flySideStep(std::move(move), true);
+        return true;
+    }
+}  // namespace hire::exploration
