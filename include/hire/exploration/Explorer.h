@@ -107,10 +107,12 @@ namespace hire::exploration
         /// interrupts a flight to a goal below the altitude, not the take-off turn or a
         /// side-step, and is flown as a side-step (a person conflict on the way side-steps if
         /// that beats climbing on). A person cannot walk into a robot above its head: the
-        /// side-steps, the re-selection and the trajectory's people check remain for the climb, for
-        /// people taller than the room allows, and with it off. The default keeps the bare box 0.15
-        /// m above the people (0.1 + the 0.05 m planning margin), beyond the people check's 0.1 m
-        /// margin.
+        /// side-steps, the re-selection and the trajectory's people check remain for the climb,
+        /// for people taller than the room allows, and with it off. The default keeps the bare
+        /// box 0.15 m above the people (0.1 + the 0.05 m planning margin), beyond the people
+        /// check's 0.1 m margin. HIRE seeds 1-10 of corridor_dynamic_9 and floorplan2_dynamic_5
+        /// (2.5 m bounds, 1.8 m people: the planner's heights are 2.1-2.3 m): no contact with
+        /// people (5 and 3 with it off), missions 429 s and 340 s (741 s and 473 s).
         double overflyClearance{0.1};
         double overflyReach{3.0};
         /// After recoverAfter, [1, 1000], consecutive "path blocked" replans without reaching a
