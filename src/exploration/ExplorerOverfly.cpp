@@ -40,7 +40,7 @@ namespace hire::exploration
             return false;
         const double altitude = *overflyAltitude_;
         // Half a voxel of tracking error below the altitude still counts as at it (the planner's
-        // start is lifted to the bound, Explorer::replan; the climb ends half a voxel above it).
+        // start moves onto the bound, Explorer::plannerStart; the climb ends half a voxel above).
         const double tolerance = 0.5 * map_->resolution();
         if (!overflying_ && position.z() >= altitude - tolerance)
         {
@@ -91,7 +91,7 @@ namespace hire::exploration
             score);
         if (!move || !std::isfinite(score))
             return false;
-        // Flown as a side-step is: a person conflict on the way makes the robot side-step if that
+        // Flown as a side-step: a person conflict on the way makes the robot side-step if that
         // beats flying on, not replan (a replan stopped a climb halfway up, in the people's
         // height band, and a walker reached it: corridor_dynamic_9 seed 7 at 18.2 s).
         flySideStep(std::move(move), true);
