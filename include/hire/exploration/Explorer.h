@@ -112,7 +112,9 @@ namespace hire::exploration
         /// box 0.15 m above the people (0.1 + the 0.05 m planning margin), beyond the people
         /// check's 0.1 m margin. HIRE seeds 1-10 of corridor_dynamic_9 and floorplan2_dynamic_5
         /// (2.5 m bounds, 1.8 m people: the planner's heights are 2.1-2.3 m): no contact with
-        /// people (5 and 3 with it off), missions 429 s and 340 s (741 s and 473 s).
+        /// people (5 and 3 with it off), missions 429 s and 340 s (741 s and 473 s). The
+        /// altitude stays the planner's floor: space reachable only below it (a low door) is not
+        /// explored once the robot is up; set 0 for such buildings.
         double overflyClearance{0.1};
         double overflyReach{3.0};
         /// After recoverAfter, [1, 1000], consecutive "path blocked" replans without reaching a
