@@ -2,6 +2,7 @@
 #define HIRE_PLANNERS_HEIGHT_BAND_H
 
 #include <ompl/base/SpaceInformation.h>
+#include <utility>
 
 #include "hire/map/Types.h"
 
