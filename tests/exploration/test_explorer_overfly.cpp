@@ -54,9 +54,15 @@ BOOST_AUTO_TEST_CASE(a_robot_that_has_seen_people_climbs_over_them_and_plans_abo
     const double tolerance = 0.5 * rig.map->resolution();
     double climbedAt = -1.0;  // first time at the altitude
     double lowestAfter = kInfinity, highest = -kInfinity;
+    double worstLook = 0.0;  // flight direction off the camera axis once up, moving > 0.4 m/s
     rig.run(40.0,
-            [&](double t, const ReferenceState &)
+            [&](double t, const ReferenceState &r)
             {
+                const Vec3 &v = r.velocity;
+                if (climbedAt >= 0.0 && v.head<2>().norm() > 0.4)
+                    worstLook = std::max(
+                        worstLook,
+                        std::abs(std::remainder(r.yaw - std::atan2(v.y(), v.x()), 2.0 * M_PI)));
                 const auto &altitude = rig.explorer->overflyAltitude();
                 const double z = rig.sim->uav().position().z();
                 highest = std::max(highest, z);
@@ -73,7 +79,8 @@ BOOST_AUTO_TEST_CASE(a_robot_that_has_seen_people_climbs_over_them_and_plans_abo
                boost::test_tools::tolerance(1e-9));
     BOOST_TEST(rig.explorer->overflyClimbs() >= 1);
     BOOST_TEST_MESSAGE("at the altitude from " << climbedAt << " s; lowest after " << lowestAfter
-                                               << " m, highest " << highest << " m");
+                                               << " m, highest " << highest
+                                               << " m; worst look offset " << worstLook);
     // Up within the run: a climb needs known free space above, which a level camera sees from
     // metres away only (here after 20 s).
     BOOST_TEST_REQUIRE(climbedAt >= 0.0);
@@ -89,6 +96,9 @@ BOOST_AUTO_TEST_CASE(a_robot_that_has_seen_people_climbs_over_them_and_plans_abo
             BOOST_TEST(r.goal.z() >= altitude);
         }
     BOOST_TEST(goalAfter);  // it went on exploring up there
+    // Up there nobody can walk into it: the planned yaw is flown, not the look-where-you-fly cone
+    // (which holds at the people's height: test_explorer_people).
+    BOOST_TEST(worstLook > ep.lookOffset + 0.15);
     BOOST_TEST(rig.sim->monitor().dynamicCollisions() == 0);
     BOOST_TEST(rig.sim->monitor().staticCollisions() == 0);
 }

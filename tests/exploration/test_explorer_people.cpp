@@ -27,14 +27,16 @@ namespace
 
     const Vec3 kStandingAt(4.0, 1.5, 0.0);
 
-    Rig corridorWithStandingPerson(bool feedPeople)
+    Rig corridorWithStandingPerson(bool feedPeople,
+                                   double overflyClearance = ExplorerParams().overflyClearance)
     {
         sim::World w = walledWorld("corridor", Vec3(8, 3, 2.5));
         w.start = Vec3(1.5, 1.5, 1.0);
         w.startYaw = 0.0;
         w.people.push_back(standing(kStandingAt));
         ExplorerParams ep;
-        ep.initialSpin = false;  // keep the person in view from the first frame
+        ep.initialSpin = false;
+        ep.overflyClearance = overflyClearance;  // keep the person in view from the first frame
         Rig rig(w, ep);
         rig.feedPeople = feedPeople;
         return rig;
@@ -70,7 +72,8 @@ namespace
     /// Side-steps are left out (3 s from each): they keep facing the person they avoid.
     double worstLookOffset(double minSpeed, bool &sawPeople)
     {
-        Rig rig = corridorWithStandingPerson(true);
+        // At the people's height (over them the planned yaw is flown: test_explorer_overfly).
+        Rig rig = corridorWithStandingPerson(true, 0.0);
         double worst = 0.0, lastEscape = -1e9;
         int escapes = 0;
         rig.run(40.0,

@@ -64,6 +64,7 @@ namespace hire::exploration
         /// detected, a trajectory's yaw keeps the direction of flight within lookOffset (rad),
         /// [0, 3.2], of the camera axis while the robot moves faster than lookSpeed (m/s),
         /// [0, 20] (trajectory::Trajectory::keepMotionInView; pi or more keeps the planned yaw).
+        /// Not over the people (overflyClearance): nobody can walk into the robot there.
         /// The default leaves 0.2 rad of the camera's 0.75 rad half field of view (paper Table I).
         double lookOffset{0.55};
         double lookSpeed{0.2};
