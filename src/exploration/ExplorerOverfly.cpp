@@ -73,23 +73,29 @@ namespace hire::exploration
             return false;
         const Vec3 stop = stoppingPoint(position, velocity);
         const double rise = *overflyAltitude_ + 0.5 * map_->resolution() - stop.z();
-        std::vector<Vec3> moves{Vec3(0.0, 0.0, rise)};
-        for (int ring = 1; ring <= kClimbRings && params_.overflyReach > 0.0; ++ring)
-            for (int k = 0; k < params_.escapeDirections; ++k)
+        // The shortest move that passes the loop's people check (it is checked, like a side-step,
+        // against everyone's prediction): ring by ring outwards, so that the checks stop at the
+        // first ring with one (the loop tries every check period while the robot is below).
+        const int rings = params_.overflyReach > 0.0 ? kClimbRings : 0;
+        std::unique_ptr<trajectory::Trajectory> move;
+        for (int ring = 0; ring <= rings && !move; ++ring)
+        {
+            const double r = params_.overflyReach * ring / kClimbRings;
+            std::vector<Vec3> moves;
+            for (int k = 0; k < (ring == 0 ? 1 : params_.escapeDirections); ++k)
             {
-                const double r = params_.overflyReach * ring / kClimbRings;
                 const double a = 2.0 * M_PI * k / params_.escapeDirections;
                 moves.emplace_back(r * std::cos(a), r * std::sin(a), rise);
             }
-        // The shortest move that passes the loop's people check (it is checked, like a side-step,
-        // against everyone's prediction).
-        double score = -kInfinity;
-        auto move = bestSideStep(
-            t, position, velocity, yaw, moves, 0.0, params_.escapeMargin,
-            [&](const trajectory::Trajectory &c, const Vec3 &q)
-            { return tracker_.conflicts(c, t) ? -kInfinity : -(q - stop).norm(); },
-            score);
-        if (!move || !std::isfinite(score))
+            // A conflicting move scores -infinity and is never chosen.
+            double score = -kInfinity;
+            move = bestSideStep(
+                t, position, velocity, yaw, moves, 0.0, params_.escapeMargin,
+                [&](const trajectory::Trajectory &c, const Vec3 &q)
+                { return tracker_.conflicts(c, t) ? -kInfinity : -(q - stop).norm(); },
+                score);
+        }
+        if (!move)
             return false;
         // Flown as a side-step: a person conflict on the way makes the robot side-step if that
         // beats flying on, not replan (a replan stopped a climb halfway up, in the people's
