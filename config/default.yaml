@@ -33,6 +33,7 @@ planner:  # OMPL parameters of run.planner (hire); its seed is run.seed
   min_information_gain: 500  # [0, 1000000]; OMPL parameter
   min_node_distance: 0.8  # [0.05, 10]; OMPL parameter
   min_path_time: 0.1  # [0.001, 10]; OMPL parameter
+  near_candidates: 10  # [0, 1000]; OMPL parameter
   neighbours: 15  # [1, 100]; OMPL parameter
   reconnect_failures: 500  # [0, 100000]; OMPL parameter
   reconnect_horizontal: 0.5  # [0, 1]; OMPL parameter

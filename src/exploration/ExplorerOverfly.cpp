@@ -77,6 +77,12 @@ namespace hire::exploration
         // against everyone's prediction): ring by ring outwards, so that the checks stop at the
         // first ring with one (the loop tries every check period while the robot is below).
         const int rings = params_.overflyReach > 0.0 ? kClimbRings : 0;
+        // A climb lasts longer than a walker takes to turn at the end of its walk, and it ends
+        // just above the people's heads: it is also checked against where each of them could be
+        // had it turned (a walker turning at its waypoint met a climb that had crossed its line
+        // behind it, 0.35 m below the altitude: test_explorer_overfly, once goal selection kept
+        // the robot beside that line).
+        const DynamicObstacles turnable = tracker_.turnable();
         std::unique_ptr<trajectory::Trajectory> move;
         for (int ring = 0; ring <= rings && !move; ++ring)
         {
@@ -92,7 +98,11 @@ namespace hire::exploration
             move = bestSideStep(
                 t, position, velocity, yaw, moves, 0.0, params_.escapeMargin,
                 [&](const trajectory::Trajectory &c, const Vec3 &q)
-                { return tracker_.conflicts(c, t) ? -kInfinity : -(q - stop).norm(); },
+                {
+                    return tracker_.conflicts(c, t) || tracker_.conflicts(c, t, turnable)
+                               ? -kInfinity
+                               : -(q - stop).norm();
+                },
                 score);
         }
         if (!move)

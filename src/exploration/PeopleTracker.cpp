@@ -137,6 +137,23 @@ namespace hire::exploration
         reach_.resize(kept);
     }
 
+    void PeopleTracker::makeTurnable(DynamicObstacle &p) const
+    {
+        p.spread = p.velocity.cwiseAbs() + Vec3::Constant(params_.staleGrowth);
+        p.spread.z() = 0.0;
+        p.maxGrowth = Vec3::Constant(params_.maxStaleGrowth);
+        p.velocity.setZero();
+    }
+
+    DynamicObstacles PeopleTracker::turnable() const
+    {
+        DynamicObstacles out = people_;
+        for (DynamicObstacle &p : out)
+            if (p.spread.isZero())
+                makeTurnable(p);
+        return out;
+    }
+
     void PeopleTracker::rebuild(double now)
     {
         // A person out of view may have stopped or turned at the end of its walk: instead of
@@ -154,10 +171,7 @@ namespace hire::exploration
                 inView_.push_back(p);
                 continue;
             }
-            p.spread = p.velocity.cwiseAbs() + Vec3::Constant(params_.staleGrowth);
-            p.spread.z() = 0.0;
-            p.maxGrowth = Vec3::Constant(params_.maxStaleGrowth);
-            p.velocity.setZero();
+            makeTurnable(p);
             if (params_.observeRange > 0.0 && params_.maxStaleGrowth > 0.0)
             {
                 if (!reach_[i])

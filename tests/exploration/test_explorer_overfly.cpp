@@ -55,7 +55,7 @@ BOOST_AUTO_TEST_CASE(a_robot_that_has_seen_people_climbs_over_them_and_plans_abo
     double climbedAt = -1.0;  // first time at the altitude
     double lowestAfter = kInfinity, highest = -kInfinity;
     double worstLook = 0.0;  // flight direction off the camera axis once up, moving > 0.4 m/s
-    rig.run(40.0,
+    rig.run(90.0,
             [&](double t, const ReferenceState &r)
             {
                 const Vec3 &v = r.velocity;
@@ -82,7 +82,9 @@ BOOST_AUTO_TEST_CASE(a_robot_that_has_seen_people_climbs_over_them_and_plans_abo
                                                << " m, highest " << highest
                                                << " m; worst look offset " << worstLook);
     // Up within the run: a climb needs known free space above, which a level camera sees from
-    // metres away only (here after 20 s).
+    // metres away only, and here all such space lies across the walker's line: the climbs that
+    // would meet it, had it turned, are not flown (up after 35 s; before the turnable check the
+    // first ones were broken off by escapes, and one met the walker at 44 s).
     BOOST_TEST_REQUIRE(climbedAt >= 0.0);
     BOOST_TEST(lowerBound(rig) == altitude);  // the planner plans above the people only
     // Once up, the robot stays over the walker's head (tracking error aside) and in the map.

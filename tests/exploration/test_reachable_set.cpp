@@ -210,3 +210,27 @@ BOOST_AUTO_TEST_CASE(tracker_keeps_what_a_wall_hides_and_what_is_out_of_range)
     BOOST_TEST(off.people()[0].boxAt(2.0).sizes().x() == 0.5 + 2.8,
                boost::test_tools::tolerance(1e-9));
 }
+
+BOOST_AUTO_TEST_CASE(a_turnable_person_grows_both_ways_along_its_walk_instead_of_walking_on)
+{
+    exploration::PeopleTracker tracker;
+    tracker.update({walker(0.0)}, 0.0);
+    BOOST_REQUIRE(tracker.people().size() == 1u);
+    const DynamicObstacles turnable = tracker.turnable();
+    BOOST_REQUIRE(turnable.size() == 1u);
+    const DynamicObstacle &p = turnable[0];
+    const double growth = tracker.params().staleGrowth;
+    // At 2 s: not 1 m further along x, but anywhere within 0.5 m/s (+ staleGrowth) of where it
+    // was seen along x, within staleGrowth along y, at its height.
+    const Box3 box = p.boxAt(2.0);
+    BOOST_TEST(box.center().x() == kOrigin.x(), boost::test_tools::tolerance(1e-9));
+    BOOST_TEST(box.sizes().x() == 0.5 + 2.0 * 2.0 * (0.5 + growth),
+               boost::test_tools::tolerance(1e-9));
+    BOOST_TEST(box.sizes().y() == 0.5 + 2.0 * 2.0 * growth, boost::test_tools::tolerance(1e-9));
+    BOOST_TEST(box.sizes().z() == 1.8, boost::test_tools::tolerance(1e-9));
+    // The tracker's own view of it is unchanged: walking on at constant velocity.
+    BOOST_TEST(tracker.people()[0].boxAt(2.0).center().x() == kOrigin.x() + 1.0,
+               boost::test_tools::tolerance(1e-9));
+    BOOST_TEST(tracker.people()[0].boxAt(2.0).sizes().x() == 0.5,
+               boost::test_tools::tolerance(1e-9));
+}

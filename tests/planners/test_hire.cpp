@@ -203,6 +203,10 @@ BOOST_AUTO_TEST_CASE(parameters_have_ranges_and_refuse_bad_values)
     BOOST_TEST(!w.planner->params().setParam("max_edge_length", "0.5"));  // below d_min
     BOOST_TEST(w.planner->hireParams().alpha == 0.7);                     // unchanged
     BOOST_TEST(w.planner->hireParams().maxEdgeLength == 1.5);
+    BOOST_TEST(w.planner->hireParams().nearCandidates == 10);
+    BOOST_TEST(!w.planner->params().setParam("near_candidates", "-1"));
+    BOOST_TEST(w.planner->params().setParam("near_candidates", "0"));  // the paper's Alg. 2
+    BOOST_TEST(w.planner->hireParams().nearCandidates == 0);
 }
 
 BOOST_AUTO_TEST_CASE(frontier_sampler_draws_valid_states_inside_the_circles)

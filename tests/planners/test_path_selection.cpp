@@ -35,12 +35,13 @@ namespace
         std::size_t s, b, c, d;
     };
 
-    /// The defaults at this roadmap's scale: its gains are 100-300 voxels, below the default
-    /// threshold (kDefaultMinInformationGain), so the threshold is set to 50.
+    /// The paper's Alg. 2 (no near candidates) at this roadmap's scale: its gains are 100-300
+    /// voxels, below the default threshold (kDefaultMinInformationGain), so the threshold is 50.
     PathSelectionParams handParams()
     {
         PathSelectionParams p;
         p.minInformationGain = 50;
+        p.nearCandidates = 0;
         return p;
     }
 }  // namespace
@@ -115,4 +116,70 @@ BOOST_AUTO_TEST_CASE(lazy_refresh_requeues_stale_candidates)
     BOOST_TEST(refreshedC);
     BOOST_REQUIRE(best);
     BOOST_TEST(best->nodes.back() == h.d);
+}
+
+namespace
+{
+    /// Start S at the origin facing +x; a chain of 20 gainless 1 m steps to F (300 voxels) along
+    /// +x; N (100 voxels, below alpha * 300) 1 m along +x from S on a side branch; M (80 voxels)
+    /// 2 m from S behind N.
+    struct FarAndNear
+    {
+        FarAndNear()
+        {
+            s = rm.addNode(Vec3(0, 0, 1));
+            std::size_t prev = s;
+            for (int k = 1; k <= 20; ++k)
+            {
+                const std::size_t c = rm.addNode(Vec3(k, 0.5, 1));
+                rm.addEdge(prev, c);
+                prev = c;
+            }
+            f = prev;
+            n = rm.addNode(Vec3(1, -0.5, 1));
+            m = rm.addNode(Vec3(2, -0.5, 1));
+            rm.addEdge(s, n);
+            rm.addEdge(n, m);
+            rm.node(f).bestGain = 300;
+            rm.node(n).bestGain = 100;
+            rm.node(m).bestGain = 80;
+        }
+        Roadmap rm;
+        std::size_t s, f, n, m;
+    };
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(near_candidates_score_the_nearest_goals_whatever_their_gain)
+{
+    FarAndNear w;
+    auto gainAt = [&w](std::size_t i, double) { return w.rm.node(i).bestGain; };
+    PathSelectionParams p = handParams();
+    // The paper's Alg. 2: only F passes alpha * IG_max; the robot crosses 20 m for it.
+    PathSelector paper(p);
+    auto best = paper.select(w.rm, w.s, 0.0, {}, {}, gainAt, nullptr);
+    BOOST_REQUIRE(best);
+    BOOST_TEST(best->nodes.back() == w.f);
+    BOOST_TEST(paper.lastCandidates() == 1);
+
+    // One near candidate: N, about 1.1 m away (100 / 1.1 s), beats F (300 / 20 s).
+    p.nearCandidates = 1;
+    PathSelector near(p);
+    best = near.select(w.rm, w.s, 0.0, {}, {}, gainAt, nullptr);
+    BOOST_REQUIRE(best);
+    BOOST_TEST(best->nodes.back() == w.n);
+    BOOST_TEST(near.lastCandidates() == 2);
+
+    // N's stored gain is stale and falls below the minimum when refreshed: the next nearest
+    // eligible goal, M, takes its place.
+    auto refresh = [&w](std::size_t i)
+    {
+        if (i != w.n || w.rm.node(i).bestGain < 100)
+            return false;
+        w.rm.node(i).bestGain = 10;
+        return true;
+    };
+    best = near.select(w.rm, w.s, 0.0, {}, {}, gainAt, refresh);
+    BOOST_REQUIRE(best);
+    BOOST_TEST(best->nodes.back() == w.m);
+    BOOST_TEST(near.lastCandidates() == 2);
 }

@@ -101,6 +101,11 @@ namespace hire::exploration
         /// The people in view: those of people() predicted at constant velocity (not grown).
         const DynamicObstacles &inView() const { return inView_; }
         bool empty() const { return people_.empty(); }
+        /// people() with those in view made turnable: each a box at its position that grows like
+        /// an out-of-view person's (its speed along each horizontal axis plus staleGrowth, both
+        /// directions, at most maxStaleGrowth), wherever it would walk on. For moves that last
+        /// longer than a walker takes to turn at the end of its walk.
+        DynamicObstacles turnable() const;
 
         /// True when the trajectory from absolute time t on, followed by a hover of arrivalHold at
         /// its end, comes closer to a predicted person box than the check margin.
@@ -123,6 +128,8 @@ namespace hire::exploration
         const PeopleTrackerParams &params() const { return params_; }
 
     private:
+        /// An out-of-view person's model (see staleGrowth): a growing box, no velocity.
+        void makeTurnable(DynamicObstacle &p) const;
         /// people_ and inView_ from the tracks at now.
         void rebuild(double now);
         /// Keeps the tracks (and their sets) whose index keep accepts, in order.

@@ -27,6 +27,7 @@ namespace hire::planners
         requireInRange(localRegionZ, 0.1, 100, "HIRE local_region_z");
         requireInRange(alpha, 0, 1, "HIRE alpha");
         requireInRange(maxCandidates, 1, 1000, "HIRE max_candidates");
+        requireInRange(nearCandidates, 0, 1000, "HIRE near_candidates");
         requireInRange(gainUpdateRadius, 0, 50, "HIRE gain_update_radius");
         requireInRange(reconnectFailures, 0, 1e5, "HIRE reconnect_failures");
         requireInRange(reconnectHorizontal, 0, 1, "HIRE reconnect_horizontal");
@@ -116,6 +117,7 @@ namespace hire::planners
         real("local_region_z", &HIREParams::localRegionZ, "0.1:0.1:100");
         real("alpha", &HIREParams::alpha, "0:0.05:1");
         integer("max_candidates", &HIREParams::maxCandidates, "1:1:1000");
+        integer("near_candidates", &HIREParams::nearCandidates, "0:1:1000");
         real("gain_update_radius", &HIREParams::gainUpdateRadius, "0:0.1:50");
         integer("reconnect_failures", &HIREParams::reconnectFailures, "0:1:100000");
         real("reconnect_horizontal", &HIREParams::reconnectHorizontal, "0:0.05:1");

@@ -1,5 +1,6 @@
 #include "hire/planners/hire/PathSelector.h"
 
+#include <algorithm>
 #include <cmath>
 #include <queue>
 
@@ -71,30 +72,64 @@ namespace hire::planners
         candidates_ = 0;
         std::optional<SelectedPath> best;
         std::vector<double> yaws;
+        std::unordered_set<std::size_t> scored;
+        auto consider = [&](std::size_t i)
+        {
+            ++candidates_;
+            scored.insert(i);
+            const std::vector<std::size_t> path = Roadmap::extractPath(start, i, predecessor);
+            if (path.empty())
+                return;
+            const double s = score(roadmap, path, startYaw, gainAt, yaws);
+            if (!best || s > best->score)
+                best = SelectedPath{path, yaws, s};
+        };
+        // Lazy refresh (ours, beyond the paper's selective update): a stale gain is re-evaluated
+        // before it is scored, so chosen goals carry current gains. True when it re-evaluated.
+        auto refreshStale = [&](std::size_t i)
+        {
+            if (refreshed < params_.maxGainRefresh && refresh && refresh(i))
+            {
+                ++refreshed;
+                return true;
+            }
+            return false;
+        };
         while (!pq.empty() && candidates_ < params_.maxCandidates)
         {
             const auto [g, i] = pq.top();
             pq.pop();
-            // Lazy refresh (ours, beyond the paper's selective update): a stale gain is
-            // re-evaluated and the node re-queued, so chosen goals carry current gains.
-            if (refreshed < params_.maxGainRefresh && refresh && refresh(i))
+            if (refreshStale(i))
             {
-                ++refreshed;
                 if (eligible(i))
-                    pq.emplace(roadmap.node(i).bestGain, i);
+                    pq.emplace(roadmap.node(i).bestGain, i);  // re-queued at its current gain
                 continue;
             }
             if (gainMax < 0.0)
                 gainMax = g;
             if (g < params_.alpha * gainMax)
                 break;
-            ++candidates_;
-            const std::vector<std::size_t> path = Roadmap::extractPath(start, i, predecessor);
-            if (path.empty())
-                continue;
-            const double s = score(roadmap, path, startYaw, gainAt, yaws);
-            if (!best || s > best->score)
-                best = SelectedPath{path, yaws, s};
+            consider(i);
+        }
+        if (params_.nearCandidates > 0)
+        {
+            std::vector<std::size_t> near;
+            for (std::size_t i = 0; i < roadmap.nodeCount(); ++i)
+                if (eligible(i) && !scored.count(i))
+                    near.push_back(i);
+            std::sort(near.begin(), near.end(),
+                      [&](std::size_t a, std::size_t b) {
+                          return distance[a] < distance[b] || (distance[a] == distance[b] && a < b);
+                      });
+            int taken = 0;
+            for (std::size_t k = 0; k < near.size() && taken < params_.nearCandidates; ++k)
+            {
+                const std::size_t i = near[k];
+                if (refreshStale(i) && !eligible(i))
+                    continue;
+                ++taken;
+                consider(i);
+            }
         }
         bestGain_ = std::max(0.0, gainMax);
         return best;

@@ -16,6 +16,9 @@ namespace hire::planners
     {
         double alpha{0.5};      ///< candidates while IG >= alpha * IG_max, [0, 1]
         int maxCandidates{10};  ///< candidates scored, [1, 1000]
+        /// Besides them, the goals nearest by roadmap distance also scored, [0, 1000]; 0 = the
+        /// paper's Alg. 2 (ours: see PathSelector).
+        int nearCandidates{10};
         /// IG (voxels) below which a node is no candidate, [0, 1e6].
         double minInformationGain{kDefaultMinInformationGain};
         double maxVelocity{1.0};  ///< t_est linear speed (m/s), [0.01, 20]
@@ -38,6 +41,11 @@ namespace hire::planners
      * queue PQ_ig by best-yaw gain while IG >= alpha * IG_max; the shortest roadmap path to each
      * is scored with S = sum_i IG(n_i, heading to n_{i+1}) / t_est (eq. 3; last node at its best
      * yaw) and the best path wins. No collision checks: roadmap edges are collision-free.
+     *
+     * Ours, beyond the paper: the nearCandidates goals nearest to the start along the roadmap
+     * are scored too, whatever their gain. Late in a mission every remaining gain is small and
+     * alpha * IG_max keeps only the largest, wherever they are; without the near goals the
+     * robot crosses the map for a view worth little more than the one beside it.
      */
     class PathSelector
     {
