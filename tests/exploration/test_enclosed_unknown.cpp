@@ -40,6 +40,28 @@ BOOST_AUTO_TEST_CASE(fills_the_inside_of_an_observed_box_even_through_a_surface_
     BOOST_TEST((m->state(Vec3(6, 4, 1)) == VoxelState::Free));  // the room is untouched
 }
 
+BOOST_AUTO_TEST_CASE(fills_a_box_one_of_whose_long_faces_is_mapped_free)
+{
+    // Rays grazing a face free the voxel layer it cuts: here all of one long side (288 of the
+    // inside's 1120 boundary faces; 74 % occupied).
+    auto make = []
+    {
+        auto m = knownRoom();
+        const Box3 b(Vec3(2, 2, 0), Vec3(3.8, 3, 2));
+        hollowBox(*m, b, false);
+        m->setBox(Box3(Vec3(2.1, 2, 0.1), Vec3(3.7, 2.1, 1.9)), VoxelState::Free);
+        return m;
+    };
+    auto m = make();
+    BOOST_TEST(exploration::EnclosedUnknownFilter().apply(*m) == 16u * 8u * 18u);
+    BOOST_TEST((m->state(Vec3(2.9, 2.5, 1.0)) == VoxelState::Occupied));
+    BOOST_TEST((m->state(Vec3(2.9, 2.05, 1.0)) == VoxelState::Free));  // the face stays free
+    exploration::EnclosedUnknownParams strict;
+    strict.minOccupiedBoundary = 0.75;
+    m = make();
+    BOOST_TEST(exploration::EnclosedUnknownFilter(strict).apply(*m) == 0u);
+}
+
 BOOST_AUTO_TEST_CASE(leaves_unexplored_rooms_and_open_unknown_alone)
 {
     auto m = knownRoom();
@@ -49,7 +71,12 @@ BOOST_AUTO_TEST_CASE(leaves_unexplored_rooms_and_open_unknown_alone)
     m->setBox(Box3(Vec3(6, 2, 0), Vec3(6.1, 3.2, 2.0)), VoxelState::Free);
     // An unexplored end of the corridor bordering free space.
     m->setBox(Box3(Vec3(10, 0, 0), Vec3(12, 6, 2.5)), VoxelState::Unknown);
+    // A nook beside a box, seen into from above only: 1.0 x 0.5 x 1 m unknown on the floor, the
+    // box on one side (14 % of its faces occupied), free space on the others.
+    m->setBox(Box3(Vec3(0, 4, 0), Vec3(1.0, 6, 2.5)), VoxelState::Occupied);
+    m->setBox(Box3(Vec3(1.0, 5.0, 0), Vec3(2.0, 5.5, 1.0)), VoxelState::Unknown);
     exploration::EnclosedUnknownFilter().apply(*m);
+    BOOST_TEST((m->state(Vec3(1.5, 5.25, 0.5)) == VoxelState::Unknown));
     BOOST_TEST((m->state(Vec3(7.5, 2.5, 1.0)) == VoxelState::Unknown));
     BOOST_TEST((m->state(Vec3(11, 3, 1)) == VoxelState::Unknown));
 }
