@@ -35,8 +35,8 @@ namespace
         w.startYaw = 0.0;
         w.people.push_back(standing(kStandingAt));
         ExplorerParams ep;
-        ep.initialSpin = false;
-        ep.overflyClearance = overflyClearance;  // keep the person in view from the first frame
+        ep.initialSpin = false;  // keep the person in view from the first frame
+        ep.overflyClearance = overflyClearance;
         Rig rig(w, ep);
         rig.feedPeople = feedPeople;
         return rig;
