@@ -140,6 +140,50 @@ BOOST_AUTO_TEST_CASE(line_of_sight_and_visibility_counts)
     BOOST_CHECK_THROW(planners::ViewpointSampler{bad}, InvalidInput);
 }
 
+BOOST_AUTO_TEST_CASE(a_floor_cluster_gets_a_view_from_a_raised_planner_floor)
+{
+    // 12 x 6 x 2.5 m, known free but for an unknown floor patch (z < 0.3) in the middle; the
+    // planner's floor raised to 2.1 m (the loop over the people). FUEL's rings (0.5-2.5 m) at
+    // the cluster's heights are below the floor: the cluster must still get a view, from the
+    // valid heights, far enough out for the vertical field of view (about 3.7 m from 2.15 m).
+    struct Raised : test::PlannerTestWorld<TourExploration>
+    {
+        Raised()
+        {
+            makeMap(Box3(Vec3::Zero(), Vec3(12, 6, 2.5)), Box3(Vec3::Zero(), Vec3(12, 6, 2.5)));
+            map->setBox(Box3(Vec3(5, 2, 0), Vec3(7, 4, 0.3)), VoxelState::Unknown);
+            map->takeChanges();
+            makeSpace();
+            Box3 b = space->bounds();
+            b.min().z() = 2.1;
+            space->setBounds(b);
+            attach(std::make_shared<TourExploration>(si, map), Vec3(1, 3, 2.2), 1.0);
+        }
+    } w;
+    BOOST_TEST(w.planner->solve(test::kIterationBudget) == ob::PlannerStatus::EXACT_SOLUTION);
+    BOOST_TEST(!w.planner->explorationComplete());
+    const auto &clusters = w.planner->clusters();
+    const auto &views = w.planner->views();
+    BOOST_REQUIRE(!clusters.empty());
+    FreeSpaceGrid grid(w.si, *w.map, 2);
+    planners::ViewpointSampler sampler;
+    for (std::size_t i = 0; i < clusters.size(); ++i)
+    {
+        BOOST_TEST_CONTEXT("cluster " << i)
+        {
+            BOOST_REQUIRE(views[i] != FreeSpaceGrid::kNone);
+            const Vec3 v = grid.center(views[i]);
+            BOOST_TEST(v.z() >= 2.1);
+            BOOST_TEST(w.valid(v));
+            const double out = (v - clusters[i].centroid).head<2>().norm();
+            BOOST_TEST(out >= 3.0);
+            const int seen =
+                sampler.countVisible(*w.map, v, w.planner->viewYaws()[i], clusters[i].voxels);
+            BOOST_TEST(seen >= 0.5 * sampler.params().minVisibleVoxels);
+        }
+    }
+}
+
 BOOST_AUTO_TEST_CASE(views_see_their_clusters_and_the_tour_visits_them_all)
 {
     World w;

@@ -120,19 +120,30 @@ namespace hire::planners
         double bestDistance = 0.0;
         std::unordered_set<FreeSpaceGrid::Cell> tried;
         const int angles = std::max(1, int(std::round(360.0 / params_.angularStepDeg)));
+        const auto [zLow, zHigh] = grid.heightLimits();
         for (int h = -params_.heightSteps; h <= params_.heightSteps; ++h)
+        {
+            // The ring's height, clamped into the valid cells' heights (a candidate below the
+            // planner's floor would snap to an invalid cell); where clamped, the rings start where
+            // the vertical field of view reaches the centroid from there.
+            const double wanted = cluster.centroid.z() + h * params_.heightStep;
+            const double z = std::clamp(wanted, zLow, zHigh);
+            const double shift =
+                z != wanted
+                    ? std::max(0.0, std::abs(z - cluster.centroid.z()) / tanV_ - params_.radiusMin)
+                    : 0.0;
             for (int ri = 0; ri < params_.radialSteps; ++ri)
             {
                 const double rad =
-                    params_.radialSteps == 1
-                        ? params_.radiusMin
-                        : params_.radiusMin + (params_.radiusMax - params_.radiusMin) * ri /
-                                                  (params_.radialSteps - 1);
+                    shift + (params_.radialSteps == 1
+                                 ? params_.radiusMin
+                                 : params_.radiusMin + (params_.radiusMax - params_.radiusMin) *
+                                                           ri / (params_.radialSteps - 1));
                 for (int a = 0; a < angles; ++a)
                 {
                     const double phi = 2.0 * M_PI * a / angles;
-                    const Vec3 q = cluster.centroid + Vec3(rad * std::cos(phi), rad * std::sin(phi),
-                                                           h * params_.heightStep);
+                    const Vec3 q(cluster.centroid.x() + rad * std::cos(phi),
+                                 cluster.centroid.y() + rad * std::sin(phi), z);
                     const FreeSpaceGrid::Cell cell = grid.nearestCell(q);
                     if (!tried.insert(cell).second || !std::isfinite(reach.distance(cell)))
                         continue;
@@ -165,6 +176,7 @@ namespace hire::planners
                     }
                 }
             }
+        }
         return best;
     }
 }  // namespace hire::planners

@@ -79,6 +79,9 @@ namespace hire::planners
         Cell cell(const Eigen::Vector3i &ijk) const;
         /// Lattice cell nearest to p (clamped into the lattice; p must be finite).
         Cell nearestCell(const Vec3 &p) const;
+        /// Heights (min, max) of valid cells' centres: heightBand() of the map and the space. The
+        /// lattice itself spans the map's heights.
+        std::pair<double, double> heightLimits() const { return {zMin_, zMax_}; }
 
         /// The robot may stand at the cell's centre: within the height limits, at least
         /// minClearance from mapped obstacles, the checker says valid and the cell is not

@@ -46,7 +46,15 @@ namespace hire::planners
     /**
      * Picks, for one frontier cluster, the view point that sees most of it: candidates on rings
      * around the cluster centroid (FUEL's cylindrical sampling, here also at a few heights) are
-     * snapped to the free-space lattice; a candidate counts when its cell is valid and reachable
+     * snapped to the free-space lattice. A candidate height outside the valid cells' heights
+     * (FreeSpaceGrid::heightLimits(): a cluster on the floor, the planner's floor raised over the
+     * people by exploration::ExplorerParams::overflyClearance) is clamped into them, and its
+     * rings move out to where the level camera's vertical field of view first reaches the
+     * centroid from the clamped height (dz / tan(vfov / 2)): FUEL's rings, 0.5-2.5 m, assume
+     * views at about the cluster's height, and from 2.2 m a floor cluster is in view only from
+     * about 4 m. (Unclamped, such candidates snapped to invalid cells, and a cluster on the floor
+     * had no view: the tour declared completion at coverage 0.73 on floorplan2_dynamic_5.) A
+     * candidate counts when its cell is valid and reachable
      * (finite distance in the robot's GridSearch). Its yaw faces the mean direction to the
      * cluster's voxels; a voxel is seen when its centre is inside the pinhole frustum (hfov x
      * vfov, range) at that yaw and the voxels between are all known free (occupied and unknown
