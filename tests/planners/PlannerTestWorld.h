@@ -97,6 +97,26 @@ namespace hire::test
         std::shared_ptr<P> planner;
         ompl::base::ProblemDefinitionPtr pdef;
     };
+
+    /// 12 x 6 x 2.5 m, known free but for an unknown floor patch (x 5-7, y 2-4, z < 0.3), with
+    /// the planner's floor raised to floorZ (the exploration loop does so over the people,
+    /// ExplorerParams::overflyClearance) and the robot at (1, 3, floorZ + 0.1).
+    template <class P>
+    struct RaisedFloorWorld : PlannerTestWorld<P>
+    {
+        explicit RaisedFloorWorld(double floorZ)
+        {
+            const Box3 all(Vec3::Zero(), Vec3(12, 6, 2.5));
+            this->makeMap(all, all);
+            this->map->setBox(Box3(Vec3(5, 2, 0), Vec3(7, 4, 0.3)), VoxelState::Unknown);
+            this->map->takeChanges();
+            this->makeSpace();
+            Box3 b = this->space->bounds();
+            b.min().z() = floorZ;
+            this->space->setBounds(b);
+            this->attach(std::make_shared<P>(this->si, this->map), Vec3(1, 3, floorZ + 0.1), 1.0);
+        }
+    };
 }  // namespace hire::test
 
 #endif

@@ -161,6 +161,30 @@ BOOST_AUTO_TEST_CASE(path_is_collision_free_and_ends_facing_the_nearest_frontier
     }
 }
 
+BOOST_AUTO_TEST_CASE(a_floor_cluster_is_seen_from_a_raised_planner_floor)
+{
+    // The planner's floor at 2.1 m over an unknown floor patch: no cell within view_radius
+    // (1.5 m) has the centroid in the vertical field of view; the view is searched farther out.
+    test::RaisedFloorWorld<FrontierExploration> w(2.1);
+    BOOST_TEST(w.planner->solve(kSolveBudget) == ob::PlannerStatus::EXACT_SOLUTION);
+    const auto &clusters = w.planner->clusters();
+    const auto &views = w.planner->views();
+    BOOST_REQUIRE(!clusters.empty());
+    FreeSpaceGrid grid(w.si, *w.map, 2);
+    const double tanV = std::tan(0.5 * 57.0 * M_PI / 180.0);
+    for (std::size_t i = 0; i < clusters.size(); ++i)
+    {
+        BOOST_TEST_CONTEXT("cluster " << i)
+        {
+            BOOST_REQUIRE(views[i] != FreeSpaceGrid::kNone);
+            const Vec3 d = clusters[i].centroid - grid.center(views[i]);
+            BOOST_TEST(grid.center(views[i]).z() >= 2.1);
+            BOOST_TEST(d.head<2>().norm() > 1.5);
+            BOOST_TEST(std::abs(d.z()) <= d.head<2>().norm() * tanV);  // in view
+        }
+    }
+}
+
 BOOST_AUTO_TEST_CASE(fully_known_map_means_exploration_complete)
 {
     World w(14.0);

@@ -142,24 +142,10 @@ BOOST_AUTO_TEST_CASE(line_of_sight_and_visibility_counts)
 
 BOOST_AUTO_TEST_CASE(a_floor_cluster_gets_a_view_from_a_raised_planner_floor)
 {
-    // 12 x 6 x 2.5 m, known free but for an unknown floor patch (z < 0.3) in the middle; the
-    // planner's floor raised to 2.1 m (the loop over the people). FUEL's rings (0.5-2.5 m) at
-    // the cluster's heights are below the floor: the cluster must still get a view, from the
-    // valid heights, far enough out for the vertical field of view (about 3.7 m from 2.15 m).
-    struct Raised : test::PlannerTestWorld<TourExploration>
-    {
-        Raised()
-        {
-            makeMap(Box3(Vec3::Zero(), Vec3(12, 6, 2.5)), Box3(Vec3::Zero(), Vec3(12, 6, 2.5)));
-            map->setBox(Box3(Vec3(5, 2, 0), Vec3(7, 4, 0.3)), VoxelState::Unknown);
-            map->takeChanges();
-            makeSpace();
-            Box3 b = space->bounds();
-            b.min().z() = 2.1;
-            space->setBounds(b);
-            attach(std::make_shared<TourExploration>(si, map), Vec3(1, 3, 2.2), 1.0);
-        }
-    } w;
+    // The planner's floor at 2.1 m over an unknown floor patch: FUEL's rings (0.5-2.5 m) at the
+    // cluster's heights are below it. The cluster must still get a view, from the valid heights,
+    // far enough out for the vertical field of view (about 3.7 m from 2.15 m).
+    test::RaisedFloorWorld<TourExploration> w(2.1);
     BOOST_TEST(w.planner->solve(test::kIterationBudget) == ob::PlannerStatus::EXACT_SOLUTION);
     BOOST_TEST(!w.planner->explorationComplete());
     const auto &clusters = w.planner->clusters();

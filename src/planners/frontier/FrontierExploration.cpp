@@ -44,21 +44,40 @@ namespace hire::planners
             const double res = map_->resolution();
             using Key = std::tuple<long, double, FreeSpaceGrid::Cell>;
             std::optional<Key> bestInView, bestAny;
-            for (FreeSpaceGrid::Cell cell : grid_->cellsWithin(c, params_.viewRadius))
+            const auto search = [&](double radius)
             {
-                if (!std::isfinite(search_.distance(cell)))
-                    continue;
-                const Vec3 d = c - grid_->center(cell);
-                const double deficit = clearanceParams_.clearance - grid_->clearance(cell);
-                const Key key{std::lround(deficit / res), d.norm(), cell};
-                const double horizontal = d.head<2>().norm();
-                const bool inView = horizontal >= grid_->spacing() &&
-                                    std::abs(d.z()) <= horizontal * tanV &&
-                                    d.norm() <= gainParams_.range;
-                if (!bestAny || key < *bestAny)
-                    bestAny = key;
-                if (inView && (!bestInView || key < *bestInView))
-                    bestInView = key;
+                for (FreeSpaceGrid::Cell cell : grid_->cellsWithin(c, radius))
+                {
+                    if (!std::isfinite(search_.distance(cell)))
+                        continue;
+                    const Vec3 d = c - grid_->center(cell);
+                    const double deficit = clearanceParams_.clearance - grid_->clearance(cell);
+                    const Key key{std::lround(deficit / res), d.norm(), cell};
+                    const double horizontal = d.head<2>().norm();
+                    const bool inView = horizontal >= grid_->spacing() &&
+                                        std::abs(d.z()) <= horizontal * tanV &&
+                                        d.norm() <= gainParams_.range;
+                    if (!bestAny || key < *bestAny)
+                        bestAny = key;
+                    if (inView && (!bestInView || key < *bestInView))
+                        bestInView = key;
+                }
+            };
+            search(params_.viewRadius);
+            // A centroid outside the valid cells' heights (a cluster on the floor under the
+            // planner's floor raised over the people) is in the camera's view only from farther
+            // out: the search then widens by the horizontal distance at which the vertical field
+            // of view reaches it from the nearest valid height (from 2.1 m, about 3.7 m for the
+            // floor; no cell within 1.5 m of a floor cluster is valid there, and such clusters had
+            // no view: completion at coverage 0.983 on floorplan2_dynamic_5).
+            const auto [zLow, zHigh] = grid_->heightLimits();
+            const double below = std::max({0.0, zLow - c.z(), c.z() - zHigh});
+            if (!bestInView && below > 0.0)
+            {
+                const std::optional<Key> nearAny = bestAny;
+                search(params_.viewRadius + below / tanV);
+                if (!bestInView)
+                    bestAny = nearAny;  // no view from farther either: as before
             }
             if (bestInView || bestAny)
                 views_[i] = std::get<2>(bestInView ? *bestInView : *bestAny);
