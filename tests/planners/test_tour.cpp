@@ -140,32 +140,48 @@ BOOST_AUTO_TEST_CASE(line_of_sight_and_visibility_counts)
     BOOST_CHECK_THROW(planners::ViewpointSampler{bad}, InvalidInput);
 }
 
+namespace
+{
+    /// The planner's floor at floorZ over an unknown floor patch (RaisedFloorWorld): every cluster
+    /// gets a valid view from the allowed heights, far enough out for the vertical field of
+    /// view, that sees it.
+    void checkRaisedFloorViews(double floorZ)
+    {
+        test::RaisedFloorWorld<TourExploration> w(floorZ);
+        BOOST_TEST(w.planner->solve(test::kIterationBudget) == ob::PlannerStatus::EXACT_SOLUTION);
+        BOOST_TEST(!w.planner->explorationComplete());
+        const auto &clusters = w.planner->clusters();
+        const auto &views = w.planner->views();
+        BOOST_REQUIRE(!clusters.empty());
+        FreeSpaceGrid grid(w.si, *w.map, 2);
+        planners::ViewpointSampler sampler;
+        for (std::size_t i = 0; i < clusters.size(); ++i)
+        {
+            BOOST_TEST_CONTEXT("cluster " << i)
+            {
+                BOOST_REQUIRE(views[i] != FreeSpaceGrid::kNone);
+                const Vec3 v = grid.center(views[i]);
+                BOOST_TEST(v.z() >= floorZ);
+                BOOST_TEST(w.valid(v));
+                BOOST_TEST((v - clusters[i].centroid).head<2>().norm() >= 3.0);
+                const int seen =
+                    sampler.countVisible(*w.map, v, w.planner->viewYaws()[i], clusters[i].voxels);
+                BOOST_TEST(seen >= 0.5 * sampler.params().minVisibleVoxels);
+            }
+        }
+    }
+}  // namespace
+
 BOOST_AUTO_TEST_CASE(a_floor_cluster_gets_a_view_from_a_raised_planner_floor)
 {
-    // The planner's floor at 2.1 m over an unknown floor patch: FUEL's rings (0.5-2.5 m) at the
-    // cluster's heights are below it. The cluster must still get a view, from the valid heights,
-    // far enough out for the vertical field of view (about 3.7 m from 2.15 m).
-    test::RaisedFloorWorld<TourExploration> w(2.1);
-    BOOST_TEST(w.planner->solve(test::kIterationBudget) == ob::PlannerStatus::EXACT_SOLUTION);
-    BOOST_TEST(!w.planner->explorationComplete());
-    const auto &clusters = w.planner->clusters();
-    const auto &views = w.planner->views();
-    BOOST_REQUIRE(!clusters.empty());
-    FreeSpaceGrid grid(w.si, *w.map, 2);
-    planners::ViewpointSampler sampler;
-    for (std::size_t i = 0; i < clusters.size(); ++i)
+    // FUEL's rings (0.5-2.5 m) at the cluster's heights are below the planner's floor; the views
+    // come from the valid heights, about 3.7 m out. At 2.04 m the lattice level nearest the
+    // clamped height (1.95 m; levels every 0.2 m from 0.15 m) is below the floor.
+    for (const double floorZ : {2.1, 2.04})
     {
-        BOOST_TEST_CONTEXT("cluster " << i)
+        BOOST_TEST_CONTEXT("floor at " << floorZ)
         {
-            BOOST_REQUIRE(views[i] != FreeSpaceGrid::kNone);
-            const Vec3 v = grid.center(views[i]);
-            BOOST_TEST(v.z() >= 2.1);
-            BOOST_TEST(w.valid(v));
-            const double out = (v - clusters[i].centroid).head<2>().norm();
-            BOOST_TEST(out >= 3.0);
-            const int seen =
-                sampler.countVisible(*w.map, v, w.planner->viewYaws()[i], clusters[i].voxels);
-            BOOST_TEST(seen >= 0.5 * sampler.params().minVisibleVoxels);
+            checkRaisedFloorViews(floorZ);
         }
     }
 }
