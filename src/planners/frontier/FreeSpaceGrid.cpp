@@ -42,6 +42,9 @@ namespace hire::planners
                 --size_[i];
         valid_.assign(std::size_t(size_.x()) * size_.y() * size_.z(), -1);
         std::tie(zMin_, zMax_) = heightBand(map.bounds(), *si_, cost_.heightMargin);
+        levelMin_ = std::max(0, int(std::ceil((zMin_ - origin_.z()) / spacing_ - 1e-9)));
+        levelMax_ =
+            std::min(size_.z() - 1, int(std::floor((zMax_ - origin_.z()) / spacing_ + 1e-9)));
         clearance_.assign(valid_.size(), -1.0f);
         masks_.assign(valid_.size(), kMaskUnknown);
         factor_.assign(valid_.size(), 0.0f);
@@ -102,6 +105,10 @@ namespace hire::planners
         for (int i = 0; i < 3; ++i)
             ijk[i] = int(
                 std::clamp(std::round((p[i] - origin_[i]) / spacing_), 0.0, double(size_[i] - 1)));
+        // A point at a height limit can round to the level just outside it (levels every 0.2 m
+        // from 0.15 m: 2.04 m rounds to 1.95 m, below a floor at 2.04 m).
+        if (levelMin_ <= levelMax_)
+            ijk.z() = std::clamp(ijk.z(), levelMin_, levelMax_);
         return cell(ijk);
     }
 

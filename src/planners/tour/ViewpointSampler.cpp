@@ -144,14 +144,8 @@ namespace hire::planners
                     const double phi = 2.0 * M_PI * a / angles;
                     const Vec3 q(cluster.centroid.x() + rad * std::cos(phi),
                                  cluster.centroid.y() + rad * std::sin(phi), z);
-                    FreeSpaceGrid::Cell cell = grid.nearestCell(q);
-                    // The lattice level nearest a clamped height may lie just outside the limits.
-                    const double cz = grid.center(cell).z();
-                    if (cz < zLow || cz > zHigh)
-                        cell = grid.cell(grid.coords(cell) +
-                                         Eigen::Vector3i(0, 0, cz < zLow ? 1 : -1));
-                    if (cell == FreeSpaceGrid::kNone || !tried.insert(cell).second ||
-                        !std::isfinite(reach.distance(cell)))
+                    const FreeSpaceGrid::Cell cell = grid.nearestCell(q);
+                    if (!tried.insert(cell).second || !std::isfinite(reach.distance(cell)))
                         continue;
                     const Vec3 p = grid.center(cell);
                     // Yaw toward the mean direction to the cluster's voxels.

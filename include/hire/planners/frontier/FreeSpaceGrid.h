@@ -77,7 +77,8 @@ namespace hire::planners
         Eigen::Vector3i coords(Cell c) const;
         /// Cell of lattice coordinates, kNone outside the lattice.
         Cell cell(const Eigen::Vector3i &ijk) const;
-        /// Lattice cell nearest to p (clamped into the lattice; p must be finite).
+        /// Lattice cell nearest to p (clamped into the lattice, and in height into the levels
+        /// within heightLimits() where there are any; p must be finite).
         Cell nearestCell(const Vec3 &p) const;
         /// Heights (min, max) of valid cells' centres: heightBand() of the map and the space. The
         /// lattice itself spans the map's heights.
@@ -153,8 +154,9 @@ namespace hire::planners
         ClearanceParams cost_;
         int stride_;
         double spacing_;
-        Vec3 origin_;         ///< centre of cell (0, 0, 0)
-        double zMin_, zMax_;  ///< height limits of valid cells
+        Vec3 origin_;              ///< centre of cell (0, 0, 0)
+        double zMin_, zMax_;       ///< height limits of valid cells
+        int levelMin_, levelMax_;  ///< lattice z indices within them (levelMin_ > levelMax_: none)
         Eigen::Vector3i size_;
         std::vector<Move> moves_;
         std::vector<std::pair<Vec3, double>> blocked_;  ///< spheres given to block()
