@@ -37,6 +37,7 @@ planner:  # OMPL parameters of run.planner (hire); its seed is run.seed
   neighbours: 15  # [1, 100]; OMPL parameter
   reconnect_failures: 500  # [0, 100000]; OMPL parameter
   reconnect_horizontal: 0.5  # [0, 1]; OMPL parameter
+  waypoint_gain_weight: 1  # [0, 1]; OMPL parameter
 
 map:  # the occupancy map (bounds come from the world)
   resolution: 0.1  # (0, 10]; voxel edge (m)

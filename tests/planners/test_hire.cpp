@@ -207,6 +207,9 @@ BOOST_AUTO_TEST_CASE(parameters_have_ranges_and_refuse_bad_values)
     BOOST_TEST(!w.planner->params().setParam("near_candidates", "-1"));
     BOOST_TEST(w.planner->params().setParam("near_candidates", "0"));  // the paper's Alg. 2
     BOOST_TEST(w.planner->hireParams().nearCandidates == 0);
+    BOOST_TEST(!w.planner->params().setParam("waypoint_gain_weight", "1.5"));
+    BOOST_TEST(w.planner->params().setParam("waypoint_gain_weight", "0.25"));
+    BOOST_TEST(w.planner->hireParams().waypointGainWeight == 0.25);
 }
 
 BOOST_AUTO_TEST_CASE(frontier_sampler_draws_valid_states_inside_the_circles)

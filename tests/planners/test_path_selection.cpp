@@ -183,3 +183,30 @@ BOOST_AUTO_TEST_CASE(near_candidates_score_the_nearest_goals_whatever_their_gain
     BOOST_TEST(best->nodes.back() == w.m);
     BOOST_TEST(near.lastCandidates() == 2);
 }
+
+BOOST_AUTO_TEST_CASE(waypoint_gain_weight_scales_the_waypoints_terms_of_eq_3)
+{
+    Hand h;
+    auto gainAt = [&h](std::size_t i, double y) { return h.gain(i, y); };
+    std::vector<double> yaws;
+    for (double w : {0.0, 0.5, 1.0})
+    {
+        PathSelectionParams p = handParams();
+        p.waypointGainWeight = w;
+        // Facing +x, S (0) and B (100) are waypoints, C (300) the goal, 2 s of flight.
+        BOOST_TEST(std::abs(PathSelector(p).score(h.rm, {h.s, h.b, h.c}, 0.0, gainAt, yaws) -
+                            (w * 100.0 + 300.0) / 2.0) < 1e-9);
+    }
+    // B nearly as informative as C: the paper's sum flies past B to C ((290 + 300) / 2 s = 295
+    // against 290 / 1 s); counting the goal's gain alone stops at B (300 / 2 s = 150).
+    h.rm.node(h.b).bestGain = 290;
+    PathSelectionParams p = handParams();
+    auto best = PathSelector(p).select(h.rm, h.s, 0.0, {}, {}, gainAt, nullptr);
+    BOOST_REQUIRE(best);
+    BOOST_TEST((best->nodes == std::vector<std::size_t>{h.s, h.b, h.c}));
+    p.waypointGainWeight = 0.0;
+    best = PathSelector(p).select(h.rm, h.s, 0.0, {}, {}, gainAt, nullptr);
+    BOOST_REQUIRE(best);
+    BOOST_TEST((best->nodes == std::vector<std::size_t>{h.s, h.b}));
+    BOOST_TEST(std::abs(best->score - 290.0) < 1e-9);
+}

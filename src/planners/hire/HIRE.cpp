@@ -37,6 +37,7 @@ namespace hire::planners
         requireInRange(maxYawRate, 0.01, 20, "HIRE max_yaw_rate");
         requireInRange(minPathTime, 1e-3, 10, "HIRE min_path_time");
         requireInRange(maxGoalVisits, 1, 1000, "HIRE max_goal_visits");
+        requireInRange(waypointGainWeight, 0, 1, "HIRE waypoint_gain_weight");
         requireInRange(seed, 0, 2147483647.0, "HIRE seed");
     }
 
@@ -127,6 +128,7 @@ namespace hire::planners
         real("max_yaw_rate", &HIREParams::maxYawRate, "0.01:0.01:20");
         real("min_path_time", &HIREParams::minPathTime, "0.001:0.001:10");
         integer("max_goal_visits", &HIREParams::maxGoalVisits, "1:1:1000");
+        real("waypoint_gain_weight", &HIREParams::waypointGainWeight, "0:0.05:1");
         integer("seed", &HIREParams::seed, "0:1:2147483647");
         ps.declareParam<bool>(
             "heuristic_sampling", [this](bool v) { params_.heuristicSampling = v; },

@@ -12,8 +12,9 @@ namespace hire::planners
                                double startYaw, const GainAt &gainAt,
                                std::vector<double> &yaws) const
     {
-        // Eq. 3; t from InformationGainRateObjective::segmentTime per segment, starting from the
-        // robot's current yaw.
+        // Eq. 3 (waypoints before the goal weighted by waypointGainWeight); t from
+        // InformationGainRateObjective::segmentTime per segment, starting from the robot's current
+        // yaw.
         yaws.resize(path.size());
         double gain = 0.0;
         double time = 0.0;
@@ -30,7 +31,8 @@ namespace hire::planners
                 length = d.norm();
             }
             yaws[i] = heading;
-            gain += gainAt(path[i], heading);
+            gain +=
+                (i + 1 < path.size() ? params_.waypointGainWeight : 1.0) * gainAt(path[i], heading);
             const double turn = std::abs(std::remainder(heading - yaw, 2.0 * M_PI));
             time += InformationGainRateObjective::segmentTime(length, turn, params_.maxVelocity,
                                                               params_.maxYawRate);

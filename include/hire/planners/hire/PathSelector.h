@@ -26,6 +26,9 @@ namespace hire::planners
         double minPathTime{0.1};  ///< lower bound of t_est (s), [1e-3, 10]
         int maxGainRefresh{30};   ///< stale candidates re-evaluated per selection, [0, 10000]
         int maxGoalVisits{3};     ///< nodes reached this often as goals are retired, [1, 1000]
+        /// Weight of the gains of the waypoints before the goal in S (eq. 3), [0, 1]; 1 = the
+        /// paper (ours: see PathSelector).
+        double waypointGainWeight{1.0};
     };
 
     /// The path Alg. 2 chose: roadmap nodes from the start, a yaw per node, its score S.
@@ -46,6 +49,12 @@ namespace hire::planners
      * are scored too, whatever their gain. Late in a mission every remaining gain is small and
      * alpha * IG_max keeps only the largest, wherever they are; without the near goals the
      * robot crosses the map for a view worth little more than the one beside it.
+     *
+     * waypointGainWeight scales the waypoints' terms of eq. 3 (the goal's counts whole). Nodes
+     * along a path lie a metre or so apart and see, facing along it, much the same unknown space:
+     * the sum counts it once per waypoint, so a long path scores as if it saw several times what
+     * it can, and late in a mission the robot crossed the map for it (0 scores the goal's gain
+     * per second of flight).
      */
     class PathSelector
     {
