@@ -42,9 +42,6 @@ namespace hire::planners
                 --size_[i];
         valid_.assign(std::size_t(size_.x()) * size_.y() * size_.z(), -1);
         std::tie(zMin_, zMax_) = heightBand(map.bounds(), *si_, cost_.heightMargin);
-        levelMin_ = std::max(0, int(std::ceil((zMin_ - origin_.z()) / spacing_ - 1e-9)));
-        levelMax_ =
-            std::min(size_.z() - 1, int(std::floor((zMax_ - origin_.z()) / spacing_ + 1e-9)));
         clearance_.assign(valid_.size(), -1.0f);
         masks_.assign(valid_.size(), kMaskUnknown);
         factor_.assign(valid_.size(), 0.0f);
@@ -107,8 +104,9 @@ namespace hire::planners
                 std::clamp(std::round((p[i] - origin_[i]) / spacing_), 0.0, double(size_[i] - 1)));
         // A point at a height limit can round to the level just outside it (levels every 0.2 m
         // from 0.15 m: 2.04 m rounds to 1.95 m, below a floor at 2.04 m).
-        if (levelMin_ <= levelMax_)
-            ijk.z() = std::clamp(ijk.z(), levelMin_, levelMax_);
+        const auto [levelMin, levelMax] = indexRange(2, zMin_, zMax_);
+        if (levelMin <= levelMax)
+            ijk.z() = std::clamp(ijk.z(), levelMin, levelMax);
         return cell(ijk);
     }
 
@@ -185,6 +183,15 @@ namespace hire::planners
         return double(factor_[c]);
     }
 
+    std::pair<int, int> FreeSpaceGrid::indexRange(int axis, double a, double b) const
+    {
+        // A centre within 1e-9 spacings of an end counts as on it (rounding of a and b).
+        constexpr double kSlack = 1e-9;
+        return {
+            std::max(0, int(std::ceil((a - origin_[axis]) / spacing_ - kSlack))),
+            std::min(size_[axis] - 1, int(std::floor((b - origin_[axis]) / spacing_ + kSlack)))};
+    }
+
     std::vector<FreeSpaceGrid::Cell> FreeSpaceGrid::cellsWithin(const Vec3 &p, double radius) const
     {
         requireFinite(p, "free-space grid query point");
@@ -193,11 +200,7 @@ namespace hire::planners
             return out;
         Eigen::Vector3i lo, hi;
         for (int i = 0; i < 3; ++i)
-        {
-            lo[i] = std::max(0, int(std::ceil((p[i] - radius - origin_[i]) / spacing_)));
-            hi[i] =
-                std::min(size_[i] - 1, int(std::floor((p[i] + radius - origin_[i]) / spacing_)));
-        }
+            std::tie(lo[i], hi[i]) = indexRange(i, p[i] - radius, p[i] + radius);
         for (int z = lo.z(); z <= hi.z(); ++z)
             for (int y = lo.y(); y <= hi.y(); ++y)
                 for (int x = lo.x(); x <= hi.x(); ++x)

@@ -142,6 +142,9 @@ namespace hire::planners
         };
         static constexpr std::uint32_t kMaskUnknown = 1u << 31;
 
+        /// Lattice indices (first, last) along axis whose cell centres lie in [a, b], clamped into
+        /// the lattice (first > last: none).
+        std::pair<int, int> indexRange(int axis, double a, double b) const;
         /// Bit k set: moves_[k] is allowed out of c (0 for an invalid c); cached.
         std::uint32_t moveMask(Cell c) const;
 
@@ -154,9 +157,8 @@ namespace hire::planners
         ClearanceParams cost_;
         int stride_;
         double spacing_;
-        Vec3 origin_;              ///< centre of cell (0, 0, 0)
-        double zMin_, zMax_;       ///< height limits of valid cells
-        int levelMin_, levelMax_;  ///< lattice z indices within them (levelMin_ > levelMax_: none)
+        Vec3 origin_;         ///< centre of cell (0, 0, 0)
+        double zMin_, zMax_;  ///< height limits of valid cells
         Eigen::Vector3i size_;
         std::vector<Move> moves_;
         std::vector<std::pair<Vec3, double>> blocked_;  ///< spheres given to block()
