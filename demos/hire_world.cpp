@@ -1,6 +1,9 @@
-// hire_world W [--seed N] [--start X,Y,Z] [--resolution R] [--export-bt FILE] [--export-yaml FILE]
+// hire_world W [--seed N] [--start X,Y,Z] [--resolution R] [--map FILE] [--export-bt FILE]
+// [--export-yaml FILE]
 // Prints a JSON summary of a world (DESIGN.md §6): bounds, start (+note), static primitives,
-// people, reachable free volume of the ground truth; optionally exports the ground truth as .bt and
+// people, reachable free volume of the ground truth and the part of it the default robot can
+// reach and see (GroundTruth::computeRobotReach); with --map, the coverage of an explored map
+// (an episode's map.bt) of both; optionally exports the ground truth as .bt and
 // the world as the project's YAML world file (a starting point for scenarios of one's own: add
 // people or events to an SDF world). Exit codes: 0 ok, 1 export failed, 2 bad input.
 
@@ -8,6 +11,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "hire/episode/Episode.h"
 #include "hire/sim/GroundTruth.h"
 #include "hire/sim/WorldLoader.h"
 #include "hire/sim/YamlWorld.h"
@@ -23,7 +27,7 @@ namespace
 int main(int argc, char **argv)
 {
     CLI::App app{"Summarise a HIRE simulator world as JSON (built-in name, .world, .bt or .yaml)"};
-    std::string spec, exportPath, exportYaml;
+    std::string spec, exportPath, exportYaml, mapPath;
     hire::sim::WorldOptions opt;
     hire::sim::GroundTruthParams gt;
     std::vector<double> start, size;
@@ -38,6 +42,8 @@ int main(int argc, char **argv)
     app.add_option("--resolution", gt.resolution, "ground-truth voxel size (m)");
     app.add_flag("!--unknown-free", opt.unknownIsObstacle,
                  "OctoMap worlds: unknown voxels are free");
+    app.add_option("--map", mapPath,
+                   "an explored map (.bt, e.g. an episode's map.bt): print its coverage");
     app.add_option("--export-bt", exportPath, "write the ground truth as an OctoMap .bt file");
     app.add_option("--export-yaml", exportYaml,
                    "write the world as a YAML world file (not for .bt worlds)");
@@ -63,7 +69,11 @@ int main(int argc, char **argv)
         const hire::sim::World world = hire::sim::loadWorld(spec, opt);
         if (!world.startNote.empty())
             std::cerr << "hire_world: note: " << world.startNote << "\n";
-        const hire::sim::GroundTruth truth(world, gt);
+        hire::sim::GroundTruth truth(world, gt);
+        // The robot of the default episode configuration (box, planning margin, floor
+        // clearance, camera range), as summary.json's viewable figures use it.
+        truth.computeRobotReach(world.start,
+                                hire::episode::robotReach(world, hire::episode::EpisodeConfig()));
 
         nlohmann::ordered_json j;
         j["name"] = world.name;
@@ -85,7 +95,20 @@ int main(int argc, char **argv)
         j["reachable"] = {{"resolution_m", truth.resolution()},
                           {"free_volume_m3", truth.reachableVolume()},
                           {"voxels", truth.reachableCount()},
-                          {"occupied_voxels", truth.occupiedCount()}};
+                          {"occupied_voxels", truth.occupiedCount()},
+                          {"viewable_volume_m3", truth.viewableVolume()},
+                          {"box_centre_voxels", truth.boxReachableCount()}};
+        if (!mapPath.empty())
+        {
+            hire::MapParams mp;
+            mp.bounds = world.bounds;
+            mp.resolution = truth.resolution();
+            mp.distanceField = false;
+            const auto map = hire::OccupancyMap::load(mapPath, mp);
+            j["map"] = {{"file", mapPath},
+                        {"coverage", truth.coverage(*map)},
+                        {"coverage_viewable", truth.viewableCoverage(*map)}};
+        }
         if (!exportPath.empty())
         {
             if (!truth.exportBt(exportPath))

@@ -44,6 +44,15 @@ namespace hire::episode
         return b;
     }
 
+    sim::RobotReachParams robotReach(const sim::World &world, const EpisodeConfig &cfg)
+    {
+        sim::RobotReachParams reach;
+        reach.halfExtents = cfg.robot.checkedHalfExtents();
+        reach.centreBounds = planningBounds(world, cfg);
+        reach.range = std::min(cfg.simulator.camera.range, cfg.explorer.depthMaxRange);
+        return reach;
+    }
+
     namespace
     {
         double percentile(std::vector<double> v, double q)
@@ -93,7 +102,8 @@ namespace hire::episode
         // place is free space to explore, its new place is not).
         for (const sim::WorldEvent &e : world.events)
             gtp.time = std::max(gtp.time, e.time);
-        const sim::GroundTruth truth(world, gtp);
+        sim::GroundTruth truth(world, gtp);
+        truth.computeRobotReach(world.start, robotReach(world, cfg));
 
         MapParams mp = cfg.map;
         mp.bounds = world.bounds;
@@ -119,7 +129,7 @@ namespace hire::episode
         std::vector<std::array<double, 8>> samples;  // t, x, y, z, yaw, vx, vy, vz
         // People's tracks: t, id, x, y, z, tracked (0: ground truth, 1: the explorer's track).
         std::vector<std::array<double, 6>> peopleRows;
-        std::array<std::optional<double>, kCoverageMilestones.size()> reached;
+        std::array<std::optional<double>, kCoverageMilestones.size()> reached, viewableReached;
         ReferenceState ref;
         ref.position = simulator.uav().position();
         ref.yaw = simulator.uav().yaw();
@@ -133,10 +143,15 @@ namespace hire::episode
         auto sampleProgress = [&]()
         {
             ProgressSample s{simulator.time(), truth.coverage(*map),
-                             map->exploredVolume(world.bounds), simulator.uav().flownLength()};
+                             map->exploredVolume(world.bounds), simulator.uav().flownLength(),
+                             truth.viewableCoverage(*map)};
             for (std::size_t k = 0; k < reached.size(); ++k)
+            {
                 if (!reached[k] && s.coverage >= kCoverageMilestones[k])
                     reached[k] = s.time;
+                if (!viewableReached[k] && s.viewableCoverage >= kCoverageMilestones[k])
+                    viewableReached[k] = s.time;
+            }
             result.progress.push_back(s);
             if (onProgress)
                 onProgress(s, cfg.timeLimit);
@@ -234,6 +249,11 @@ namespace hire::episode
         j["coverage"] = last.coverage;
         j["explored_volume_m3"] = last.exploredVolume;
         j["reachable_volume_m3"] = truth.reachableVolume();
+        // Coverage of what the planner's box can reach and see (GroundTruth::computeRobotReach),
+        // and the free space it can neither enter nor come within camera range of.
+        j["coverage_viewable"] = last.viewableCoverage;
+        j["viewable_volume_m3"] = truth.viewableVolume();
+        j["unviewable_free_m3"] = truth.reachableVolume() - truth.viewableVolume();
         j["exploration_time_s"] = simulator.time();
         j["trajectory_length_m"] = simulator.uav().flownLength();
         j["collisions_static"] = simulator.monitor().staticCollisions();
@@ -263,14 +283,19 @@ namespace hire::episode
                                   {"roadmap", percentile(roadmap, 0.5)},
                                   {"prune_ig", percentile(pruneIg, 0.5)},
                                   {"path_traj", percentile(pathTraj, 0.5)}};
-        nlohmann::json ttc;
-        for (std::size_t k = 0; k < reached.size(); ++k)
+        const auto milestones = [](const auto &times)
         {
-            char key[16];
-            std::snprintf(key, sizeof key, "%.2g", kCoverageMilestones[k]);
-            ttc[key] = reached[k] ? nlohmann::json(*reached[k]) : nlohmann::json(nullptr);
-        }
-        j["time_to_coverage_s"] = ttc;
+            nlohmann::json out;
+            for (std::size_t k = 0; k < times.size(); ++k)
+            {
+                char key[16];
+                std::snprintf(key, sizeof key, "%.2g", kCoverageMilestones[k]);
+                out[key] = times[k] ? nlohmann::json(*times[k]) : nlohmann::json(nullptr);
+            }
+            return out;
+        };
+        j["time_to_coverage_s"] = milestones(reached);
+        j["time_to_viewable_coverage_s"] = milestones(viewableReached);
         j["replan_reasons"] = reasons;
         j["planner_statuses"] = statuses;
         j["spline_fraction"] = plans > 0 ? double(splines) / plans : 0.0;

@@ -120,21 +120,28 @@ namespace hire::sim
             visit(z + 1 < size_.z(), i + sxy);
         }
         reachableCount_ = queue.size();
+        runs_ = runsOf(reachable_);
+    }
+
+    std::vector<GroundTruth::Run> GroundTruth::runsOf(const std::vector<std::uint64_t> &b) const
+    {
+        std::vector<Run> runs;
         for (int z = 0; z < size_.z(); ++z)
             for (int y = 0; y < size_.y(); ++y)
                 for (int x = 0; x < size_.x();)
                 {
-                    if (!bit(reachable_, linear(x, y, z)))
+                    if (!bit(b, linear(x, y, z)))
                     {
                         ++x;
                         continue;
                     }
                     int x1 = x;
-                    while (x1 + 1 < size_.x() && bit(reachable_, linear(x1 + 1, y, z)))
+                    while (x1 + 1 < size_.x() && bit(b, linear(x1 + 1, y, z)))
                         ++x1;
-                    runs_.push_back(Run{x, y, z, x1 - x + 1});
+                    runs.push_back(Run{x, y, z, x1 - x + 1});
                     x = x1 + 1;
                 }
+        return runs;
     }
 
     bool GroundTruth::toIndex(const Vec3 &p, Eigen::Vector3i &idx) const
@@ -159,6 +166,11 @@ namespace hire::sim
 
     std::size_t GroundTruth::knownReachableCount(const OccupancyMap &map) const
     {
+        return knownCount(map, runs_);
+    }
+
+    std::size_t GroundTruth::knownCount(const OccupancyMap &map, const std::vector<Run> &runs) const
+    {
         std::size_t known = 0;
         // Offset from our grid to the map's dense grid when both share OctoMap's voxel grid.
         bool aligned = std::abs(map.resolution() - res_) <= 1e-9 * res_;
@@ -166,7 +178,7 @@ namespace hire::sim
         if (aligned)
         {
             aligned = false;
-            for (const Run &r : runs_)
+            for (const Run &r : runs)
             {
                 const Eigen::Vector3i mine(r.x0, r.y, r.z);
                 const Vec3 c = voxelCenter(mine);
@@ -180,7 +192,7 @@ namespace hire::sim
             }
         }
         const Eigen::Vector3i mapSize = map.gridSize();
-        for (const Run &r : runs_)
+        for (const Run &r : runs)
         {
             int inLo = r.x0,
                 inHi = r.x0 - 1;  // [inLo, inHi]: the part of the run inside the map grid
@@ -204,6 +216,12 @@ namespace hire::sim
     double GroundTruth::coverage(const OccupancyMap &map) const
     {
         return reachableCount_ ? double(knownReachableCount(map)) / double(reachableCount_) : 0.0;
+    }
+
+    double GroundTruth::viewableCoverage(const OccupancyMap &map) const
+    {
+        return viewableCount_ ? double(knownCount(map, viewableRuns_)) / double(viewableCount_)
+                              : 0.0;
     }
 
     double GroundTruth::exploredVolume(const OccupancyMap &map) const

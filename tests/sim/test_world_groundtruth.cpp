@@ -179,3 +179,90 @@ BOOST_AUTO_TEST_CASE(large_maze_ground_truth)
     BOOST_TEST(c > 0.4);
     BOOST_TEST(c < 0.6);
 }
+
+namespace
+{
+    /// 6 x 2 x 1 m, a wall at x in [2.0, 2.2] with a slot at y in [0.8, 1.1] (3 voxels): the east
+    /// part is free and 6-connected to the start, but narrower than the planner's box to enter.
+    World slotWall()
+    {
+        return hire::sim::parseYamlWorld(
+            "bounds: {min: [0, 0, 0], max: [6, 2, 1]}\n"
+            "floor: false\n"
+            "start: {position: [1, 1, 0.5]}\n"
+            "boxes:\n"
+            "  - {name: south, center: [2.1, 0.4, 0.5], size: [0.2, 0.8, 1]}\n"
+            "  - {name: north, center: [2.1, 1.55, 0.5], size: [0.2, 0.9, 1]}\n",
+            "slot.yaml");
+    }
+
+    hire::sim::RobotReachParams slotReach(double range)
+    {
+        hire::sim::RobotReachParams p;
+        p.halfExtents = Vec3(0.3, 0.3, 0.2);  // covers voxels within 3, 3, 2 of its centre
+        p.centreBounds = Box3(Vec3(0, 0, 0), Vec3(6, 2, 1));
+        p.range = range;
+        return p;
+    }
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(robot_reach_excludes_what_the_box_cannot_enter)
+{
+    GroundTruth gt(slotWall());
+    // West 20 x 20 x 10, slot 2 x 3 x 10, east 38 x 20 x 10 voxels: all 6-connected.
+    BOOST_TEST(gt.reachableCount() == 4000u + 60u + 7600u);
+    BOOST_TEST(gt.viewableCount() == 0u);  // not computed yet
+    // Box centres keep 3 voxels from the bounds in x and y and 2 in z, and 3 from the wall
+    // (x index <= 16): 14 x 14 x 6. Their boxes cover the whole west part (4000 voxels).
+    // Range 0.05 m: only those body voxels themselves.
+    gt.computeRobotReach(Vec3(1, 1, 0.5), slotReach(0.05));
+    BOOST_TEST(gt.boxReachableCount() == 14u * 14u * 6u);
+    BOOST_TEST(gt.viewableCount() == 4000u);
+    // Range 0.25 m = 2.5 voxels: the slot's two layers (1 and 2 voxels from the west face) join;
+    // the first east layer is 3 voxels from the body voxel its walk came from.
+    gt.computeRobotReach(Vec3(1, 1, 0.5), slotReach(0.25));
+    BOOST_TEST(gt.viewableCount() == 4060u);
+    BOOST_TEST(std::abs(gt.viewableVolume() - 4.06) < 1e-9);
+    // A camera range beyond the world: everything the walk reaches.
+    gt.computeRobotReach(Vec3(1, 1, 0.5), slotReach(100));
+    BOOST_TEST(gt.viewableCount() == gt.reachableCount());
+    // A box too tall for the room (0.5 m half height in a 1 m room with the bounds blocking):
+    // nowhere to stand, nothing viewable.
+    hire::sim::RobotReachParams tall = slotReach(5);
+    tall.halfExtents.z() = 0.5;
+    gt.computeRobotReach(Vec3(1, 1, 0.5), tall);
+    BOOST_TEST(gt.viewableCount() == 0u);
+    BOOST_CHECK_THROW(gt.computeRobotReach(Vec3(1, 1, 0.5), slotReach(0)), hire::InvalidInput);
+}
+
+BOOST_AUTO_TEST_CASE(viewable_coverage_counts_known_viewable_voxels)
+{
+    GroundTruth gt(slotWall());
+    gt.computeRobotReach(Vec3(1, 1, 0.5), slotReach(0.25));
+    std::unique_ptr<OccupancyMap> map(newMap(Box3(Vec3(0, 0, 0), Vec3(6, 2, 1)), 0.1));
+    BOOST_TEST(gt.viewableCoverage(*map) == 0.0);
+    // The west half known: 4000 of the 4060 viewable voxels, 4000 of the 11660 reachable ones.
+    map->setBox(Box3(Vec3(0, 0, 0), Vec3(2, 2, 1)), VoxelState::Free);
+    BOOST_TEST(std::abs(gt.viewableCoverage(*map) - 4000.0 / 4060.0) < 1e-12);
+    BOOST_TEST(std::abs(gt.coverage(*map) - 4000.0 / 11660.0) < 1e-12);
+}
+
+BOOST_AUTO_TEST_CASE(robot_reach_does_not_look_through_pinholes)
+{
+    // The slot wall with the slot closed but for one voxel at y 0.95, z 0.45: the east is free
+    // and 6-connected to the start through it, but no 3 x 3 x 3 block of free voxels spans the
+    // hole, so however far the camera reaches it sees only the west part.
+    GroundTruth gt(hire::sim::parseYamlWorld(
+        "bounds: {min: [0, 0, 0], max: [6, 2, 1]}\n"
+        "floor: false\n"
+        "start: {position: [1, 1, 0.5]}\n"
+        "boxes:\n"
+        "  - {name: south, center: [2.1, 0.45, 0.5], size: [0.2, 0.9, 1]}\n"
+        "  - {name: north, center: [2.1, 1.5, 0.5], size: [0.2, 1.0, 1]}\n"
+        "  - {name: below, center: [2.1, 0.95, 0.2], size: [0.2, 0.1, 0.4]}\n"
+        "  - {name: above, center: [2.1, 0.95, 0.75], size: [0.2, 0.1, 0.5]}\n",
+        "pinhole.yaml"));
+    BOOST_TEST(gt.reachableCount() == 4000u + 2u + 7600u);
+    gt.computeRobotReach(Vec3(1, 1, 0.5), slotReach(100));
+    BOOST_TEST(gt.viewableCount() == 4000u);
+}

@@ -10,6 +10,7 @@
 
 #include "hire/exploration/Explorer.h"
 #include "hire/map/OccupancyMap.h"
+#include "hire/sim/GroundTruth.h"
 #include "hire/sim/Simulator.h"
 #include "hire/sim/WorldLoader.h"
 
@@ -62,6 +63,8 @@ namespace hire::episode
         double coverage{0};
         double exploredVolume{0};
         double trajectoryLength{0};
+        /// Coverage of what the planner's box can reach and see (GroundTruth::viewableCoverage).
+        double viewableCoverage{0};
     };
 
     struct EpisodeResult
@@ -78,6 +81,11 @@ namespace hire::episode
     /// room to fly, and lowered from their top by the planner's box half height (robot +
     /// planning margin), unless that leaves none.
     Box3 planningBounds(const sim::World &world, const EpisodeConfig &config);
+
+    /// The robot summary.json's viewable figures are of (sim::GroundTruth::computeRobotReach):
+    /// the planner's box (robot + planning margin), its centre within planningBounds(), the
+    /// camera's range as the map uses it.
+    sim::RobotReachParams robotReach(const sim::World &world, const EpisodeConfig &config);
 
     /// Runs one episode in the simulator and, when outDir is set, writes summary.json, map.bt,
     /// trajectory.csv, progress.csv and pictures there. Throws InvalidInput for bad configuration

@@ -21,6 +21,20 @@ namespace hire::sim
         void validate() const;
     };
 
+    /// Where the robot can go and what it could see from there (GroundTruth::computeRobotReach).
+    struct RobotReachParams
+    {
+        /// Half extents of the box the planner checks (robot + planning margin, m), each in
+        /// (0, 10].
+        Vec3 halfExtents{0.3, 0.3, 0.2};
+        /// Box the box's centre must stay in (the planning bounds: floor clearance, ceiling).
+        Box3 centreBounds;
+        /// Camera range (m), (0, 100]: free voxels farther than this from every place the box
+        /// can occupy do not count as viewable.
+        double range{5.0};
+        void validate() const;  ///< throws InvalidInput naming the bad field
+    };
+
     /**
      * What "explored" is measured against (DESIGN.md §6, summary.json `coverage`): the free
      * voxels inside the world's bounds that are reachable from the start, by a 6-connected flood
@@ -66,6 +80,33 @@ namespace hire::sim
         /// knownReachableCount * resolution^3 (m^3).
         double exploredVolume(const OccupancyMap &map) const;
 
+        /**
+         * The part of the reachable free space the robot could map (summary.json
+         * `viewable_volume_m3`, `coverage_viewable`): the places the planner's box fits (no
+         * occupied voxel of the ground truth under it, its centre in p.centreBounds) are flood-
+         * filled 6-connected from the start; the voxels the box covers there are the body set;
+         * open space is the reachable free voxels that lie in some free 3 x 3 x 3 block; a voxel
+         * is viewable when a 6-connected walk through open space leads to it from the body set
+         * and it lies within p.range of the body voxel that walk started from. An
+         * approximation of what a camera could see, not a visibility proof: the walk bends
+         * round corners a ray cannot (counting too much), openings of one or two voxels pass
+         * no view (too little where a ray lines up with one), and a voxel is given only the
+         * first body voxel the breadth-first walk reaches it from (too little). What it removes
+         * is what the robot can neither enter nor look into: thin rays of free voxels through
+         * holes in real-sensor maps' walls and floors, space farther than the camera's range
+         * from anywhere the box fits. Call again to recompute; until the first call
+         * viewableCount() is 0. Throws InvalidInput for bad parameters.
+         */
+        void computeRobotReach(const Vec3 &start, const RobotReachParams &p);
+        /// Viewable voxels (0 before computeRobotReach, or when the box fits nowhere near the
+        /// start).
+        std::size_t viewableCount() const { return viewableCount_; }
+        double viewableVolume() const { return double(viewableCount_) * res_ * res_ * res_; }
+        /// Voxel centres the planner's box can be flown to (computeRobotReach).
+        std::size_t boxReachableCount() const { return boxReachableCount_; }
+        /// Viewable voxels the map knows, over viewableCount() (0 when there are none).
+        double viewableCoverage(const OccupancyMap &map) const;
+
         /// Writes the ground truth as an OctoMap binary: occupied = static geometry, free = every
         /// other voxel in bounds (octomap::OcTree::writeBinary). False when writing fails.
         bool exportBt(const std::string &path) const;
@@ -92,6 +133,10 @@ namespace hire::sim
         }
         void classify(const World &world, double time);
         void floodFill(const Vec3 &start);
+        /// Runs of consecutive set bits of b along x.
+        std::vector<Run> runsOf(const std::vector<std::uint64_t> &b) const;
+        /// Voxels of runs the map knows (state Free or Occupied).
+        std::size_t knownCount(const OccupancyMap &map, const std::vector<Run> &runs) const;
 
         double res_;
         Eigen::Vector3i kmin_;  ///< OctoMap-grid integer coordinate of voxel (0, 0, 0)
@@ -99,7 +144,10 @@ namespace hire::sim
         std::vector<std::uint64_t> occupied_;   ///< bitset over the grid
         std::vector<std::uint64_t> reachable_;  ///< bitset over the grid
         std::vector<Run> runs_;
+        std::vector<Run> viewableRuns_;
         std::size_t reachableCount_{0};
+        std::size_t viewableCount_{0};
+        std::size_t boxReachableCount_{0};
         std::size_t occupiedCount_{0};
     };
 }  // namespace hire::sim

@@ -1,0 +1,188 @@
+// The part of the ground truth's free space the robot could map: where its box fits, and what lies
+// within camera range of that (GroundTruth::computeRobotReach).
+
+#include <algorithm>
+#include <cmath>
+
+#include "hire/sim/GroundTruth.h"
+
+namespace hire::sim
+{
+    void RobotReachParams::validate() const
+    {
+        requireFinite(halfExtents, "RobotReachParams::halfExtents");
+        for (int k = 0; k < 3; ++k)
+            requireInRange(halfExtents[k], 1e-6, 10.0, "RobotReachParams::halfExtents");
+        requireInRange(range, 1e-6, 100.0, "RobotReachParams::range");
+    }
+
+    namespace
+    {
+        /// Along one axis of an nx x ny x nz grid (x fastest): out[i] = 1 when some voxel of
+        /// in within offsets [-lo, hi] of i along the axis is set, or the window leaves the grid
+        /// and outside counts as set.
+        std::vector<char> windowAny(const std::vector<char> &in, const Eigen::Vector3i &n, int axis,
+                                    int lo, int hi, bool outsideSet)
+        {
+            const std::size_t stride =
+                axis == 0 ? 1 : (axis == 1 ? std::size_t(n.x()) : std::size_t(n.x()) * n.y());
+            const int len = n[axis];
+            std::vector<char> out(in.size(), 0);
+            std::vector<int> prefix(std::size_t(len) + 1);
+            for (std::size_t base = 0; base < in.size(); ++base)
+            {
+                // base runs over the first voxel of every line along the axis.
+                if ((base / stride) % std::size_t(len) != 0)
+                    continue;
+                prefix[0] = 0;
+                for (int k = 0; k < len; ++k)
+                    prefix[std::size_t(k) + 1] = prefix[std::size_t(k)] + in[base + k * stride];
+                for (int k = 0; k < len; ++k)
+                {
+                    const int a = k - lo, b = k + hi;
+                    if (outsideSet && (a < 0 || b >= len))
+                    {
+                        out[base + k * stride] = 1;
+                        continue;
+                    }
+                    const int sum = prefix[std::size_t(std::min(b, len - 1)) + 1] -
+                                    prefix[std::size_t(std::max(a, 0))];
+                    out[base + k * stride] = sum > 0;
+                }
+            }
+            return out;
+        }
+    }  // namespace
+
+    void GroundTruth::computeRobotReach(const Vec3 &start, const RobotReachParams &p)
+    {
+        p.validate();
+        viewableRuns_.clear();
+        viewableCount_ = boxReachableCount_ = 0;
+        const std::size_t n = std::size_t(size_.x()) * size_.y() * size_.z();
+        // Voxels a box of half extent h centred on a voxel centre overlaps: offsets k with
+        // k * res < h + res / 2.
+        Eigen::Vector3i reach;
+        for (int k = 0; k < 3; ++k)
+            reach[k] = std::max(0, int(std::ceil(p.halfExtents[k] / res_ + 0.5 - 1e-9)) - 1);
+        std::vector<char> blocked(n);
+        for (std::size_t i = 0; i < n; ++i)
+            blocked[i] = bit(occupied_, i);
+        for (int axis = 0; axis < 3; ++axis)
+            blocked = windowAny(blocked, size_, axis, reach[axis], reach[axis], true);
+
+        // Flood fill of the box's centre from the valid centre nearest the start (the start is
+        // placed for the bare box; the planner's margin may not fit exactly there).
+        const auto centreOk = [&](std::size_t i)
+        {
+            const std::size_t sx = std::size_t(size_.x()), sxy = sx * std::size_t(size_.y());
+            const Eigen::Vector3i v(int(i % sx), int((i / sx) % std::size_t(size_.y())),
+                                    int(i / sxy));
+            return !blocked[i] && p.centreBounds.contains(voxelCenter(v));
+        };
+        Eigen::Vector3i s;
+        if (!toIndex(start, s))
+            return;
+        std::size_t seed = n;
+        double best = HUGE_VAL;
+        const int r = 5;
+        for (int dz = -r; dz <= r; ++dz)
+            for (int dy = -r; dy <= r; ++dy)
+                for (int dx = -r; dx <= r; ++dx)
+                {
+                    const Eigen::Vector3i v = s + Eigen::Vector3i(dx, dy, dz);
+                    if ((v.array() < 0).any() || (v.array() >= size_.array()).any())
+                        continue;
+                    const std::size_t i = linear(v.x(), v.y(), v.z());
+                    const double d = Eigen::Vector3i(dx, dy, dz).squaredNorm();
+                    if (d < best && centreOk(i))
+                    {
+                        best = d;
+                        seed = i;
+                    }
+                }
+        if (seed == n)
+            return;
+        std::vector<char> body(n, 0);  // first the box centres reached, then the body set
+        std::vector<std::uint32_t> queue{std::uint32_t(seed)};
+        body[seed] = 1;
+        const std::size_t sx = std::size_t(size_.x()), sxy = sx * std::size_t(size_.y());
+        const auto neighbours = [&](std::size_t i, auto &&f)
+        {
+            const int x = int(i % sx), y = int((i / sx) % std::size_t(size_.y())), z = int(i / sxy);
+            if (x > 0)
+                f(i - 1);
+            if (x + 1 < size_.x())
+                f(i + 1);
+            if (y > 0)
+                f(i - sx);
+            if (y + 1 < size_.y())
+                f(i + sx);
+            if (z > 0)
+                f(i - sxy);
+            if (z + 1 < size_.z())
+                f(i + sxy);
+        };
+        for (std::size_t head = 0; head < queue.size(); ++head)
+            neighbours(queue[head],
+                       [&](std::size_t j)
+                       {
+                           if (!body[j] && centreOk(j))
+                           {
+                               body[j] = 1;
+                               queue.push_back(std::uint32_t(j));
+                           }
+                       });
+        boxReachableCount_ = queue.size();
+        for (int axis = 0; axis < 3; ++axis)
+            body = windowAny(body, size_, axis, reach[axis], reach[axis], false);
+
+        // Open space: reachable free voxels in some free 3 x 3 x 3 block (a morphological
+        // opening). A camera cannot look along a ray of free voxels one or two wide (a real
+        // sensor's rays through holes in walls and floors), and the walk below does not pass
+        // through them.
+        std::vector<char> open(n);
+        for (std::size_t i = 0; i < n; ++i)
+            open[i] = !bit(reachable_, i);
+        for (int axis = 0; axis < 3; ++axis)
+            open = windowAny(open, size_, axis, 1, 1, true);
+        for (std::size_t i = 0; i < n; ++i)
+            open[i] = !open[i];  // eroded
+        for (int axis = 0; axis < 3; ++axis)
+            open = windowAny(open, size_, axis, 1, 1, false);
+
+        // Breadth-first walk through open space from the body set; each voxel carries the body
+        // voxel its walk started from and is viewable within range of it.
+        std::vector<std::uint64_t> viewable(reachable_.size(), 0);
+        std::vector<char> seen(n, 0);
+        std::vector<std::pair<std::uint32_t, std::uint32_t>> walk;  // voxel, source
+        for (std::size_t i = 0; i < n; ++i)
+            if (body[i] && open[i])
+            {
+                walk.emplace_back(std::uint32_t(i), std::uint32_t(i));
+                seen[i] = 1;
+            }
+        const double limit = std::pow(p.range / res_, 2);
+        const auto coords = [&](std::size_t i)
+        {
+            return Eigen::Vector3d(double(i % sx), double((i / sx) % std::size_t(size_.y())),
+                                   double(i / sxy));
+        };
+        for (std::size_t head = 0; head < walk.size(); ++head)
+        {
+            const auto [i, source] = walk[head];
+            set(viewable, i);
+            neighbours(i,
+                       [&, source = source](std::size_t j)
+                       {
+                           if (seen[j] || !open[j])
+                               return;
+                           seen[j] = 1;
+                           if ((coords(j) - coords(source)).squaredNorm() <= limit)
+                               walk.emplace_back(std::uint32_t(j), source);
+                       });
+        }
+        viewableCount_ = walk.size();
+        viewableRuns_ = runsOf(viewable);
+    }
+}  // namespace hire::sim
