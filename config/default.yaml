@@ -2,7 +2,7 @@
 
 run:  # what to run and where to write
   world: "corridor"  # a string; built-in world (corridor, office, maze), SDF .world, OctoMap .bt or YAML world file
-  planner: hire  # hire, hire-uniform, nbvp, frontier or tour; exploration planner
+  planner: hire  # hire, hire-paper, hire-uniform, nbvp, frontier or tour; exploration planner
   seed: 1  # an integer in [0, 2147483647]; random seed of the world generator and the planner
   start: null  # 3 numbers, each in [-1000000, 1000000]; take-off position x, y, z (m); null: the world's own start
   time_limit: 1800  # [0.001, 1000000]; simulated mission time limit (s)
@@ -17,6 +17,7 @@ run:  # what to run and where to write
 planner:  # OMPL parameters of run.planner (hire); its seed is run.seed
   alpha: 0.5  # [0, 1]; OMPL parameter
   extension_distance: 1  # [0.05, 20]; OMPL parameter
+  forget_unseen: true  # true or false; OMPL parameter
   frontier_failures: 100  # [1, 100000]; OMPL parameter
   gain_update_radius: 1  # [0, 50]; OMPL parameter
   global_failures: 100  # [1, 100000]; OMPL parameter

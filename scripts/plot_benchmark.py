@@ -32,7 +32,9 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 HIRE = "hire"
-ABLATIONS = {"hire-uniform"}  # HIRE without the heuristic frontier stage (not a baseline)
+# HIRE without the heuristic frontier stage, and HIRE as the paper writes it: not baselines.
+ABLATIONS = {"hire-uniform": "HIRE without heuristic frontier sampling",
+             "hire-paper": "HIRE as the paper writes Alg. 1 and 2, none of our additions"}
 COMPONENTS = ["frontier", "roadmap", "prune_ig", "path_traj"]
 COMPONENT_NAMES = {
     "frontier": "Heuristic frontier detection",
@@ -340,7 +342,7 @@ def verdict(by_world, worlds, solved_cov):
     """Plain statements: is HIRE's mean time and length below every baseline's everywhere?"""
     out = []
     all_planners = {p for w in worlds for p in by_world[w]}
-    baselines = sorted(all_planners - {HIRE} - ABLATIONS)
+    baselines = sorted(all_planners - {HIRE} - set(ABLATIONS))
     if HIRE not in all_planners:
         return ["HIRE (`hire`) is not in this sweep: no comparison."]
     if not baselines:
@@ -399,14 +401,14 @@ def verdict(by_world, worlds, solved_cov):
                            f">= 20 %: **{'yes' if gain >= MAZE_MARGIN else 'no'}**.")
         out.append(milestone_verdict(by_world, worlds, baselines))
     out += time_limited_notes(by_world, worlds)
-    for a in sorted(all_planners & ABLATIONS):
+    for a in sorted(all_planners & set(ABLATIONS)):
         parts = []
         for w in worlds:
             s = by_world[w]
             if HIRE in s and a in s and s[HIRE]["time"] and s[a]["time"]:
                 parts.append(f"{w}: time {s[HIRE]['time'][0]:.1f} vs {s[a]['time'][0]:.1f} s, "
                              f"length {s[HIRE]['length'][0]:.1f} vs {s[a]['length'][0]:.1f} m")
-        out.append(f"Ablation `{a}` (HIRE without heuristic frontier sampling), HIRE vs ablation "
+        out.append(f"Ablation `{a}` ({ABLATIONS[a]}), HIRE vs ablation "
                    "means: " + ("; ".join(parts) if parts else "no common world") + ".")
     return out
 

@@ -245,6 +245,10 @@ namespace hire::exploration
                 std::pow(map_->resolution(), 3);
             if (gained < std::max(params_.stallVolume, params_.stallFraction * goalGain_))
                 exploration_->retireViewsNear(path_.back(), params_.stallRadius);
+            // What the robot has just looked at, unless a person may stand in the view (depth
+            // pixels on tracked people are not mapped: what they hide stays unknown).
+            if (tracker_.empty())
+                exploration_->notifyViewTaken(position, yaw);
         }
         // A goal cancelled because its view gain fell below the threshold, and chosen again at
         // once, retires the views around it: frontier's goal choice does not use that gain, and

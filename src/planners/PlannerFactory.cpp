@@ -9,7 +9,7 @@ namespace hire::planners
 {
     std::vector<std::string> explorationPlannerNames()
     {
-        return {"hire", "hire-uniform", "nbvp", "frontier", "tour"};
+        return {"hire", "hire-paper", "hire-uniform", "nbvp", "frontier", "tour"};
     }
 
     ompl::base::PlannerPtr makeExplorationPlanner(const std::string &name,
@@ -17,15 +17,25 @@ namespace hire::planners
                                                   const std::shared_ptr<const OccupancyMap> &map,
                                                   int seed)
     {
-        if (name == "hire" || name == "hire-uniform")
+        if (name == "hire" || name == "hire-paper" || name == "hire-uniform")
         {
             auto p = std::make_shared<HIRE>(si, map);
             p->hireParams().seed = seed;
             // The ablation of the paper's main idea: no heuristic frontier stage, uniform local and
             // global sampling only.
-            p->hireParams().heuristicSampling = name == "hire";
+            p->hireParams().heuristicSampling = name != "hire-uniform";
             if (name == "hire-uniform")
                 p->setName("HIRE-uniform");
+            if (name == "hire-paper")
+            {
+                // Alg. 1, Alg. 2 and eq. 2 as the paper writes them: none of our additions
+                // (goals nearest along the roadmap, the start component's expansion, forgetting
+                // voxels a reached view did not see). The defect fixes stay (docs/design.md).
+                p->setName("HIRE-paper");
+                p->hireParams().nearCandidates = 0;
+                p->hireParams().reconnectFailures = 0;
+                p->hireParams().forgetUnseen = false;
+            }
             return p;
         }
         // The baselines HIRE is compared against (issue 6). The frontier and tour planners draw

@@ -163,7 +163,7 @@ BOOST_AUTO_TEST_CASE(refusals_name_the_key_and_range)
     m = refusal("map: {resolution: [1, 2]}\n");
     BOOST_TEST(has(m, "map.resolution must be (0, 10], got a list"));
     m = refusal("run: {planner: astar}\n");
-    BOOST_TEST(has(m, "run.planner must be hire, hire-uniform"));
+    BOOST_TEST(has(m, "run.planner must be hire, hire-paper, hire-uniform"));
     m = refusal("planner: {alpah: 0.5}\n");
     BOOST_TEST(has(m, "unknown key test: planner.alpah"));
     BOOST_TEST(has(m, "alpha"));

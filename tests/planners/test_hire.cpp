@@ -13,6 +13,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "hire/planners/PlannerFactory.h"
 #include "hire/planners/hire/FrontierValidStateSampler.h"
 #include "hire/planners/hire/HIRE.h"
 #include "hire/planners/hire/InformativeViewGoal.h"
@@ -231,4 +232,50 @@ BOOST_AUTO_TEST_CASE(frontier_sampler_draws_valid_states_inside_the_circles)
         BOOST_TEST(std::abs(p.z() - 1.5) < 1e-9);
         BOOST_TEST(w.si->isValid(s.get()));
     }
+}
+
+BOOST_AUTO_TEST_CASE(a_view_taken_forgets_the_voxels_it_did_not_see)
+{
+    // From (5.5, 3, 1.2) facing +x the camera looks into the unknown half (x >= 6). Had it
+    // looked, it would have mapped them; that they are still unknown is what notifyViewTaken()
+    // stands for (voxels the camera cannot see as eq. 2 assumes).
+    World w;
+    w.planner->solve(test::kIterationBudget);  // sets up the gain model
+    const Vec3 p(5.5, 3.0, 1.2);
+    const double before = w.planner->viewGain(p);
+    BOOST_TEST(before > 1000.0);
+    w.planner->notifyViewTaken(p, 0.0);
+    const double after = w.planner->viewGain(p);
+    BOOST_TEST(w.planner->unseenVoxels().count() > 1000u);
+    // The best view now looks elsewhere, or past the forgotten core of this one: it lost at
+    // least the core's voxels (all of the best bin's when it was the facing one).
+    BOOST_TEST(after < before);
+    // Off: nothing is forgotten.
+    World off;
+    off.planner->solve(test::kIterationBudget);
+    BOOST_TEST(off.planner->params().setParam("forget_unseen", "0"));
+    off.planner->notifyViewTaken(p, 0.0);
+    BOOST_TEST(off.planner->unseenVoxels().count() == 0u);
+    BOOST_TEST(off.planner->viewGain(p) == before);
+    // clear() forgets what was forgotten.
+    w.planner->clear();
+    BOOST_TEST(w.planner->unseenVoxels().count() == 0u);
+}
+
+BOOST_AUTO_TEST_CASE(hire_paper_is_the_paper_s_algorithm)
+{
+    World w;
+    const auto paper = std::dynamic_pointer_cast<HIRE>(
+        planners::makeExplorationPlanner("hire-paper", w.si, w.map, 3));
+    BOOST_REQUIRE(paper);
+    BOOST_TEST(paper->getName() == "HIRE-paper");
+    BOOST_TEST(paper->hireParams().nearCandidates == 0);
+    BOOST_TEST(paper->hireParams().reconnectFailures == 0);
+    BOOST_TEST(!paper->hireParams().forgetUnseen);
+    BOOST_TEST(paper->hireParams().heuristicSampling);
+    BOOST_TEST(paper->hireParams().seed == 3);
+    const auto ours =
+        std::dynamic_pointer_cast<HIRE>(planners::makeExplorationPlanner("hire", w.si, w.map, 3));
+    BOOST_TEST(ours->hireParams().nearCandidates == 10);
+    BOOST_TEST(ours->hireParams().forgetUnseen);
 }

@@ -1,6 +1,7 @@
 #define BOOST_TEST_MODULE InformationGain
 #include <boost/test/unit_test.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <thread>
@@ -296,4 +297,56 @@ BOOST_AUTO_TEST_CASE(bad_parameters_and_inputs_throw)
     far.range = 50.0;  // 500 voxels at 0.1 m: the table would not fit
     BOOST_TEST(throwsNaming([&] { InformationGain(far).evaluate(*map, Vec3(1, 1, 1)); },
                             "range / map resolution"));
+}
+
+BOOST_AUTO_TEST_CASE(unseen_in_view_is_the_core_of_the_view)
+{
+    // All unknown; the camera voxel's centre is (5.05, 5.05, 1.55), 32 bins of 11.25 deg, the
+    // 86 deg camera (43 deg each side).
+    auto map = makeMap(Vec3(0, 0, 0), Vec3(10, 10, 3));
+    const InformationGain ig;
+    const Vec3 cam(5.0, 5.0, 1.5);
+    const auto has =
+        [](const std::vector<Eigen::Vector3i> &cells, const OccupancyMap &m, const Vec3 &p)
+    {
+        Eigen::Vector3i c;
+        BOOST_REQUIRE(m.toIndex(p, c));
+        return std::find(cells.begin(), cells.end(), c) != cells.end();
+    };
+    const auto core = ig.unseenInView(*map, cam, 0.0, 1, 5.0);
+    BOOST_TEST(has(core, *map, Vec3(7.05, 5.05, 1.55)));   // 2 m straight ahead
+    BOOST_TEST(!has(core, *map, Vec3(3.05, 5.05, 1.55)));  // behind
+    // Azimuth atan2(1.3, 1.5) = 40.9 deg: bin 0 sees it (< 43), bin 1 (11.25 deg) too, bin -1
+    // (-11.25 deg, 52.2 deg off) does not: outside the core with one bin of margin, inside
+    // with none.
+    BOOST_TEST(!has(core, *map, Vec3(6.55, 6.35, 1.55)));
+    BOOST_TEST(has(ig.unseenInView(*map, cam, 0.0, 0, 5.0), *map, Vec3(6.55, 6.35, 1.55)));
+    // 4.5 m ahead: within a 5 m reach, not within 4 m.
+    BOOST_TEST(has(core, *map, Vec3(9.55, 5.05, 1.55)));
+    BOOST_TEST(!has(ig.unseenInView(*map, cam, 0.0, 1, 4.0), *map, Vec3(9.55, 5.05, 1.55)));
+    // A yaw of 2 pi is yaw 0; known voxels are never listed.
+    BOOST_TEST(ig.unseenInView(*map, cam, 2.0 * M_PI, 1, 5.0).size() == core.size());
+    map->setBox(Box3(Vec3(6.9, 4.9, 1.4), Vec3(7.2, 5.2, 1.7)), VoxelState::Free);
+    BOOST_TEST(!has(ig.unseenInView(*map, cam, 0.0, 1, 5.0), *map, Vec3(7.05, 5.05, 1.55)));
+    BOOST_CHECK_THROW(ig.unseenInView(*map, cam, NAN, 1, 5.0), InvalidInput);
+}
+
+BOOST_AUTO_TEST_CASE(masked_voxels_do_not_count_and_do_not_occlude)
+{
+    auto map = makeMap(Vec3(0, 0, 0), Vec3(10, 10, 3));
+    const InformationGain ig;
+    const Vec3 cam(5.0, 5.0, 1.5);
+    const YawGains before = ig.evaluate(*map, cam);
+    const auto core = ig.unseenInView(*map, cam, 0.0, 1, 5.0);
+    hire::planners::VoxelMask mask(map->gridSize());
+    for (const Eigen::Vector3i &v : core)
+        BOOST_TEST(mask.insert(v));
+    BOOST_TEST(!mask.insert(core.front()));  // a member already
+    BOOST_TEST(mask.count() == core.size());
+    const YawGains after = ig.evaluate(*map, cam, &mask);
+    // Bin 0 sees every core voxel: it loses exactly those and nothing behind them (masked
+    // voxels do not occlude). Bin 16 looks the other way and sees none of them.
+    BOOST_TEST(after[0] == before[0] - double(core.size()));
+    BOOST_TEST(after[16] == before[16]);
+    BOOST_TEST(ig.evaluate(*map, cam, nullptr)[0] == before[0]);
 }

@@ -60,6 +60,11 @@ namespace hire::planners
         /// the loop does with an unproductive goal; when no goal is left, the planner reports
         /// explorationComplete(). Default: ignored.
         virtual void retireViewsNear(const Vec3 & /*p*/, double /*radius*/) {}
+        /// The robot reached a goal and looked from position at yaw; the map holds what it saw.
+        /// Unknown voxels the planner's view model says were in view then, and which stayed
+        /// unknown, cannot be seen as the model assumes (e.g. inside walls, or behind holes in a
+        /// surface too small for the camera's rays). Default: ignored.
+        virtual void notifyViewTaken(const Vec3 & /*position*/, double /*yaw*/) {}
     };
 }  // namespace hire::planners
 

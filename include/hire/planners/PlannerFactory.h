@@ -10,7 +10,8 @@
 
 namespace hire::planners
 {
-    /// Names accepted by makeExplorationPlanner (hire, hire-uniform, and the baselines).
+    /// Names accepted by makeExplorationPlanner (hire, hire-paper, hire-uniform, and the
+    /// baselines).
     std::vector<std::string> explorationPlannerNames();
 
     /// Allocates the exploration planner called name in si, reading map, seeded with seed. Every

@@ -3,6 +3,7 @@
 
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/goals/GoalSampleableRegion.h>
+#include <cmath>
 
 #include "hire/planners/hire/FrontierValidStateSampler.h"
 #include "hire/spaces/PositionYawStateSpace.h"
@@ -134,6 +135,10 @@ namespace hire::planners
             "heuristic_sampling", [this](bool v) { params_.heuristicSampling = v; },
             [this] { return params_.heuristicSampling; });
         ps["heuristic_sampling"].setRangeSuggestion("0,1");
+        ps.declareParam<bool>(
+            "forget_unseen", [this](bool v) { params_.forgetUnseen = v; },
+            [this] { return params_.forgetUnseen; });
+        ps["forget_unseen"].setRangeSuggestion("0,1");
     }
 
     void HIRE::setup()
@@ -166,6 +171,7 @@ namespace hire::planners
         flown_.clear();
         goalVisits_.clear();
         retiredRegions_.clear();
+        unseen_.clear();
         retiredChecked_ = 0;
         lastPath_.clear();
         startNode_ = Roadmap::kNone;
@@ -278,7 +284,22 @@ namespace hire::planners
 
     double HIRE::viewGain(const Vec3 &p) const
     {
-        return gain_ ? gain_->best(gain_->evaluate(*map_, p).values()).second : 0.0;
+        return gain_ ? gain_->best(gain_->evaluate(*map_, p, &unseen_).values()).second : 0.0;
+    }
+
+    void HIRE::notifyViewTaken(const Vec3 &position, double yaw)
+    {
+        Eigen::Vector3i cell;
+        if (!params_.forgetUnseen || !gain_ || !std::isfinite(yaw) ||
+            !map_->toIndex(position, cell))
+            return;
+        if (unseen_.gridSize() != map_->gridSize())
+            unseen_ = VoxelMask(map_->gridSize());
+        // Two voxels short of the range: the camera's rays end at its range, where a voxel
+        // centre the model counts may lie just beyond the ray that would have crossed it.
+        const double reach = gainParams_.range - 2.0 * map_->resolution();
+        for (const Eigen::Vector3i &v : gain_->unseenInView(*map_, position, yaw, 1, reach))
+            unseen_.insert(v);
     }
 
     bool HIRE::isFree(const Vec3 &p) const

@@ -39,7 +39,7 @@ namespace hire::planners
     void HIRE::evaluateGain(std::size_t i)
     {
         RoadmapNode &n = roadmap_.node(i);
-        n.gains = gain_->evaluate(*map_, n.position).values();
+        n.gains = gain_->evaluate(*map_, n.position, &unseen_).values();
         const auto best = gain_->best(n.gains);
         n.bestYaw = best.first;
         n.bestGain = best.second;

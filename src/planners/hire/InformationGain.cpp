@@ -108,21 +108,15 @@ namespace hire::planners
         return table(resolution)->entries.size();
     }
 
-    YawGains InformationGain::evaluate(const OccupancyMap &map, const Vec3 &position) const
+    // The table walk shared by evaluate() and unseenInView(): calls visit(entry, cell) for every
+    // non-occupied grid voxel the camera at cell c sees with some bin, with its state.
+    template <typename Visit>
+    void InformationGain::walk(const OccupancyMap &map, const Eigen::Vector3i &c, const Table &t,
+                               Visit &&visit)
     {
-        requireFinite(position, "InformationGain position");
-        Eigen::Vector3i c;
-        if (!map.toIndex(position, c))
-            throw InvalidInput("InformationGain position is outside the map grid");
-        const std::shared_ptr<const Table> t = table(map.resolution());
-        const int bins = params_.yawBins;
-        // A local array: the compiler knows the counting stores cannot alias the map, so the
-        // grid's size and data stay in registers.
-        std::array<std::int32_t, 2 * detail::kMaxYawBins + 1> diff;
-        std::fill_n(diff.begin(), 2 * bins + 1, 0);
         const int nx = map.gridSize().x(), ny = map.gridSize().y(), nz = map.gridSize().z();
-        const detail::ViewEntry *e = t->entries.data();
-        const std::size_t size = t->entries.size();
+        const detail::ViewEntry *e = t.entries.data();
+        const std::size_t size = t.entries.size();
         for (std::size_t i = 0; i < size;)
         {
             const detail::ViewEntry &en = e[i];
@@ -137,22 +131,46 @@ namespace hire::planners
                 const int out = std::max({-x, x - nx + 1, -y, y - ny + 1, -z, z - nz + 1});
                 const Eigen::Vector3i near(std::clamp(x, 0, nx - 1), std::clamp(y, 0, ny - 1),
                                            std::clamp(z, 0, nz - 1));
-                i = out > t->margin || map.stateAt(near) == VoxelState::Occupied
+                i = out > t.margin || map.stateAt(near) == VoxelState::Occupied
                         ? std::size_t(en.end)
                         : i + 1;
                 continue;
             }
-            const VoxelState s = map.stateAt(Eigen::Vector3i(x, y, z));
+            const Eigen::Vector3i v(x, y, z);
+            const VoxelState s = map.stateAt(v);
             if (s == VoxelState::Occupied)
             {
                 i = std::size_t(en.end);
                 continue;
             }
-            const std::int32_t unknown = s == VoxelState::Unknown;
-            diff[en.first] += unknown;
-            diff[std::size_t(en.first) + en.count] -= unknown;
+            visit(en, v, s);
             ++i;
         }
+    }
+
+    YawGains InformationGain::evaluate(const OccupancyMap &map, const Vec3 &position,
+                                       const VoxelMask *unseen) const
+    {
+        const Eigen::Vector3i c = cameraCell(map, position);
+        const std::shared_ptr<const Table> t = table(map.resolution());
+        const int bins = params_.yawBins;
+        // A local array: the compiler knows the counting stores cannot alias the map, so the
+        // grid's size and data stay in registers.
+        std::array<std::int32_t, 2 * detail::kMaxYawBins + 1> diff;
+        std::fill_n(diff.begin(), 2 * bins + 1, 0);
+        const auto count = [&](const detail::ViewEntry &en, std::int32_t unknown)
+        {
+            diff[en.first] += unknown;
+            diff[std::size_t(en.first) + en.count] -= unknown;
+        };
+        if (unseen == nullptr || unseen->empty())
+            walk(map, c, *t,
+                 [&](const detail::ViewEntry &en, const Eigen::Vector3i &, VoxelState s)
+                 { count(en, s == VoxelState::Unknown); });
+        else
+            walk(map, c, *t,
+                 [&](const detail::ViewEntry &en, const Eigen::Vector3i &v, VoxelState s)
+                 { count(en, s == VoxelState::Unknown && !unseen->contains(v)); });
         std::vector<double> gains(std::size_t(bins), 0.0);
         std::int64_t acc = 0;
         for (int k = 0; k < 2 * bins; ++k)
@@ -161,6 +179,47 @@ namespace hire::planners
             gains[std::size_t(k % bins)] += double(acc);
         }
         return YawGains(std::move(gains));
+    }
+
+    std::vector<Eigen::Vector3i> InformationGain::unseenInView(const OccupancyMap &map,
+                                                               const Vec3 &position, double yaw,
+                                                               int marginBins, double reach) const
+    {
+        if (!std::isfinite(yaw) || !std::isfinite(reach) || marginBins < 0)
+            throw InvalidInput(
+                "InformationGain::unseenInView: yaw and reach must be finite, "
+                "marginBins >= 0");
+        const Eigen::Vector3i c = cameraCell(map, position);
+        const std::shared_ptr<const Table> t = table(map.resolution());
+        const int bins = params_.yawBins;
+        const double width = kTwoPi / double(bins);
+        const int centre = int(std::lround(yaw / width - std::floor(yaw / kTwoPi) * bins)) % bins;
+        const double reach2 = std::pow(reach / map.resolution(), 2);
+        std::vector<Eigen::Vector3i> out;
+        walk(map, c, *t,
+             [&](const detail::ViewEntry &en, const Eigen::Vector3i &v, VoxelState s)
+             {
+                 if (s != VoxelState::Unknown ||
+                     double(en.dx * en.dx + en.dy * en.dy + en.dz * en.dz) > reach2)
+                     return;
+                 for (int k = -marginBins; k <= marginBins; ++k)
+                 {
+                     const int b = ((centre + k) % bins + bins) % bins;
+                     if ((b - int(en.first) + bins) % bins >= int(en.count))
+                         return;
+                 }
+                 out.push_back(v);
+             });
+        return out;
+    }
+
+    Eigen::Vector3i InformationGain::cameraCell(const OccupancyMap &map, const Vec3 &position)
+    {
+        requireFinite(position, "InformationGain position");
+        Eigen::Vector3i c;
+        if (!map.toIndex(position, c))
+            throw InvalidInput("InformationGain position is outside the map grid");
+        return c;
     }
 
     std::size_t InformationGain::bruteForce(const OccupancyMap &map, const Vec3 &position,

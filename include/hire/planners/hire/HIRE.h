@@ -37,7 +37,11 @@ namespace hire::planners
         /// Share of those samples moved to the height of their node (level steps), [0, 1].
         double reconnectHorizontal{0.5};
         bool heuristicSampling{true};  ///< frontier stage on (false = the hire-uniform ablation)
-        int seed{1};                   ///< planner random seed, [0, 2^31)
+        /// Ours: unknown voxels the view model counted from a goal the robot reached and looked
+        /// from, and which stayed unknown (notifyViewTaken), no longer count in any node's
+        /// information gain. false = eq. 2 counts every unknown voxel in view.
+        bool forgetUnseen{true};
+        int seed{1};  ///< planner random seed, [0, 2^31)
         void validate() const;
     };
 
@@ -98,6 +102,12 @@ namespace hire::planners
         /// Retires the nodes within radius of p as goals (as if visited max_goal_visits times),
         /// and every node added there later: the region stays retired until clear().
         void retireViewsNear(const Vec3 &p, double radius) override;
+        /// With forget_unseen: the unknown voxels eq. 2 counts from here at this yaw (the core
+        /// of the view: the bins within one of yaw's, within the range less two voxels) and that
+        /// are still unknown join unseenVoxels().
+        void notifyViewTaken(const Vec3 &position, double yaw) override;
+        /// Voxels the information gain no longer counts (forget_unseen).
+        const VoxelMask &unseenVoxels() const { return unseen_; }
         const HIREIterationStats &lastStats() const { return stats_; }
         const Roadmap &roadmap() const { return roadmap_; }
         const std::vector<FrontierRegion> &frontiers() const { return frontiers_; }
@@ -156,6 +166,7 @@ namespace hire::planners
         std::vector<unsigned> goalVisits_;
         /// Regions (centre, radius) of views the loop found unproductive (retireViewsNear).
         std::vector<std::pair<Vec3, double>> retiredRegions_;
+        VoxelMask unseen_;               ///< notifyViewTaken()'s voxels
         std::size_t retiredChecked_{0};  ///< nodes below this index were checked against them
         std::vector<std::size_t> lastPath_;
         std::size_t startNode_{Roadmap::kNone};

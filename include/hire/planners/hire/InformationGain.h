@@ -10,6 +10,7 @@
 
 #include "hire/map/OccupancyMap.h"
 #include "hire/map/Types.h"
+#include "hire/planners/hire/VoxelMask.h"
 
 namespace hire::planners
 {
@@ -130,8 +131,19 @@ namespace hire::planners
         const InformationGainParams &params() const { return params_; }
 
         /// IG at every yaw bin for a camera at position (must be finite and inside the map's
-        /// grid, else InvalidInput). Thread-safe; the first call for a resolution builds the table.
-        YawGains evaluate(const OccupancyMap &map, const Vec3 &position) const;
+        /// grid, else InvalidInput). Unknown voxels in unseen (when given) do not count; they
+        /// do not occlude either. Thread-safe; the first call for a resolution builds the table.
+        YawGains evaluate(const OccupancyMap &map, const Vec3 &position,
+                          const VoxelMask *unseen = nullptr) const;
+
+        /// The unknown voxels (grid indices) that evaluate() counts for the camera at position
+        /// with every yaw bin within marginBins of the bin nearest yaw (the core of the view,
+        /// robust to a yaw that is a little off), and whose centres lie within reach (m) of
+        /// the camera voxel's centre. Evaluated after the robot has looked from there, these are
+        /// the voxels the model says it saw and the map did not get: unknown voxels the camera
+        /// cannot turn known as the model assumes (inside walls, behind holes in a surface).
+        std::vector<Eigen::Vector3i> unseenInView(const OccupancyMap &map, const Vec3 &position,
+                                                  double yaw, int marginBins, double reach) const;
 
         /// Exact IG at one yaw: every voxel in range is tested against the pinhole frustum from
         /// the exact position and walked to with an exact voxel traversal (slow; for tests).
@@ -158,6 +170,13 @@ namespace hire::planners
 
     private:
         std::shared_ptr<const Table> table(double resolution) const;
+        /// Grid cell of the camera (position finite and in the grid, else InvalidInput).
+        static Eigen::Vector3i cameraCell(const OccupancyMap &map, const Vec3 &position);
+        /// The table walk with occlusion: visit(entry, cell, state) for every voxel in view that
+        /// is not occupied (InformationGain.cpp).
+        template <typename Visit>
+        static void walk(const OccupancyMap &map, const Eigen::Vector3i &c, const Table &t,
+                         Visit &&visit);
 
         InformationGainParams params_;
         mutable std::mutex mutex_;
