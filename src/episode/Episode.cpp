@@ -328,12 +328,12 @@ namespace hire::episode
             }
             std::ofstream iterations(cfg.outDir + "/iterations.csv");
             iterations << "time_s,reason,status,planner_ms,trajectory_ms,spline,reselections,"
-                          "goal_x,goal_y,goal_z,goal_gain_m3\n";
+                          "goal_x,goal_y,goal_z,goal_gain_m3,gained_m3,flown_m\n";
             for (const auto &r : explorer.iterations())
                 iterations << r.time << ',' << r.reason << ',' << r.status << ',' << r.plannerMs
                            << ',' << r.trajectoryMs << ',' << int(r.spline) << ',' << r.reselections
                            << ',' << r.goal.x() << ',' << r.goal.y() << ',' << r.goal.z() << ','
-                           << r.goalGain << '\n';
+                           << r.goalGain << ',' << r.gainedVolume << ',' << r.flownLength << '\n';
             std::ofstream prog(cfg.outDir + "/progress.csv");
             prog << "time_s,coverage,explored_volume_m3,trajectory_length_m\n";
             std::vector<std::pair<double, double>> tc;

@@ -269,6 +269,17 @@ namespace hire::exploration
             lastEnclosed_ = t;
             enclosed_.apply(*map_);
         }
+        if (!records_.empty())
+        {
+            // Expected against obtained: the previous iteration's map growth and flight.
+            IterationRecord &previous = records_.back();
+            previous.gainedVolume =
+                (double(map_->knownVoxelCount()) - double(knownAtTrajectoryStart_)) *
+                std::pow(map_->resolution(), 3);
+            previous.flownLength = 0.0;
+            for (std::size_t k = 1; k < flown_.size(); ++k)
+                previous.flownLength += (flown_[k] - flown_[k - 1]).norm();
+        }
         knownAtTrajectoryStart_ = map_->knownVoxelCount();
         exploration_->notifyMapChanges(map_->takeChanges());
         exploration_->notifyFlownPath(flown_);

@@ -190,6 +190,18 @@ BOOST_AUTO_TEST_CASE(unproductive_goals_retire_views_but_do_not_end_the_mission)
         ++flown;
     }
     BOOST_TEST(flown == kViews.size());
+    // What came of each iteration is filled in at the next one: the flight to each view is
+    // flown before the next replan, so it has a length; only the last record has none yet.
+    const auto &its = rig.explorer->iterations();
+    BOOST_REQUIRE(!its.empty());
+    BOOST_TEST(std::isnan(its.back().flownLength));
+    for (std::size_t i = 0; i + 1 < its.size(); ++i)
+    {
+        BOOST_TEST(std::isfinite(its[i].gainedVolume));
+        BOOST_TEST(its[i].flownLength >= 0.0);
+        if (its[i].goal.allFinite())
+            BOOST_TEST(its[i].flownLength > 0.1, "iteration " << i);
+    }
 }
 
 // Regression (frontier, floorplan2_dynamic_5, every seed at cf57bd0): a goal cancelled because its

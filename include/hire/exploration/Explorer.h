@@ -195,6 +195,10 @@ namespace hire::exploration
         /// trajectory started; NaN when the iteration started no trajectory.
         Vec3 goal{Vec3::Constant(std::numeric_limits<double>::quiet_NaN())};
         double goalGain{std::numeric_limits<double>::quiet_NaN()};
+        /// What came of it, set at the next replan: the known volume the map gained (m^3) and
+        /// the distance flown (m) from this iteration to the next; NaN for the last one.
+        double gainedVolume{std::numeric_limits<double>::quiet_NaN()};
+        double flownLength{std::numeric_limits<double>::quiet_NaN()};
         std::string status;  ///< OMPL planner status
         std::string reason;  ///< why the loop replanned
     };
