@@ -17,9 +17,9 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 option(HIRE_BUILD_TESTS "Build the unit and end-to-end tests" ON)
 option(HIRE_BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ON)
 option(HIRE_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
-get_filename_component(_hire_default_worlds "${CMAKE_CURRENT_SOURCE_DIR}/../shared/worlds" ABSOLUTE)
-set(HIRE_SHARED_WORLDS "${_hire_default_worlds}" CACHE PATH
-    "Folder of the shared real worlds (sdf/, octomap/); tests that need them are skipped when absent")
+# The authors' real worlds ship in worlds/ (sdf/, octomap/, models/, with their LICENSE files).
+set(HIRE_SHARED_WORLDS "${CMAKE_CURRENT_SOURCE_DIR}/worlds" CACHE PATH
+    "Folder of the real worlds (sdf/, octomap/); tests that need them are skipped when absent")
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(HireDependencies)
