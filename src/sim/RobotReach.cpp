@@ -54,10 +54,17 @@ namespace hire::sim
         }
     }  // namespace
 
+    bool GroundTruth::isViewable(const Vec3 &p) const
+    {
+        Eigen::Vector3i i;
+        return !viewable_.empty() && toIndex(p, i) && bit(viewable_, linear(i.x(), i.y(), i.z()));
+    }
+
     void GroundTruth::computeRobotReach(const Vec3 &start, const RobotReachParams &p)
     {
         p.validate();
         viewableRuns_.clear();
+        viewable_.clear();
         viewableCount_ = boxReachableCount_ = 0;
         const std::size_t n = std::size_t(size_.x()) * size_.y() * size_.z();
         // Voxels a box of half extent h centred on a voxel centre overlaps: offsets k with
@@ -184,5 +191,6 @@ namespace hire::sim
         }
         viewableCount_ = walk.size();
         viewableRuns_ = runsOf(viewable);
+        viewable_ = std::move(viewable);
     }
 }  // namespace hire::sim

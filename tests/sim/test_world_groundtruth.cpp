@@ -222,6 +222,8 @@ BOOST_AUTO_TEST_CASE(robot_reach_excludes_what_the_box_cannot_enter)
     // the first east layer is 3 voxels from the body voxel its walk came from.
     gt.computeRobotReach(Vec3(1, 1, 0.5), slotReach(0.25));
     BOOST_TEST(gt.viewableCount() == 4060u);
+    BOOST_TEST(gt.isViewable(Vec3(2.15, 0.95, 0.5)));   // the slot's second layer
+    BOOST_TEST(!gt.isViewable(Vec3(2.25, 0.95, 0.5)));  // the first east layer
     BOOST_TEST(std::abs(gt.viewableVolume() - 4.06) < 1e-9);
     // A camera range beyond the world: everything the walk reaches.
     gt.computeRobotReach(Vec3(1, 1, 0.5), slotReach(100));

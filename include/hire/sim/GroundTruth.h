@@ -104,6 +104,8 @@ namespace hire::sim
         double viewableVolume() const { return double(viewableCount_) * res_ * res_ * res_; }
         /// Voxel centres the planner's box can be flown to (computeRobotReach).
         std::size_t boxReachableCount() const { return boxReachableCount_; }
+        /// True when p lies in a viewable voxel (false before computeRobotReach).
+        bool isViewable(const Vec3 &p) const;
         /// Viewable voxels the map knows, over viewableCount() (0 when there are none).
         double viewableCoverage(const OccupancyMap &map) const;
 
@@ -144,6 +146,7 @@ namespace hire::sim
         std::vector<std::uint64_t> occupied_;   ///< bitset over the grid
         std::vector<std::uint64_t> reachable_;  ///< bitset over the grid
         std::vector<Run> runs_;
+        std::vector<std::uint64_t> viewable_;  ///< bitset over the grid (computeRobotReach)
         std::vector<Run> viewableRuns_;
         std::size_t reachableCount_{0};
         std::size_t viewableCount_{0};
