@@ -244,7 +244,10 @@ namespace hire::exploration
                 (double(map_->knownVoxelCount()) - double(knownAtTrajectoryStart_)) *
                 std::pow(map_->resolution(), 3);
             if (gained < std::max(params_.stallVolume, params_.stallFraction * goalGain_))
+            {
                 exploration_->retireViewsNear(path_.back(), params_.stallRadius);
+                retiredViews_.push_back(path_.back());
+            }
             // What the robot has just looked at, unless a person may stand in the view (depth
             // pixels on tracked people are not mapped: what they hide stays unknown).
             if (tracker_.empty())
@@ -259,7 +262,10 @@ namespace hire::exploration
         if (reason == "goal no longer informative" && !path_.empty())
         {
             if (uninformativeGoal_ && sameGoal(*uninformativeGoal_, path_.back()))
+            {
                 exploration_->retireViewsNear(path_.back(), params_.stallRadius);
+                retiredViews_.push_back(path_.back());
+            }
             uninformativeGoal_ = path_.back();
         }
         if (reason == "person conflict" && !path_.empty())
@@ -312,7 +318,15 @@ namespace hire::exploration
         if (solved)
             emptyIterations_ = 0;
         else if (exploration_->explorationComplete() && ++emptyIterations_ >= params_.completeAfter)
+        {
+            if (params_.completionCheck && flyToRemainingView(t, position, velocity, yaw, rec))
+            {
+                emptyIterations_ = 0;
+                records_.push_back(rec);
+                return;
+            }
             complete_ = true;
+        }
         // IV-D: when people block the trajectory, re-select another roadmap path (no collision
         // checks needed) rather than stopping; hover when nothing is feasible.
         const auto t1 = SteadyClock::now();

@@ -108,6 +108,12 @@ namespace hire::exploration
                          "ExplorerParams::completeAfter",
                          "consecutive empty iterations (the planner reporting completion) that "
                          "end exploration")
+                .flag("completion_check", &E::completionCheck, "ExplorerParams::completionCheck",
+                      "before ending, search known free space for a reachable view with the "
+                      "planner's minimum gain and fly there")
+                .real("completion_check_spacing", &E::completionCheckSpacing, R::closed(0.1, 2),
+                      "ExplorerParams::completionCheckSpacing",
+                      "lattice spacing of that search (m)")
                 .real("idle_replan_period", &E::idleReplanPeriod, R::closed(0.01, 60),
                       "ExplorerParams::idleReplanPeriod",
                       "wait between iterations that found no path (s)")

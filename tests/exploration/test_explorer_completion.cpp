@@ -73,6 +73,8 @@ namespace
         /// except the one made uninformative (below minInformationGain).
         double viewGain(const Vec3 &p) const override
         {
+            if (informativeBeyond)
+                return p.x() > *informativeBeyond ? 1000.0 : 10.0;
             return uninformative && (p - *uninformative).norm() < 1e-6 ? 10.0 : 1000.0;
         }
         double minInformationGain() const override { return 50.0; }
@@ -83,6 +85,8 @@ namespace
         std::vector<Vec3> retired;          ///< every retireViewsNear() call's point
         std::vector<Vec3> blockedSeen;      ///< every point reselect() was told to avoid
         std::optional<Vec3> uninformative;  ///< a view whose gain is below the threshold
+        /// When set, only views beyond this x are informative (and uninformative is ignored).
+        std::optional<double> informativeBeyond;
 
     private:
         /// A straight path from the latest start state to goal, as the solution.
@@ -536,4 +540,38 @@ BOOST_AUTO_TEST_CASE(a_start_inside_the_planning_margin_plans_from_just_outside_
     BOOST_TEST((start - position).norm() > 0.0);
     BOOST_TEST((start - position).norm() <= margin + 0.5 * rig.map->resolution() + 1e-9);
     BOOST_TEST(start.x() < position.x());  // away from the wall
+}
+
+// Completion that is true: a planner that finds nothing (its roadmap never reached the region)
+// while the map's known free space leads to informative views does not end the mission; the loop
+// flies to the nearest such view, and ends once every one is retired (each arrival here adds
+// nothing to the map, so each retires the views within stall_radius of it).
+BOOST_AUTO_TEST_CASE(the_loop_flies_to_a_view_the_planner_missed_before_it_completes)
+{
+    Rig rig({}, quietLoop());
+    rig.planner->informativeBeyond = 7.0;
+    rig.run(600.0);
+    BOOST_TEST(rig.explorer->complete());
+    std::size_t checks = 0;
+    for (const exploration::IterationRecord &r : rig.explorer->iterations())
+        if (r.status == "completion check")
+        {
+            ++checks;
+            BOOST_TEST(r.goal.x() > 7.0);
+            BOOST_TEST(std::abs(r.goalGain - 1.0) < 1e-9);  // 1000 voxels of 0.1 m
+        }
+    BOOST_TEST(checks >= 1u);
+    // Every check's goal was retired on arrival; the region x in (7, 9.7) is within 2 m of them.
+    BOOST_TEST(rig.planner->retired.size() == checks);
+    for (const Vec3 &p : rig.planner->retired)
+        BOOST_TEST(p.x() > 7.0);
+    // Control: the planner's verdict alone ends the mission where it started.
+    ExplorerParams off = quietLoop();
+    off.completionCheck = false;
+    Rig control({}, off);
+    control.planner->informativeBeyond = 7.0;
+    control.run(600.0);
+    BOOST_TEST(control.explorer->complete());
+    BOOST_TEST(control.planner->retired.empty());
+    BOOST_TEST((control.ref.position - Vec3(1, 2, 1)).norm() < 1e-6);
 }

@@ -165,6 +165,15 @@ namespace hire::exploration
         /// Consecutive iterations that find no path while the planner reports exploration complete
         /// (planners::ExplorationPlanner::explorationComplete) that end exploration, [1, 100].
         int completeAfter{3};
+        /// Ours: before those iterations end the mission, the loop searches the map's known free
+        /// space (a lattice of robot positions, planners::FreeSpaceGrid) outward from the robot
+        /// for a position whose view gain reaches the planner's minimum and that is not near a
+        /// retired view, and flies there (the planner's roadmap may not reach it: a start
+        /// component without goals, a gap its sampler missed). The mission ends only when there
+        /// is none. false = the planner's verdict alone.
+        bool completionCheck{true};
+        /// Lattice spacing of that search (m), [0.1, 2]; views are evaluated every other cell.
+        double completionCheckSpacing{0.3};
         double idleReplanPeriod{
             0.5};  ///< wait between iterations that found no path (s), [0.01, 60]
         /// M_init (paper Sec. III): half extents of the box set free around the start at the
@@ -325,6 +334,10 @@ namespace hire::exploration
         /// clear of the people (false when there is none): the climb, and the way back to a
         /// start the planner can use when its box touches something up there.
         bool moveToAltitude(double t, const Vec3 &position, const Vec3 &velocity, double yaw);
+        /// ExplorerParams::completionCheck: flies to the nearest informative view that known free
+        /// space leads to (sets the trajectory and path_, fills rec); false when there is none.
+        bool flyToRemainingView(double t, const Vec3 &position, const Vec3 &velocity, double yaw,
+                                IterationRecord &rec);
         /// Where a robot at position moving with velocity comes to rest braking straight at
         /// maxAcceleration (the start of a move that cannot go on from the velocity it has).
         Vec3 stoppingPoint(const Vec3 &position, const Vec3 &velocity) const;
@@ -439,6 +452,7 @@ namespace hire::exploration
         bool peopleSeen() const { return peopleTop_ > -kInfinity; }
         bool complete_{false};
         int emptyIterations_{0};
+        std::vector<Vec3> retiredViews_;  ///< where the loop retired views (retireViewsNear)
         std::size_t knownAtTrajectoryStart_{0};
         double goalGain_{0.0};  ///< predicted gain (m^3) of the goal being flown to
         std::vector<IterationRecord> records_;

@@ -1,0 +1,97 @@
+// Completion that is true (ExplorerParams::completionCheck): before a mission ends on the
+// planner's verdict, the map's known free space is searched for a view the planner still finds
+// informative. A roadmap or a frontier list can miss what the map holds: HIRE as the paper writes
+// it (no start-component expansion) declared completion on box.bt at coverage 0.16 after 10 s,
+// its start's roadmap component holding no goal.
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <algorithm>
+#include <cmath>
+
+#include "hire/exploration/Explorer.h"
+#include "hire/planners/frontier/FreeSpaceGrid.h"
+
+namespace hire::exploration
+{
+    namespace
+    {
+        using Cell = planners::FreeSpaceGrid::Cell;
+
+        /// Reachable cells on every other lattice index, nearest (by path cost) first.
+        std::vector<Cell> candidateCells(const planners::FreeSpaceGrid &grid,
+                                         const planners::GridSearch &search)
+        {
+            std::vector<std::pair<double, Cell>> cells;
+            for (Cell c = 0; c < grid.cellCount(); ++c)
+            {
+                const double d = search.distance(c);
+                const Eigen::Vector3i ijk = grid.coords(c);
+                if (std::isfinite(d) && ijk.x() % 2 == 0 && ijk.y() % 2 == 0 && ijk.z() % 2 == 0)
+                    cells.emplace_back(d, c);
+            }
+            std::sort(cells.begin(), cells.end());
+            std::vector<Cell> out;
+            out.reserve(cells.size());
+            for (const auto &dc : cells)
+                out.push_back(dc.second);
+            return out;
+        }
+    }  // namespace
+
+    bool Explorer::flyToRemainingView(double t, const Vec3 &position, const Vec3 &velocity,
+                                      double yaw, IterationRecord &rec)
+    {
+        const int stride = std::clamp(
+            int(std::lround(params_.completionCheckSpacing / map_->resolution())), 1, 16);
+        const planners::FreeSpaceGrid grid(si_, *map_, stride);
+        const Cell source = grid.nearestValid(position, 1.0);
+        if (source == planners::FreeSpaceGrid::kNone ||
+            !grid.checkMotion(position, grid.center(source)))
+            return false;
+        const auto ptc = ompl::base::timedPlannerTerminationCondition(params_.plannerTimeBudget);
+        planners::GridSearch search;
+        search.run(grid, source, ptc);
+        const double minGain = exploration_->minInformationGain();
+        int attempts = 0;
+        for (const Cell c : candidateCells(grid, search))
+        {
+            if (ptc || attempts > params_.maxReselections)
+                break;
+            const Vec3 goal = grid.center(c);
+            if (std::any_of(retiredViews_.begin(), retiredViews_.end(),
+                            [&](const Vec3 &r)
+                            { return (r - goal).norm() <= params_.stallRadius; }))
+                continue;
+            const double gain = exploration_->viewGain(goal);
+            if (gain < minGain)
+                continue;
+            ++attempts;
+            std::vector<Vec3> centres;
+            for (const Cell k : search.path(c))
+                centres.push_back(grid.center(k));
+            std::vector<Vec3> pts = grid.shortcut(centres, 1.5);
+            if (pts.empty())
+                continue;
+            pts.insert(pts.begin(), position);
+            std::vector<double> yaws;
+            for (std::size_t k = 0; k + 1 < pts.size(); ++k)
+            {
+                const Vec3 d = pts[k + 1] - pts[k];
+                yaws.push_back(d.head<2>().norm() > 1e-6 ? std::atan2(d.y(), d.x())
+                                                         : (yaws.empty() ? yaw : yaws.back()));
+            }
+            yaws.push_back(yaws.empty() ? yaw : yaws.back());
+            const TrajectoryKind kind = startTrajectory(t, pts, yaws, yaw, velocity, rec);
+            if (kind == TrajectoryKind::Failed)
+                continue;
+            rec.spline = kind == TrajectoryKind::Spline;
+            rec.status = "completion check";
+            path_ = pts;
+            goalGain_ = gain * std::pow(map_->resolution(), 3);
+            rec.goal = goal;
+            rec.goalGain = goalGain_;
+            lastInformativeCheck_ = t;
+            return true;
+        }
+        return false;
+    }
+}  // namespace hire::exploration
