@@ -92,3 +92,35 @@ BOOST_AUTO_TEST_CASE(start_note_export_and_bad_input)
     BOOST_TEST(run("/nonexistent/world.yaml", out) == 2);
     BOOST_TEST(run("", out) == 2);
 }
+
+BOOST_AUTO_TEST_CASE(viewable_volume_and_the_coverage_of_a_map)
+{
+    if (!haveTool())
+        return;
+    std::string out;
+    // A map that knows every voxel (the office's ground truth exported) covers all of both.
+    const fs::path bt = fs::temp_directory_path() / "hire_test_world_cli_map.bt";
+    BOOST_REQUIRE(run("office --seed 4 --export-bt " + bt.string(), out) == 0);
+    BOOST_REQUIRE(run("office --seed 4 --map " + bt.string(), out) == 0);
+    const auto j = nlohmann::json::parse(out);
+    BOOST_TEST(j["map"]["coverage"].get<double>() == 1.0);
+    BOOST_TEST(j["map"]["coverage_viewable"].get<double>() == 1.0);
+    // The office's rooms are all open to the robot: everything free is viewable.
+    const double freeVolume = j["reachable"]["free_volume_m3"].get<double>();
+    BOOST_TEST(j["reachable"]["viewable_volume_m3"].get<double>() > 0.99 * freeVolume);
+    BOOST_TEST(run("office --map /nonexistent/map.bt", out) == 2);
+    fs::remove(bt);
+    // A real-sensor map: rays of free voxels through holes in walls and floors are free but
+    // not viewable (1198 of 1320 m^3).
+    const fs::path field = fs::path(HIRE_SHARED_WORLDS) / "octomap" / "field.bt";
+    if (!fs::exists(field))
+    {
+        BOOST_TEST_MESSAGE("skipped: " << field << " not found (HIRE_SHARED_WORLDS)");
+        return;
+    }
+    BOOST_REQUIRE(run(field.string(), out) == 0);
+    const auto f = nlohmann::json::parse(out);
+    const double viewable = f["reachable"]["viewable_volume_m3"].get<double>();
+    BOOST_TEST(viewable > 1150.0);
+    BOOST_TEST(viewable < 0.95 * f["reachable"]["free_volume_m3"].get<double>());
+}
