@@ -243,7 +243,11 @@ namespace hire::exploration
             const double gained =
                 (double(map_->knownVoxelCount()) - double(knownAtTrajectoryStart_)) *
                 std::pow(map_->resolution(), 3);
-            if (gained < std::max(params_.stallVolume, params_.stallFraction * goalGain_))
+            const bool unproductive =
+                gained < std::max(params_.stallVolume, params_.stallFraction * goalGain_);
+            if (goalSource_ == GoalSource::CompletionCheck)
+                unproductiveChecks_ = unproductive ? unproductiveChecks_ + 1 : 0;
+            if (unproductive)
             {
                 exploration_->retireViewsNear(path_.back(), params_.stallRadius);
                 retiredViews_.push_back(path_.back());
@@ -259,6 +263,10 @@ namespace hire::exploration
         // seed, at cf57bd0). Not at the first cancel: retiring then changed HIRE, which does not
         // choose such a goal again, for the worse (10 runs per dynamic world: 13 contacts with
         // people instead of 8).
+        if (reason == "goal no longer informative" && !path_.empty() &&
+            goalSource_ == GoalSource::CompletionCheck)
+            ++unproductiveChecks_;
+        goalSource_ = GoalSource::Planner;
         if (reason == "goal no longer informative" && !path_.empty())
         {
             if (uninformativeGoal_ && sameGoal(*uninformativeGoal_, path_.back()))
@@ -316,11 +324,16 @@ namespace hire::exploration
         bool solved =
             status == ompl::base::PlannerStatus::EXACT_SOLUTION && pdef_->getSolutionPath();
         if (solved)
+        {
             emptyIterations_ = 0;
+            unproductiveChecks_ = 0;
+        }
         else if (exploration_->explorationComplete() && ++emptyIterations_ >= params_.completeAfter)
         {
-            if (params_.completionCheck && flyToRemainingView(t, position, velocity, yaw, rec))
+            if (params_.completionCheck && unproductiveChecks_ < params_.completionCheckTries &&
+                flyToRemainingView(t, position, velocity, yaw, rec))
             {
+                goalSource_ = GoalSource::CompletionCheck;
                 emptyIterations_ = 0;
                 records_.push_back(rec);
                 return;

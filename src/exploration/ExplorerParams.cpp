@@ -114,6 +114,10 @@ namespace hire::exploration
                 .real("completion_check_spacing", &E::completionCheckSpacing, R::closed(0.1, 2),
                       "ExplorerParams::completionCheckSpacing",
                       "lattice spacing of that search (m)")
+                .integer("completion_check_tries", &E::completionCheckTries, R::closed(1, 100),
+                         "ExplorerParams::completionCheckTries",
+                         "unproductive completion-check flights in a row after which it is not "
+                         "run again until the planner finds a path")
                 .real("idle_replan_period", &E::idleReplanPeriod, R::closed(0.01, 60),
                       "ExplorerParams::idleReplanPeriod",
                       "wait between iterations that found no path (s)")

@@ -544,8 +544,9 @@ BOOST_AUTO_TEST_CASE(a_start_inside_the_planning_margin_plans_from_just_outside_
 
 // Completion that is true: a planner that finds nothing (its roadmap never reached the region)
 // while the map's known free space leads to informative views does not end the mission; the loop
-// flies to the nearest such view, and ends once every one is retired (each arrival here adds
-// nothing to the map, so each retires the views within stall_radius of it).
+// flies to the nearest such view, and ends once every one is retired or completion_check_tries
+// check flights in a row were unproductive (each arrival here adds nothing to the map, so each
+// retires the views within stall_radius of it).
 BOOST_AUTO_TEST_CASE(the_loop_flies_to_a_view_the_planner_missed_before_it_completes)
 {
     Rig rig({}, quietLoop());
@@ -565,6 +566,15 @@ BOOST_AUTO_TEST_CASE(the_loop_flies_to_a_view_the_planner_missed_before_it_compl
     BOOST_TEST(rig.planner->retired.size() == checks);
     for (const Vec3 &p : rig.planner->retired)
         BOOST_TEST(p.x() > 7.0);
+    // At most completion_check_tries unproductive check flights in a row (every one is here).
+    BOOST_TEST(checks <= std::size_t(quietLoop().completionCheckTries));
+    ExplorerParams once = quietLoop();
+    once.completionCheckTries = 1;
+    Rig one({}, once);
+    one.planner->informativeBeyond = 7.0;
+    one.run(600.0);
+    BOOST_TEST(one.explorer->complete());
+    BOOST_TEST(one.planner->retired.size() == 1u);
     // Control: the planner's verdict alone ends the mission where it started.
     ExplorerParams off = quietLoop();
     off.completionCheck = false;

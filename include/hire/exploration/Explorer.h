@@ -174,6 +174,12 @@ namespace hire::exploration
         bool completionCheck{true};
         /// Lattice spacing of that search (m), [0.1, 2]; views are evaluated every other cell.
         double completionCheckSpacing{0.3};
+        /// Flights of the completion check in a row that turn out unproductive (as for
+        /// stallVolume / stallFraction) after which the check is not run again until the planner
+        /// finds a path itself, [1, 100]: the check is for regions the planner missed, not for
+        /// the crumbs the gain model overrates (on field.bt 33 such flights of predicted
+        /// 0.5-3 m^3 gained 0.00-0.2 m^3 each).
+        int completionCheckTries{3};
         double idleReplanPeriod{
             0.5};  ///< wait between iterations that found no path (s), [0.01, 60]
         /// M_init (paper Sec. III): half extents of the box set free around the start at the
@@ -455,6 +461,14 @@ namespace hire::exploration
         std::vector<Vec3> retiredViews_;  ///< where the loop retired views (retireViewsNear)
         std::size_t knownAtTrajectoryStart_{0};
         double goalGain_{0.0};  ///< predicted gain (m^3) of the goal being flown to
+        /// Who chose the goal being flown to.
+        enum class GoalSource
+        {
+            Planner,
+            CompletionCheck
+        };
+        GoalSource goalSource_{GoalSource::Planner};
+        int unproductiveChecks_{0};  ///< completion-check flights in a row that gained little
         std::vector<IterationRecord> records_;
     };
 }  // namespace hire::exploration
