@@ -326,6 +326,7 @@ BOOST_AUTO_TEST_CASE(unseen_in_view_is_the_core_of_the_view)
     BOOST_TEST(!has(ig.unseenInView(*map, cam, 0.0, 1, 4.0), *map, Vec3(9.55, 5.05, 1.55)));
     // A yaw of 2 pi is yaw 0; known voxels are never listed.
     BOOST_TEST(ig.unseenInView(*map, cam, 2.0 * M_PI, 1, 5.0).size() == core.size());
+    BOOST_TEST(ig.unseenInView(*map, cam, -2000.0 * M_PI, 1, 5.0).size() == core.size());
     map->setBox(Box3(Vec3(6.9, 4.9, 1.4), Vec3(7.2, 5.2, 1.7)), VoxelState::Free);
     BOOST_TEST(!has(ig.unseenInView(*map, cam, 0.0, 1, 5.0), *map, Vec3(7.05, 5.05, 1.55)));
     BOOST_CHECK_THROW(ig.unseenInView(*map, cam, NAN, 1, 5.0), InvalidInput);

@@ -193,7 +193,9 @@ namespace hire::planners
         const std::shared_ptr<const Table> t = table(map.resolution());
         const int bins = params_.yawBins;
         const double width = kTwoPi / double(bins);
-        const int centre = int(std::lround(yaw / width - std::floor(yaw / kTwoPi) * bins)) % bins;
+        // remainder() is exact for any finite yaw: the bin index stays small.
+        const double wrapped = std::remainder(yaw, kTwoPi);  // in [-pi, pi]
+        const int centre = (int(std::lround(wrapped / width)) % bins + bins) % bins;
         const double reach2 = std::pow(reach / map.resolution(), 2);
         std::vector<Eigen::Vector3i> out;
         walk(map, c, *t,
