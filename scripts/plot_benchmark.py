@@ -413,6 +413,11 @@ def verdict(by_world, worlds, solved_cov):
     return out
 
 
+def judged_coverage(summary):
+    """The coverage a run is judged on: of what the robot can reach and see, where recorded."""
+    return summary.get("coverage_viewable", summary["coverage"])
+
+
 def report(root, episodes, solved_cov, plots):
     worlds = sorted({e["tag"] for e in episodes})
     by_world, lines = {}, []
@@ -447,7 +452,8 @@ def report(root, episodes, solved_cov, plots):
         for p in planner_order({e["planner"] for e in eps}):
             mine = [e for e in eps if e["planner"] == p]
             ok = [e for e in mine if not e["crashed"]]
-            solved = [e for e in ok if e["summary"]["completed"] and e["summary"]["coverage"] >= solved_cov]
+            solved = [e for e in ok
+                      if e["summary"]["completed"] and judged_coverage(e["summary"]) >= solved_cov]
             by_world[w][p] = {
                 "n": len(mine), "ok": ok, "solved": solved, "crashed": len(mine) - len(ok),
                 "length": mean_std([e["summary"]["trajectory_length_m"] for e in ok]),
@@ -499,6 +505,9 @@ def report(root, episodes, solved_cov, plots):
     lines.append("| paper (Orin NX) | HIRE | " + " | ".join(f"{PAPER_TABLE3[c]:.2f}" for c in COMPONENTS)
                  + f" | {sum(PAPER_TABLE3.values()):.2f} | |")
     lines += ["", f"## Coverage >= {solved_cov}", "",
+              "Judged, as the OMPL log's `solved`, on `coverage_viewable` (the free space the "
+              "robot can reach and see) where the summaries have it, else on `coverage`; the mean "
+              "is of `coverage` (all free voxels).", "",
               "| World | Planner | Coverage >= threshold | Mean coverage | Not reached (seed: why) |",
               "|---|---|---|---|---|"]
     for w in worlds:
@@ -510,7 +519,7 @@ def report(root, episodes, solved_cov, plots):
                 if e["crashed"]:
                     why.append(f"{e['seed']}: crashed ({e['run'].get('result', '?')})")
                     continue
-                c = e["summary"]["coverage"]
+                c = judged_coverage(e["summary"])
                 if c >= solved_cov:
                     reached += 1
                 elif e["summary"]["completed"]:

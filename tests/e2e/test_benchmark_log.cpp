@@ -197,6 +197,17 @@ BOOST_AUTO_TEST_CASE(world_log_runs_status_and_types)
     BOOST_TEST(buildWorldLog(eps, loose).planners[0].runs[1].at("solved BOOLEAN") == "1");
 }
 
+BOOST_AUTO_TEST_CASE(solved_is_judged_on_the_viewable_coverage_where_there_is_one)
+{
+    // A real-sensor map: coverage 0.91 of all free voxels, 0.985 of what the robot can map.
+    EpisodeRecord e = record("hire", 1, true, 0.91, 100);
+    BOOST_TEST(episodeStatus(e, LogParams()) == ompl::base::PlannerStatus::APPROXIMATE_SOLUTION);
+    (*e.summary)["coverage_viewable"] = 0.985;
+    BOOST_TEST(episodeStatus(e, LogParams()) == ompl::base::PlannerStatus::EXACT_SOLUTION);
+    (*e.summary)["coverage_viewable"] = 0.94;
+    BOOST_TEST(episodeStatus(e, LogParams()) == ompl::base::PlannerStatus::APPROXIMATE_SOLUTION);
+}
+
 BOOST_AUTO_TEST_CASE(statistics_script_builds_database)
 {
     ResultsParams rp;

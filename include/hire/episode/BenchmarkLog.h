@@ -91,7 +91,9 @@ namespace hire::episode
     struct LogParams
     {
         /// A run is "solved" when the planner declared completion and coverage reached this
-        /// fraction of the reachable free volume, [0, 1]. Default 0.95 (the brief's criterion).
+        /// fraction of the free volume the robot can reach and see (summary.json
+        /// `coverage_viewable`; `coverage` for summaries without it), [0, 1]. Default 0.95 (the
+        /// brief's criterion).
         double solvedCoverage{0.95};
         /// Prefixes of summary.json count maps (keys appear only when non-zero): a run lacking
         /// such a key gets 0, not an empty field.
