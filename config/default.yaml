@@ -132,6 +132,7 @@ explorer:  # the exploration loop
   stall_fraction: 0.25  # [0, 1]; a goal adding less than this fraction of its predicted gain is unproductive
   stall_volume: 0.3  # [0, 1000]; a goal adding less known volume is unproductive (m^3)
   stall_radius: 2  # [0, 20]; views this close to an unproductive goal are retired (m)
+  view_note_period: 0  # [0, 60]; while flying, tell the planner what the camera just saw this often (s; 0: only at goals)
   complete_after: 3  # an integer in [1, 100]; consecutive empty iterations (the planner reporting completion) that end exploration
   completion_check: true  # true or false; before ending, search known free space for a reachable view with the planner's minimum gain and fly there
   completion_check_spacing: 0.3  # [0.1, 2]; lattice spacing of that search (m)

@@ -88,6 +88,15 @@ namespace hire::exploration
         }
         map_->insertDepthImage(image, intrinsics, T_world_optical, params_.depthMinRange,
                                params_.depthMaxRange);
+        // What this frame saw, for the planner's view model (not with people about: depth
+        // pixels on them are not mapped, and what they hide stays unknown).
+        if (params_.viewNotePeriod > 0.0 && t - lastViewNote_ >= params_.viewNotePeriod &&
+            tracker_.empty())
+        {
+            lastViewNote_ = t;
+            const Eigen::Matrix3d R = T_world_body.rotation();
+            exploration_->notifyViewTaken(T_world_body.translation(), std::atan2(R(1, 0), R(0, 0)));
+        }
     }
 
     void Explorer::setPeople(const DynamicObstacles &people, double now)

@@ -104,6 +104,10 @@ namespace hire::exploration
                 .real("stall_radius", &E::stallRadius, R::closed(0, 20),
                       "ExplorerParams::stallRadius",
                       "views this close to an unproductive goal are retired (m)")
+                .real("view_note_period", &E::viewNotePeriod, R::closed(0, 60),
+                      "ExplorerParams::viewNotePeriod",
+                      "while flying, tell the planner what the camera just saw this often (s; 0: "
+                      "only at goals)")
                 .integer("complete_after", &E::completeAfter, R::closed(1, 100),
                          "ExplorerParams::completeAfter",
                          "consecutive empty iterations (the planner reporting completion) that "

@@ -162,6 +162,10 @@ namespace hire::exploration
         double stallFraction{0.25};
         double stallVolume{0.3};
         double stallRadius{2.0};
+        /// While flying, every this many simulated seconds (s), [0, 60], the planner is also told
+        /// what the camera has just looked at (planners::ExplorationPlanner::notifyViewTaken, as
+        /// on reaching a goal); 0 = only at goals.
+        double viewNotePeriod{0.0};
         /// Consecutive iterations that find no path while the planner reports exploration complete
         /// (planners::ExplorationPlanner::explorationComplete) that end exploration, [1, 100].
         int completeAfter{3};
@@ -419,6 +423,7 @@ namespace hire::exploration
         PeopleTracker tracker_;
         EnclosedUnknownFilter enclosed_;
         double lastEnclosed_{-1e9};
+        double lastViewNote_{-1e9};       ///< ExplorerParams::viewNotePeriod
         std::optional<Vec3> robotHalf_;   ///< the validity checker's robot box (if octomap-based)
         Vec3 plannerHalf_{Vec3::Zero()};  ///< the box it checks states with (box + margin)
         std::vector<Vec3> path_;
