@@ -142,8 +142,8 @@ namespace hire::episode
         const bool completed = e.summary->value("completed", false);
         if (!completed)
             return S::TIMEOUT;
-        // Of what the robot could map where the summary says (real-sensor maps count rays of
-        // free voxels no camera can look along: field.bt's best runs reach coverage 0.91).
+        // Of what the robot could map, where the summary says (a real-sensor map's free space
+        // includes rays of free voxels no camera can look along).
         const double coverage =
             e.summary->value("coverage_viewable", e.summary->value("coverage", 0.0));
         return coverage >= params.solvedCoverage ? S::EXACT_SOLUTION : S::APPROXIMATE_SOLUTION;

@@ -1,8 +1,7 @@
 // Completion that is true (ExplorerParams::completionCheck): before a mission ends on the
 // planner's verdict, the map's known free space is searched for a view the planner still finds
-// informative. A roadmap or a frontier list can miss what the map holds: HIRE as the paper writes
-// it (no start-component expansion) declared completion on box.bt at coverage 0.16 after 10 s,
-// its start's roadmap component holding no goal.
+// informative. A roadmap or a frontier list can miss what the map holds (a start component with
+// no goal, a gap the sampler never hit); the lattice search does not depend on either.
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <algorithm>
 #include <cmath>

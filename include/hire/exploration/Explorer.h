@@ -181,8 +181,8 @@ namespace hire::exploration
         /// Flights of the completion check in a row that turn out unproductive (as for
         /// stallVolume / stallFraction) after which the check is not run again until the planner
         /// finds a path itself, [1, 100]: the check is for regions the planner missed, not for
-        /// the crumbs the gain model overrates (on field.bt 33 such flights of predicted
-        /// 0.5-3 m^3 gained 0.00-0.2 m^3 each).
+        /// the small views the gain model overrates (unknown voxels inside walls seen through
+        /// gaps in their mapped faces), which it would otherwise fly to one after another.
         int completionCheckTries{3};
         double idleReplanPeriod{
             0.5};  ///< wait between iterations that found no path (s), [0.01, 60]
