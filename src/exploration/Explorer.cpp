@@ -88,15 +88,26 @@ namespace hire::exploration
         }
         map_->insertDepthImage(image, intrinsics, T_world_optical, params_.depthMinRange,
                                params_.depthMaxRange);
-        // What this frame saw, for the planner's view model (not with people about: depth
-        // pixels on them are not mapped, and what they hide stays unknown).
-        if (params_.viewNotePeriod > 0.0 && t - lastViewNote_ >= params_.viewNotePeriod &&
-            tracker_.empty())
+        if (params_.viewNotePeriod > 0.0 && t - lastViewNote_ >= params_.viewNotePeriod)
         {
             lastViewNote_ = t;
             const Eigen::Matrix3d R = T_world_body.rotation();
-            exploration_->notifyViewTaken(T_world_body.translation(), std::atan2(R(1, 0), R(0, 0)));
+            noteViewTaken(T_world_body.translation(), std::atan2(R(1, 0), R(0, 0)));
         }
+    }
+
+    void Explorer::noteViewTaken(const Vec3 &position, double yaw)
+    {
+        // Not with people about: depth pixels on tracked people are not mapped, and what they
+        // hide stays unknown.
+        if (tracker_.empty())
+            exploration_->notifyViewTaken(position, yaw);
+    }
+
+    void Explorer::retireViews(const Vec3 &p)
+    {
+        exploration_->retireViewsNear(p, params_.stallRadius);
+        retiredViews_.push_back(p);
     }
 
     void Explorer::setPeople(const DynamicObstacles &people, double now)
@@ -245,26 +256,28 @@ namespace hire::exploration
         // nothing informative (below), not after a count of such goals, which cut missions short
         // where predicted gains overrate what a view sees (the maze's thin unseen walls).
         const bool arrived = reason == "goal reached" && !path_.empty();  // not a side-step's end
+        // What the map gained since the last iteration (m^3): the arrival's stall test, and the
+        // previous record's outcome (expected against obtained).
+        const double gained = (double(map_->knownVoxelCount()) - double(knownAtTrajectoryStart_)) *
+                              std::pow(map_->resolution(), 3);
+        if (!records_.empty())
+        {
+            records_.back().gainedVolume = gained;
+            records_.back().flownLength = polylineLength(flown_);
+        }
+        const bool checkFlight = goalSource_ == GoalSource::CompletionCheck;
+        goalSource_ = GoalSource::Planner;
         if (arrived)
         {
             conflictsAtGoal_ = 0;
             lastGoalFlight_ = t;  // also the end of flying against the people's own boxes
-            const double gained =
-                (double(map_->knownVoxelCount()) - double(knownAtTrajectoryStart_)) *
-                std::pow(map_->resolution(), 3);
             const bool unproductive =
                 gained < std::max(params_.stallVolume, params_.stallFraction * goalGain_);
-            if (goalSource_ == GoalSource::CompletionCheck)
+            if (checkFlight)
                 unproductiveChecks_ = unproductive ? unproductiveChecks_ + 1 : 0;
             if (unproductive)
-            {
-                exploration_->retireViewsNear(path_.back(), params_.stallRadius);
-                retiredViews_.push_back(path_.back());
-            }
-            // What the robot has just looked at, unless a person may stand in the view (depth
-            // pixels on tracked people are not mapped: what they hide stays unknown).
-            if (tracker_.empty())
-                exploration_->notifyViewTaken(position, yaw);
+                retireViews(path_.back());
+            noteViewTaken(position, yaw);
         }
         // A goal cancelled because its view gain fell below the threshold, and chosen again at
         // once, retires the views around it: frontier's goal choice does not use that gain, and
@@ -272,17 +285,12 @@ namespace hire::exploration
         // seed, at cf57bd0). Not at the first cancel: retiring then changed HIRE, which does not
         // choose such a goal again, for the worse (10 runs per dynamic world: 13 contacts with
         // people instead of 8).
-        if (reason == "goal no longer informative" && !path_.empty() &&
-            goalSource_ == GoalSource::CompletionCheck)
-            ++unproductiveChecks_;
-        goalSource_ = GoalSource::Planner;
         if (reason == "goal no longer informative" && !path_.empty())
         {
+            if (checkFlight)
+                ++unproductiveChecks_;
             if (uninformativeGoal_ && sameGoal(*uninformativeGoal_, path_.back()))
-            {
-                exploration_->retireViewsNear(path_.back(), params_.stallRadius);
-                retiredViews_.push_back(path_.back());
-            }
+                retireViews(path_.back());
             uninformativeGoal_ = path_.back();
         }
         if (reason == "person conflict" && !path_.empty())
@@ -291,17 +299,6 @@ namespace hire::exploration
         {
             lastEnclosed_ = t;
             enclosed_.apply(*map_);
-        }
-        if (!records_.empty())
-        {
-            // Expected against obtained: the previous iteration's map growth and flight.
-            IterationRecord &previous = records_.back();
-            previous.gainedVolume =
-                (double(map_->knownVoxelCount()) - double(knownAtTrajectoryStart_)) *
-                std::pow(map_->resolution(), 3);
-            previous.flownLength = 0.0;
-            for (std::size_t k = 1; k < flown_.size(); ++k)
-                previous.flownLength += (flown_[k] - flown_[k - 1]).norm();
         }
         knownAtTrajectoryStart_ = map_->knownVoxelCount();
         exploration_->notifyMapChanges(map_->takeChanges());

@@ -98,9 +98,7 @@ namespace hire::exploration
     {
         trajectory::YawParams yawParams;
         yawParams.maxYawRate = params_.maxYawRate;
-        double length = 0.0;
-        for (std::size_t i = 1; i < points.size(); ++i)
-            length += (points[i] - points[i - 1]).norm();
+        const double length = polylineLength(points);
         escaping_ = false;
         // Where people have been seen, the camera looks along the flight (keepMotionInView).
         // Over the people (overflyClearance) nobody can walk into the robot: the planned yaw is

@@ -99,26 +99,16 @@ namespace hire::sim
             throw InvalidInput("GroundTruth: start is inside static geometry");
         std::vector<std::uint32_t> queue{std::uint32_t(first)};
         set(reachable_, first);
-        const std::size_t sx = std::size_t(size_.x()), sxy = sx * std::size_t(size_.y());
         for (std::size_t head = 0; head < queue.size(); ++head)
-        {
-            const std::size_t i = queue[head];
-            const int x = int(i % sx), y = int((i / sx) % std::size_t(size_.y())), z = int(i / sxy);
-            const auto visit = [&](bool inside, std::size_t j)
-            {
-                if (inside && !bit(occupied_, j) && !bit(reachable_, j))
-                {
-                    set(reachable_, j);
-                    queue.push_back(std::uint32_t(j));
-                }
-            };
-            visit(x > 0, i - 1);
-            visit(x + 1 < size_.x(), i + 1);
-            visit(y > 0, i - sx);
-            visit(y + 1 < size_.y(), i + sx);
-            visit(z > 0, i - sxy);
-            visit(z + 1 < size_.z(), i + sxy);
-        }
+            forEachNeighbour(queue[head],
+                             [&](std::size_t j)
+                             {
+                                 if (!bit(occupied_, j) && !bit(reachable_, j))
+                                 {
+                                     set(reachable_, j);
+                                     queue.push_back(std::uint32_t(j));
+                                 }
+                             });
         reachableCount_ = queue.size();
         runs_ = runsOf(reachable_);
     }

@@ -19,21 +19,13 @@ namespace hire::sim
             double direction{1.0};
         };
 
-        double pathLength(const std::vector<Vec3> &w)
-        {
-            double length = 0.0;
-            for (std::size_t i = 1; i < w.size(); ++i)
-                length += (w[i] - w[i - 1]).norm();
-            return length;
-        }
-
         /// Ping-pong parametrisation: arc length s = speed * t folded into [0, L] with period 2L.
         PathPoint locate(const Person &p, double t)
         {
             if (!std::isfinite(t))
                 throw InvalidInput("person '" + p.name + "': time must be finite");
             PathPoint at;
-            const double length = pathLength(p.waypoints);
+            const double length = polylineLength(p.waypoints);
             if (p.waypoints.size() < 2 || length <= 0.0 || p.speed <= 0.0 || t <= 0.0)
                 return at;
             double s = std::fmod(p.speed * t, 2.0 * length);

@@ -81,12 +81,7 @@ namespace hire::sim
         // Flood fill of the box's centre from the valid centre nearest the start (the start is
         // placed for the bare box; the planner's margin may not fit exactly there).
         const auto centreOk = [&](std::size_t i)
-        {
-            const std::size_t sx = std::size_t(size_.x()), sxy = sx * std::size_t(size_.y());
-            const Eigen::Vector3i v(int(i % sx), int((i / sx) % std::size_t(size_.y())),
-                                    int(i / sxy));
-            return !blocked[i] && p.centreBounds.contains(voxelCenter(v));
-        };
+        { return !blocked[i] && p.centreBounds.contains(voxelCenter(coordsOf(i))); };
         Eigen::Vector3i s;
         if (!toIndex(start, s))
             return;
@@ -113,33 +108,16 @@ namespace hire::sim
         std::vector<char> body(n, 0);  // first the box centres reached, then the body set
         std::vector<std::uint32_t> queue{std::uint32_t(seed)};
         body[seed] = 1;
-        const std::size_t sx = std::size_t(size_.x()), sxy = sx * std::size_t(size_.y());
-        const auto neighbours = [&](std::size_t i, auto &&f)
-        {
-            const int x = int(i % sx), y = int((i / sx) % std::size_t(size_.y())), z = int(i / sxy);
-            if (x > 0)
-                f(i - 1);
-            if (x + 1 < size_.x())
-                f(i + 1);
-            if (y > 0)
-                f(i - sx);
-            if (y + 1 < size_.y())
-                f(i + sx);
-            if (z > 0)
-                f(i - sxy);
-            if (z + 1 < size_.z())
-                f(i + sxy);
-        };
         for (std::size_t head = 0; head < queue.size(); ++head)
-            neighbours(queue[head],
-                       [&](std::size_t j)
-                       {
-                           if (!body[j] && centreOk(j))
-                           {
-                               body[j] = 1;
-                               queue.push_back(std::uint32_t(j));
-                           }
-                       });
+            forEachNeighbour(queue[head],
+                             [&](std::size_t j)
+                             {
+                                 if (!body[j] && centreOk(j))
+                                 {
+                                     body[j] = 1;
+                                     queue.push_back(std::uint32_t(j));
+                                 }
+                             });
         boxReachableCount_ = queue.size();
         for (int axis = 0; axis < 3; ++axis)
             body = windowAny(body, size_, axis, reach[axis], reach[axis], false);
@@ -170,24 +148,20 @@ namespace hire::sim
                 seen[i] = 1;
             }
         const double limit = std::pow(p.range / res_, 2);
-        const auto coords = [&](std::size_t i)
-        {
-            return Eigen::Vector3d(double(i % sx), double((i / sx) % std::size_t(size_.y())),
-                                   double(i / sxy));
-        };
         for (std::size_t head = 0; head < walk.size(); ++head)
         {
             const auto [i, source] = walk[head];
             set(viewable, i);
-            neighbours(i,
-                       [&, source = source](std::size_t j)
-                       {
-                           if (seen[j] || !open[j])
-                               return;
-                           seen[j] = 1;
-                           if ((coords(j) - coords(source)).squaredNorm() <= limit)
-                               walk.emplace_back(std::uint32_t(j), source);
-                       });
+            const Eigen::Vector3i from = coordsOf(source);
+            forEachNeighbour(i,
+                             [&, source = source](std::size_t j)
+                             {
+                                 if (seen[j] || !open[j])
+                                     return;
+                                 seen[j] = 1;
+                                 if (double((coordsOf(j) - from).squaredNorm()) <= limit)
+                                     walk.emplace_back(std::uint32_t(j), source);
+                             });
         }
         viewableCount_ = walk.size();
         viewableRuns_ = runsOf(viewable);

@@ -344,6 +344,11 @@ namespace hire::exploration
         /// clear of the people (false when there is none): the climb, and the way back to a
         /// start the planner can use when its box touches something up there.
         bool moveToAltitude(double t, const Vec3 &position, const Vec3 &velocity, double yaw);
+        /// Tells the planner what the camera saw from position at yaw (notifyViewTaken), unless
+        /// people are tracked.
+        void noteViewTaken(const Vec3 &position, double yaw);
+        /// Retires the planner's views within stallRadius of p and remembers p (retiredViews_).
+        void retireViews(const Vec3 &p);
         /// ExplorerParams::completionCheck: flies to the nearest informative view that known free
         /// space leads to (sets the trajectory and path_, fills rec); false when there is none.
         bool flyToRemainingView(double t, const Vec3 &position, const Vec3 &velocity, double yaw,

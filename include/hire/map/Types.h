@@ -5,6 +5,7 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace hire
 {
@@ -39,6 +40,15 @@ namespace hire
     }
 
     /// Throws InvalidInput("<what> must be in [lo, hi]") unless lo <= value <= hi.
+    /// Summed length of the segments between consecutive points (0 for fewer than two).
+    inline double polylineLength(const std::vector<Vec3> &points)
+    {
+        double length = 0.0;
+        for (std::size_t i = 1; i < points.size(); ++i)
+            length += (points[i] - points[i - 1]).norm();
+        return length;
+    }
+
     inline void requireInRange(double value, double lo, double hi, const std::string &what)
     {
         if (!(value >= lo && value <= hi))

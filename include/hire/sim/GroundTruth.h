@@ -125,6 +125,32 @@ namespace hire::sim
                        std::size_t(size_.x()) +
                    std::size_t(x);
         }
+        /// Grid coordinates of linear index i.
+        Eigen::Vector3i coordsOf(std::size_t i) const
+        {
+            const std::size_t sx = std::size_t(size_.x()), sy = std::size_t(size_.y());
+            return Eigen::Vector3i(int(i % sx), int((i / sx) % sy), int(i / (sx * sy)));
+        }
+        /// Calls f(j) for the linear index j of each 6-neighbour of voxel i inside the grid
+        /// (-x, +x, -y, +y, -z, +z).
+        template <typename F>
+        void forEachNeighbour(std::size_t i, F &&f) const
+        {
+            const Eigen::Vector3i v = coordsOf(i);
+            const std::size_t sx = std::size_t(size_.x()), sxy = sx * std::size_t(size_.y());
+            if (v.x() > 0)
+                f(i - 1);
+            if (v.x() + 1 < size_.x())
+                f(i + 1);
+            if (v.y() > 0)
+                f(i - sx);
+            if (v.y() + 1 < size_.y())
+                f(i + sx);
+            if (v.z() > 0)
+                f(i - sxy);
+            if (v.z() + 1 < size_.z())
+                f(i + sxy);
+        }
         static bool bit(const std::vector<std::uint64_t> &b, std::size_t i)
         {
             return (b[i >> 6] >> (i & 63)) & 1u;

@@ -158,19 +158,15 @@ namespace hire::planners
         // grid's size and data stay in registers.
         std::array<std::int32_t, 2 * detail::kMaxYawBins + 1> diff;
         std::fill_n(diff.begin(), 2 * bins + 1, 0);
-        const auto count = [&](const detail::ViewEntry &en, std::int32_t unknown)
-        {
-            diff[en.first] += unknown;
-            diff[std::size_t(en.first) + en.count] -= unknown;
-        };
-        if (unseen == nullptr || unseen->empty())
-            walk(map, c, *t,
-                 [&](const detail::ViewEntry &en, const Eigen::Vector3i &, VoxelState s)
-                 { count(en, s == VoxelState::Unknown); });
-        else
-            walk(map, c, *t,
-                 [&](const detail::ViewEntry &en, const Eigen::Vector3i &v, VoxelState s)
-                 { count(en, s == VoxelState::Unknown && !unseen->contains(v)); });
+        const VoxelMask *skip = unseen != nullptr && !unseen->empty() ? unseen : nullptr;
+        walk(map, c, *t,
+             [&](const detail::ViewEntry &en, const Eigen::Vector3i &v, VoxelState s)
+             {
+                 const std::int32_t unknown =
+                     s == VoxelState::Unknown && (skip == nullptr || !skip->contains(v));
+                 diff[en.first] += unknown;
+                 diff[std::size_t(en.first) + en.count] -= unknown;
+             });
         std::vector<double> gains(std::size_t(bins), 0.0);
         std::int64_t acc = 0;
         for (int k = 0; k < 2 * bins; ++k)
