@@ -87,11 +87,11 @@ BOOST_AUTO_TEST_CASE(default_yaml_is_the_built_in_defaults)
 
 BOOST_AUTO_TEST_CASE(readme_reference_is_generated)
 {
-    std::ifstream in(fs::path(HIRE_SOURCE_DIR) / "README.md");
+    std::ifstream in(fs::path(HIRE_SOURCE_DIR) / "docs" / "configuration.md");
     const std::string readme((std::istreambuf_iterator<char>(in)),
                              std::istreambuf_iterator<char>());
     BOOST_TEST(readme.find(configMarkdown()) != std::string::npos,
-               "README's Configuration tables differ from hire_explore --print-config --markdown");
+               "docs/configuration.md's tables differ from hire_explore --print-config --markdown");
 }
 
 BOOST_AUTO_TEST_CASE(defaults_apply_to_any_planner)
