@@ -1,6 +1,7 @@
 #define BOOST_TEST_MODULE PathSelection
 #include <boost/test/unit_test.hpp>
 #include <cmath>
+#include <vector>
 
 #include "hire/planners/hire/PathSelector.h"
 
@@ -9,6 +10,16 @@ using namespace hire::planners;
 
 namespace
 {
+    /// Sets yaw-independent gains, best view at yaw 0.
+    void setGains(Roadmap &rm, const std::vector<double> &gains)
+    {
+        for (std::size_t i = 0; i < gains.size(); ++i)
+        {
+            rm.node(i).bestGain = gains[i];
+            rm.node(i).bestYaw = 0.0;
+        }
+    }
+
     /// A hand-built roadmap: start S at the origin; S-B-C along +x (1 m each); S-D along +y (1 m).
     /// Gains are yaw-independent: S 0, B 100, C 300, D 250 voxels.
     struct Hand
@@ -22,12 +33,7 @@ namespace
             rm.addEdge(s, b);
             rm.addEdge(b, c);
             rm.addEdge(s, d);
-            const double g[4] = {0, 100, 300, 250};
-            for (std::size_t i = 0; i < 4; ++i)
-            {
-                rm.node(i).bestGain = g[i];
-                rm.node(i).bestYaw = 0.0;
-            }
+            setGains(rm, {0, 100, 300, 250});
             rm.node(d).bestYaw = M_PI / 2;  // D's best view faces +y
         }
         double gain(std::size_t i, double) const { return rm.node(i).bestGain; }
@@ -42,6 +48,7 @@ namespace
         PathSelectionParams p;
         p.minInformationGain = 50;
         p.nearCandidates = 0;
+        p.tourOrder = false;
         return p;
     }
 }  // namespace
@@ -209,4 +216,50 @@ BOOST_AUTO_TEST_CASE(waypoint_gain_weight_scales_the_waypoints_terms_of_eq_3)
     BOOST_REQUIRE(best);
     BOOST_TEST((best->nodes == std::vector<std::size_t>{h.s, h.b}));
     BOOST_TEST(std::abs(best->score - 290.0) < 1e-9);
+}
+
+BOOST_AUTO_TEST_CASE(tour_order_takes_the_first_region_of_the_shortest_tour)
+{
+    // A line: L at x = -1, start S at 0, R1 at 2, R2 at 4 (edges S-L, S-R1, R1-R2).
+    // Gains L 100, R1 300, R2 200; the robot faces +x.
+    Roadmap rm;
+    const std::size_t s = rm.addNode(Vec3(0, 0, 1));
+    const std::size_t l = rm.addNode(Vec3(-1, 0, 1));
+    const std::size_t r1 = rm.addNode(Vec3(2, 0, 1));
+    const std::size_t r2 = rm.addNode(Vec3(4, 0, 1));
+    rm.addEdge(s, l);
+    rm.addEdge(s, r1);
+    rm.addEdge(r1, r2);
+    setGains(rm, {0, 100, 300, 200});
+    rm.node(l).bestYaw = M_PI;  // L's best view faces -x, along the way there
+    auto gainAt = [&rm](std::size_t i, double) { return rm.node(i).bestGain; };
+
+    // By rate: R1 (0 + 300) / 2 s = 150 beats R2 (0 + 300 + 200) / 4 s = 125; L (100 < 0.5 *
+    // 300) is no candidate. Without the tour order (handParams) the rate decides.
+    PathSelectionParams p = handParams();
+    p.tourRegionRadius = 0.5;  // each node its own region
+    auto best = PathSelector(p).select(rm, s, 0.0, {}, {}, gainAt, nullptr);
+    BOOST_REQUIRE(best);
+    BOOST_TEST(best->nodes.back() == r1);
+
+    // Tours from S (roadmap metres): L R1 R2 = 1 + 3 + 2 = 6; L R2 R1 = 1 + 5 + 2 = 8;
+    // R1 R2 L = 2 + 2 + 5 = 9; R2 R1 L = 4 + 2 + 3 = 9; R1 L R2 = 10; R2 L R1 = 12. The best
+    // starts at L, so L is the goal: behind the robot, a half turn (pi / 0.8 = 3.93 s) for
+    // 100 voxels, S = 100 / 3.93 = 25.5.
+    p.tourOrder = true;
+    best = PathSelector(p).select(rm, s, 0.0, {}, {}, gainAt, nullptr);
+    BOOST_REQUIRE(best);
+    BOOST_TEST((best->nodes == std::vector<std::size_t>{s, l}));
+    BOOST_TEST(std::abs(best->score - 100.0 / (M_PI / 0.8)) < 1e-9);
+
+    // One region over R1 and R2 (R2 lies 2 m from its seed R1): tours L R = 1 + 3 = 4 and
+    // R L = 2 + 3 = 5, L still first. With L excluded only the R region remains, and its best
+    // node by rate is R1.
+    p.tourRegionRadius = 2.5;
+    best = PathSelector(p).select(rm, s, 0.0, {}, {}, gainAt, nullptr);
+    BOOST_REQUIRE(best);
+    BOOST_TEST(best->nodes.back() == l);
+    best = PathSelector(p).select(rm, s, 0.0, {l}, {}, gainAt, nullptr);
+    BOOST_REQUIRE(best);
+    BOOST_TEST(best->nodes.back() == r1);
 }

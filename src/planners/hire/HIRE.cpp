@@ -39,6 +39,8 @@ namespace hire::planners
         requireInRange(minPathTime, 1e-3, 10, "HIRE min_path_time");
         requireInRange(maxGoalVisits, 1, 1000, "HIRE max_goal_visits");
         requireInRange(waypointGainWeight, 0, 1, "HIRE waypoint_gain_weight");
+        requireInRange(tourRegionRadius, 0.1, 50, "HIRE tour_region_radius");
+        requireInRange(tourMaxRegions, 2, 500, "HIRE tour_max_regions");
         requireInRange(seed, 0, 2147483647.0, "HIRE seed");
     }
 
@@ -130,6 +132,8 @@ namespace hire::planners
         real("min_path_time", &HIREParams::minPathTime, "0.001:0.001:10");
         integer("max_goal_visits", &HIREParams::maxGoalVisits, "1:1:1000");
         real("waypoint_gain_weight", &HIREParams::waypointGainWeight, "0:0.05:1");
+        real("tour_region_radius", &HIREParams::tourRegionRadius, "0.1:0.1:50");
+        integer("tour_max_regions", &HIREParams::tourMaxRegions, "2:1:500");
         integer("seed", &HIREParams::seed, "0:1:2147483647");
         ps.declareParam<bool>(
             "heuristic_sampling", [this](bool v) { params_.heuristicSampling = v; },
@@ -139,6 +143,10 @@ namespace hire::planners
             "forget_unseen", [this](bool v) { params_.forgetUnseen = v; },
             [this] { return params_.forgetUnseen; });
         ps["forget_unseen"].setRangeSuggestion("0,1");
+        ps.declareParam<bool>(
+            "tour_order", [this](bool v) { params_.tourOrder = v; },
+            [this] { return params_.tourOrder; });
+        ps["tour_order"].setRangeSuggestion("0,1");
     }
 
     void HIRE::setup()

@@ -5,9 +5,16 @@
 #include <queue>
 
 #include "hire/planners/hire/InformationGainRateObjective.h"
+#include "hire/planners/tour/TourSolver.h"
 
 namespace hire::planners
 {
+    namespace
+    {
+        /// 2-opt sweeps of the region tour: tens of regions settle in a few.
+        constexpr int kTourTwoOptPasses = 50;
+    }  // namespace
+
     double PathSelector::score(const Roadmap &roadmap, const std::vector<std::size_t> &path,
                                double startYaw, const GainAt &gainAt,
                                std::vector<double> &yaws) const
@@ -39,6 +46,19 @@ namespace hire::planners
             yaw = heading;
         }
         return gain / std::max(time, params_.minPathTime);
+    }
+
+    void PathSelector::keepIfBetter(const Roadmap &roadmap, std::size_t start, std::size_t goal,
+                                    const std::vector<std::size_t> &predecessor, double startYaw,
+                                    const GainAt &gainAt, std::optional<SelectedPath> &best) const
+    {
+        const std::vector<std::size_t> path = Roadmap::extractPath(start, goal, predecessor);
+        if (path.empty())
+            return;
+        std::vector<double> yaws;
+        const double s = score(roadmap, path, startYaw, gainAt, yaws);
+        if (!best || s > best->score)
+            best = SelectedPath{path, std::move(yaws), s};
     }
 
     bool PathSelector::isGoalCandidate(const Roadmap &roadmap, std::size_t i,
@@ -73,18 +93,12 @@ namespace hire::planners
         int refreshed = 0;
         candidates_ = 0;
         std::optional<SelectedPath> best;
-        std::vector<double> yaws;
         std::unordered_set<std::size_t> scored;
         auto consider = [&](std::size_t i)
         {
             ++candidates_;
             scored.insert(i);
-            const std::vector<std::size_t> path = Roadmap::extractPath(start, i, predecessor);
-            if (path.empty())
-                return;
-            const double s = score(roadmap, path, startYaw, gainAt, yaws);
-            if (!best || s > best->score)
-                best = SelectedPath{path, yaws, s};
+            keepIfBetter(roadmap, start, i, predecessor, startYaw, gainAt, best);
         };
         // Lazy refresh (ours, beyond the paper's selective update): a stale gain is re-evaluated
         // before it is scored, so chosen goals carry current gains. True when it re-evaluated.
@@ -133,7 +147,79 @@ namespace hire::planners
                 consider(i);
             }
         }
+        if (params_.tourOrder && gainMax >= 0.0)
+            if (std::optional<SelectedPath> toured =
+                    selectByTour(roadmap, start, startYaw, excluded, distance, predecessor,
+                                 eligible, refreshStale, gainAt))
+                best = std::move(toured);
         bestGain_ = std::max(0.0, gainMax);
+        return best;
+    }
+
+    std::optional<SelectedPath> PathSelector::selectByTour(
+        const Roadmap &roadmap, std::size_t start, double startYaw,
+        const std::unordered_set<std::size_t> &excluded, const std::vector<double> &distance,
+        const std::vector<std::size_t> &predecessor,
+        const std::function<bool(std::size_t)> &eligible,
+        const std::function<bool(std::size_t)> &refresh, const GainAt &gainAt)
+    {
+        std::vector<std::size_t> ranked;
+        for (std::size_t i = 0; i < roadmap.nodeCount(); ++i)
+            if (eligible(i))
+                ranked.push_back(i);
+        auto higher = [&](std::size_t a, std::size_t b)
+        {
+            const double ga = roadmap.node(a).bestGain, gb = roadmap.node(b).bestGain;
+            return ga > gb || (ga == gb && a < b);
+        };
+        std::sort(ranked.begin(), ranked.end(), higher);
+        // Regions, highest gain first; a seed's gain is refreshed before it founds a region.
+        std::vector<std::size_t> seeds;
+        std::vector<std::vector<std::size_t>> members;
+        for (std::size_t i : ranked)
+        {
+            const Vec3 &p = roadmap.node(i).position;
+            auto near = std::find_if(
+                seeds.begin(), seeds.end(),
+                [&](std::size_t s)
+                { return (roadmap.node(s).position - p).norm() <= params_.tourRegionRadius; });
+            if (near != seeds.end())
+                members[std::size_t(near - seeds.begin())].push_back(i);
+            else if (int(seeds.size()) < params_.tourMaxRegions && (!refresh(i) || eligible(i)))
+            {
+                seeds.push_back(i);
+                members.push_back({i});
+            }
+        }
+        if (seeds.empty())
+            return std::nullopt;
+
+        // Open tour from the start over roadmap distances; pairs the excluded nodes cut apart
+        // are joined through the start, where both are reachable.
+        const int n = int(seeds.size()) + 1;
+        Eigen::MatrixXd cost = Eigen::MatrixXd::Zero(n, n);
+        std::vector<double> d;
+        std::vector<std::size_t> pred;
+        for (int a = 1; a < n; ++a)
+        {
+            const std::size_t sa = seeds[std::size_t(a - 1)];
+            cost(0, a) = cost(a, 0) = distance[sa];
+            if (a + 1 < n)
+                roadmap.shortestPaths(sa, d, pred, &excluded);
+            for (int b = a + 1; b < n; ++b)
+            {
+                const std::size_t sb = seeds[std::size_t(b - 1)];
+                cost(a, b) = cost(b, a) =
+                    std::isfinite(d[sb]) ? d[sb] : distance[sa] + distance[sb];
+            }
+        }
+        const std::vector<int> order = TourSolver::solve(
+            cost, kTourTwoOptPasses, ompl::base::plannerNonTerminatingCondition());
+
+        std::optional<SelectedPath> best;
+        for (std::size_t i : members[std::size_t(order[1] - 1)])
+            if (!refresh(i) || eligible(i))
+                keepIfBetter(roadmap, start, i, predecessor, startYaw, gainAt, best);
         return best;
     }
 }  // namespace hire::planners

@@ -29,6 +29,11 @@ namespace hire::planners
         /// Weight of the gains of the waypoints before the goal in S (eq. 3), [0, 1]; 1 = the
         /// paper (ours: see PathSelector).
         double waypointGainWeight{1.0};
+        /// Goals taken in the order of a tour over goal regions; false = the paper (ours: see
+        /// PathSelector).
+        bool tourOrder{true};
+        double tourRegionRadius{6.0};  ///< radius of a goal region of that tour (m), [0.1, 50]
+        int tourMaxRegions{40};        ///< regions in that tour at most, [2, 500]
     };
 
     /// The path Alg. 2 chose: roadmap nodes from the start, a yaw per node, its score S.
@@ -55,6 +60,16 @@ namespace hire::planners
      * the sum counts it once per waypoint, so a long path scores as if it saw several times what
      * it can, and late in a mission the robot crossed the map for it (0 scores the goal's gain
      * per second of flight).
+     *
+     * Tour order (ours, tourOrder): late in a mission the remaining gains are
+     * small pockets spread over the map, and a rate that looks one goal ahead flies between them
+     * in whatever order their gains happen to rank (FUEL's and TARE's point: without a global
+     * order the robot leaves regions behind and comes back). The candidates are grouped into
+     * regions (highest gain first; a node joins the first region whose seed lies within
+     * tourRegionRadius), an open tour from the start through the regions' seeds is solved over
+     * roadmap distances (TourSolver), and the goal is the best-scoring node (eq. 3) of the
+     * tour's first region. Eq. 3 still chooses within a region and the path there; the tour
+     * only decides which region is next (FUEL's split of a global tour and a local choice).
      */
     class PathSelector
     {
@@ -90,6 +105,22 @@ namespace hire::planners
         double lastBestGain() const { return bestGain_; }
 
     private:
+        /// Scores the roadmap path start..goal (predecessor of start's shortest paths) and keeps
+        /// it in best when it scores higher.
+        void keepIfBetter(const Roadmap &roadmap, std::size_t start, std::size_t goal,
+                          const std::vector<std::size_t> &predecessor, double startYaw,
+                          const GainAt &gainAt, std::optional<SelectedPath> &best) const;
+        /// The tour-order choice: the best-scoring node of the first region of a tour from start
+        /// through the regions of the eligible nodes; nullopt when no node is eligible.
+        std::optional<SelectedPath> selectByTour(const Roadmap &roadmap, std::size_t start,
+                                                 double startYaw,
+                                                 const std::unordered_set<std::size_t> &excluded,
+                                                 const std::vector<double> &distance,
+                                                 const std::vector<std::size_t> &predecessor,
+                                                 const std::function<bool(std::size_t)> &eligible,
+                                                 const std::function<bool(std::size_t)> &refresh,
+                                                 const GainAt &gainAt);
+
         PathSelectionParams params_;
         int candidates_{0};
         double bestGain_{0.0};
