@@ -1,13 +1,15 @@
-#include "hire/planners/tour/TourSolver.h"
+// Open tours over a cost matrix: nearest neighbour + 2-opt (OpenTour.h).
+
+#include "hire/map/OpenTour.h"
 
 #include <algorithm>
 #include <cmath>
 
 #include "hire/map/Types.h"
 
-namespace hire::planners
+namespace hire
 {
-    double TourSolver::length(const Eigen::MatrixXd &cost, const std::vector<int> &order)
+    double OpenTour::length(const Eigen::MatrixXd &cost, const std::vector<int> &order)
     {
         double sum = 0.0;
         for (std::size_t k = 1; k < order.size(); ++k)
@@ -15,7 +17,7 @@ namespace hire::planners
         return sum;
     }
 
-    std::vector<int> TourSolver::nearestNeighbour(const Eigen::MatrixXd &cost)
+    std::vector<int> OpenTour::nearestNeighbour(const Eigen::MatrixXd &cost)
     {
         const int n = int(cost.rows());
         std::vector<int> order{0};
@@ -34,14 +36,15 @@ namespace hire::planners
         return order;
     }
 
-    std::vector<int> TourSolver::solve(const Eigen::MatrixXd &cost, int maxPasses,
-                                       const ompl::base::PlannerTerminationCondition &ptc)
+    std::vector<int> OpenTour::solve(const Eigen::MatrixXd &cost, int maxPasses,
+                                     const std::function<bool()> &stop)
     {
         if (cost.rows() != cost.cols() || cost.rows() == 0)
             throw InvalidInput("tour cost matrix must be square and non-empty");
         if (!cost.allFinite() || (cost.array() < 0).any() || !cost.isApprox(cost.transpose(), 1e-9))
             throw InvalidInput("tour cost matrix must be finite, non-negative and symmetric");
         requireInRange(maxPasses, 0, 1e6, "tour max_two_opt_passes");
+        const auto stopped = [&]() { return stop && stop(); };
         std::vector<int> order = nearestNeighbour(cost);
         const int n = int(order.size());
         // Improvements smaller than this fraction of the tour are noise (rounding), not progress.
@@ -50,7 +53,7 @@ namespace hire::planners
         {
             bool improved = false;
             // Reverse order[i..j]; node 0 stays first and the path's end is open.
-            for (int i = 1; i + 1 < n && !ptc; ++i)
+            for (int i = 1; i + 1 < n && !stopped(); ++i)
                 for (int j = i + 1; j < n; ++j)
                 {
                     const int a = order[i - 1], b = order[i], c = order[j];
@@ -67,9 +70,9 @@ namespace hire::planners
                         improved = true;
                     }
                 }
-            if (!improved || ptc)
+            if (!improved || stopped())
                 break;
         }
         return order;
     }
-}  // namespace hire::planners
+}  // namespace hire
