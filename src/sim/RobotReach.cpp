@@ -65,6 +65,7 @@ namespace hire::sim
         p.validate();
         viewableRuns_.clear();
         viewable_.clear();
+        boxReachable_.clear();
         viewableCount_ = boxReachableCount_ = 0;
         const std::size_t n = std::size_t(size_.x()) * size_.y() * size_.z();
         // Voxels a box of half extent h centred on a voxel centre overlaps: offsets k with
@@ -119,6 +120,9 @@ namespace hire::sim
                                  }
                              });
         boxReachableCount_ = queue.size();
+        boxReachable_.assign(reachable_.size(), 0);
+        for (const std::uint32_t i : queue)
+            set(boxReachable_, i);
         for (int axis = 0; axis < 3; ++axis)
             body = windowAny(body, size_, axis, reach[axis], reach[axis], false);
 

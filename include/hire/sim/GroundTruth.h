@@ -109,6 +109,22 @@ namespace hire::sim
         /// Viewable voxels the map knows, over viewableCount() (0 when there are none).
         double viewableCoverage(const OccupancyMap &map) const;
 
+        /// Queries of grid voxel idx, 0 <= idx < gridSize() (not checked): inside static
+        /// geometry; viewable; a centre the planner's box can be flown to. The last two are
+        /// false before computeRobotReach.
+        bool occupiedAt(const Eigen::Vector3i &idx) const
+        {
+            return bit(occupied_, linear(idx.x(), idx.y(), idx.z()));
+        }
+        bool viewableAt(const Eigen::Vector3i &idx) const
+        {
+            return !viewable_.empty() && bit(viewable_, linear(idx.x(), idx.y(), idx.z()));
+        }
+        bool boxReachableAt(const Eigen::Vector3i &idx) const
+        {
+            return !boxReachable_.empty() && bit(boxReachable_, linear(idx.x(), idx.y(), idx.z()));
+        }
+
         /// Writes the ground truth as an OctoMap binary: occupied = static geometry, free = every
         /// other voxel in bounds (octomap::OcTree::writeBinary). False when writing fails.
         bool exportBt(const std::string &path) const;
@@ -174,6 +190,7 @@ namespace hire::sim
         std::vector<Run> runs_;
         std::vector<std::uint64_t> viewable_;  ///< bitset over the grid (computeRobotReach)
         std::vector<Run> viewableRuns_;
+        std::vector<std::uint64_t> boxReachable_;  ///< bitset over the grid (computeRobotReach)
         std::size_t reachableCount_{0};
         std::size_t viewableCount_{0};
         std::size_t boxReachableCount_{0};
