@@ -13,6 +13,7 @@ run:  # what to run and where to write
   video_fps: 10  # [1, 120]; frames per second of exploration.avi
   out: ""  # a string; output directory; empty: write nothing
   pictures: true  # true or false; write pictures
+  reference_tour: true  # true or false; compute the known-map reference tour (summary.json reference_length_m, efficiency)
 
 planner:  # OMPL parameters of run.planner (hire); its seed is run.seed
   alpha: 0.5  # [0, 1]; OMPL parameter

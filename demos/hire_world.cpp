@@ -2,12 +2,14 @@
 // [--export-yaml FILE]
 // Prints a JSON summary of a world (DESIGN.md §6): bounds, start (+note), static primitives,
 // people, reachable free volume of the ground truth and the part of it the default robot can
-// reach and see (GroundTruth::computeRobotReach); with --map, the coverage of an explored map
-// (an episode's map.bt) of both; optionally exports the ground truth as .bt and
+// reach and see (GroundTruth::computeRobotReach), the known-map reference tour (ReferenceTour:
+// its length, coverage, views in tour order and the time it took); with --map, the coverage of
+// an explored map (an episode's map.bt) of both; optionally exports the ground truth as .bt and
 // the world as the project's YAML world file (a starting point for scenarios of one's own: add
 // people or events to an SDF world). Exit codes: 0 ok, 1 export failed, 2 bad input.
 
 #include <CLI/CLI.hpp>
+#include <chrono>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
@@ -98,6 +100,21 @@ int main(int argc, char **argv)
                           {"occupied_voxels", truth.occupiedCount()},
                           {"viewable_volume_m3", truth.viewableVolume()},
                           {"box_centre_voxels", truth.boxReachableCount()}};
+        {
+            const auto t0 = std::chrono::steady_clock::now();
+            const hire::sim::ReferenceTour tour(
+                truth, world.start, hire::episode::referenceTour(hire::episode::EpisodeConfig()));
+            const double seconds =
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+            nlohmann::ordered_json views = nlohmann::ordered_json::array();
+            for (const auto &v : tour.views())
+                views.push_back({{"position", toJson(v.position)}, {"yaw", v.yaw}});
+            j["reference_tour"] = {{"length_m", tour.length()},
+                                   {"coverage", tour.coverage()},
+                                   {"candidates", tour.candidateCount()},
+                                   {"time_s", seconds},
+                                   {"views", views}};
+        }
         if (!mapPath.empty())
         {
             hire::MapParams mp;

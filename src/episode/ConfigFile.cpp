@@ -80,7 +80,10 @@ namespace hire::episode
                 .real("video_fps", &C::videoFps, R::closed(1, 120), "video frame rate",
                       "frames per second of exploration.avi")
                 .text("out", &C::outDir, "out", "output directory; empty: write nothing")
-                .flag("pictures", &C::pictures, "pictures", "write pictures");
+                .flag("pictures", &C::pictures, "pictures", "write pictures")
+                .flag("reference_tour", &C::referenceTour, "reference tour",
+                      "compute the known-map reference tour (summary.json reference_length_m, "
+                      "efficiency)");
         return t;
     }
 

@@ -53,6 +53,15 @@ namespace hire::episode
         return reach;
     }
 
+    sim::ReferenceTourParams referenceTour(const EpisodeConfig &cfg)
+    {
+        sim::ReferenceTourParams p;
+        p.range = std::min(cfg.simulator.camera.range, cfg.explorer.depthMaxRange);
+        p.hfovDeg = cfg.simulator.camera.hfovDeg;
+        p.vfovDeg = cfg.simulator.camera.vfovDeg;
+        return p;
+    }
+
     namespace
     {
         double percentile(std::vector<double> v, double q)
@@ -104,6 +113,15 @@ namespace hire::episode
             gtp.time = std::max(gtp.time, e.time);
         sim::GroundTruth truth(world, gtp);
         truth.computeRobotReach(world.start, robotReach(world, cfg));
+        std::optional<sim::ReferenceTour> reference;
+        double referenceSeconds = 0.0;
+        if (cfg.referenceTour)
+        {
+            const auto t0 = std::chrono::steady_clock::now();
+            reference.emplace(truth, world.start, referenceTour(cfg));
+            referenceSeconds =
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        }
 
         MapParams mp = cfg.map;
         mp.bounds = world.bounds;
@@ -256,6 +274,24 @@ namespace hire::episode
         j["unviewable_free_m3"] = truth.reachableVolume() - truth.viewableVolume();
         j["exploration_time_s"] = simulator.time();
         j["trajectory_length_m"] = simulator.uav().flownLength();
+        // The known-map reference tour (sim::ReferenceTour, docs/benchmarks.md): an
+        // approximation of a short tour that sees the viewable space, not a bound.
+        nlohmann::json referenceLength, referenceViews, referenceCoverage, referenceTime,
+            efficiency;  // null without a reference
+        if (reference)
+        {
+            referenceLength = reference->length();
+            referenceViews = reference->views().size();
+            referenceCoverage = reference->coverage();
+            referenceTime = referenceSeconds;
+            if (reference->length() > 0)
+                efficiency = simulator.uav().flownLength() / reference->length();
+        }
+        j["reference_length_m"] = referenceLength;
+        j["reference_views"] = referenceViews;
+        j["reference_coverage"] = referenceCoverage;
+        j["reference_time_s"] = referenceTime;
+        j["efficiency"] = efficiency;
         j["collisions_static"] = simulator.monitor().staticCollisions();
         j["collisions_dynamic"] = simulator.monitor().dynamicCollisions();
         j["min_clearance_dynamic_m"] =

@@ -31,6 +31,14 @@ BOOST_AUTO_TEST_CASE(hire_explores_a_small_corridor_completely_without_collision
     BOOST_TEST(j["coverage"].get<double>() >= 0.95);
     BOOST_TEST(j["collisions_static"].get<int>() == 0);
     BOOST_TEST(j["trajectory_length_m"].get<double>() > 10.0);
+    // The known-map reference: it sees 95 % of the viewable cells, its tour runs along the
+    // 16 m corridor (at least 16 - 2 x 5 m camera range - rounding), and efficiency is the
+    // flown length over it.
+    BOOST_TEST(j["reference_coverage"].get<double>() >= 0.95);
+    BOOST_TEST(j["reference_views"].get<int>() > 0);
+    const double reference = j["reference_length_m"].get<double>();
+    BOOST_TEST(reference > 5.0);
+    BOOST_TEST(j["efficiency"].get<double>() == j["trajectory_length_m"].get<double>() / reference);
     // Coverage never decreases by more than rounding (the map only learns in a static world).
     for (std::size_t i = 1; i < r.progress.size(); ++i)
         BOOST_TEST(r.progress[i].coverage >= r.progress[i - 1].coverage - 1e-3);
@@ -42,7 +50,7 @@ namespace
     nlohmann::json withoutWallClock(nlohmann::json j)
     {
         for (const char *key : {"wall_time_s", "real_time_factor", "planner_time_ms",
-                                "component_time_ms", "load_average", "jobs"})
+                                "component_time_ms", "load_average", "jobs", "reference_time_s"})
             j.erase(key);
         return j;
     }
@@ -59,6 +67,17 @@ BOOST_AUTO_TEST_CASE(same_seed_same_mission)
     const auto other = episode::runEpisode(c).summary;
     BOOST_TEST(other["trajectory_length_m"].get<double>() !=
                a["trajectory_length_m"].get<double>());
+}
+
+BOOST_AUTO_TEST_CASE(reference_tour_can_be_switched_off)
+{
+    auto c = smallCorridor(1);
+    c.timeLimit = 2;
+    c.referenceTour = false;
+    const auto j = episode::runEpisode(c).summary;
+    for (const char *key : {"reference_length_m", "reference_views", "reference_coverage",
+                            "reference_time_s", "efficiency"})
+        BOOST_TEST(j.at(key).is_null(), key);
 }
 
 BOOST_AUTO_TEST_CASE(video_has_one_frame_per_period)

@@ -11,6 +11,7 @@
 #include "hire/exploration/Explorer.h"
 #include "hire/map/OccupancyMap.h"
 #include "hire/sim/GroundTruth.h"
+#include "hire/sim/ReferenceTour.h"
 #include "hire/sim/Simulator.h"
 #include "hire/sim/WorldLoader.h"
 
@@ -32,6 +33,9 @@ namespace hire::episode
         double videoFps{10.0};   ///< its playback rate, [1, 120]
         std::string outDir;      ///< empty: write nothing
         bool pictures{true};
+        /// Compute the known-map reference tour (sim::ReferenceTour) for summary.json's
+        /// reference_length_m and efficiency; about 0.5 s on the corridor, 2 s on the office.
+        bool referenceTour{true};
         MapParams map;  ///< bounds are taken from the world
         validity::CollisionBox robot;
         UnknownPolicy unknown{UnknownPolicy::Occupied};
@@ -86,6 +90,11 @@ namespace hire::episode
     /// the planner's box (robot + planning margin), its centre within planningBounds(), the
     /// camera's range as the map uses it.
     sim::RobotReachParams robotReach(const sim::World &world, const EpisodeConfig &config);
+
+    /// The camera summary.json's reference tour is of (sim::ReferenceTour): the simulated
+    /// camera's fields of view, its range as the map uses it (as robotReach()); the rest are
+    /// ReferenceTourParams' defaults.
+    sim::ReferenceTourParams referenceTour(const EpisodeConfig &config);
 
     /// Runs one episode in the simulator and, when outDir is set, writes summary.json, map.bt,
     /// trajectory.csv, progress.csv and pictures there. Throws InvalidInput for bad configuration
