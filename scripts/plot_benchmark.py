@@ -8,7 +8,8 @@ progress.csv) that hire_benchmark leaves and writes
   DIR/exploration_rate_<world>.png  mean coverage vs simulated time with a one-standard-deviation
                                     band per planner (paper Fig. 5); every run is resampled to a
                                     common time grid, holding its last value after it ends;
-  DIR/report.md                     paper Table II (trajectory length, exploration time) and
+  DIR/report.md                     paper Table II (trajectory length, exploration time, with
+                                    the known-map reference tour and efficiency) and
                                     Table III (planner component times) for our runs beside the
                                     paper's numbers, coverage >= threshold counts, collisions,
                                     and whether HIRE beats every baseline.
@@ -162,6 +163,11 @@ def num(e, *path):
 def nanmedian(values):
     a = np.asarray([v for v in values if not math.isnan(v)], dtype=float)
     return float(np.median(a)) if len(a) else float("nan")
+
+
+def known(values):
+    """values without the NaNs (fields missing or null in a summary)."""
+    return [v for v in values if not math.isnan(v)]
 
 
 def paper_world(tag):
@@ -464,6 +470,8 @@ def report(root, episodes, solved_cov, plots):
                 "t95": mean_std([num(e, "time_to_coverage_s", "0.95") for e in ok
                                  if not math.isnan(num(e, "time_to_coverage_s", "0.95"))]),
                 "volume": mean_std([num(e, "explored_volume_m3") for e in ok]),
+                "reference": mean_std(known([num(e, "reference_length_m") for e in ok])),
+                "efficiency": mean_std(known([num(e, "efficiency") for e in solved])),
             }
             reached = [r for r in (first_reach(e["progress"], MILESTONE) for e in ok) if r]
             by_world[w][p]["milestone"] = {"runs": len(reached),
@@ -473,20 +481,27 @@ def report(root, episodes, solved_cov, plots):
               "Expl. time is the simulated time at which the planner declared exploration "
               "complete, or the time limit; means over all runs that did not crash, then over "
               "solved runs only. The last column is the mean over runs that reached 95 % coverage "
-              "of the time they did (the exploration-rate view of Fig. 5).", "",
+              "of the time they did (the exploration-rate view of Fig. 5). Reference is the "
+              "known-map reference tour (summary `reference_length_m`: views that see 95 % of the "
+              "viewable space and a short tour through them, computed from the ground truth; an "
+              "approximation, not a bound, docs/benchmarks.md); efficiency is trajectory length "
+              "over it (summary `efficiency`; 1 = as long as the reference, more is longer), mean "
+              "over solved runs.", "",
               "| World | Planner | Runs | Traj. length (m) | Expl. time (s) | Solved | "
-              "Length, solved (m) | Time, solved (s) | Time to 95 % coverage (s) |",
-              "|---|---|---|---|---|---|---|---|---|"]
+              "Length, solved (m) | Time, solved (s) | Time to 95 % coverage (s) | "
+              "Reference (m) | Efficiency, solved |",
+              "|---|---|---|---|---|---|---|---|---|---|---|"]
     for w in worlds:
         for p, s in by_world[w].items():
             lines.append(f"| {w} | {p} | {len(s['ok'])} of {s['n']} | {fmt(s['length'])} | "
                          f"{fmt(s['time'])} | {len(s['solved'])} | {fmt(s['slength'])} | "
-                         f"{fmt(s['stime'])} | {fmt(s['t95'])} |")
+                         f"{fmt(s['stime'])} | {fmt(s['t95'])} | {fmt(s['reference'])} | "
+                         f"{fmt(s['efficiency'], 2)} |")
         pw = paper_world(w)
         if pw:
             for name, (length, time) in PAPER_TABLE2[pw].items():
                 lines.append(f"| {w} (paper: {pw}) | {name} (paper, Gazebo) | 10 | {fmt(length)} | "
-                             f"{fmt(time)} | | | | |")
+                             f"{fmt(time)} | | | | | | |")
     lines += ["", "Paper rows are Table II of the paper (their Gazebo worlds, 10 runs each); our "
               "worlds are this project's, comparable in kind and scale, not identical geometry.", ""]
     lines += milestone_table(by_world, worlds)

@@ -15,9 +15,11 @@ pb = importlib.util.module_from_spec(spec)
 spec.loader.exec_module(pb)
 
 
-def write_episode(root, tag, planner, seed, progress, completed, end_volume=500.0, goals=()):
+def write_episode(root, tag, planner, seed, progress, completed, end_volume=500.0, goals=(),
+                  reference=None):
     """An episode folder as hire_benchmark leaves it; progress rows are (t, coverage, length),
-    goals (t, predicted gain m^3) the iterations that started a trajectory."""
+    goals (t, predicted gain m^3) the iterations that started a trajectory; reference the
+    known-map reference tour's length (None: a summary from before it existed)."""
     d = root / "episodes" / tag / planner / f"seed_{seed}"
     d.mkdir(parents=True)
     t_end, cov_end, len_end = progress[-1]
@@ -26,11 +28,15 @@ def write_episode(root, tag, planner, seed, progress, completed, end_volume=500.
         "signal": 0, "settings": {"time_limit_s": 1800.0, "planner_budget_s": 0}}))
     ttc = {k: next((t for t, c, _ in progress if c >= float(k)), None)
            for k in ("0.5", "0.9", "0.95", "0.99")}
-    (d / "summary.json").write_text(json.dumps({
+    summary = {
         "completed": completed, "coverage": cov_end, "exploration_time_s": t_end,
         "trajectory_length_m": len_end, "explored_volume_m3": end_volume,
         "time_to_coverage_s": ttc, "collisions_static": 0, "collisions_dynamic": 0,
-        "planner_time_ms": {"median": 10.0}, "component_time_ms": {}}))
+        "planner_time_ms": {"median": 10.0}, "component_time_ms": {}}
+    if reference is not None:
+        summary["reference_length_m"] = reference
+        summary["efficiency"] = len_end / reference if reference > 0 else None
+    (d / "summary.json").write_text(json.dumps(summary))
     with open(d / "progress.csv", "w") as f:
         f.write("time_s,coverage,explored_volume_m3,trajectory_length_m\n")
         for t, c, length in progress:
@@ -100,6 +106,27 @@ class Report(unittest.TestCase):
             report = self.run_report(root)
             self.assertIn("that reached it: **yes**.", report)
             self.assertIn("on every world: **yes**.", report)
+
+
+    def test_efficiency_is_the_mean_over_solved_runs(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            root = Path(tmp)
+            # Reference 50 m: solved runs of 100 m and 150 m have efficiency 2 and 3 (mean 2.5,
+            # std 0.71); the unsolved run (time limit, 400 m) counts for the reference column
+            # only.
+            write_episode(root, "office", "hire", 1, [(0, 0.1, 0), (100, 0.99, 100)], True,
+                          reference=50.0)
+            write_episode(root, "office", "hire", 2, [(0, 0.1, 0), (100, 0.99, 150)], True,
+                          reference=50.0)
+            write_episode(root, "office", "hire", 3, [(0, 0.1, 0), (1800, 0.5, 400)], False,
+                          reference=50.0)
+            # Summaries without the reference (older runs) show n/a.
+            write_episode(root, "office", "tour", 1, [(0, 0.1, 0), (100, 0.99, 80)], True)
+            report = self.run_report(root)
+            row = next(l for l in report.splitlines() if l.startswith("| office | hire | 3 of 3"))
+            self.assertTrue(row.endswith("| 50.0 ± 0.0 | 2.50 ± 0.71 |"), row)
+            row = next(l for l in report.splitlines() if l.startswith("| office | tour | 1 of 1"))
+            self.assertTrue(row.endswith("| n/a | n/a |"), row)
 
 
 def write_contact(folder, robot, person, t_contact):
