@@ -1,12 +1,13 @@
-// hire_world W [--seed N] [--start X,Y,Z] [--resolution R] [--map FILE] [--export-bt FILE]
-// [--export-yaml FILE]
+// hire_world W [--seed N] [--start X,Y,Z] [--resolution R] [--map FILE] [--reference]
+// [--export-bt FILE] [--export-yaml FILE]
 // Prints a JSON summary of a world (DESIGN.md §6): bounds, start (+note), static primitives,
 // people, reachable free volume of the ground truth and the part of it the default robot can
-// reach and see (GroundTruth::computeRobotReach), the known-map reference tour (ReferenceTour:
-// its length, coverage, views in tour order and the time it took); with --map, the coverage of
-// an explored map (an episode's map.bt) of both; optionally exports the ground truth as .bt and
-// the world as the project's YAML world file (a starting point for scenarios of one's own: add
-// people or events to an SDF world). Exit codes: 0 ok, 1 export failed, 2 bad input.
+// reach and see (GroundTruth::computeRobotReach); with --reference, the known-map reference tour
+// (ReferenceTour: its length, coverage, views in tour order and the time it took; 0.5-2.5 s);
+// with --map, the coverage of an explored map (an episode's map.bt) of both; optionally exports
+// the ground truth as .bt and the world as the project's YAML world file (a starting point for
+// scenarios of one's own: add people or events to an SDF world). Exit codes: 0 ok, 1 export
+// failed, 2 bad input.
 
 #include <CLI/CLI.hpp>
 #include <chrono>
@@ -46,6 +47,9 @@ int main(int argc, char **argv)
                  "OctoMap worlds: unknown voxels are free");
     app.add_option("--map", mapPath,
                    "an explored map (.bt, e.g. an episode's map.bt): print its coverage");
+    bool reference = false;
+    app.add_flag("--reference", reference,
+                 "print the known-map reference tour of summary.json's reference_length_m");
     app.add_option("--export-bt", exportPath, "write the ground truth as an OctoMap .bt file");
     app.add_option("--export-yaml", exportYaml,
                    "write the world as a YAML world file (not for .bt worlds)");
@@ -100,6 +104,7 @@ int main(int argc, char **argv)
                           {"occupied_voxels", truth.occupiedCount()},
                           {"viewable_volume_m3", truth.viewableVolume()},
                           {"box_centre_voxels", truth.boxReachableCount()}};
+        if (reference)
         {
             const auto t0 = std::chrono::steady_clock::now();
             const hire::sim::ReferenceTour tour(

@@ -93,6 +93,23 @@ BOOST_AUTO_TEST_CASE(start_note_export_and_bad_input)
     BOOST_TEST(run("", out) == 2);
 }
 
+BOOST_AUTO_TEST_CASE(reference_tour_on_request)
+{
+    if (!haveTool())
+        return;
+    std::string out;
+    BOOST_REQUIRE(run("corridor --size 10,4,2.5", out) == 0);
+    BOOST_TEST(!nlohmann::json::parse(out).contains("reference_tour"));
+    BOOST_REQUIRE(run("corridor --size 10,4,2.5 --reference", out) == 0);
+    const auto r = nlohmann::json::parse(out)["reference_tour"];
+    // 95 % of the viewable cells seen; the views lie along the 10 m corridor, so the tour is
+    // shorter than twice its length and longer than 10 - 2 x 5 m camera range = 0.
+    BOOST_TEST(r["coverage"].get<double>() >= 0.95);
+    BOOST_TEST(r["views"].size() > 0u);
+    BOOST_TEST(r["length_m"].get<double>() > 0.0);
+    BOOST_TEST(r["length_m"].get<double>() < 20.0);
+}
+
 BOOST_AUTO_TEST_CASE(viewable_volume_and_the_coverage_of_a_map)
 {
     if (!haveTool())
