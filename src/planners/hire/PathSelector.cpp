@@ -4,8 +4,8 @@
 #include <cmath>
 #include <queue>
 
+#include "hire/map/OpenTour.h"
 #include "hire/planners/hire/InformationGainRateObjective.h"
-#include "hire/planners/tour/TourSolver.h"
 
 namespace hire::planners
 {
@@ -213,8 +213,7 @@ namespace hire::planners
                     std::isfinite(d[sb]) ? d[sb] : distance[sa] + distance[sb];
             }
         }
-        const std::vector<int> order = TourSolver::solve(
-            cost, kTourTwoOptPasses, ompl::base::plannerNonTerminatingCondition());
+        const std::vector<int> order = OpenTour::solve(cost, kTourTwoOptPasses);
 
         std::optional<SelectedPath> best;
         for (std::size_t i : members[std::size_t(order[1] - 1)])

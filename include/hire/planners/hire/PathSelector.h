@@ -67,7 +67,7 @@ namespace hire::planners
      * order the robot leaves regions behind and comes back). The candidates are grouped into
      * regions (highest gain first; a node joins the first region whose seed lies within
      * tourRegionRadius), an open tour from the start through the regions' seeds is solved over
-     * roadmap distances (TourSolver), and the goal is the best-scoring node (eq. 3) of the
+     * roadmap distances (OpenTour), and the goal is the best-scoring node (eq. 3) of the
      * tour's first region. Eq. 3 still chooses within a region and the path there; the tour
      * only decides which region is next (FUEL's split of a global tour and a local choice).
      */
