@@ -41,6 +41,7 @@ namespace hire::planners
         requireInRange(waypointGainWeight, 0, 1, "HIRE waypoint_gain_weight");
         requireInRange(tourRegionRadius, 0.1, 50, "HIRE tour_region_radius");
         requireInRange(tourMaxRegions, 2, 500, "HIRE tour_max_regions");
+        requireInRange(tourMinShare, 0, 1, "HIRE tour_min_share");
         requireInRange(seed, 0, 2147483647.0, "HIRE seed");
     }
 
@@ -134,6 +135,7 @@ namespace hire::planners
         real("waypoint_gain_weight", &HIREParams::waypointGainWeight, "0:0.05:1");
         real("tour_region_radius", &HIREParams::tourRegionRadius, "0.1:0.1:50");
         integer("tour_max_regions", &HIREParams::tourMaxRegions, "2:1:500");
+        real("tour_min_share", &HIREParams::tourMinShare, "0:0.05:1");
         integer("seed", &HIREParams::seed, "0:1:2147483647");
         ps.declareParam<bool>(
             "heuristic_sampling", [this](bool v) { params_.heuristicSampling = v; },

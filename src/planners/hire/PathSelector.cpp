@@ -150,7 +150,7 @@ namespace hire::planners
         if (params_.tourOrder && gainMax >= 0.0)
             if (std::optional<SelectedPath> toured =
                     selectByTour(roadmap, start, startYaw, excluded, distance, predecessor,
-                                 eligible, refreshStale, gainAt))
+                                 eligible, refreshStale, gainAt, gainMax))
                 best = std::move(toured);
         bestGain_ = std::max(0.0, gainMax);
         return best;
@@ -161,7 +161,7 @@ namespace hire::planners
         const std::unordered_set<std::size_t> &excluded, const std::vector<double> &distance,
         const std::vector<std::size_t> &predecessor,
         const std::function<bool(std::size_t)> &eligible,
-        const std::function<bool(std::size_t)> &refresh, const GainAt &gainAt)
+        const std::function<bool(std::size_t)> &refresh, const GainAt &gainAt, double gainMax)
     {
         std::vector<std::size_t> ranked;
         for (std::size_t i = 0; i < roadmap.nodeCount(); ++i)
@@ -185,7 +185,9 @@ namespace hire::planners
                 { return (roadmap.node(s).position - p).norm() <= params_.tourRegionRadius; });
             if (near != seeds.end())
                 members[std::size_t(near - seeds.begin())].push_back(i);
-            else if (int(seeds.size()) < params_.tourMaxRegions && (!refresh(i) || eligible(i)))
+            else if (int(seeds.size()) < params_.tourMaxRegions &&
+                     roadmap.node(i).bestGain >= params_.tourMinShare * gainMax &&
+                     (!refresh(i) || eligible(i)))
             {
                 seeds.push_back(i);
                 members.push_back({i});

@@ -108,18 +108,25 @@ namespace hire::planners
         const std::size_t n = boost::num_vertices(graph_);
         distance.assign(n, kInfinity);
         predecessor.resize(n);
-        auto keep = [avoid, source](std::size_t v)
-        { return avoid == nullptr || v == source || !avoid->count(v); };
-        boost::filtered_graph<Graph, boost::keep_all, std::function<bool(std::size_t)>> view(
-            graph_, boost::keep_all(), keep);
         const auto index = boost::get(boost::vertex_index, graph_);
-        boost::dijkstra_shortest_paths(
-            view, source,
-            boost::predecessor_map(boost::make_iterator_property_map(predecessor.begin(), index))
-                .distance_map(boost::make_iterator_property_map(distance.begin(), index))
-                .weight_map(boost::get(boost::edge_weight, graph_))
-                .vertex_index_map(index)
-                .distance_inf(kInfinity));
+        auto run = [&](const auto &graph)
+        {
+            boost::dijkstra_shortest_paths(
+                graph, source,
+                boost::predecessor_map(
+                    boost::make_iterator_property_map(predecessor.begin(), index))
+                    .distance_map(boost::make_iterator_property_map(distance.begin(), index))
+                    .weight_map(boost::get(boost::edge_weight, graph_))
+                    .vertex_index_map(index)
+                    .distance_inf(kInfinity));
+        };
+        // The filtered view costs a std::function call per edge: only when there is something
+        // to avoid (the tour order runs one search per goal region).
+        if (avoid == nullptr || avoid->empty())
+            return run(graph_);
+        auto keep = [avoid, source](std::size_t v) { return v == source || !avoid->count(v); };
+        run(boost::filtered_graph<Graph, boost::keep_all, std::function<bool(std::size_t)>>(
+            graph_, boost::keep_all(), keep));
     }
 
     std::vector<std::size_t> Roadmap::extractPath(std::size_t source, std::size_t target,

@@ -34,6 +34,8 @@ namespace hire::planners
         bool tourOrder{true};
         double tourRegionRadius{6.0};  ///< radius of a goal region of that tour (m), [0.1, 50]
         int tourMaxRegions{40};        ///< regions in that tour at most, [2, 500]
+        /// A region enters that tour when its seed's IG is at least this share of IG_max, [0, 1].
+        double tourMinShare{0.0};
     };
 
     /// The path Alg. 2 chose: roadmap nodes from the start, a yaw per node, its score S.
@@ -119,7 +121,7 @@ namespace hire::planners
                                                  const std::vector<std::size_t> &predecessor,
                                                  const std::function<bool(std::size_t)> &eligible,
                                                  const std::function<bool(std::size_t)> &refresh,
-                                                 const GainAt &gainAt);
+                                                 const GainAt &gainAt, double gainMax);
 
         PathSelectionParams params_;
         int candidates_{0};
