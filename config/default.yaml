@@ -40,7 +40,7 @@ planner:  # OMPL parameters of run.planner (hire); its seed is run.seed
   reconnect_failures: 500  # [0, 100000]; OMPL parameter
   reconnect_horizontal: 0.5  # [0, 1]; OMPL parameter
   tour_max_regions: 40  # [2, 500]; OMPL parameter
-  tour_min_share: 0  # [0, 1]; OMPL parameter
+  tour_min_share: 0.1  # [0, 1]; OMPL parameter
   tour_order: true  # true or false; OMPL parameter
   tour_region_radius: 6  # [0.1, 50]; OMPL parameter
   waypoint_gain_weight: 1  # [0, 1]; OMPL parameter

@@ -247,10 +247,19 @@ BOOST_AUTO_TEST_CASE(tour_order_takes_the_first_region_of_the_shortest_tour)
     // starts at L, so L is the goal: behind the robot, a half turn (pi / 0.8 = 3.93 s) for
     // 100 voxels, S = 100 / 3.93 = 25.5.
     p.tourOrder = true;
+    p.tourMinShare = 0.0;
     best = PathSelector(p).select(rm, s, 0.0, {}, {}, gainAt, nullptr);
     BOOST_REQUIRE(best);
     BOOST_TEST((best->nodes == std::vector<std::size_t>{s, l}));
     BOOST_TEST(std::abs(best->score - 100.0 / (M_PI / 0.8)) < 1e-9);
+
+    // tourMinShare 0.5: L's 100 is below 0.5 * 300, so L founds no region; the tour R1 R2 (2 +
+    // 2 = 4) beats R2 R1 (4 + 2 = 6), and R1 is the goal.
+    p.tourMinShare = 0.5;
+    best = PathSelector(p).select(rm, s, 0.0, {}, {}, gainAt, nullptr);
+    BOOST_REQUIRE(best);
+    BOOST_TEST(best->nodes.back() == r1);
+    p.tourMinShare = 0.0;
 
     // One region over R1 and R2 (R2 lies 2 m from its seed R1): tours L R = 1 + 3 = 4 and
     // R L = 2 + 3 = 5, L still first. With L excluded only the R region remains, and its best

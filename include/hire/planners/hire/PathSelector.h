@@ -35,7 +35,7 @@ namespace hire::planners
         double tourRegionRadius{6.0};  ///< radius of a goal region of that tour (m), [0.1, 50]
         int tourMaxRegions{40};        ///< regions in that tour at most, [2, 500]
         /// A region enters that tour when its seed's IG is at least this share of IG_max, [0, 1].
-        double tourMinShare{0.0};
+        double tourMinShare{0.1};
     };
 
     /// The path Alg. 2 chose: roadmap nodes from the start, a yaw per node, its score S.
