@@ -11,6 +11,8 @@
 
 #include "hire/episode/BenchmarkResults.h"
 #include "hire/episode/BenchmarkSweep.h"
+#include "hire/episode/ConfigFile.h"
+#include "hire/episode/PlannerVariant.h"
 #include "hire/planners/PlannerFactory.h"
 
 namespace fs = std::filesystem;
@@ -45,17 +47,25 @@ namespace
         return buf;
     }
 
+    /// Every planner and variant parses and its overrides are parameters the planner takes,
+    /// before the first episode runs.
     void checkPlanners(const std::vector<std::string> &planners)
     {
-        const auto known = hire::planners::explorationPlannerNames();
         for (const std::string &p : planners)
-            if (std::find(known.begin(), known.end(), p) == known.end())
+        {
+            const auto v = hire::episode::PlannerVariant::parse(p);
+            hire::episode::EpisodeConfig c;
+            c.planner = v.base;
+            c.plannerParams = v.params;
+            try
             {
-                std::string list;
-                for (const auto &k : known)
-                    list += (list.empty() ? "" : ", ") + k;
-                throw hire::InvalidInput("unknown planner '" + p + "' (known: " + list + ")");
+                hire::episode::plannerParams(c);
             }
+            catch (const hire::InvalidInput &e)
+            {
+                throw hire::InvalidInput("planner '" + p + "': " + e.what());
+            }
+        }
     }
 
     int buildAndPrint(const std::string &outDir, const ResultsParams &rp)
@@ -91,8 +101,12 @@ int main(int argc, char **argv)
     app.add_option("--worlds", sp.worlds, "comma-separated worlds (built-in name or file)")
         ->delimiter(',')
         ->capture_default_str();
-    app.add_option("--planners", sp.planners, "comma-separated exploration planners")
-        ->delimiter(',')
+    std::string plannerList;
+    for (const std::string &p : sp.planners)
+        plannerList += (plannerList.empty() ? "" : ",") + p;
+    app.add_option("--planners", plannerList,
+                   "comma-separated exploration planners; a variant is written "
+                   "planner[name=value,...], e.g. 'hire,hire[tour_order=0],tour'")
         ->capture_default_str();
     app.add_option("--runs", sp.runs, "runs per planner and world (seeds 1..N)")
         ->capture_default_str();
@@ -135,6 +149,7 @@ int main(int argc, char **argv)
         }
         if (!sources.empty())
             throw hire::InvalidInput("positional arguments are only for --merge");
+        sp.planners = hire::episode::splitPlannerList(plannerList);
         checkPlanners(sp.planners);
         sp.shard = Shard::parse(shard);
         if (app.count("--planner-budget") > 0)

@@ -9,6 +9,7 @@
 
 #include "hire/episode/ConfigFile.h"
 #include "hire/episode/Episode.h"
+#include "hire/episode/PlannerVariant.h"
 #include "hire/planners/PlannerFactory.h"
 
 namespace
@@ -84,7 +85,13 @@ int main(int argc, char **argv)
         if (given("--world"))
             cfg.world = cli.world;
         if (given("--planner"))
-            cfg.planner = cli.planner;
+        {
+            const hire::episode::PlannerVariant v =
+                hire::episode::PlannerVariant::parse(cli.planner);
+            cfg.planner = v.base;
+            cfg.plannerLabel = v.params.empty() ? std::string() : v.label();
+            cfg.plannerParams.insert(cfg.plannerParams.end(), v.params.begin(), v.params.end());
+        }
         if (given("--seed"))
             cfg.seed = cli.seed;
         if (given("--out"))

@@ -36,6 +36,22 @@ HIRE = "hire"
 # HIRE without the heuristic frontier stage, and HIRE as the paper writes it: not baselines.
 ABLATIONS = {"hire-uniform": "HIRE without heuristic frontier sampling",
              "hire-paper": "HIRE as the paper writes Alg. 1 and 2, none of our additions"}
+
+
+def is_ablation(planner):
+    """HIRE's named ablations and every variant of a HIRE planner (hire[name=value,...],
+    hire-paper[...]): compared with HIRE, not baselines."""
+    base = planner.split("[", 1)[0]
+    return planner in ABLATIONS or (planner != HIRE and base.startswith(HIRE))
+
+
+def ablation_meaning(planner):
+    base, _, rest = planner.partition("[")
+    if not rest:
+        return ABLATIONS.get(planner, planner)
+    return f"{base} with {rest[:-1].replace(',', ', ')}"
+
+
 COMPONENTS = ["frontier", "roadmap", "prune_ig", "path_traj"]
 COMPONENT_NAMES = {
     "frontier": "Heuristic frontier detection",
@@ -196,7 +212,7 @@ def fmt(ms, digits=1):
 
 def planner_order(planners):
     def key(p):
-        return (0 if p == HIRE else 1 if p in ABLATIONS else 2, p)
+        return (0 if p == HIRE else 1 if is_ablation(p) else 2, p)
     return sorted(planners, key=key)
 
 
@@ -348,7 +364,7 @@ def verdict(by_world, worlds, solved_cov):
     """Plain statements: is HIRE's mean time and length below every baseline's everywhere?"""
     out = []
     all_planners = {p for w in worlds for p in by_world[w]}
-    baselines = sorted(all_planners - {HIRE} - set(ABLATIONS))
+    baselines = sorted(p for p in all_planners - {HIRE} if not is_ablation(p))
     if HIRE not in all_planners:
         return ["HIRE (`hire`) is not in this sweep: no comparison."]
     if not baselines:
@@ -407,14 +423,14 @@ def verdict(by_world, worlds, solved_cov):
                            f">= 20 %: **{'yes' if gain >= MAZE_MARGIN else 'no'}**.")
         out.append(milestone_verdict(by_world, worlds, baselines))
     out += time_limited_notes(by_world, worlds)
-    for a in sorted(all_planners & set(ABLATIONS)):
+    for a in sorted(p for p in all_planners if is_ablation(p)):
         parts = []
         for w in worlds:
             s = by_world[w]
             if HIRE in s and a in s and s[HIRE]["time"] and s[a]["time"]:
                 parts.append(f"{w}: time {s[HIRE]['time'][0]:.1f} vs {s[a]['time'][0]:.1f} s, "
                              f"length {s[HIRE]['length'][0]:.1f} vs {s[a]['length'][0]:.1f} m")
-        out.append(f"Ablation `{a}` ({ABLATIONS[a]}), HIRE vs ablation "
+        out.append(f"Ablation `{a}` ({ablation_meaning(a)}), HIRE vs ablation "
                    "means: " + ("; ".join(parts) if parts else "no common world") + ".")
     return out
 

@@ -13,6 +13,7 @@
 #include <set>
 #include <sstream>
 
+#include "hire/episode/PlannerVariant.h"
 #include "hire/map/Types.h"
 
 namespace fs = std::filesystem;
@@ -21,13 +22,6 @@ namespace hire::episode
 {
     namespace
     {
-        bool safeName(const std::string &s)
-        {
-            return !s.empty() && std::all_of(s.begin(), s.end(),
-                                             [](unsigned char c)
-                                             { return std::isalnum(c) || c == '_' || c == '-'; });
-        }
-
         std::string readFile(const fs::path &p)
         {
             std::ifstream in(p);
@@ -100,7 +94,8 @@ namespace hire::episode
 
     std::string EpisodeSpec::relativeDir() const
     {
-        return "episodes/" + worldTag + "/" + planner + "/seed_" + std::to_string(seed);
+        return "episodes/" + worldTag + "/" + PlannerVariant::parse(planner).tag() + "/seed_" +
+               std::to_string(seed);
     }
 
     Shard Shard::parse(const std::string &text)
@@ -128,12 +123,9 @@ namespace hire::episode
             throw InvalidInput("the sweep needs at least one planner");
         std::set<std::string> seen;
         for (const std::string &p : planners)
-        {
-            if (!safeName(p))
-                throw InvalidInput("planner name '" + p + "' must be letters, digits, '_' or '-'");
-            if (!seen.insert(p).second)
-                throw InvalidInput("planner '" + p + "' listed twice");
-        }
+            if (!seen.insert(PlannerVariant::parse(p).tag()).second)
+                throw InvalidInput("planner '" + p +
+                                   "' listed twice (or two variants share a folder)");
         requireInRange(runs, 1, 100000, "runs per planner and world");
         requireInRange(timeLimit, 1e-3, 1e6, "time limit (simulated s)");
         if (plannerBudget)

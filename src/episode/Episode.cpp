@@ -261,7 +261,7 @@ namespace hire::episode
         const ProgressSample &last = result.progress.back();
         nlohmann::json &j = result.summary;
         j["world"] = cfg.world;
-        j["planner"] = cfg.planner;
+        j["planner"] = cfg.plannerLabel.empty() ? cfg.planner : cfg.plannerLabel;
         j["seed"] = cfg.seed;
         j["completed"] = explorer.complete();
         j["coverage"] = last.coverage;

@@ -108,6 +108,18 @@ class Report(unittest.TestCase):
             self.assertIn("on every world: **yes**.", report)
 
 
+    def test_a_variant_of_hire_is_an_ablation_not_a_baseline(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            root = Path(tmp)
+            write_episode(root, "corridor", "hire", 1, [(0, 0.1, 0), (100, 0.995, 50)], True)
+            # Faster than HIRE: as a baseline it would make HIRE's lead a "no".
+            write_episode(root, "corridor", "hire[tour_order=0]", 1,
+                          [(0, 0.1, 0), (50, 0.995, 40)], True)
+            write_episode(root, "corridor", "tour", 1, [(0, 0.1, 0), (200, 0.995, 60)], True)
+            report = self.run_report(root)
+            self.assertIn("on every world: **yes**.", report)
+            self.assertIn("Ablation `hire[tour_order=0]` (hire with tour_order=0)", report)
+
     def test_efficiency_is_the_mean_over_solved_runs(self):
         with tempfile.TemporaryDirectory() as tmp:
             root = Path(tmp)

@@ -23,6 +23,9 @@ namespace hire::episode
     {
         std::string world{"corridor"};
         std::string planner{"hire"};
+        /// summary.json's name of the planner: a variant's label (PlannerVariant, its
+        /// overrides in plannerParams); empty: planner.
+        std::string plannerLabel;
         int seed{1};
         std::optional<Vec3> start;
         double timeLimit{1800.0};    ///< simulated seconds, (0, 1e6]
