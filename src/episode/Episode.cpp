@@ -44,19 +44,49 @@ namespace hire::episode
         return b;
     }
 
+    double sensorRange(const EpisodeConfig &cfg)
+    {
+        return std::min(cfg.simulator.camera.range, cfg.explorer.depthMaxRange);
+    }
+
+    exploration::ExplorerParams explorerParams(const EpisodeConfig &cfg)
+    {
+        exploration::ExplorerParams p = cfg.explorer;
+        p.depthMaxRange = sensorRange(cfg);
+        return p;
+    }
+
+    ompl::base::PlannerPtr makePlanner(const EpisodeConfig &cfg,
+                                       const ompl::base::SpaceInformationPtr &si,
+                                       const std::shared_ptr<const OccupancyMap> &map)
+    {
+        ompl::base::PlannerPtr planner =
+            planners::makeExplorationPlanner(cfg.planner, si, map, cfg.seed);
+        for (const auto &[key, value] : cfg.plannerParams)
+            if (!planner->params().setParam(key, value))
+                throw InvalidInput("planner parameter " + key + " = " + value +
+                                   " refused (unknown or out of range)");
+        planners::CameraModel camera;
+        camera.hfovDeg = cfg.simulator.camera.hfovDeg;
+        camera.vfovDeg = cfg.simulator.camera.vfovDeg;
+        camera.range = sensorRange(cfg);
+        dynamic_cast<planners::ExplorationPlanner &>(*planner).setCameraModel(camera);
+        return planner;
+    }
+
     sim::RobotReachParams robotReach(const sim::World &world, const EpisodeConfig &cfg)
     {
         sim::RobotReachParams reach;
         reach.halfExtents = cfg.robot.checkedHalfExtents();
         reach.centreBounds = planningBounds(world, cfg);
-        reach.range = std::min(cfg.simulator.camera.range, cfg.explorer.depthMaxRange);
+        reach.range = sensorRange(cfg);
         return reach;
     }
 
     sim::ReferenceTourParams referenceTour(const EpisodeConfig &cfg)
     {
         sim::ReferenceTourParams p;
-        p.range = std::min(cfg.simulator.camera.range, cfg.explorer.depthMaxRange);
+        p.range = sensorRange(cfg);
         p.hfovDeg = cfg.simulator.camera.hfovDeg;
         p.vfovDeg = cfg.simulator.camera.vfovDeg;
         return p;
@@ -130,13 +160,8 @@ namespace hire::episode
         auto si = std::make_shared<ompl::base::SpaceInformation>(space);
         validity::installOctomapValidity(si, map, cfg.robot, cfg.unknown);
         si->setup();
-        ompl::base::PlannerPtr planner =
-            planners::makeExplorationPlanner(cfg.planner, si, map, cfg.seed);
-        for (const auto &[key, value] : cfg.plannerParams)
-            if (!planner->params().setParam(key, value))
-                throw InvalidInput("planner parameter " + key + " = " + value +
-                                   " refused (unknown or out of range)");
-        exploration::Explorer explorer(map, si, planner, cfg.explorer);
+        ompl::base::PlannerPtr planner = makePlanner(cfg, si, map);
+        exploration::Explorer explorer(map, si, planner, explorerParams(cfg));
 
         sim::SimulatorParams sp = cfg.simulator;
         sp.robotHalfExtents = cfg.robot.halfExtents();

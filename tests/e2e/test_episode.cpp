@@ -5,6 +5,12 @@
 #include <opencv2/videoio.hpp>
 
 #include "hire/episode/Episode.h"
+#include "hire/planners/PlannerFactory.h"
+#include "hire/planners/frontier/FrontierPlannerBase.h"
+#include "hire/planners/hire/HIRE.h"
+#include "hire/planners/nbvp/NBVP.h"
+#include "hire/spaces/PositionYawStateSpace.h"
+#include "hire/validity/OctomapMotionValidator.h"
 
 using namespace hire;
 
@@ -109,4 +115,49 @@ BOOST_AUTO_TEST_CASE(bad_configuration_is_refused)
     c = smallCorridor(1);
     c.planner = "no-such-planner";
     BOOST_CHECK_THROW(episode::runEpisode(c), InvalidInput);
+}
+
+BOOST_AUTO_TEST_CASE(planners_plan_for_the_camera_that_maps)
+{
+    using namespace episode;
+    // A 60 x 40 deg camera of 3 m range with the default depth_max_range (5 m): every planner's
+    // view model takes the camera's fields of view and the shorter range, and the map clears
+    // no-return pixels to 3 m, not 5 m (past it the camera sees nothing).
+    EpisodeConfig cfg;
+    cfg.simulator.camera.hfovDeg = 60.0;
+    cfg.simulator.camera.vfovDeg = 40.0;
+    cfg.simulator.camera.range = 3.0;
+    BOOST_TEST(sensorRange(cfg) == 3.0);
+    BOOST_TEST(explorerParams(cfg).depthMaxRange == 3.0);
+    MapParams mp;
+    mp.bounds = Box3(Vec3(0, 0, 0), Vec3(4, 4, 2));
+    auto map = std::make_shared<OccupancyMap>(mp);
+    auto si = std::make_shared<ompl::base::SpaceInformation>(
+        std::make_shared<spaces::PositionYawStateSpace>(mp.bounds));
+    validity::installOctomapValidity(si, map);
+    si->setup();
+    for (const std::string &name : planners::explorationPlannerNames())
+    {
+        BOOST_TEST_CONTEXT(name)
+        {
+            cfg.planner = name;
+            const ompl::base::PlannerPtr p = makePlanner(cfg, si, map);
+            const planners::InformationGainParams *g = nullptr;
+            if (auto *h = dynamic_cast<planners::HIRE *>(p.get()))
+                g = &h->gainParams();
+            else if (auto *n = dynamic_cast<planners::NBVP *>(p.get()))
+                g = &n->gainParams();
+            else if (auto *f = dynamic_cast<planners::FrontierPlannerBase *>(p.get()))
+                g = &f->gainParams();
+            BOOST_REQUIRE(g != nullptr);
+            BOOST_TEST(g->hfovDeg == 60.0);
+            BOOST_TEST(g->vfovDeg == 40.0);
+            BOOST_TEST(g->range == 3.0);
+        }
+    }
+    cfg.planner = "hire";
+    cfg.explorer.depthMaxRange = 2.0;  // now the shorter one
+    BOOST_TEST(sensorRange(cfg) == 2.0);
+    cfg.plannerParams = {{"alpha", "7"}};
+    BOOST_CHECK_THROW(makePlanner(cfg, si, map), hire::InvalidInput);
 }

@@ -89,6 +89,22 @@ namespace hire::episode
     /// planning margin), unless that leaves none.
     Box3 planningBounds(const sim::World &world, const EpisodeConfig &config);
 
+    /// The one range of the sensor model: the simulated camera's range, or
+    /// explorer.depth_max_range when that is shorter. The map clears no-return pixels to it (a
+    /// longer clearing range would mark free what the camera cannot see), the planners' view
+    /// model counts to it, and the viewable space and the reference tour are of it.
+    double sensorRange(const EpisodeConfig &config);
+
+    /// The exploration loop's parameters: config.explorer with depth_max_range = sensorRange().
+    exploration::ExplorerParams explorerParams(const EpisodeConfig &config);
+
+    /// The episode's planner: config.planner with config.plannerParams applied (InvalidInput
+    /// naming a refused one) and the simulated camera's fields of view and sensorRange() as its
+    /// view model (ExplorationPlanner::setCameraModel).
+    ompl::base::PlannerPtr makePlanner(const EpisodeConfig &config,
+                                       const ompl::base::SpaceInformationPtr &si,
+                                       const std::shared_ptr<const OccupancyMap> &map);
+
     /// The robot summary.json's viewable figures are of (sim::GroundTruth::computeRobotReach):
     /// the planner's box (robot + planning margin), its centre within planningBounds(), the
     /// camera's range as the map uses it.

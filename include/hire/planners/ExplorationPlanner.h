@@ -27,6 +27,14 @@ namespace hire::planners
         double pathMs{0};       ///< path selection (IV-D; the trajectory is timed by the caller)
     };
 
+    /// The camera a planner's view model assumes (information gain, view sampling).
+    struct CameraModel
+    {
+        double hfovDeg{86.0};  ///< full horizontal field of view (deg), (0, 180)
+        double vfovDeg{57.0};  ///< full vertical field of view (deg), (0, 180)
+        double range{5.0};     ///< farthest voxel counted (m), (0, 100]
+    };
+
     /**
      * What the exploration loop needs from a planner beyond ompl::base::Planner: news of the map
      * between iterations, the exploration-complete verdict, re-selection and per-component times.
@@ -65,6 +73,11 @@ namespace hire::planners
         /// unknown, cannot be seen as the model assumes (e.g. inside walls, or behind holes in a
         /// surface too small for the camera's rays). Default: ignored.
         virtual void notifyViewTaken(const Vec3 & /*position*/, double /*yaw*/) {}
+        /// The camera the planner's view model assumes; set before setup() (episode::makePlanner
+        /// passes the simulated sensor's, so the planner never plans for another camera than
+        /// the one that maps). Out-of-range values throw InvalidInput at setup(). HIRE and every
+        /// baseline take it; default: ignored (a planner without a view model).
+        virtual void setCameraModel(const CameraModel & /*camera*/) {}
     };
 }  // namespace hire::planners
 

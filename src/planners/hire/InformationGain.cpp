@@ -23,6 +23,13 @@ namespace hire::planners
         std::vector<detail::ViewEntry> entries;
     };
 
+    void InformationGainParams::setCamera(const CameraModel &camera)
+    {
+        hfovDeg = camera.hfovDeg;
+        vfovDeg = camera.vfovDeg;
+        range = camera.range;
+    }
+
     void InformationGainParams::validate() const
     {
         if (yawBins < 1 || yawBins > detail::kMaxYawBins)

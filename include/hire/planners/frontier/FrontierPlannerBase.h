@@ -95,6 +95,7 @@ namespace hire::planners
         FrontierClusterParams &clusterParams() { return clusterParams_; }
         ClearanceParams &clearanceParams() { return clearanceParams_; }
         InformationGainParams &gainParams() { return gainParams_; }
+        void setCameraModel(const CameraModel &camera) override { gainParams_.setCamera(camera); }
         const std::vector<FrontierCluster> &clusters() const { return clusters_; }
         /// Views of the clusters found in the last iteration (cells; kNone for none).
         const std::vector<FreeSpaceGrid::Cell> &views() const { return views_; }

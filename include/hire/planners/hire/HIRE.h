@@ -118,6 +118,7 @@ namespace hire::planners
         const HIREParams &hireParams() const { return params_; }
         FrontierDetectorParams &frontierParams() { return frontierParams_; }
         InformationGainParams &gainParams() { return gainParams_; }
+        void setCameraModel(const CameraModel &camera) override { gainParams_.setCamera(camera); }
 
     private:
         void declareParameters();

@@ -10,6 +10,7 @@
 
 #include "hire/map/OccupancyMap.h"
 #include "hire/map/Types.h"
+#include "hire/planners/ExplorationPlanner.h"
 #include "hire/planners/hire/VoxelMask.h"
 
 namespace hire::planners
@@ -48,6 +49,8 @@ namespace hire::planners
         /// Seed of the ray jitter: the table, hence every result, is the same for the same seed.
         std::uint64_t seed{1};
         /// Throws InvalidInput naming the first bad field.
+        /// Field of view and range from camera (ExplorationPlanner::setCameraModel).
+        void setCamera(const CameraModel &camera);
         void validate() const;
     };
 

@@ -126,6 +126,7 @@ namespace hire::planners
         NBVPParams &nbvpParams() { return params_; }
         const NBVPParams &nbvpParams() const { return params_; }
         InformationGainParams &gainParams() { return gainParams_; }
+        void setCameraModel(const CameraModel &camera) override { gainParams_.setCamera(camera); }
         const NBVPStats &lastStats() const { return stats_; }
         const std::vector<NBVPNode> &tree() const { return tree_; }
         /// Node indices of the last best branch (root first).
