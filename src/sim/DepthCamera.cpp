@@ -69,19 +69,11 @@ namespace hire::sim
                 std::array<Vec3, 8> c;
                 for (int i = 0; i < 8; ++i)
                     c[std::size_t(i)] = opt.corner(i);
-                double umin = kInfinity, umax = -kInfinity, vmin = kInfinity, vmax = -kInfinity;
-                auto add = [&](const Vec3 &p)
-                {
-                    const double u = k_.fx * p.x() / p.z() + k_.cx,
-                                 v = k_.fy * p.y() / p.z() + k_.cy;
-                    umin = std::min(umin, u);
-                    umax = std::max(umax, u);
-                    vmin = std::min(vmin, v);
-                    vmax = std::max(vmax, v);
-                };
+                std::array<Vec3, 20> pts;  // corners in front of the near plane, edge crossings
+                std::size_t n = 0;
                 for (const Vec3 &p : c)
                     if (p.z() >= kNearPlane)
-                        add(p);
+                        pts[n++] = p;
                 for (int i = 0; i < 8; ++i)
                     for (int a = 0; a < 3; ++a)
                     {
@@ -90,8 +82,56 @@ namespace hire::sim
                             continue;
                         const Vec3 &p = c[std::size_t(i)], &q = c[std::size_t(j)];
                         if ((p.z() - kNearPlane) * (q.z() - kNearPlane) < 0.0)
-                            add(p + (kNearPlane - p.z()) / (q.z() - p.z()) * (q - p));
+                            pts[n++] = p + (kNearPlane - p.z()) / (q.z() - p.z()) * (q - p);
                     }
+                return rectOf(pts.data(), n);
+            }
+
+            /// Pixels whose rays can hit the triangle: its part between the near plane and
+            /// z = range (no ray reaches deeper), projected.
+            Rect project(const Triangle &t) const
+            {
+                const Triangle opt{r_.transpose() * (t.a - o_), r_.transpose() * (t.b - o_),
+                                   r_.transpose() * (t.c - o_)};
+                if (geom::touches(nearRegion_, opt))
+                    return Rect{0, k_.width - 1, 0, k_.height - 1};
+                // Sutherland-Hodgman against kNearPlane <= z <= range: at most 5 vertices.
+                std::array<Vec3, 8> poly{opt.a, opt.b, opt.c}, next;
+                std::size_t n = 3;
+                for (const double sign : {1.0, -1.0})
+                {
+                    const double c = sign > 0.0 ? kNearPlane : -range_;  // sign * z >= c
+                    std::size_t m = 0;
+                    for (std::size_t i = 0; i < n; ++i)
+                    {
+                        const Vec3 &p = poly[i], &q = poly[(i + 1) % n];
+                        const double dp = sign * p.z() - c, dq = sign * q.z() - c;
+                        if (dp >= 0.0)
+                            next[m++] = p;
+                        if (dp * dq < 0.0)
+                            next[m++] = p + dp / (dp - dq) * (q - p);
+                    }
+                    poly = next;
+                    n = m;
+                }
+                return rectOf(poly.data(), n);
+            }
+
+            /// The pixel rectangle of optical-frame points in front of the near plane (empty
+            /// for none).
+            Rect rectOf(const Vec3 *pts, std::size_t n) const
+            {
+                double umin = kInfinity, umax = -kInfinity, vmin = kInfinity, vmax = -kInfinity;
+                for (std::size_t i = 0; i < n; ++i)
+                {
+                    const Vec3 &p = pts[i];
+                    const double u = k_.fx * p.x() / p.z() + k_.cx,
+                                 v = k_.fy * p.y() / p.z() + k_.cy;
+                    umin = std::min(umin, u);
+                    umax = std::max(umax, u);
+                    vmin = std::min(vmin, v);
+                    vmax = std::max(vmax, v);
+                }
                 if (umin > umax)
                     return Rect();  // entirely behind the near plane and out of the near region
                 auto lo = [](double x, int n)
@@ -139,6 +179,20 @@ namespace hire::sim
                         double t;
                         if (geom::rayCylinder(o_, ray(u, v), c, t))
                             keep(u, v, t);
+                    }
+            }
+
+            void drawTriangle(const Triangle &t)
+            {
+                if (geom::pointDistance(o_, t) > range_)
+                    return;
+                const Rect rect = project(t);
+                for (int v = rect.v0; v <= rect.v1; ++v)
+                    for (int u = rect.u0; u <= rect.u1; ++u)
+                    {
+                        double s;
+                        if (geom::rayTriangle(o_, ray(u, v), t, s))
+                            keep(u, v, s);
                     }
             }
 
@@ -243,12 +297,14 @@ namespace hire::sim
         scene->candidates(
             Box3(o - Vec3::Constant(params_.range), o + Vec3::Constant(params_.range)),
             candidates_);
-        const std::size_t nb = scene->boxes().size();
+        const std::size_t nb = scene->boxes().size(), nc = scene->cylinders().size();
         for (const std::uint32_t item : candidates_)
             if (item < nb)
                 frame.drawBox(scene->boxes()[item]);
-            else
+            else if (item < nb + nc)
                 frame.drawCylinder(scene->cylinders()[item - nb]);
+            else
+                frame.drawTriangle(scene->triangles()[item - nb - nc]);
         for (const Person &p : world.people)
             frame.drawBox(geom::Obb::fromAligned(p.boxAt(t)));
         if (scene->voxels())

@@ -7,8 +7,50 @@
 #include <cmath>
 #include <limits>
 
+#include "hire/sim/GeometryQueries.h"
+
 namespace hire::sim
 {
+    namespace
+    {
+        /// Calls f(idx) for each voxel (grid index, edge res, OctoMap-grid coordinate kmin at
+        /// index 0, size voxels per axis) whose closed box the triangle meets. A triangle whose
+        /// bounds span many voxels is split in four at its edge midpoints (the pieces cover it
+        /// exactly), so the work grows with its area, not with its bounds' volume.
+        template <typename F>
+        void forVoxelsTouching(const Triangle &t, double res, const Eigen::Vector3i &kmin,
+                               const Eigen::Vector3i &size, F &&f, int depth = 0)
+        {
+            const Box3 b = geom::bounds(t);
+            // voxels j with j * res <= max and (j + 1) * res >= min
+            const Eigen::Vector3i lo =
+                ((b.min() / res).array() - 1.0).ceil().cast<int>().max(kmin.array()) - kmin.array();
+            const Eigen::Vector3i hi =
+                (b.max() / res).array().floor().cast<int>().min((kmin + size).array() - 1) -
+                kmin.array();
+            if ((hi.array() < lo.array()).any())
+                return;
+            const Eigen::Vector3i n = hi - lo + Eigen::Vector3i::Ones();
+            if (double(n.x()) * n.y() * n.z() > 64.0 && depth < 40)
+            {
+                const Vec3 ab = 0.5 * (t.a + t.b), bc = 0.5 * (t.b + t.c), ca = 0.5 * (t.c + t.a);
+                for (const Triangle &piece : {Triangle{t.a, ab, ca}, Triangle{ab, t.b, bc},
+                                              Triangle{ca, bc, t.c}, Triangle{ab, bc, ca}})
+                    forVoxelsTouching(piece, res, kmin, size, f, depth + 1);
+                return;
+            }
+            for (int z = lo.z(); z <= hi.z(); ++z)
+                for (int y = lo.y(); y <= hi.y(); ++y)
+                    for (int x = lo.x(); x <= hi.x(); ++x)
+                    {
+                        const Eigen::Vector3i idx(x, y, z);
+                        const Vec3 corner = (idx + kmin).cast<double>() * res;
+                        if (geom::touches(Box3(corner, corner + Vec3::Constant(res)), t))
+                            f(idx);
+                    }
+        }
+    }  // namespace
+
     void GroundTruthParams::validate() const
     {
         requireInRange(resolution, 0.01, 2.0, "GroundTruthParams::resolution");
@@ -87,6 +129,21 @@ namespace hire::sim
                         ++occupiedCount_;
                     }
                 }
+        // A mesh is a surface with no inside (docs/worlds.md): its voxels are those a triangle
+        // meets (surface voxelisation), so a wall thinner than a voxel, or lying between voxel
+        // centres, still separates the free space on its two sides.
+        for (const TriangleMesh &m : world.meshes)
+            for (const Triangle &t : m.triangles)
+                forVoxelsTouching(t, res_, kmin_, size_,
+                                  [&](const Eigen::Vector3i &idx)
+                                  {
+                                      const std::size_t i = linear(idx.x(), idx.y(), idx.z());
+                                      if (!bit(occupied_, i))
+                                      {
+                                          set(occupied_, i);
+                                          ++occupiedCount_;
+                                      }
+                                  });
     }
 
     void GroundTruth::floodFill(const Vec3 &start)

@@ -6,6 +6,12 @@
 
 namespace hire::sim
 {
+    namespace
+    {
+        /// A point this close to a mesh triangle is on it (StaticScene::isOccupied).
+        constexpr double kOnSurface = 1e-9;
+    }  // namespace
+
     void SceneParams::validate() const
     {
         requireInRange(cellSize, 0.05, 100.0, "scene index cell size (m)");
@@ -19,8 +25,13 @@ namespace hire::sim
 
     StaticScene::StaticScene(std::vector<OrientedBox> boxes, const std::vector<Cylinder> &cylinders,
                              bool floor, std::shared_ptr<const VoxelObstacleGrid> voxels,
-                             const SceneParams &params)
-        : source_(std::move(boxes)), floor_(floor), voxels_(std::move(voxels))
+                             const SceneParams &params,
+                             std::shared_ptr<const std::vector<Triangle>> triangles)
+        : source_(std::move(boxes)),
+          triangles_(triangles ? std::move(triangles)
+                               : std::make_shared<const std::vector<Triangle>>()),
+          floor_(floor),
+          voxels_(std::move(voxels))
     {
         params.validate();
         boxes_.reserve(source_.size());
@@ -31,12 +42,20 @@ namespace hire::sim
         for (std::size_t i = 0; i < cylinders.size(); ++i)
             cylinders_.push_back(geom::UprightCylinder::fromCylinder(
                 cylinders[i], "cylinder " + std::to_string(i) + " '" + cylinders[i].name + "'"));
-        if (boxes_.size() + cylinders_.size() >= std::numeric_limits<std::uint32_t>::max())
+        if (boxes_.size() + cylinders_.size() + triangles_->size() >=
+            std::numeric_limits<std::uint32_t>::max())
             throw InvalidInput("too many static primitives");
         for (const auto &b : boxes_)
             bounds_.push_back(b.bounds());
         for (const auto &c : cylinders_)
             bounds_.push_back(c.bounds());
+        for (std::size_t i = 0; i < triangles_->size(); ++i)
+        {
+            const Triangle &t = (*triangles_)[i];
+            if (!t.a.allFinite() || !t.b.allFinite() || !t.c.allFinite())
+                throw InvalidInput("mesh triangle " + std::to_string(i) + " is not finite");
+            bounds_.push_back(geom::bounds(t));
+        }
         buildIndex(params);
     }
 
@@ -70,26 +89,40 @@ namespace hire::sim
             x1 = std::clamp(long(std::floor((b.max().x() - origin_.x()) / cell_)), 0L, nx_ - 1);
             y1 = std::clamp(long(std::floor((b.max().y() - origin_.y()) / cell_)), 0L, ny_ - 1);
         };
-        std::vector<std::uint32_t> count(cells + 1, 0);
-        long x0, y0, x1, y1;
-        for (const auto &b : bounds_)
+        // f(cell) for each cell an item is listed in: its bounds' cells; for a triangle only
+        // those its x-y projection meets (closed, slightly inflated against rounding).
+        auto forCellsOf = [&](std::uint32_t item, auto &&f)
         {
+            long x0, y0, x1, y1;
+            const Box3 &b = bounds_[item];
             cellRange(b, x0, y0, x1, y1);
+            const Triangle *t = triangleOf(item);
+            const bool single = x0 == x1 && y0 == y1;
+            const double pad = 1e-9 * (1.0 + b.max().cwiseAbs().maxCoeff() + cell_);
             for (long y = y0; y <= y1; ++y)
                 for (long x = x0; x <= x1; ++x)
-                    ++count[std::size_t(y) * nx_ + x + 1];
-        }
+                {
+                    if (t && !single)
+                    {
+                        const Vec3 lo(origin_.x() + double(x) * cell_ - pad,
+                                      origin_.y() + double(y) * cell_ - pad, b.min().z() - pad);
+                        const Vec3 hi(origin_.x() + double(x + 1) * cell_ + pad,
+                                      origin_.y() + double(y + 1) * cell_ + pad, b.max().z() + pad);
+                        if (!geom::touches(Box3(lo, hi), *t))
+                            continue;
+                    }
+                    f(std::size_t(y) * nx_ + x);
+                }
+        };
+        std::vector<std::uint32_t> count(cells + 1, 0);
+        for (std::uint32_t item = 0; item < bounds_.size(); ++item)
+            forCellsOf(item, [&](std::size_t c) { ++count[c + 1]; });
         for (std::size_t c = 0; c < cells; ++c)
             count[c + 1] += count[c];
         cellStart_ = count;
         cellItems_.assign(cellStart_.back(), 0);
         for (std::uint32_t item = 0; item < bounds_.size(); ++item)
-        {
-            cellRange(bounds_[item], x0, y0, x1, y1);
-            for (long y = y0; y <= y1; ++y)
-                for (long x = x0; x <= x1; ++x)
-                    cellItems_[count[std::size_t(y) * nx_ + x]++] = item;
-        }
+            forCellsOf(item, [&](std::size_t c) { cellItems_[count[c]++] = item; });
     }
 
     template <typename F>
@@ -132,7 +165,12 @@ namespace hire::sim
     double StaticScene::rayItem(std::uint32_t item, const Vec3 &o, const Vec3 &d) const
     {
         double s = kInfinity;
-        if (item < boxes_.size())
+        if (const Triangle *t = triangleOf(item))
+        {
+            if (!geom::rayTriangle(o, d, *t, s))
+                return kInfinity;
+        }
+        else if (item < boxes_.size())
         {
             if (!geom::rayObb(o, d, boxes_[item], s))
                 return kInfinity;
@@ -219,9 +257,13 @@ namespace hire::sim
         forItemsIn(p.x(), p.y(), p.x(), p.y(),
                    [&](std::uint32_t item)
                    {
-                       hit = item < boxes_.size()
-                                 ? geom::containsPoint(boxes_[item], p)
-                                 : geom::containsPoint(cylinders_[item - boxes_.size()], p);
+                       if (const Triangle *t = triangleOf(item))
+                           hit = bounds_[item].exteriorDistance(p) <= kOnSurface &&
+                                 geom::pointDistance(p, *t) <= kOnSurface;
+                       else
+                           hit = item < boxes_.size()
+                                     ? geom::containsPoint(boxes_[item], p)
+                                     : geom::containsPoint(cylinders_[item - boxes_.size()], p);
                        return !hit;
                    });
         return hit;
@@ -237,9 +279,12 @@ namespace hire::sim
                    {
                        if (!geom::overlaps(box, bounds_[item]))
                            return true;
-                       hit = item < boxes_.size()
-                                 ? geom::overlaps(box, boxes_[item])
-                                 : geom::overlaps(box, cylinders_[item - boxes_.size()]);
+                       if (const Triangle *t = triangleOf(item))
+                           hit = geom::overlaps(box, *t);
+                       else
+                           hit = item < boxes_.size()
+                                     ? geom::overlaps(box, boxes_[item])
+                                     : geom::overlaps(box, cylinders_[item - boxes_.size()]);
                        return !hit;
                    });
         return hit;
@@ -258,8 +303,10 @@ namespace hire::sim
                 {
                     if (geom::distance(box, bounds_[item]) >= best)
                         return true;  // the tight bounds are a lower bound
+                    const Triangle *t = triangleOf(item);
                     best =
-                        std::min(best, item < boxes_.size()
+                        std::min(best, t ? geom::distance(box, *t)
+                                       : item < boxes_.size()
                                            ? geom::distance(box, boxes_[item])
                                            : geom::distance(box, cylinders_[item - boxes_.size()]));
                     return best > 0.0;

@@ -25,6 +25,8 @@ namespace hire::sim
             std::size_t boxCount{0};
             const void *cylinders{nullptr};
             std::size_t cylinderCount{0};
+            const void *meshes{nullptr};
+            std::size_t meshCount{0};
             const void *events{nullptr};
             std::size_t eventCount{0};
             const void *groundTruth{nullptr};
@@ -34,7 +36,8 @@ namespace hire::sim
             bool operator==(const SceneSignature &o) const
             {
                 return boxes == o.boxes && boxCount == o.boxCount && cylinders == o.cylinders &&
-                       cylinderCount == o.cylinderCount && events == o.events &&
+                       cylinderCount == o.cylinderCount && meshes == o.meshes &&
+                       meshCount == o.meshCount && events == o.events &&
                        eventCount == o.eventCount && groundTruth == o.groundTruth &&
                        floor == o.floor && unknownIsObstacle == o.unknownIsObstacle;
             }
@@ -76,6 +79,8 @@ namespace hire::sim
             s.boxCount = w.boxes.size();
             s.cylinders = w.cylinders.data();
             s.cylinderCount = w.cylinders.size();
+            s.meshes = w.meshes.data();
+            s.meshCount = w.meshes.size();
             s.events = w.events.data();
             s.eventCount = w.events.size();
             s.groundTruth = w.groundTruth.get();
@@ -131,15 +136,24 @@ namespace hire::sim
             if (w.groundTruth)
                 voxels = std::make_shared<const VoxelObstacleGrid>(
                     *w.groundTruth, w.unknownIsObstacle, params.maxVoxelCells);
+            // Events move boxes only: one triangle list serves every epoch.
+            std::shared_ptr<std::vector<Triangle>> triangles;
+            if (!w.meshes.empty())
+            {
+                triangles = std::make_shared<std::vector<Triangle>>();
+                triangles->reserve(w.triangleCount());
+                for (const TriangleMesh &m : w.meshes)
+                    triangles->insert(triangles->end(), m.triangles.begin(), m.triangles.end());
+            }
             std::vector<OrientedBox> boxes = w.boxes;
-            set->epochs.push_back(
-                std::make_shared<const StaticScene>(boxes, w.cylinders, w.floor, voxels, params));
+            set->epochs.push_back(std::make_shared<const StaticScene>(boxes, w.cylinders, w.floor,
+                                                                      voxels, params, triangles));
             for (const std::size_t i : order)
             {
                 applyEvent(boxes, i, w.events[i]);
                 set->eventTimes.push_back(w.events[i].time);
-                set->epochs.push_back(std::make_shared<const StaticScene>(boxes, w.cylinders,
-                                                                          w.floor, voxels, params));
+                set->epochs.push_back(std::make_shared<const StaticScene>(
+                    boxes, w.cylinders, w.floor, voxels, params, triangles));
             }
             return set;
         }
@@ -217,6 +231,14 @@ namespace hire::sim
     {
         requireTime(t);
         return currentScenes(*this, cache_.get()).at(t);
+    }
+
+    std::size_t World::triangleCount() const
+    {
+        std::size_t n = 0;
+        for (const TriangleMesh &m : meshes)
+            n += m.triangles.size();
+        return n;
     }
 
     std::vector<OrientedBox> World::boxesAt(double t) const

@@ -89,8 +89,9 @@ namespace hire::sim
             throw InvalidInput(what + ": extent " + format(world.bounds.sizes()) +
                                " m exceeds the largest world accepted (" +
                                std::to_string(kMaxWorldExtent) + " m per axis)");
-        if (world.boxes.empty() && world.cylinders.empty() && !world.groundTruth)
-            throw InvalidInput(what + ": no static geometry (boxes, cylinders or octree)");
+        if (world.boxes.empty() && world.cylinders.empty() && world.meshes.empty() &&
+            !world.groundTruth)
+            throw InvalidInput(what + ": no static geometry (boxes, cylinders, meshes or octree)");
     }
 
     World loadOctomapWorld(const std::string &path, const WorldOptions &opt)

@@ -60,6 +60,9 @@ namespace hire::sim
         if (w.groundTruth)
             throw InvalidInput("toYaml: world '" + w.name +
                                "' has a ground-truth octree (save it as .bt)");
+        if (!w.meshes.empty())
+            throw InvalidInput("toYaml: world '" + w.name +
+                               "' has meshes, which YAML worlds cannot hold");
         requireNonEmpty(w, "toYaml: world '" + w.name + "'");
         YAML::Emitter out;
         out.SetDoublePrecision(std::numeric_limits<double>::max_digits10);

@@ -7,18 +7,23 @@ namespace hire::sim
 {
     struct OrientedBox;
     struct Cylinder;
+    struct Triangle;
 }  // namespace hire::sim
 
 /// Exact geometric predicates of the simulator's ground truth: rays, overlaps and distances
 /// between the robot's axis-aligned collision box (paper Table I, 0.5 x 0.5 x 0.3 m) and the
-/// world's primitives (oriented boxes, upright cylinders, the floor, person boxes).
+/// world's primitives (oriented boxes, upright cylinders, mesh triangles, the floor, person
+/// boxes).
 ///
 /// Conventions used by every function here:
 ///  - a ray is origin + s * dir for s >= 0; dir need not be unit, s is the ray parameter (the
 ///    caller scales it); a ray starting inside a solid hits at s = 0; grazing contact is a hit;
 ///  - "overlap" means the two solids share interior volume: touching faces do not overlap, so a
 ///    robot resting exactly on a surface is not in collision;
-///  - distances are Euclidean between the closest points of the two solids, 0 when they overlap.
+///  - distances are Euclidean between the closest points of the two solids, 0 when they overlap;
+///  - a mesh triangle is a surface of zero thickness: it "overlaps" a box when it reaches into
+///    the box's interior (a triangle lying in a box face does not), it "touches" a box when it
+///    meets the closed box.
 namespace hire::sim::geom
 {
     /// An oriented box prepared for queries (half extents, world_R_box).
@@ -89,6 +94,24 @@ namespace hire::sim::geom
     double distance(const Box3 &a, const UprightCylinder &c);
     /// Distance from an axis-aligned box to the solid ground z <= 0.
     double distanceToFloor(const Box3 &a);
+
+    /// Tight axis-aligned bounds of a triangle.
+    Box3 bounds(const Triangle &t);
+    /// Ray vs triangle (Moeller-Trumbore, two-sided; edges and vertices count, a ray in the
+    /// triangle's plane misses). On a hit sets s to the ray parameter.
+    bool rayTriangle(const Vec3 &origin, const Vec3 &dir, const Triangle &t, double &s);
+    /// Point of the triangle nearest to p.
+    Vec3 closestPoint(const Vec3 &p, const Triangle &t);
+    /// Distance between point p and a triangle.
+    double pointDistance(const Vec3 &p, const Triangle &t);
+    /// The triangle reaches into the interior of the axis-aligned box (separating-axis test over
+    /// the 13 axes: 3 box normals, the triangle normal, 9 edge cross products).
+    bool overlaps(const Box3 &a, const Triangle &t);
+    /// The triangle meets the closed axis-aligned box (touching counts).
+    bool touches(const Box3 &a, const Triangle &t);
+    /// Distance between an axis-aligned box and a triangle: 0 when they touch, else the exact
+    /// minimum over vertex-solid and edge-edge feature pairs.
+    double distance(const Box3 &a, const Triangle &t);
 
     /// Distance between point p and an oriented box (0 inside).
     double pointDistance(const Vec3 &p, const Obb &box);

@@ -39,9 +39,10 @@ namespace hire::sim
      * What "explored" is measured against (DESIGN.md §6, summary.json `coverage`): the free
      * voxels inside the world's bounds that are reachable from the start, by a 6-connected flood
      * fill over voxel centres that are not inside static geometry (World::isOccupied at
-     * params.time). Voxels sit on OctoMap's grid (centres at (k + 1/2) * resolution), so an
-     * OccupancyMap of the same resolution is index-aligned with it and coverage() is a tight
-     * loop of array lookups over run-length rows of reachable voxels.
+     * params.time); a mesh surface occupies every voxel whose closed box a triangle meets. Voxels
+     * sit on OctoMap's grid (centres at (k + 1/2) * resolution), so an OccupancyMap of the same
+     * resolution is index-aligned with it and coverage() is a tight loop of array lookups over
+     * run-length rows of reachable voxels.
      */
     class GroundTruth
     {
@@ -70,7 +71,8 @@ namespace hire::sim
         std::size_t occupiedCount() const { return occupiedCount_; }
         /// True when p lies in a reachable free voxel.
         bool isReachable(const Vec3 &p) const;
-        /// True when p lies in a voxel whose centre is inside static geometry.
+        /// True when p lies in a voxel whose centre is inside static geometry (or that a mesh
+        /// triangle meets).
         bool isOccupied(const Vec3 &p) const;
 
         /// Reachable free voxels the map knows (state Free or Occupied).

@@ -31,8 +31,9 @@ namespace hire::sim
 
     /**
      * The static geometry of a World during one event epoch (between two WorldEvents): the
-     * oriented boxes in force, the cylinders, the floor and the ground-truth voxel mirror, with a
-     * uniform x-y grid listing the primitives whose footprint touches each cell. Immutable, so
+     * oriented boxes in force, the cylinders, the mesh triangles, the floor and the ground-truth
+     * voxel mirror, with a uniform x-y grid listing the primitives whose footprint touches each
+     * cell (a triangle: the cells its x-y projection meets). Immutable, so
      * one scene is shared by every query, thread and sensor until the next event.
      *
      * All queries are exact (see GeometryQueries.h for the conventions); the grid only selects
@@ -42,15 +43,19 @@ namespace hire::sim
     {
     public:
         /// Validates and prepares the primitives; throws InvalidInput naming a bad primitive.
+        /// triangles (may be null) are the world's mesh surfaces, shared by every epoch.
         StaticScene(std::vector<OrientedBox> boxes, const std::vector<Cylinder> &cylinders,
                     bool floor, std::shared_ptr<const VoxelObstacleGrid> voxels,
-                    const SceneParams &params);
+                    const SceneParams &params,
+                    std::shared_ptr<const std::vector<Triangle>> triangles = nullptr);
 
         /// The boxes in force, as the world describes them (names kept).
         const std::vector<OrientedBox> &orientedBoxes() const { return source_; }
         /// The same boxes prepared for queries (same order).
         const std::vector<geom::Obb> &boxes() const { return boxes_; }
         const std::vector<geom::UprightCylinder> &cylinders() const { return cylinders_; }
+        /// The mesh triangles (world frame).
+        const std::vector<Triangle> &triangles() const { return *triangles_; }
         bool hasFloor() const { return floor_; }
         /// The ground-truth voxel mirror, null when the world has no octree.
         const VoxelObstacleGrid *voxels() const { return voxels_.get(); }
@@ -58,7 +63,7 @@ namespace hire::sim
         /// Distance along the unit ray to the first static surface; +infinity when nothing is
         /// hit within maxRange (which may be +infinity).
         double raycast(const Vec3 &origin, const Vec3 &unitDir, double maxRange) const;
-        /// Point inside (or on) static geometry.
+        /// Point inside (or on) static geometry; for a mesh triangle, on it (within 1e-9 m).
         bool isOccupied(const Vec3 &p) const;
         /// The axis-aligned box shares interior volume with static geometry.
         bool collides(const Box3 &box) const;
@@ -67,8 +72,9 @@ namespace hire::sim
         double distance(const Box3 &box, double maxDistance) const;
 
         /// Primitives listed in the index cells the x-y footprint of `region` touches, sorted and
-        /// unique: item i < boxes().size() is box i, otherwise cylinder i - boxes().size(). A
-        /// superset of the primitives whose bounds meet the region.
+        /// unique: item i < boxes().size() is box i, then come the cylinders (i - boxes().size())
+        /// and the triangles (i - boxes().size() - cylinders().size()). A superset of the
+        /// primitives whose bounds meet the region.
         void candidates(const Box3 &region, std::vector<std::uint32_t> &items) const;
 
     private:
@@ -77,12 +83,19 @@ namespace hire::sim
         template <typename F>
         void forItemsIn(double x0, double y0, double x1, double y1, F &&f) const;
         double rayItem(std::uint32_t item, const Vec3 &o, const Vec3 &d) const;
+        /// The triangle of item, null when item is a box or cylinder.
+        const Triangle *triangleOf(std::uint32_t item) const
+        {
+            const std::size_t first = boxes_.size() + cylinders_.size();
+            return item >= first ? &(*triangles_)[item - first] : nullptr;
+        }
         void buildIndex(const SceneParams &params);
 
         std::vector<OrientedBox> source_;
         std::vector<geom::Obb> boxes_;
         std::vector<geom::UprightCylinder> cylinders_;
-        std::vector<Box3> bounds_;  ///< per item: boxes then cylinders
+        std::shared_ptr<const std::vector<Triangle>> triangles_;
+        std::vector<Box3> bounds_;  ///< per item: boxes, cylinders, then triangles
         bool floor_{true};
         std::shared_ptr<const VoxelObstacleGrid> voxels_;
 

@@ -40,6 +40,21 @@ namespace hire::sim
         double height{1.0};
     };
 
+    /// A triangle of a static mesh surface (world frame, metres).
+    struct Triangle
+    {
+        Vec3 a{Vec3::Zero()}, b{Vec3::Zero()}, c{Vec3::Zero()};
+    };
+
+    /// A static triangle mesh (an SDF collision `<mesh>`, DESIGN.md §5): a surface, not a solid
+    /// (docs/worlds.md, "Meshes"). Events do not move meshes.
+    struct TriangleMesh
+    {
+        std::string name;                 ///< model/link/collision
+        std::string file;                 ///< the mesh file it was read from
+        std::vector<Triangle> triangles;  ///< world frame, pose and scale applied
+    };
+
     /// A walking person: a box moving back and forth along waypoints at constant speed, turning
     /// at the ends (the authors' libobstaclePathPlugin.so behaviour).
     struct Person
@@ -72,8 +87,9 @@ namespace hire::sim
         OrientedBox box;
     };
 
-    /// Ground truth of a simulated environment. Static geometry = boxes + cylinders + optional
-    /// ground-truth octree + a floor at z = 0 when `floor` is set; events change boxes over time.
+    /// Ground truth of a simulated environment. Static geometry = boxes + cylinders + mesh
+    /// surfaces + optional ground-truth octree + a floor at z = 0 when `floor` is set; events
+    /// change boxes over time.
     class World
     {
     public:
@@ -86,6 +102,7 @@ namespace hire::sim
         bool floor{true};
         std::vector<OrientedBox> boxes;
         std::vector<Cylinder> cylinders;
+        std::vector<TriangleMesh> meshes;
         std::shared_ptr<const octomap::OcTree> groundTruth;  ///< may be null
         bool unknownIsObstacle{true};  ///< for groundTruth: unknown voxels are obstacles
         std::vector<Person> people;
@@ -94,7 +111,11 @@ namespace hire::sim
         /// The static boxes as they are at time t (events with time <= t applied).
         std::vector<OrientedBox> boxesAt(double t) const;
 
-        /// True when point p is inside static geometry at time t.
+        /// Triangles of all meshes.
+        std::size_t triangleCount() const;
+
+        /// True when point p is inside static geometry at time t (on a mesh triangle, for
+        /// meshes: they are surfaces).
         bool isOccupied(const Vec3 &p, double t) const;
 
         /// Distance along the unit ray from origin to the first static surface or (when
@@ -120,7 +141,7 @@ namespace hire::sim
         /// Builds the acceleration structures of every event epoch from the current members
         /// (default SceneParams when none are given). Queries build them lazily when needed and
         /// rebuild by themselves when a container is replaced, grows or shrinks, or when
-        /// groundTruth, floor or unknownIsObstacle change; after editing a box, cylinder or
+        /// groundTruth, floor or unknownIsObstacle change; after editing a box, cylinder, mesh or
         /// event IN PLACE, call prepare() again. Not to be called concurrently with queries;
         /// the queries themselves are thread-safe. Throws InvalidInput for bad geometry or an
         /// event naming an unknown box, leaving the previous structures in place.

@@ -23,8 +23,8 @@ namespace hire::sim
     World loadYamlWorld(const std::string &path, const WorldOptions &opt = WorldOptions());
 
     /// The world in the same format (boxes must be rotated about z only: a world with a tilted
-    /// box, a ground-truth octree or no geometry throws InvalidInput). Parsing the text gives the
-    /// same world back.
+    /// box, a ground-truth octree, meshes or no geometry throws InvalidInput). Parsing the text
+    /// gives the same world back.
     std::string toYaml(const World &world);
 
     /// Writes toYaml(world) to path; throws InvalidInput when the file cannot be written.
