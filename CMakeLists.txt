@@ -31,7 +31,8 @@ hire_add_module(validity DEPS hire_spaces hire_deps_fcl)
 hire_add_module(planners DEPS hire_validity hire_deps_opencv Boost::graph)
 hire_add_module(trajectory DEPS hire_map hire_deps_lbfgs)
 hire_add_module(exploration DEPS hire_planners hire_trajectory)
-hire_add_module(sim DEPS hire_map hire_deps_sdformat hire_deps_yaml nlohmann_json::nlohmann_json)
+hire_add_module(sim DEPS hire_map hire_deps_sdformat hire_deps_assimp hire_deps_yaml
+                nlohmann_json::nlohmann_json)
 # The glue that runs one simulated exploration episode (hire_explore, hire_benchmark).
 hire_add_module(episode DEPS hire_exploration hire_sim)
 

@@ -114,6 +114,9 @@ int main(int argc, char **argv)
         ->capture_default_str();
     app.add_flag("--rerun", sp.rerun, "run episodes again even when a finished folder matches");
     app.add_flag("--no-report", noReport, "run the episodes only (no logs, database, report)");
+    std::vector<std::string> modelPaths;
+    app.add_option("--model-path", modelPaths,
+                   "folder of model:// meshes, passed to each hire_explore (repeatable)");
     app.add_option("--explore-binary", exploreBinary, "hire_explore (default: next to this tool)");
     app.add_option("--plot-script", plotScript, "scripts/plot_benchmark.py (default: found)");
     app.add_flag("--merge", merge,
@@ -139,6 +142,8 @@ int main(int argc, char **argv)
         sp.shard = Shard::parse(shard);
         if (app.count("--planner-budget") > 0)
             sp.plannerBudget = budget;
+        for (const std::string &dir : modelPaths)  // children may resolve from elsewhere
+            sp.modelPaths.push_back(fs::absolute(dir).string());
         if (exploreBinary.empty())
             exploreBinary = (fs::path(self).parent_path() / "hire_explore").string();
         const std::size_t total = shardEpisodes(enumerateEpisodes(sp), sp.shard).size();

@@ -64,6 +64,10 @@ int main(int argc, char **argv)
         ->capture_default_str();
     app.add_flag("--no-pictures", noPictures, "write no pictures (default: pictures on)");
     app.add_flag("--quiet", quiet, "print only the summary (default: progress on stderr)");
+    std::vector<std::string> modelPaths;
+    app.add_option("--model-path", modelPaths,
+                   "folder searched first for an SDF world's model:// meshes (repeatable; then "
+                   "GAZEBO_MODEL_PATH, SDF_PATH, <world dir>/../models; docs/worlds.md)");
     std::vector<std::string> params;
     app.add_option("--param", params,
                    "planner parameter NAME=VALUE (repeatable, after --config), e.g. alpha=0.6 "
@@ -101,6 +105,8 @@ int main(int argc, char **argv)
             cfg.pictures = false;
         if (!start.empty())
             cfg.start = parseVec3(start, "--start");
+        cfg.worldOptions.modelPaths.insert(cfg.worldOptions.modelPaths.end(), modelPaths.begin(),
+                                           modelPaths.end());
         for (const std::string &p : params)
         {
             const auto eq = p.find('=');

@@ -1,6 +1,7 @@
 // hire_world W [--seed N] [--start X,Y,Z] [--resolution R] [--map FILE] [--reference]
-// [--export-bt FILE] [--export-yaml FILE]
-// Prints a JSON summary of a world (DESIGN.md §6): bounds, start (+note), static primitives,
+// [--export-bt FILE] [--export-yaml FILE] [--model-path DIR]...
+// Prints a JSON summary of a world (DESIGN.md §6): bounds, start (+note), static primitives
+// (boxes, cylinders, meshes and their triangles),
 // people, reachable free volume of the ground truth and the part of it the default robot can
 // reach and see (GroundTruth::computeRobotReach); with --reference, the known-map reference tour
 // (ReferenceTour: its length, coverage, views in tour order and the time it took; 0.5-2.5 s);
@@ -43,6 +44,9 @@ int main(int argc, char **argv)
         ->expected(3);
     app.add_option("--takeoff-height", opt.takeoffHeight, "take-off height (m)");
     app.add_option("--resolution", gt.resolution, "ground-truth voxel size (m)");
+    app.add_option("--model-path", opt.modelPaths,
+                   "folder searched first for model:// meshes (repeatable; then "
+                   "GAZEBO_MODEL_PATH, SDF_PATH, <world dir>/../models)");
     app.add_flag("!--unknown-free", opt.unknownIsObstacle,
                  "OctoMap worlds: unknown voxels are free");
     app.add_option("--map", mapPath,
@@ -90,10 +94,9 @@ int main(int argc, char **argv)
             {"position", toJson(world.start)}, {"yaw", world.startYaw}, {"note", world.startNote}};
         j["floor"] = world.floor;
         j["ground_truth_octree"] = bool(world.groundTruth);
-        j["counts"] = {{"boxes", world.boxes.size()},
-                       {"cylinders", world.cylinders.size()},
-                       {"people", world.people.size()},
-                       {"events", world.events.size()}};
+        j["counts"] = {{"boxes", world.boxes.size()},   {"cylinders", world.cylinders.size()},
+                       {"meshes", world.meshes.size()}, {"mesh_triangles", world.triangleCount()},
+                       {"people", world.people.size()}, {"events", world.events.size()}};
         nlohmann::ordered_json speeds = nlohmann::ordered_json::array();
         for (const auto &p : world.people)
             speeds.push_back(p.speed);

@@ -213,6 +213,11 @@ namespace hire::episode
             cmd.push_back("--planner-budget");
             cmd.push_back(num(*params.plannerBudget));
         }
+        for (const std::string &dir : params.modelPaths)
+        {
+            cmd.push_back("--model-path");
+            cmd.push_back(dir);
+        }
         return cmd;
     }
 

@@ -14,6 +14,9 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "hire/sim/GeometryQueries.h"
+#include "hire/sim/MeshLoader.h"
+
 namespace hire::sim
 {
     namespace
@@ -123,9 +126,53 @@ namespace hire::sim
             return p;
         }
 
+        /// Where mesh files come from while one world loads.
+        struct MeshContext
+        {
+            std::vector<std::string> searchPath;  ///< model:// folders (modelSearchPath)
+            std::string baseDir;                  ///< the world file's folder
+            std::map<std::string, std::vector<Triangle>> files;  ///< read so far, by path
+        };
+
+        /// A collision `<mesh>` at world pose T: Assimp's triangles, scaled, then posed.
+        TriangleMesh readMesh(const sdf::Mesh &mesh, const Eigen::Isometry3d &T,
+                              const std::string &name, const std::string &where, MeshContext &ctx)
+        {
+            const std::string what = where + ": collision '" + name + "': ";
+            if (!mesh.Submesh().empty())
+                throw InvalidInput(what + "<submesh> is not supported (mesh '" + mesh.Uri() + "')");
+            const auto sc = mesh.Scale();
+            const Vec3 scale(sc.X(), sc.Y(), sc.Z());
+            if (!scale.allFinite() || !(scale.cwiseAbs().minCoeff() > 0.0))
+                throw InvalidInput(what + "mesh '" + mesh.Uri() + "' has a zero or bad <scale>");
+            TriangleMesh out;
+            out.name = name;
+            try
+            {
+                // a relative URI is relative to the file that holds it (an included model's)
+                const std::string base =
+                    mesh.FilePath().empty()
+                        ? ctx.baseDir
+                        : std::filesystem::path(mesh.FilePath()).parent_path().string();
+                out.file = resolveMeshUri(mesh.Uri(), ctx.searchPath, base);
+                auto it = ctx.files.find(out.file);
+                if (it == ctx.files.end())
+                    it = ctx.files.emplace(out.file, readMeshFile(out.file)).first;
+                out.triangles.reserve(it->second.size());
+                const auto place = [&](const Vec3 &v) { return Vec3(T * scale.cwiseProduct(v)); };
+                for (const Triangle &t : it->second)
+                    out.triangles.push_back(Triangle{place(t.a), place(t.b), place(t.c)});
+            }
+            catch (const InvalidInput &e)
+            {
+                throw InvalidInput(what + e.what());
+            }
+            return out;
+        }
+
         /// Adds one collision's geometry at world pose T; returns false for planes (skipped).
         bool addGeometry(World &world, const sdf::Geometry &g, const Eigen::Isometry3d &T,
-                         const std::string &name, const std::string &where)
+                         const std::string &name, const std::string &where, MeshContext &meshes)
         {
             OrientedBox b;
             b.name = name;
@@ -168,10 +215,12 @@ namespace hire::sim
                     b.size = 2.0 * Vec3(s.X(), s.Y(), s.Z());
                     break;
                 }
+                case sdf::GeometryType::MESH:
+                    world.meshes.push_back(readMesh(*g.MeshShape(), T, name, where, meshes));
+                    return true;
                 default:
-                    throw InvalidInput(
-                        where + ": collision '" + name +
-                        "' has an unsupported geometry (mesh, heightmap or polyline)");
+                    throw InvalidInput(where + ": collision '" + name +
+                                       "' has an unsupported geometry (heightmap or polyline)");
             }
             if (!b.size.allFinite() || !(b.size.minCoeff() > 0.0) || !b.center.allFinite())
                 throw InvalidInput(where + ": collision '" + name + "' has a bad size or pose");
@@ -180,7 +229,7 @@ namespace hire::sim
         }
 
         void addModel(World &world, const sdf::Model &model, const Eigen::Isometry3d &T_world_model,
-                      const StatePoses &state, const std::string &where)
+                      const StatePoses &state, const std::string &where, MeshContext &meshes)
         {
             const auto stateLinks = state.links.find(model.Name());
             const auto stateModel = state.models.find(model.Name());
@@ -205,7 +254,7 @@ namespace hire::sim
                         throw InvalidInput(where + ": collision '" + col.Name() +
                                            "': " + errorText(e2));
                     addGeometry(world, *col.Geom(), T_world_link * toEigen(inLink),
-                                model.Name() + "/" + link.Name() + "/" + col.Name(), where);
+                                model.Name() + "/" + link.Name() + "/" + col.Name(), where, meshes);
                 }
             }
             for (uint64_t i = 0; i < model.ModelCount(); ++i)
@@ -215,7 +264,7 @@ namespace hire::sim
                 if (!child.SemanticPose().Resolve(rel).empty())
                     throw InvalidInput(where + ": nested model '" + child.Name() +
                                        "' has a bad pose");
-                addModel(world, child, T_world_model * toEigen(rel), StatePoses(), where);
+                addModel(world, child, T_world_model * toEigen(rel), StatePoses(), where, meshes);
             }
         }
 
@@ -234,6 +283,9 @@ namespace hire::sim
                 b.extend(c.center - half);
                 b.extend(c.center + half);
             }
+            for (const auto &m : world.meshes)
+                for (const auto &t : m.triangles)
+                    b.extend(geom::bounds(t));
             return b;
         }
     }  // namespace
@@ -249,11 +301,18 @@ namespace hire::sim
         const std::string where = "SDF world '" + path + "'";
         if (!std::ifstream(path).good())
             throw InvalidInput(where + ": file not found or unreadable");
+        MeshContext meshes;
+        meshes.searchPath = modelSearchPath(opt.modelPaths, path);
+        meshes.baseDir = std::filesystem::absolute(path).parent_path().string();
+        // <include><uri>model://NAME</uri> finds its model in the same folders.
+        sdf::ParserConfig config = sdf::ParserConfig::GlobalConfig();
+        for (const std::string &dir : meshes.searchPath)
+            config.AddURIPath("model://", dir);
         sdf::Root root;
         sdf::Errors errors;
         try
         {
-            errors = root.Load(path);
+            errors = root.Load(path, config);
         }
         catch (const std::exception &e)  // SDFormat's own parsers throw on some bad text
         {
@@ -283,7 +342,7 @@ namespace hire::sim
             const auto e = model.SemanticPose().Resolve(pose, "world");
             if (!e.empty())
                 throw InvalidInput(where + ": model '" + model.Name() + "': " + errorText(e));
-            addModel(world, model, toEigen(pose), state, where);
+            addModel(world, model, toEigen(pose), state, where, meshes);
         }
         const std::string stem = std::filesystem::path(path).stem().string();
         if (world.name.empty() || world.name == "default")

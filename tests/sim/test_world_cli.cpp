@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "sim/SimTestUtil.h"
+
 namespace fs = std::filesystem;
 
 namespace
@@ -16,15 +18,7 @@ namespace
     /// Runs hire_world with the arguments; returns its exit code and standard output.
     int run(const std::string &args, std::string &out)
     {
-        const std::string command = kTool.string() + " " + args + " 2>/dev/null";
-        FILE *pipe = popen(command.c_str(), "r");
-        BOOST_REQUIRE(pipe);
-        char buf[4096];
-        out.clear();
-        while (std::size_t n = fread(buf, 1, sizeof buf, pipe))
-            out.append(buf, n);
-        const int status = pclose(pipe);
-        return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+        return hire::test::runCommand(kTool.string() + " " + args + " 2>/dev/null", out);
     }
 
     bool haveTool()

@@ -9,10 +9,12 @@
 
 #include "hire/sim/SdfLoader.h"
 #include "hire/sim/WorldLoader.h"
+#include "sim/SimTestUtil.h"
 
 namespace fs = std::filesystem;
 using hire::Vec3;
 using hire::sim::World;
+using hire::test::errorOf;
 
 namespace
 {
@@ -43,21 +45,6 @@ namespace
             if (b.name.rfind(prefix, 0) == 0)
                 return &b;
         return nullptr;
-    }
-
-    /// Message of the InvalidInput thrown by f ("" if none).
-    template <typename F>
-    std::string errorOf(F f)
-    {
-        try
-        {
-            f();
-        }
-        catch (const hire::InvalidInput &e)
-        {
-            return e.what();
-        }
-        return "";
     }
 
     const std::string kHeader = "<?xml version='1.0'?><sdf version='1.7'><world name='t'>";
@@ -218,7 +205,7 @@ BOOST_AUTO_TEST_CASE(bad_world_files)
         writeTemp("mesh.world",
                   kHeader + boxModel("statue", "<mesh><uri>model://x.dae</uri></mesh>") + kFooter);
     e = errorOf([&] { hire::sim::loadWorld(mesh); });
-    BOOST_TEST(e.find("unsupported geometry") != std::string::npos, e);
+    BOOST_TEST(e.find("mesh 'model://x.dae' not found") != std::string::npos, e);
 
     const std::string person =
         "<model name='p'><link name='l'/><plugin name='m' filename='libobstaclePathPlugin.so'>";

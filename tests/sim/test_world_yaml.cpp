@@ -7,11 +7,13 @@
 
 #include "hire/sim/WorldLoader.h"
 #include "hire/sim/YamlWorld.h"
+#include "sim/SimTestUtil.h"
 
 namespace fs = std::filesystem;
 using hire::Vec3;
 using hire::sim::World;
 using hire::sim::WorldEvent;
+using hire::test::errorOf;
 
 namespace
 {
@@ -22,20 +24,6 @@ namespace
         const fs::path p = dir / name;
         std::ofstream(p) << text;
         return p.string();
-    }
-
-    template <typename F>
-    std::string errorOf(F f)
-    {
-        try
-        {
-            f();
-        }
-        catch (const hire::InvalidInput &e)
-        {
-            return e.what();
-        }
-        return "";
     }
 
     const char *kWorld = R"(# two rooms joined by a door, one walker, a table that is moved

@@ -47,6 +47,8 @@ namespace hire::episode
         double timeLimit{1800.0};           ///< hire_explore --time-limit (simulated s), (0, 1e6]
         /// hire_explore --planner-budget (wall s per iteration), (0, 60]; unset = its default.
         std::optional<double> plannerBudget;
+        /// hire_explore --model-path, each (folders of model:// meshes).
+        std::vector<std::string> modelPaths;
         int jobs{1};        ///< episodes run in parallel child processes, [1, 1024]
         Shard shard;        ///< which slice of the sweep this invocation runs
         bool rerun{false};  ///< run episodes again even when a finished folder matches

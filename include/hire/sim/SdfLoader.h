@@ -22,7 +22,9 @@ namespace hire::sim
      *  - static geometry = the collisions of every model except people: boxes become oriented
      *    boxes (roll/pitch/yaw of the world pose), upright cylinders become cylinders; spheres,
      *    capsules, ellipsoids and tilted cylinders become their oriented bounding box; planes
-     *    (ground_plane) are skipped (World::floor is set); meshes, heightmaps and polylines are
+     *    (ground_plane) are skipped (World::floor is set); meshes (`<uri>`, `<scale>`; COLLADA,
+     *    STL, OBJ through Assimp, MeshLoader.h) become World::meshes, `model://` found over
+     *    modelSearchPath(opt.modelPaths, path); heightmaps, polylines and `<submesh>` are
      *    rejected;
      *  - the world's `<state>` section is applied: its `<model><link><pose>` values are
      *    world-frame link poses that replace model x link (SDFormat's object model ignores them);
@@ -33,7 +35,8 @@ namespace hire::sim
      *  - start = the origin at opt.takeoffHeight (not yet moved out of obstacles: loadWorld
      *    calls placeStart()).
      * Throws InvalidInput naming the file for a missing or malformed file, an unsupported
-     * geometry, a bad plugin, or a world without static geometry.
+     * geometry, a mesh not found (naming its URI and the folders searched) or unreadable
+     * (naming the mesh file), a bad plugin, or a world without static geometry.
      */
     World loadSdfWorld(const std::string &path, const WorldOptions &opt = WorldOptions(),
                        const SdfLoadParams &params = SdfLoadParams());

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "hire/map/ParamTable.h"
 #include "hire/sim/World.h"
@@ -32,6 +33,10 @@ namespace hire::sim
         double startSearchStep{0.1};
         /// Farthest the start may be moved (m), range (0, 100]. Default 10 m.
         double startSearchRadius{10.0};
+        /// SDF worlds: folders searched first for `model://NAME/...` meshes (`--model-path
+        /// DIR`, repeatable); then GAZEBO_MODEL_PATH, SDF_PATH, `<world dir>/../models` and
+        /// ~/.gazebo/models (MeshLoader.h modelSearchPath).
+        std::vector<std::string> modelPaths;
 
         /// Throws InvalidInput naming the first bad field.
         void validate() const;
@@ -71,7 +76,7 @@ namespace hire::sim
     constexpr double kMaxWorldExtent = 1e4;
 
     /// Throws InvalidInput("<what>: ...") unless the world has non-empty finite bounds no larger
-    /// than kMaxWorldExtent on any axis and some static geometry (boxes, cylinders or a
+    /// than kMaxWorldExtent on any axis and some static geometry (boxes, cylinders, meshes or a
     /// ground-truth octree).
     void requireNonEmpty(const World &world, const std::string &what);
 }  // namespace hire::sim
