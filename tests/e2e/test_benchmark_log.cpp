@@ -3,6 +3,7 @@
 
 #include <sys/stat.h>
 #include <unistd.h>
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -290,6 +291,24 @@ BOOST_AUTO_TEST_CASE(shards_cover_every_episode_once)
     dup.runs = 0;
     BOOST_CHECK_THROW(enumerateEpisodes(dup), hire::InvalidInput);
     BOOST_TEST(worldTag("/a/b/corridor_dynamic 9.world") == "corridor_dynamic_9");
+}
+
+BOOST_AUTO_TEST_CASE(episodes_get_the_model_paths)
+{
+    SweepParams sp;
+    sp.worlds = {"/w/tunnel.world"};
+    sp.planners = {"hire"};
+    sp.runs = 1;
+    sp.modelPaths = {"/models/a", "/models/b"};
+    const std::vector<EpisodeSpec> all = enumerateEpisodes(sp);
+    BOOST_REQUIRE(all.size() == 1u);
+    const std::vector<std::string> cmd = exploreCommand("/bin/x", sp, all[0], "/out/e");
+    const std::vector<std::string> tail(cmd.end() - 4, cmd.end());
+    const std::vector<std::string> want{"--model-path", "/models/a", "--model-path", "/models/b"};
+    BOOST_TEST(tail == want, boost::test_tools::per_element());
+    sp.modelPaths.clear();
+    const std::vector<std::string> plain = exploreCommand("/bin/x", sp, all[0], "/out/e");
+    BOOST_TEST(std::count(plain.begin(), plain.end(), std::string("--model-path")) == 0);
 }
 
 BOOST_AUTO_TEST_CASE(sweep_runs_children_in_parallel_and_merges_shards)
