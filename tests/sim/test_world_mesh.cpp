@@ -273,6 +273,8 @@ BOOST_AUTO_TEST_CASE(shared_tunnel_loads)
     BOOST_REQUIRE(w.meshes.size() == 1u);
     BOOST_TEST(w.triangleCount() > 0u);
     const Box3 b = meshBounds(w);
+    BOOST_TEST_MESSAGE("tunnel mesh bounds " << b.min().transpose() << " .. "
+                                             << b.max().transpose());
     BOOST_TEST(std::abs(b.min().z()) < 0.05, b.min().transpose());
     BOOST_TEST(std::abs(b.sizes().x() - 50.0) < 0.5, b.sizes().transpose());
     BOOST_TEST(std::abs(b.sizes().y() - 8.0) < 0.5, b.sizes().transpose());
