@@ -344,3 +344,36 @@ BOOST_AUTO_TEST_CASE(noise_is_seeded_and_gaussian)
     BOOST_TEST(std::abs(sum / n) < 0.003);
     BOOST_TEST(std::sqrt(sq / n) == 0.05, boost::test_tools::tolerance(0.05));
 }
+
+BOOST_AUTO_TEST_CASE(mesh_triangles_render_as_raycasts_predict)
+{
+    // A 4 x 4 m square tube along x of 30 m long triangles (walls y = +-2, ceiling z = 4, the
+    // floor below), closed by an end wall at x = 30, with a tilted triangle inside.
+    TriangleMesh m;
+    const auto quad = [&](const Vec3 &a, const Vec3 &b, const Vec3 &c, const Vec3 &d)
+    {
+        m.triangles.push_back({a, b, c});
+        m.triangles.push_back({a, c, d});
+    };
+    const double L = 30.0;
+    quad(Vec3(-1, -2, 0), Vec3(L, -2, 0), Vec3(L, -2, 4), Vec3(-1, -2, 4));
+    quad(Vec3(-1, 2, 0), Vec3(L, 2, 0), Vec3(L, 2, 4), Vec3(-1, 2, 4));
+    quad(Vec3(-1, -2, 4), Vec3(L, -2, 4), Vec3(L, 2, 4), Vec3(-1, 2, 4));
+    quad(Vec3(L, -2, 0), Vec3(L, 2, 0), Vec3(L, 2, 4), Vec3(L, -2, 4));
+    m.triangles.push_back({Vec3(5, -1, 1), Vec3(6, 1, 1.5), Vec3(5.5, 0, 3)});
+    World w;
+    w.meshes = {m};
+    DepthCamera cam;
+    // facing the end wall from 3 m: every pixel that meets it reads z-depth 3
+    const DepthImage wall = cam.render(w, 0.0, bodyPose(Vec3(L - 3, 0, 2), 0.0));
+    BOOST_TEST(wall.at(48, 32) == 3.0f);
+    BOOST_TEST(wall.at(0, 32) > 0.0f);  // the side walls fill the image's edges
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> x(0, 29), y(-1.5, 1.5), z(0.5, 3.5), yaw(-M_PI, M_PI);
+    for (int pose = 0; pose < 40; ++pose)
+    {
+        const Eigen::Isometry3d T = bodyPose(Vec3(x(rng), y(rng), z(rng)), yaw(rng));
+        BOOST_TEST_REQUIRE(countMismatches(cam.render(w, 0.0, T), raycastImage(w, cam, T, 0.0)) ==
+                           0);
+    }
+}
