@@ -42,6 +42,11 @@ namespace hire::sim
                            std::size_t(size.x()) +
                        std::size_t(v.x());
             }
+            Eigen::Vector3i coords(std::size_t i) const
+            {
+                const std::size_t sx = std::size_t(size.x()), sy = std::size_t(size.y());
+                return Eigen::Vector3i(int(i % sx), int((i / sx) % sy), int(i / (sx * sy)));
+            }
             std::size_t count() const { return std::size_t(size.x()) * size.y() * size.z(); }
             bool inside(const Eigen::Vector3i &v) const
             {
@@ -161,7 +166,6 @@ namespace hire::sim
             std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
             dist[from] = 0.0;
             open.emplace(0.0, from);
-            const std::size_t sx = std::size_t(cells.size.x()), sy = std::size_t(cells.size.y());
             while (!open.empty())
             {
                 const auto [d, i] = open.top();
@@ -170,7 +174,7 @@ namespace hire::sim
                     continue;
                 if (std::binary_search(targets.begin(), targets.end(), i) && --pending == 0)
                     break;
-                const Eigen::Vector3i c(int(i % sx), int((i / sx) % sy), int(i / (sx * sy)));
+                const Eigen::Vector3i c = cells.coords(i);
                 for (int dz = -1; dz <= 1; ++dz)
                     for (int dy = -1; dy <= 1; ++dy)
                         for (int dx = -1; dx <= 1; ++dx)
@@ -342,10 +346,9 @@ namespace hire::sim
         const Vec3 origin = truth.voxelCenter(Eigen::Vector3i::Zero()) - Vec3::Constant(0.5 * res);
         std::size_t startCell = 0;
         double nearest = HUGE_VAL;
-        const std::size_t sx = std::size_t(cells.size.x()), sy = std::size_t(cells.size.y());
         for (std::size_t i = 0; i < cells.count(); ++i)
         {
-            const Eigen::Vector3i c(int(i % sx), int((i / sx) % sy), int(i / (sx * sy)));
+            const Eigen::Vector3i c = cells.coords(i);
             const Vec3 centre = origin + (c.cast<double>().array() + 0.5).matrix() * edge;
             const double d = (centre - start).squaredNorm();
             if (passable[i] && d < nearest)

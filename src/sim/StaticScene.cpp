@@ -279,12 +279,8 @@ namespace hire::sim
                    {
                        if (!geom::overlaps(box, bounds_[item]))
                            return true;
-                       if (const Triangle *t = triangleOf(item))
-                           hit = geom::overlaps(box, *t);
-                       else
-                           hit = item < boxes_.size()
-                                     ? geom::overlaps(box, boxes_[item])
-                                     : geom::overlaps(box, cylinders_[item - boxes_.size()]);
+                       hit = withItem(
+                           item, [&](const auto &shape) { return geom::overlaps(box, shape); });
                        return !hit;
                    });
         return hit;
@@ -297,20 +293,16 @@ namespace hire::sim
             best = std::min(best, voxels_->distance(box, std::min(best, maxDistance)));
         const double pad = std::min(best, maxDistance);
         if (best > 0.0)
-            forItemsIn(
-                box.min().x() - pad, box.min().y() - pad, box.max().x() + pad, box.max().y() + pad,
-                [&](std::uint32_t item)
-                {
-                    if (geom::distance(box, bounds_[item]) >= best)
-                        return true;  // the tight bounds are a lower bound
-                    const Triangle *t = triangleOf(item);
-                    best =
-                        std::min(best, t ? geom::distance(box, *t)
-                                       : item < boxes_.size()
-                                           ? geom::distance(box, boxes_[item])
-                                           : geom::distance(box, cylinders_[item - boxes_.size()]));
-                    return best > 0.0;
-                });
+            forItemsIn(box.min().x() - pad, box.min().y() - pad, box.max().x() + pad,
+                       box.max().y() + pad,
+                       [&](std::uint32_t item)
+                       {
+                           if (geom::distance(box, bounds_[item]) >= best)
+                               return true;  // the tight bounds are a lower bound
+                           best = std::min(best, withItem(item, [&](const auto &shape)
+                                                          { return geom::distance(box, shape); }));
+                           return best > 0.0;
+                       });
         return best <= maxDistance ? best : kInfinity;
     }
 }  // namespace hire::sim

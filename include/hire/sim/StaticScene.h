@@ -89,6 +89,17 @@ namespace hire::sim
             const std::size_t first = boxes_.size() + cylinders_.size();
             return item >= first ? &(*triangles_)[item - first] : nullptr;
         }
+        /// f(shape) with item's box (geom::Obb), cylinder or triangle: the one place that knows
+        /// the order of the items (boxes, cylinders, triangles).
+        template <typename F>
+        decltype(auto) withItem(std::uint32_t item, F &&f) const
+        {
+            if (const Triangle *t = triangleOf(item))
+                return f(*t);
+            if (item < boxes_.size())
+                return f(boxes_[item]);
+            return f(cylinders_[item - boxes_.size()]);
+        }
         void buildIndex(const SceneParams &params);
 
         std::vector<OrientedBox> source_;
