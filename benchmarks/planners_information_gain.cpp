@@ -115,10 +115,12 @@ namespace
         return scene;
     }
 
-    void evaluate(benchmark::State &state, const Scene &scene, double beamWidth)
+    void evaluate(benchmark::State &state, const Scene &scene, double beamWidth,
+                  int surfaceGapDepth = 0)
     {
         InformationGainParams p;
         p.beamWidthVoxels = beamWidth;
+        p.surfaceGapDepth = surfaceGapDepth;
         const InformationGain ig(p);
         ig.prepare(scene.map->resolution());
         std::size_t i = 0;
@@ -190,6 +192,15 @@ namespace
         evaluate(s, maze(), 2.0);
         accuracyCounters(s, maze(), 2.0);
     }
+    /// Rays stopped at surface gaps (the argument is surfaceGapDepth; 0 is eq. 2), side by side.
+    void BM_IG_SurfaceGaps_Corridor(benchmark::State &s)
+    {
+        evaluate(s, corridor(), 2.0, int(s.range(0)));
+    }
+    void BM_IG_SurfaceGaps_Maze40(benchmark::State &s)
+    {
+        evaluate(s, maze(), 2.0, int(s.range(0)));
+    }
     void BM_IG_OpenUnknown(benchmark::State &s)
     {
         evaluate(s, openUnknown(), 2.0);
@@ -213,6 +224,8 @@ namespace
 
 BENCHMARK(BM_IG_Corridor)->Arg(10)->Arg(15)->Arg(20)->Arg(30)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_IG_Maze40)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_IG_SurfaceGaps_Corridor)->Arg(0)->Arg(2)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_IG_SurfaceGaps_Maze40)->Arg(0)->Arg(2)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_IG_OpenUnknown)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_IG_TableBuild)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_IG_BruteForceOneYaw_Corridor)->Unit(benchmark::kMillisecond);

@@ -272,10 +272,18 @@ BOOST_AUTO_TEST_CASE(hire_paper_is_the_paper_s_algorithm)
     BOOST_TEST(paper->hireParams().nearCandidates == 0);
     BOOST_TEST(paper->hireParams().reconnectFailures == 0);
     BOOST_TEST(!paper->hireParams().forgetUnseen);
+    BOOST_TEST(!paper->hireParams().tourOrder);
+    BOOST_TEST(paper->gainParams().surfaceGapDepth == 0);  // eq. 2 as written
     BOOST_TEST(paper->hireParams().heuristicSampling);
     BOOST_TEST(paper->hireParams().seed == 3);
     const auto ours =
         std::dynamic_pointer_cast<HIRE>(planners::makeExplorationPlanner("hire", w.si, w.map, 3));
     BOOST_TEST(ours->hireParams().nearCandidates == 10);
     BOOST_TEST(ours->hireParams().forgetUnseen);
+    BOOST_TEST(ours->gainParams().surfaceGapDepth == 2);
+    // The gain's parameter is an OMPL parameter of the planner, validated like the others.
+    BOOST_TEST(ours->params().setParam("surface_gap_depth", "0"));
+    BOOST_TEST(ours->gainParams().surfaceGapDepth == 0);
+    BOOST_TEST(!ours->params().setParam("surface_gap_depth", "-1"));
+    BOOST_TEST(ours->gainParams().surfaceGapDepth == 0);
 }

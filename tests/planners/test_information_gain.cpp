@@ -286,6 +286,8 @@ BOOST_AUTO_TEST_CASE(bad_parameters_and_inputs_throw)
     BOOST_TEST(throwsNaming(make([](auto &p) { p.beamWidthVoxels = 0.5; }), "beamWidthVoxels"));
     BOOST_TEST(throwsNaming(make([](auto &p) { p.rayJitter = 0.6; }), "rayJitter"));
     BOOST_TEST(throwsNaming(make([](auto &p) { p.rayJitter = NAN; }), "rayJitter"));
+    BOOST_TEST(throwsNaming(make([](auto &p) { p.surfaceGapDepth = -1; }), "surfaceGapDepth"));
+    BOOST_TEST(throwsNaming(make([](auto &p) { p.surfaceGapDepth = 127; }), "surfaceGapDepth"));
     BOOST_CHECK_NO_THROW(make([](auto &) {})());
 
     auto map = halfExploredRoom();
@@ -350,4 +352,73 @@ BOOST_AUTO_TEST_CASE(masked_voxels_do_not_count_and_do_not_occlude)
     BOOST_TEST(after[0] == before[0] - double(core.size()));
     BOOST_TEST(after[16] == before[16]);
     BOOST_TEST(ig.evaluate(*map, cam, nullptr)[0] == before[0]);
+}
+
+namespace
+{
+    InformationGain gapStopping(int depth)
+    {
+        InformationGainParams p;
+        p.surfaceGapDepth = depth;
+        return InformationGain(p);
+    }
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(surface_gaps_stop_rays_behind_the_holes_of_a_grazed_face)
+{
+    // Free space before the one-voxel face (x in [7.0, 7.1)) of a block whose unknown inside
+    // fills x >= 7.1. Seen at a grazing angle, depth images hit every other voxel of such a
+    // face: here the voxels with iy + iz odd are holes, left unknown (or free, where a ray
+    // passed). Every hole touches four occupied face voxels, so it is a gap: with depth k the
+    // rays through it count at most k voxels behind their entry: what is left is the holes
+    // and a layer k voxels deep behind them (the face fills the frustum at 2 m, about 3.7 x
+    // 2.2 m: 400 holes, so at most 400 (1 + k) voxels; measured 260 and 172 at k = 2, as
+    // many rays through a hole graze an occupied neighbour). eq. 2 counts the block's inside
+    // through the holes out to 5 m: thousands of voxels (measured 7121 and 6924) that no view
+    // can reveal.
+    for (const VoxelState hole : {VoxelState::Unknown, VoxelState::Free})
+    {
+        auto map = makeMap(Vec3(0, 0, 0), Vec3(12, 12, 3));
+        map->setBox(map->bounds(), VoxelState::Free);
+        map->setBox(Box3(Vec3(7.1, 0, 0), Vec3(12, 12, 3)), VoxelState::Unknown);
+        map->setBox(Box3(Vec3(7.0, 0, 0), Vec3(7.1, 12, 3)), VoxelState::Occupied);
+        for (int iy = 0; iy < 120; ++iy)
+            for (int iz = (iy + 1) % 2; iz < 30; iz += 2)
+                map->setBox(Box3(Vec3(7.02, 0.1 * iy + 0.02, 0.1 * iz + 0.02),
+                                 Vec3(7.08, 0.1 * iy + 0.08, 0.1 * iz + 0.08)),
+                            hole);
+        const Vec3 p(5.05, 6.05, 1.55);
+        const double eq2 = gapStopping(0).evaluate(*map, p)[0];
+        const double one = gapStopping(1).evaluate(*map, p)[0];
+        const double two = gapStopping(2).evaluate(*map, p)[0];
+        BOOST_TEST_MESSAGE("holes " << int(hole) << ": eq. 2 " << eq2 << ", depth 1 " << one
+                                    << ", depth 2 " << two);
+        BOOST_TEST(eq2 >= 5000.0);
+        BOOST_TEST(one <= two);
+        BOOST_TEST(two <= 400.0 * 3.0);
+        BOOST_TEST(two <= 0.1 * eq2);
+    }
+}
+
+BOOST_AUTO_TEST_CASE(surface_gaps_leave_open_frontiers_and_doors_alone)
+{
+    // No occupied voxel anywhere: no ray meets a gap, the counts are those of eq. 2 exactly.
+    auto open = makeMap(Vec3(0, 0, 0), Vec3(12, 12, 3));
+    open->setBox(Box3(Vec3(0, 0, 0), Vec3(7, 12, 3)), VoxelState::Free);
+    const Vec3 p(5.05, 6.05, 1.55);
+    BOOST_TEST(gapStopping(2).evaluate(*open, p).values() ==
+               gapStopping(0).evaluate(*open, p).values());
+
+    // A 1 m door in a wall with the unknown beginning in the doorway itself: only the rays
+    // entering the unknown beside the frame (the outer voxel column of the 10) touch two
+    // occupied voxels and stop; the rest of the room behind still counts.
+    auto door = makeMap(Vec3(0, 0, 0), Vec3(12, 12, 3));
+    door->setBox(Box3(Vec3(0, 0, 0), Vec3(7, 12, 3)), VoxelState::Free);
+    door->setBox(Box3(Vec3(7.0, 0, 0), Vec3(7.2, 12, 3)), VoxelState::Occupied);
+    door->setBox(Box3(Vec3(7.0, 5.5, 0.1), Vec3(7.2, 6.5, 2.1)), VoxelState::Unknown);
+    const double eq2 = gapStopping(0).evaluate(*door, p)[0];
+    const double stopped = gapStopping(2).evaluate(*door, p)[0];
+    BOOST_TEST_MESSAGE("door: eq. 2 " << eq2 << ", stopped " << stopped);
+    BOOST_TEST(eq2 > 1000.0);
+    BOOST_TEST(stopped >= 0.85 * eq2);
 }

@@ -54,6 +54,8 @@ namespace hire::planners
             throw InvalidInput("HIRE needs an occupancy map");
         if (!dynamic_cast<const PositionYawStateSpace *>(si->getStateSpace().get()))
             throw InvalidInput("HIRE plans in hire::spaces::PositionYawStateSpace (R^3 x SO(2))");
+        // HIRE's default stops rays at gaps in mapped surfaces (ours; hire-paper sets 0).
+        gainParams_.surfaceGapDepth = 2;
         specs_.approximateSolutions = false;
         specs_.optimizingPaths = false;
         specs_.multithreaded = false;
@@ -149,6 +151,17 @@ namespace hire::planners
             "tour_order", [this](bool v) { params_.tourOrder = v; },
             [this] { return params_.tourOrder; });
         ps["tour_order"].setRangeSuggestion("0,1");
+        ps.declareParam<int>(
+            "surface_gap_depth",
+            [this](int v)
+            {
+                InformationGainParams p = gainParams_;
+                p.surfaceGapDepth = v;
+                p.validate();
+                gainParams_ = p;
+            },
+            [this] { return gainParams_.surfaceGapDepth; });
+        ps["surface_gap_depth"].setRangeSuggestion("0:1:126");
     }
 
     void HIRE::setup()

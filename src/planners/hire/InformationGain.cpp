@@ -46,6 +46,8 @@ namespace hire::planners
                                std::to_string(range));
         requireInRange(beamWidthVoxels, 1.0, 8.0, "InformationGain beamWidthVoxels");
         requireInRange(rayJitter, 0.0, 0.5, "InformationGain rayJitter");
+        requireInRange(surfaceGapDepth, 0, int(detail::kMaxRangeVoxels),
+                       "InformationGain surfaceGapDepth");
     }
 
     // ---------------------------------------------------------------- YawGains
@@ -115,18 +117,83 @@ namespace hire::planners
         return table(resolution)->entries.size();
     }
 
-    // The table walk shared by evaluate() and unseenInView(): calls visit(entry, cell) for every
-    // non-occupied grid voxel the camera at cell c sees with some bin, with its state.
+    namespace
+    {
+        /// What a ray of the walk has crossed, for InformationGainParams::surfaceGapDepth, as
+        /// one integer so that the walk updates it without branches: 0 while the last ray voxel
+        /// is free (or the camera's), d > 0 d unknown voxels after a gap in a mapped surface,
+        /// kOpenUnknown (and above) in unknown space entered away from any surface.
+        using RayDepth = int;
+        constexpr RayDepth kOpenUnknown = -(1 << 30);
+
+        /// A cell's subtree on the walk's stack: where it ends, the ray's depth at its start.
+        struct CellFrame
+        {
+            std::size_t end;
+            RayDepth saved;
+        };
+
+        /// True when an unknown voxel where a ray leaves free space has at least two occupied
+        /// voxels among its 18 face and edge neighbours. The edge of unexplored space touches
+        /// at most one mapped voxel there (the last seen one of a wall running into it, two
+        /// in a wall's corner with the floor); a hole in a mapped face, or the voxel just
+        /// behind one left free where a ray passed, touches the face around it.
+        bool isSurfaceGap(const OccupancyMap &map, const Eigen::Vector3i &v)
+        {
+            const Eigen::Vector3i n = map.gridSize();
+            int occupied = 0;
+            for (int dz = -1; dz <= 1; ++dz)
+                for (int dy = -1; dy <= 1; ++dy)
+                    for (int dx = -1; dx <= 1; ++dx)
+                    {
+                        const int moved = (dx != 0) + (dy != 0) + (dz != 0);
+                        if (moved == 0 || moved == 3)
+                            continue;
+                        const Eigen::Vector3i w(v.x() + dx, v.y() + dy, v.z() + dz);
+                        if ((w.array() < 0).any() || (w.array() >= n.array()).any())
+                            continue;
+                        if (map.stateAt(w) == VoxelState::Occupied && ++occupied == 2)
+                            return true;
+                    }
+            return false;
+        }
+    }  // namespace
+
+    // The table walk shared by evaluate() and unseenInView(): calls visit(entry, cell, state)
+    // for every non-occupied grid voxel the camera at cell c sees with some bin. With
+    // gapDepth > 0 each ray carries a RayDepth down the cell tree: a stack of the cells entered
+    // restores it where a subtree ends (cells are entered at their first ray voxel, and a
+    // subtree ends where the next cell begins, so the stack is kept at cell starts only).
     template <typename Visit>
     void InformationGain::walk(const OccupancyMap &map, const Eigen::Vector3i &c, const Table &t,
-                               Visit &&visit)
+                               int gapDepth, Visit &&visit)
+    {
+        if (gapDepth > 0)
+            walkTable<true>(map, c, t, gapDepth, visit);
+        else
+            walkTable<false>(map, c, t, 0, visit);
+    }
+
+    template <bool StopAtGaps, typename Visit>
+    void InformationGain::walkTable(const OccupancyMap &map, const Eigen::Vector3i &c,
+                                    const Table &t, int gapDepth, Visit &visit)
     {
         const int nx = map.gridSize().x(), ny = map.gridSize().y(), nz = map.gridSize().z();
         const detail::ViewEntry *e = t.entries.data();
         const std::size_t size = t.entries.size();
+        [[maybe_unused]] std::array<CellFrame, detail::kMaxCellDepth> stack;
+        [[maybe_unused]] int top = 0;
+        [[maybe_unused]] RayDepth ray = 0;
         for (std::size_t i = 0; i < size;)
         {
             const detail::ViewEntry &en = e[i];
+            if constexpr (StopAtGaps)
+                if (en.flags & detail::kCellStart)
+                {
+                    while (top > 0 && i >= stack[std::size_t(top - 1)].end)
+                        ray = stack[std::size_t(--top)].saved;
+                    stack[std::size_t(top++)] = {std::size_t(en.end), ray};
+                }
             const int x = c.x() + en.dx, y = c.y() + en.dy, z = c.z() + en.dz;
             if ((unsigned(x) >= unsigned(nx)) | (unsigned(y) >= unsigned(ny)) |
                 (unsigned(z) >= unsigned(nz)))
@@ -150,6 +217,21 @@ namespace hire::planners
                 i = std::size_t(en.end);
                 continue;
             }
+            if constexpr (StopAtGaps)
+            {
+                // Only ray voxels move the depth; owned voxels share their ray's.
+                const int onRay = en.flags & detail::kRayVoxel;
+                const bool unknown = s == VoxelState::Unknown;
+                if (unknown && onRay && ray == 0) [[unlikely]]
+                    ray = isSurfaceGap(map, v) ? 1 : kOpenUnknown;
+                else
+                    ray = unknown ? ray + onRay : ray * (1 - onRay);
+                if (ray > gapDepth) [[unlikely]]
+                {
+                    i = std::size_t(en.end);
+                    continue;
+                }
+            }
             visit(en, v, s);
             ++i;
         }
@@ -166,7 +248,7 @@ namespace hire::planners
         std::array<std::int32_t, 2 * detail::kMaxYawBins + 1> diff;
         std::fill_n(diff.begin(), 2 * bins + 1, 0);
         const VoxelMask *skip = unseen != nullptr && !unseen->empty() ? unseen : nullptr;
-        walk(map, c, *t,
+        walk(map, c, *t, params_.surfaceGapDepth,
              [&](const detail::ViewEntry &en, const Eigen::Vector3i &v, VoxelState s)
              {
                  const std::int32_t unknown =
@@ -201,7 +283,7 @@ namespace hire::planners
         const int centre = (int(std::lround(wrapped / width)) % bins + bins) % bins;
         const double reach2 = std::pow(reach / map.resolution(), 2);
         std::vector<Eigen::Vector3i> out;
-        walk(map, c, *t,
+        walk(map, c, *t, params_.surfaceGapDepth,
              [&](const detail::ViewEntry &en, const Eigen::Vector3i &v, VoxelState s)
              {
                  if (s != VoxelState::Unknown ||

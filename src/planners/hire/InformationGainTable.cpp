@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <stdexcept>
 
 namespace hire::planners::detail
 {
@@ -192,10 +193,12 @@ namespace hire::planners::detail
             /// Appends a cell's entries in pre-order: the voxels its (jittered) ray crosses in
             /// [tStart, tSplit) (these occlude) merged by distance with the voxels it owns, then
             /// its sub-cells; an occluding entry jumps past the whole subtree.
-            void emit(int ci, Eigen::Vector3i lastVoxel)
+            void emit(int ci, Eigen::Vector3i lastVoxel, int depth = 1)
             {
                 if (cells_[std::size_t(ci)].subtreeOwned == 0)
                     return;
+                if (depth > kMaxCellDepth)
+                    throw std::logic_error("InformationGain view table nests cells too deeply");
                 const Cell &c = cells_[std::size_t(ci)];  // no cell is added while emitting
                 struct Item
                 {
@@ -234,12 +237,19 @@ namespace hire::planners::detail
                 std::stable_sort(items.begin(), items.end(),
                                  [](const Item &x, const Item &y) { return x.key < y.key; });
                 const std::size_t start = entries_.size();
+                bool first = true;
                 for (const Item &it : items)
                 {
+                    std::uint8_t flags = 0;
+                    if (it.occludes)
+                    {
+                        flags = first ? kRayVoxel | kCellStart : kRayVoxel;
+                        first = false;
+                    }
                     ViewEntry en{std::int8_t(it.v.x()),
                                  std::int8_t(it.v.y()),
                                  std::int8_t(it.v.z()),
-                                 0,
+                                 flags,
                                  0,
                                  0,
                                  it.occludes ? 0 : std::int32_t(entries_.size() + 1)};
@@ -251,7 +261,7 @@ namespace hire::planners::detail
                     entries_.push_back(en);
                 }
                 for (int k = 0; k < c.azChildren * c.elChildren; ++k)
-                    emit(c.firstChild + k, lastVoxel);
+                    emit(c.firstChild + k, lastVoxel, depth + 1);
                 for (std::size_t i = start; i < start + items.size(); ++i)
                     if (entries_[i].end == 0)
                         entries_[i].end = std::int32_t(entries_.size());

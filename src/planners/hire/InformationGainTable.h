@@ -16,14 +16,21 @@ namespace hire::planners::detail
     /// Upper end of InformationGainParams::yawBins (sizes evaluate()'s local counters).
     constexpr int kMaxYawBins = 4096;
 
+    /// ViewEntry::flags: the voxel lies on its cell's ray (it occludes what follows in the cell).
+    constexpr std::uint8_t kRayVoxel = 1;
+    /// ViewEntry::flags: the first ray voxel of a cell; its end closes the cell's subtree.
+    constexpr std::uint8_t kCellStart = 2;
+    /// Deepest nesting of cells a table holds (buildViewTable checks it): sizes the walk's stack.
+    constexpr int kMaxCellDepth = 48;
+
     /// One voxel read of evaluate(), in visiting order (camera voxel excluded); 12 bytes.
     struct ViewEntry
     {
         std::int8_t dx, dy, dz;  ///< offset from the camera voxel
-        std::uint8_t unused;
-        std::uint16_t first;  ///< first yaw bin that sees the voxel
-        std::uint16_t count;  ///< number of consecutive bins (circular) that see it; 0: none
-        std::int32_t end;     ///< where to continue when the voxel is occupied (its shadow ends)
+        std::uint8_t flags;      ///< kRayVoxel, kCellStart
+        std::uint16_t first;     ///< first yaw bin that sees the voxel
+        std::uint16_t count;     ///< number of consecutive bins (circular) that see it; 0: none
+        std::int32_t end;        ///< where to continue when the voxel is occupied (its shadow ends)
     };
 
     /**

@@ -46,6 +46,12 @@ namespace hire::planners
         /// leave on grazed walls (every other voxel occupied); measured on the same corridor,
         /// 0.5 lowers the error at beam width 2 from 3.1 % to 1.6 %.
         double rayJitter{0.5};
+        /// Unknown voxels a ray counts past a gap in a mapped surface (0: no limit, as eq. 2),
+        /// range [0, 126]. Ours, beyond the paper: depth images leave holes in surfaces seen at
+        /// grazing angles, and a ray through such a hole would count the unknown inside of the
+        /// wall or block behind it, which no view can reveal. A gap is where a ray leaves free
+        /// space into an unknown voxel that touches two or more occupied voxels (evaluate()).
+        int surfaceGapDepth{0};
         /// Seed of the ray jitter: the table, hence every result, is the same for the same seed.
         std::uint64_t seed{1};
         /// Throws InvalidInput naming the first bad field.
@@ -97,6 +103,9 @@ namespace hire::planners
      *  - it is visible when the segment from n to c crosses no occupied voxel. Unknown and free
      *    voxels do not occlude: unknown space is what the view is meant to reveal, and treating
      *    it as opaque would make every unexplored region look worthless from outside;
+     *  - with surfaceGapDepth = k > 0 (ours), a ray that leaves free space through a gap in a
+     *    mapped surface (an unknown voxel touching two or more occupied ones) counts only the
+     *    first k unknown voxels behind it, then is treated as hidden;
      *  - voxels outside the map's dense grid (bounds()) are not counted (a segment between two
      *    grid points never leaves the grid).
      *
@@ -179,7 +188,10 @@ namespace hire::planners
         /// is not occupied (InformationGain.cpp).
         template <typename Visit>
         static void walk(const OccupancyMap &map, const Eigen::Vector3i &c, const Table &t,
-                         Visit &&visit);
+                         int gapDepth, Visit &&visit);
+        template <bool StopAtGaps, typename Visit>
+        static void walkTable(const OccupancyMap &map, const Eigen::Vector3i &c, const Table &t,
+                              int gapDepth, Visit &visit);
 
         InformationGainParams params_;
         mutable std::mutex mutex_;
