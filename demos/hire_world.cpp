@@ -79,6 +79,8 @@ int main(int argc, char **argv)
         const hire::sim::World world = hire::sim::loadWorld(spec, opt);
         if (!world.startNote.empty())
             std::cerr << "hire_world: note: " << world.startNote << "\n";
+        for (const std::string &note : world.notes)
+            std::cerr << "hire_world: note: " << note << "\n";
         hire::sim::GroundTruth truth(world, gt);
         // The robot of the default episode configuration (box, planning margin, floor
         // clearance, camera range), as summary.json's viewable figures use it.
@@ -97,6 +99,7 @@ int main(int argc, char **argv)
         j["counts"] = {{"boxes", world.boxes.size()},   {"cylinders", world.cylinders.size()},
                        {"meshes", world.meshes.size()}, {"mesh_triangles", world.triangleCount()},
                        {"people", world.people.size()}, {"events", world.events.size()}};
+        j["notes"] = world.notes;
         nlohmann::ordered_json speeds = nlohmann::ordered_json::array();
         for (const auto &p : world.people)
             speeds.push_back(p.speed);

@@ -365,6 +365,7 @@ namespace hire::episode
         j["budget_hits"] = budgetHits;
         j["start"] = {world.start.x(), world.start.y(), world.start.z()};
         j["start_note"] = world.startNote;
+        j["world_notes"] = world.notes;
         const double wall =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
         j["wall_time_s"] = wall;

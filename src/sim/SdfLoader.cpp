@@ -170,6 +170,33 @@ namespace hire::sim
             return out;
         }
 
+        /// A box with a zero extent, as Gazebo's building editor writes for a wall segment of
+        /// zero length, has no volume: with one zero extent it is kept as the rectangle it is
+        /// (two triangles, a surface like a mesh's), with two it is a line and is skipped; the
+        /// world's notes say which. Returns whether geometry was added.
+        bool addFlatBox(World &world, const OrientedBox &b, const std::string &where)
+        {
+            int flat = 0;
+            for (int k = 1; k < 3; ++k)
+                if (b.size[k] < b.size[flat])
+                    flat = k;
+            const int i = (flat + 1) % 3, j = (flat + 2) % 3;
+            if (b.size[i] == 0.0 || b.size[j] == 0.0)
+            {
+                world.notes.push_back(where + ": collision '" + b.name +
+                                      "' is a box of zero extent in two axes (a line), skipped");
+                return false;
+            }
+            const Vec3 u = 0.5 * b.size[i] * b.rotation.col(i);
+            const Vec3 v = 0.5 * b.size[j] * b.rotation.col(j);
+            const Vec3 p00 = b.center - u - v, p10 = b.center + u - v, p11 = b.center + u + v,
+                       p01 = b.center - u + v;
+            world.meshes.push_back(TriangleMesh{b.name, "", {{p00, p10, p11}, {p00, p11, p01}}});
+            world.notes.push_back(where + ": collision '" + b.name +
+                                  "' is a box of zero thickness, kept as a surface");
+            return true;
+        }
+
         /// Adds one collision's geometry at world pose T; returns false for planes (skipped).
         bool addGeometry(World &world, const sdf::Geometry &g, const Eigen::Isometry3d &T,
                          const std::string &name, const std::string &where, MeshContext &meshes)
@@ -187,6 +214,8 @@ namespace hire::sim
                 {
                     const auto s = g.BoxShape()->Size();
                     b.size = Vec3(s.X(), s.Y(), s.Z());
+                    if (b.size.allFinite() && b.size.minCoeff() == 0.0 && b.size.maxCoeff() > 0.0)
+                        return addFlatBox(world, b, where);
                     break;
                 }
                 case sdf::GeometryType::CYLINDER:

@@ -322,3 +322,45 @@ BOOST_AUTO_TEST_CASE(hire_world_takes_model_paths_and_counts_triangles)
     BOOST_TEST(j["counts"]["meshes"].get<int>() == 1);
     BOOST_TEST(j["counts"]["mesh_triangles"].get<int>() == 12);
 }
+
+// Gazebo's building editor writes boxes of zero extent (a wall segment of zero length). A box
+// 4 x 0 x 3 m standing at x = 2.02 (yawed 90 deg, so its zero axis is x) is the rectangle
+// y in [0, 4], z in [0, 3]: two triangles, voxelised like the mesh wall above (1 x 40 x 30
+// voxels, the 20 columns before it reachable) and hit by rays; a box 2 x 0 x 0 m is a line and
+// is skipped. Each is named in the world's notes.
+BOOST_AUTO_TEST_CASE(boxes_of_zero_extent_are_surfaces_or_skipped)
+{
+    const fs::path world = kDir / "flat" / "flat.world";
+    writeFile(world,
+              "<?xml version='1.0'?><sdf version='1.7'><world name='f'>"
+              "<model name='b'><static>1</static><pose>2.02 2 1.5 0 0 1.5707963267948966</pose>"
+              "<link name='l'><collision name='wall'><geometry><box><size>4 0 3</size></box>"
+              "</geometry></collision><collision name='line'><pose>-1 0 0 0 0 0</pose>"
+              "<geometry><box><size>2 0 0</size></box></geometry></collision></link></model>"
+              "<model name='posts'><static>1</static><link name='l'>"
+              "<collision name='a'><pose>-0.5 -0.5 1.5 0 0 0</pose><geometry><box>"
+              "<size>0.1 0.1 3</size></box></geometry></collision>"
+              "<collision name='b'><pose>4.5 4.5 1.5 0 0 0</pose><geometry><box>"
+              "<size>0.1 0.1 3</size></box></geometry></collision></link></model>"
+              "</world></sdf>");
+    hire::sim::WorldOptions opt;
+    opt.start = Vec3(1, 2, 1);
+    World w = hire::sim::loadWorld(world.string(), opt);
+    BOOST_REQUIRE_EQUAL(w.meshes.size(), 1u);
+    BOOST_TEST(w.triangleCount() == 2u);
+    BOOST_TEST(w.boxes.size() == 2u);  // the posts that make the world's bounds
+    BOOST_REQUIRE_EQUAL(w.notes.size(), 2u);
+    BOOST_TEST(w.notes[0].find("b/l/wall") != std::string::npos);
+    BOOST_TEST(w.notes[0].find("kept as a surface") != std::string::npos);
+    BOOST_TEST(w.notes[1].find("b/l/line") != std::string::npos);
+    BOOST_TEST(w.notes[1].find("skipped") != std::string::npos);
+    BOOST_TEST(near(meshBounds(w).min(), Vec3(2.02, 0, 0)));
+    BOOST_TEST(near(meshBounds(w).max(), Vec3(2.02, 4, 3)));
+    const double inf = std::numeric_limits<double>::infinity();
+    BOOST_TEST(std::abs(w.raycast(Vec3(0, 2, 1), Vec3(1, 0, 0), inf, 0, false) - 2.02) < 1e-9);
+    w.floor = false;
+    w.bounds = Box3(Vec3(0, 0, 0), Vec3(4, 4, 3));  // the posts lie outside
+    const hire::sim::GroundTruth truth(w);
+    BOOST_TEST(truth.occupiedCount() == 40u * 30u);
+    BOOST_TEST(truth.reachableCount() == 20u * 40u * 30u);
+}

@@ -99,6 +99,9 @@ namespace hire::sim
         double startYaw{0.0};
         /// Why the start differs from the requested one (empty when it was free); tools print it.
         std::string startNote;
+        /// What the loader accepted in a form of its own or skipped (degenerate geometry);
+        /// tools print them.
+        std::vector<std::string> notes;
         bool floor{true};
         std::vector<OrientedBox> boxes;
         std::vector<Cylinder> cylinders;
