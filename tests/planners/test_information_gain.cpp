@@ -421,4 +421,21 @@ BOOST_AUTO_TEST_CASE(surface_gaps_leave_open_frontiers_and_doors_alone)
     BOOST_TEST_MESSAGE("door: eq. 2 " << eq2 << ", stopped " << stopped);
     BOOST_TEST(eq2 > 1000.0);
     BOOST_TEST(stopped >= 0.85 * eq2);
+
+    // The stairwell of a two-floor building: a slab (z in [3.0, 3.2)) with a 3 x 2.5 m opening,
+    // the floor above unknown. From 1.5 m below, the camera's 28.5 deg upward limit lets the rays
+    // reach the opening only beyond 2.7 m, so many pass it close to its rim: the rim touches
+    // them on one face (the slab's edge), no gap, and the floor above keeps its gain. (A first
+    // rule, two occupied voxels among the 18 face and edge neighbours, took the rim for a gap:
+    // 2 of 10 runs of the two-floor world then ended with the upper floor unexplored.)
+    auto slab = makeMap(Vec3(0, 0, 0), Vec3(12, 8, 6));
+    slab->setBox(Box3(Vec3(0, 0, 0), Vec3(12, 8, 3.0)), VoxelState::Free);
+    slab->setBox(Box3(Vec3(0, 0, 3.0), Vec3(12, 8, 3.2)), VoxelState::Occupied);
+    slab->setBox(Box3(Vec3(8, 3, 3.0), Vec3(11, 5.5, 3.2)), VoxelState::Unknown);
+    const Vec3 below(5.05, 4.25, 1.55);
+    const double up = gapStopping(0).evaluate(*slab, below)[0];
+    const double upStopped = gapStopping(2).evaluate(*slab, below)[0];
+    BOOST_TEST_MESSAGE("opening: eq. 2 " << up << ", stopped " << upStopped);
+    BOOST_TEST(up > 1000.0);
+    BOOST_TEST(upStopped >= 0.95 * up);
 }

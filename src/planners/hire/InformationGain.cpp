@@ -126,36 +126,45 @@ namespace hire::planners
         using RayDepth = int;
         constexpr RayDepth kOpenUnknown = -(1 << 30);
 
-        /// A cell's subtree on the walk's stack: where it ends, the ray's depth at its start.
+        /// A cell's subtree on the walk's stack: where it ends, the ray's state at its start.
         struct CellFrame
         {
             std::size_t end;
             RayDepth saved;
+            std::size_t savedLastFree;
         };
 
-        /// True when an unknown voxel where a ray leaves free space has at least two occupied
-        /// voxels among its 18 face and edge neighbours. The edge of unexplored space touches
-        /// at most one mapped voxel there (the last seen one of a wall running into it, two
-        /// in a wall's corner with the floor); a hole in a mapped face, or the voxel just
-        /// behind one left free where a ray passed, touches the face around it.
-        bool isSurfaceGap(const OccupancyMap &map, const Eigen::Vector3i &v)
+        /// True when voxel v has occupied voxels on at least two of its six faces: it lies in a
+        /// hole of a mapped surface (a hole in a face touches the face around it) or in a
+        /// corner. The edge of a surface, a wall running into unexplored space or the rim of
+        /// an opening in a slab, touches it on one face only.
+        bool inSurface(const OccupancyMap &map, const Eigen::Vector3i &v)
         {
             const Eigen::Vector3i n = map.gridSize();
             int occupied = 0;
-            for (int dz = -1; dz <= 1; ++dz)
-                for (int dy = -1; dy <= 1; ++dy)
-                    for (int dx = -1; dx <= 1; ++dx)
-                    {
-                        const int moved = (dx != 0) + (dy != 0) + (dz != 0);
-                        if (moved == 0 || moved == 3)
-                            continue;
-                        const Eigen::Vector3i w(v.x() + dx, v.y() + dy, v.z() + dz);
-                        if ((w.array() < 0).any() || (w.array() >= n.array()).any())
-                            continue;
-                        if (map.stateAt(w) == VoxelState::Occupied && ++occupied == 2)
-                            return true;
-                    }
+            for (int k = 0; k < 3; ++k)
+                for (int step = -1; step <= 1; step += 2)
+                {
+                    Eigen::Vector3i w = v;
+                    w[k] += step;
+                    if (w[k] >= 0 && w[k] < n[k] && map.stateAt(w) == VoxelState::Occupied &&
+                        ++occupied == 2)
+                        return true;
+                }
             return false;
+        }
+
+        /// True when a ray that leaves free space into the unknown voxel v does so through a
+        /// gap in a mapped surface: v is a hole in it, or the ray's last free voxel is (a hole
+        /// left free where a ray of the camera passed).
+        bool isSurfaceGap(const OccupancyMap &map, const Eigen::Vector3i &camera,
+                          const Eigen::Vector3i &v, const detail::ViewEntry *lastFree)
+        {
+            if (inSurface(map, v))
+                return true;
+            return lastFree != nullptr &&
+                   inSurface(map,
+                             camera + Eigen::Vector3i(lastFree->dx, lastFree->dy, lastFree->dz));
         }
     }  // namespace
 
@@ -184,6 +193,8 @@ namespace hire::planners
         [[maybe_unused]] std::array<CellFrame, detail::kMaxCellDepth> stack;
         [[maybe_unused]] int top = 0;
         [[maybe_unused]] RayDepth ray = 0;
+        // The table index of the ray's last free voxel (size: none yet, the camera's own).
+        [[maybe_unused]] std::size_t lastFree = size;
         for (std::size_t i = 0; i < size;)
         {
             const detail::ViewEntry &en = e[i];
@@ -191,8 +202,12 @@ namespace hire::planners
                 if (en.flags & detail::kCellStart)
                 {
                     while (top > 0 && i >= stack[std::size_t(top - 1)].end)
-                        ray = stack[std::size_t(--top)].saved;
-                    stack[std::size_t(top++)] = {std::size_t(en.end), ray};
+                    {
+                        --top;
+                        ray = stack[std::size_t(top)].saved;
+                        lastFree = stack[std::size_t(top)].savedLastFree;
+                    }
+                    stack[std::size_t(top++)] = {std::size_t(en.end), ray, lastFree};
                 }
             const int x = c.x() + en.dx, y = c.y() + en.dy, z = c.z() + en.dz;
             if ((unsigned(x) >= unsigned(nx)) | (unsigned(y) >= unsigned(ny)) |
@@ -223,9 +238,12 @@ namespace hire::planners
                 const int onRay = en.flags & detail::kRayVoxel;
                 const bool unknown = s == VoxelState::Unknown;
                 if (unknown && onRay && ray == 0) [[unlikely]]
-                    ray = isSurfaceGap(map, v) ? 1 : kOpenUnknown;
+                    ray = isSurfaceGap(map, c, v, lastFree < size ? &e[lastFree] : nullptr)
+                              ? 1
+                              : kOpenUnknown;
                 else
                     ray = unknown ? ray + onRay : ray * (1 - onRay);
+                lastFree = onRay && !unknown ? i : lastFree;
                 if (ray > gapDepth) [[unlikely]]
                 {
                     i = std::size_t(en.end);

@@ -50,7 +50,8 @@ namespace hire::planners
         /// range [0, 126]. Ours, beyond the paper: depth images leave holes in surfaces seen at
         /// grazing angles, and a ray through such a hole would count the unknown inside of the
         /// wall or block behind it, which no view can reveal. A gap is where a ray leaves free
-        /// space into an unknown voxel that touches two or more occupied voxels (evaluate()).
+        /// space into an unknown voxel that is, or whose free predecessor on the ray is,
+        /// occupied on two or more of its faces (a hole in a face; evaluate()).
         int surfaceGapDepth{0};
         /// Seed of the ray jitter: the table, hence every result, is the same for the same seed.
         std::uint64_t seed{1};
@@ -104,8 +105,8 @@ namespace hire::planners
      *    voxels do not occlude: unknown space is what the view is meant to reveal, and treating
      *    it as opaque would make every unexplored region look worthless from outside;
      *  - with surfaceGapDepth = k > 0 (ours), a ray that leaves free space through a gap in a
-     *    mapped surface (an unknown voxel touching two or more occupied ones) counts only the
-     *    first k unknown voxels behind it, then is treated as hidden;
+     *    mapped surface (it enters an unknown voxel, or leaves a free one, that is occupied on
+     *    two or more faces) counts only the first k unknown voxels behind it, then is hidden;
      *  - voxels outside the map's dense grid (bounds()) are not counted (a segment between two
      *    grid points never leaves the grid).
      *
