@@ -51,7 +51,7 @@ map:  # the occupancy map (bounds come from the world)
   max_distance: 2  # (0, 20]; distance field saturation (m)
   unknown_as_occupied_in_distance: false  # true or false; the distance field treats unknown voxels as obstacles
   map_beyond_bounds: false  # true or false; insertion also maps voxels beyond the bounds (as OctoMap does)
-  max_grid_voxels: 67108864  # an integer in [1, 2147483648]; largest dense grid (voxels in the bounds); about 25 bytes per voxel
+  max_grid_voxels: 67108864  # an integer in [1, 2147483648]; largest dense grid (voxels in the bounds) of the map and the ground truth; about 25 bytes per voxel; a larger world is refused at the start
   prob_hit: 0.7  # (0.5, 1); P(occupied | hit) of OctoMap's sensor model
   prob_miss: 0.35  # (0, 0.5); P(occupied | pass-through)
   clamp_min: 0.12  # (0, 0.5); lower clamping probability

@@ -10,6 +10,7 @@
 
 #include "MapGrid.h"
 #include "MapTree.h"
+#include "hire/map/FileAccess.h"
 #include "hire/map/OccupancyMap.h"
 #include "hire/map/OctomapFile.h"
 
@@ -73,13 +74,7 @@ namespace hire
 
     std::string readOctomapBinary(const std::string &path, double *resolution)
     {
-        std::ifstream in(path, std::ios_base::binary);
-        if (!in.is_open())
-            throw badFile(path, "cannot be opened (missing or unreadable)");
-        const std::string data((std::istreambuf_iterator<char>(in)),
-                               std::istreambuf_iterator<char>());
-        if (in.bad())
-            throw badFile(path, "read error");
+        const std::string data = readFileText(path, "OctoMap file");
 
         // Header: the magic line, then "id", "size", "res" lines (comments allowed) up to "data".
         std::istringstream header(data);

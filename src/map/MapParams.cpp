@@ -1,7 +1,9 @@
 // Validation of the occupancy map parameters (DESIGN.md §4 defaults, OctoMap sensor model).
 #include <cmath>
+#include <cstdio>
 #include <string>
 
+#include "hire/map/GridSize.h"
 #include "hire/map/OccupancyMap.h"
 
 namespace hire
@@ -16,6 +18,30 @@ namespace hire
         constexpr std::size_t kGridVoxelLimit = std::size_t(1) << 31;
 
     }  // namespace
+
+    double gridVoxelEstimate(const Box3 &bounds, double resolution)
+    {
+        const Eigen::Array3d cells =
+            ((bounds.max() - bounds.min()) / resolution).array().max(0.0) + kPartialVoxels;
+        return cells.prod();
+    }
+
+    void requireGridWithin(const Box3 &bounds, double resolution, std::size_t maxVoxels,
+                           const std::string &what, const std::string &limitName)
+    {
+        const double n = gridVoxelEstimate(bounds, resolution);
+        if (n <= double(maxVoxels))
+            return;
+        const Vec3 extent = bounds.max() - bounds.min();
+        char text[256];
+        std::snprintf(text, sizeof text,
+                      "%s: bounds of %.1f x %.1f x %.1f m at resolution %g m need about %.3g "
+                      "voxels, more than the limit of %zu (%s raises it; the map needs about "
+                      "25 bytes a voxel)",
+                      what.c_str(), extent.x(), extent.y(), extent.z(), resolution, n, maxVoxels,
+                      limitName.c_str());
+        throw InvalidInput(text);
+    }
 
     const ParamTable<SensorModel> &SensorModel::table()
     {
@@ -65,7 +91,8 @@ namespace hire
                       "insertion also maps voxels beyond the bounds (as OctoMap does)")
                 .integer("max_grid_voxels", &M::maxGridVoxels,
                          ParamRange::closed(1, double(kGridVoxelLimit)), "MapParams::maxGridVoxels",
-                         "largest dense grid (voxels in the bounds); about 25 bytes per voxel");
+                         "largest dense grid (voxels in the bounds) of the map and the ground "
+                         "truth; about 25 bytes per voxel; a larger world is refused at the start");
         return t;
     }
 
@@ -82,11 +109,7 @@ namespace hire
         if (!((bounds.min().array() >= -limit).all() && (bounds.max().array() <= limit).all()))
             throw InvalidInput("MapParams::bounds must lie within +/-" + std::to_string(limit) +
                                " m, the octree's reach at this resolution");
-        const Eigen::Array3d cells =
-            ((bounds.max() - bounds.min()) / resolution).array() + kPartialVoxels;
-        if (cells.prod() > double(maxGridVoxels))
-            throw InvalidInput("MapParams::bounds cover about " + std::to_string(cells.prod()) +
-                               " voxels, more than MapParams::maxGridVoxels (" +
-                               std::to_string(maxGridVoxels) + ")");
+        requireGridWithin(bounds, resolution, maxGridVoxels, "MapParams::bounds",
+                          "MapParams::maxGridVoxels");
     }
 }  // namespace hire
