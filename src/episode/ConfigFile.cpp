@@ -5,12 +5,13 @@
 #include <yaml-cpp/yaml.h>
 #include <algorithm>
 #include <cstdlib>
-#include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "hire/map/FileAccess.h"
 #include "hire/planners/PlannerFactory.h"
+#include "hire/sim/YamlDocument.h"
 #include "hire/spaces/PositionYawStateSpace.h"
 #include "hire/validity/OctomapMotionValidator.h"
 
@@ -317,15 +318,7 @@ namespace hire::episode
                                   const std::string &source)
     {
         const std::string where = source + ": ";
-        YAML::Node root;
-        try
-        {
-            root = YAML::Load(yaml);
-        }
-        catch (const YAML::Exception &e)
-        {
-            throw InvalidInput(where + "malformed YAML: " + e.what());
-        }
+        const YAML::Node root = sim::loadYamlDocument(yaml, source);
         EpisodeConfig cfg = base;
         if (root.IsNull())
             return cfg;
@@ -407,12 +400,7 @@ namespace hire::episode
 
     EpisodeConfig loadConfigFile(const std::string &path, const EpisodeConfig &base)
     {
-        std::ifstream in(path);
-        if (!in)
-            throw InvalidInput("configuration file " + path + " cannot be read");
-        std::stringstream text;
-        text << in.rdbuf();
-        return applyConfigYaml(text.str(), base, path);
+        return applyConfigYaml(readFileText(path, "configuration file"), base, path);
     }
 
     std::string configToYaml(const EpisodeConfig &cfg)

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 
+#include "hire/map/GridSize.h"
 #include "hire/sim/GeometryQueries.h"
 
 namespace hire::sim
@@ -55,6 +56,9 @@ namespace hire::sim
     {
         requireInRange(resolution, 0.01, 2.0, "GroundTruthParams::resolution");
         requireInRange(time, 0.0, 1e9, "GroundTruthParams::time");
+        // The flood fill's queue holds 32-bit voxel indices.
+        requireInRange(double(maxVoxels), 1.0, double(std::numeric_limits<std::uint32_t>::max()),
+                       "GroundTruthParams::maxVoxels");
     }
 
     GroundTruth::GroundTruth(const World &world, const GroundTruthParams &params)
@@ -63,6 +67,9 @@ namespace hire::sim
         requireFinite(world.bounds.min(), "GroundTruth: world bounds");
         requireFinite(world.bounds.max(), "GroundTruth: world bounds");
         res_ = params.resolution;
+        requireGridWithin(world.bounds, res_, params.maxVoxels,
+                          "GroundTruth: world '" + world.name + "'",
+                          "GroundTruthParams::maxVoxels");
         // Voxels whose centres (k + 1/2) * res lie inside the bounds.
         const double eps = 1e-9;
         const Eigen::Vector3d lo = (world.bounds.min() / res_).array() - 0.5 - eps;
@@ -73,9 +80,6 @@ namespace hire::sim
             throw InvalidInput("GroundTruth: the bounds of world '" + world.name +
                                "' hold no voxel centre");
         const double total = double(size_.x()) * size_.y() * size_.z();
-        if (total >= double(std::numeric_limits<std::uint32_t>::max()))
-            throw InvalidInput("GroundTruth: grid of " + std::to_string(total) +
-                               " voxels is too large");
         const std::size_t words = (std::size_t(total) + 63) / 64;
         occupied_.assign(words, 0);
         reachable_.assign(words, 0);

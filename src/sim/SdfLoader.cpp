@@ -14,6 +14,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "hire/map/FileAccess.h"
 #include "hire/sim/GeometryQueries.h"
 #include "hire/sim/MeshLoader.h"
 
@@ -299,8 +300,7 @@ namespace hire::sim
             requireInRange(params.defaultPersonSize[i], 1e-6, 10.0,
                            "SdfLoadParams::defaultPersonSize");
         const std::string where = "SDF world '" + path + "'";
-        if (!std::ifstream(path).good())
-            throw InvalidInput(where + ": file not found or unreadable");
+        requireReadableFile(path, "SDF world");
         MeshContext meshes;
         meshes.searchPath = modelSearchPath(opt.modelPaths, path);
         meshes.baseDir = std::filesystem::absolute(path).parent_path().string();

@@ -12,6 +12,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "hire/map/FileAccess.h"
 #include "hire/map/OctomapFile.h"
 #include "hire/sim/ProceduralWorlds.h"
 #include "hire/sim/SdfLoader.h"
@@ -98,8 +99,7 @@ namespace hire::sim
     {
         opt.validate();
         const std::string where = "OctoMap world '" + path + "'";
-        if (!std::ifstream(path).good())
-            throw InvalidInput(where + ": file not found or unreadable");
+        requireReadableFile(path, "OctoMap world");
         // OctoMap's reader overflows the stack on truncated or corrupt node data: check first
         std::string data;
         try

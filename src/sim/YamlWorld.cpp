@@ -8,9 +8,10 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <set>
-#include <sstream>
+
+#include "hire/map/FileAccess.h"
+#include "hire/sim/YamlDocument.h"
 
 namespace hire::sim
 {
@@ -178,15 +179,7 @@ namespace hire::sim
     {
         opt.validate();
         const Ctx c{where};
-        YAML::Node root;
-        try
-        {
-            root = YAML::Load(source);
-        }
-        catch (const YAML::Exception &e)
-        {
-            throw InvalidInput(where + ": malformed YAML: " + e.what());
-        }
+        const YAML::Node root = loadYamlDocument(source, where);
         if (!root.IsMap())
             throw InvalidInput(where + ": malformed world: the document must be a mapping");
         World w;
@@ -282,12 +275,8 @@ namespace hire::sim
 
     World loadYamlWorld(const std::string &path, const WorldOptions &opt)
     {
-        std::ifstream in(path);
-        if (!in)
-            throw InvalidInput("YAML world '" + path + "': file not found or unreadable");
-        std::stringstream buffer;
-        buffer << in.rdbuf();
-        World w = parseYamlWorld(buffer.str(), "YAML world '" + path + "'", opt);
+        World w =
+            parseYamlWorld(readFileText(path, "YAML world"), "YAML world '" + path + "'", opt);
         if (w.name.empty())
             w.name = std::filesystem::path(path).stem().string();
         return w;

@@ -180,6 +180,12 @@ BOOST_AUTO_TEST_CASE(bad_yaml_inputs)
          "people[0].speed"},
         {"no_waypoints.yaml", minimal + "people: [{speed: 1}]\n", "people[0].waypoints"},
         {"not_a_map.yaml", "- 1\n- 2\n", "must be a mapping"},
+        // yaml-cpp keeps both pairs of a duplicated key; one of them would be dropped silently.
+        {"duplicate_key.yaml", minimal + "people: [{waypoints: [[1, 1, 0]], speed: 1, speed: 2}]\n",
+         "duplicate key people[0].speed (line 3)"},
+        {"duplicate_bounds.yaml", minimal + "bounds: {min: [0, 0, 0], max: [8, 8, 2]}\n",
+         "duplicate key bounds (line 3)"},
+        {"sequence_key.yaml", minimal + "[1]: 2\n", "a key of the document is not a plain name"},
     };
     for (const auto &c : cases)
     {

@@ -17,6 +17,10 @@ namespace hire::sim
         double resolution{0.1};
         /// The static geometry is taken at this simulated time (s), range [0, 1e9]. Default 0.
         double time{0.0};
+        /// Largest grid accepted (voxels over the world's bounds), range [1, 2^32 - 1]; checked
+        /// before anything is allocated. Default: MapParams::maxGridVoxels' default, as an
+        /// episode's map over the same bounds must fit too.
+        std::size_t maxVoxels{MapParams().maxGridVoxels};
         /// Throws InvalidInput naming the bad field.
         void validate() const;
     };
@@ -47,8 +51,8 @@ namespace hire::sim
     class GroundTruth
     {
     public:
-        /// Throws InvalidInput for bad parameters, a grid over 2^32 voxels, or a start outside
-        /// the bounds or inside static geometry.
+        /// Throws InvalidInput for bad parameters, a grid over params.maxVoxels, or a start
+        /// outside the bounds or inside static geometry.
         explicit GroundTruth(const World &world,
                              const GroundTruthParams &params = GroundTruthParams());
 
