@@ -17,10 +17,12 @@
 #include <filesystem>
 #include <iostream>
 
+#include "ToolMain.h"
 #include "hire/episode/BenchmarkQueries.h"
 #include "hire/episode/BenchmarkResults.h"
 #include "hire/episode/BenchmarkSweep.h"
 #include "hire/episode/Episode.h"
+#include "hire/map/FileAccess.h"
 #include "hire/planners/hire/HIRE.h"
 #include "hire/sim/WorldLoader.h"
 #include "hire/spaces/PositionYawStateSpace.h"
@@ -111,104 +113,104 @@ int main(int argc, char **argv)
     app.add_option("--time", timeLimit, "planning time limit per query (s)")->capture_default_str();
     app.add_option("--memory", memoryMb, "memory limit per query (MB)")->capture_default_str();
     app.add_option("--out", outDir, "output directory")->required();
-    CLI11_PARSE(app, argc, argv);
-
-    // Before any OMPL RNG exists, so that the planners' random streams follow the seed.
-    ompl::RNG::setSeed(std::uint_fast32_t(qp.seed));
-    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
-    try
-    {
-        qp.validate();
-        requireInRange(timeLimit, 1e-3, 3600, "time per query (s)");
-        requireInRange(memoryMb, 1, 1e7, "memory per query (MB)");
-        fs::create_directories(outDir);
-        sim::WorldOptions wopt;
-        wopt.seed = std::uint64_t(worldSeed);
-        const sim::World w = sim::loadWorld(world, wopt);
-        if (mapFile.empty())
+    return tools::runTool(
+        "hire_roadmap_benchmark", app, argc, argv,
+        [&]
         {
-            episode::EpisodeConfig cfg;
-            cfg.world = world;
-            cfg.seed = worldSeed;
-            cfg.timeLimit = exploreTime;
-            cfg.outDir = (fs::path(outDir) / "exploration").string();
-            cfg.pictures = false;
-            std::cout << "exploring " << world << " for " << exploreTime << " simulated s ..."
-                      << std::endl;
-            const auto r = episode::runEpisode(cfg);
-            std::cout << "coverage " << r.summary["coverage"] << ", map " << cfg.outDir << "/map.bt"
-                      << std::endl;
-            mapFile = cfg.outDir + "/map.bt";
-        }
-        MapParams mp;
-        mp.bounds = w.bounds;
-        std::shared_ptr<const OccupancyMap> map = OccupancyMap::load(mapFile, mp);
-
-        auto space = std::make_shared<spaces::PositionYawStateSpace>(w.bounds);
-        auto si = std::make_shared<ob::SpaceInformation>(space);
-        validity::installOctomapValidity(si, map);
-        si->setup();
-        const auto reachable = episode::reachableFreePositions(si, w.start, qp);
-        const auto queries = episode::makePointQueries(reachable, qp);
-        std::cout << reachable.size() << " reachable lattice positions, " << queries.size()
-                  << " queries" << std::endl;
-
-        og::SimpleSetup ss(si);
-        ob::ScopedState<> start(space), goal(space);
-        auto setQuery = [&](const episode::PointQuery &q)
-        {
-            spaces::PositionYawStateSpace::set(start.get(), q.start, q.startYaw);
-            spaces::PositionYawStateSpace::set(goal.get(), q.goal, q.goalYaw);
-            ss.setStartAndGoalStates(start, goal);
-        };
-        setQuery(queries.front());
-        ompl::tools::Benchmark b(ss, "hire-roadmap-" + episode::worldTag(world));
-        std::stringstream list(planners);
-        for (std::string n; std::getline(list, n, ',');)
-            b.addPlanner(makePlanner(n, si, map, int(qp.seed)));
-        b.addExperimentParameter("world", "VARCHAR(1024)", world);
-        b.addExperimentParameter("map", "VARCHAR(1024)", mapFile);
-        b.addExperimentParameter("query_seed", "INTEGER", std::to_string(qp.seed));
-        b.addExperimentParameter("min_distance", "REAL", std::to_string(qp.minDistance));
-        // Every planner answers the same queries in the same order: run k = query k.
-        std::size_t next = 0;
-        b.setPlannerSwitchEvent([&](const ob::PlannerPtr &) { next = 0; });
-        b.setPreRunEvent([&](const ob::PlannerPtr &) { setQuery(queries[next % queries.size()]); });
-        b.setPostRunEvent(
-            [&](const ob::PlannerPtr &, ompl::tools::Benchmark::RunProperties &run)
+            // Before any OMPL RNG exists, so that the planners' random streams follow the seed.
+            ompl::RNG::setSeed(std::uint_fast32_t(qp.seed));
+            ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+            qp.validate();
+            requireInRange(timeLimit, 1e-3, 3600, "time per query (s)");
+            requireInRange(memoryMb, 1, 1e7, "memory per query (MB)");
+            requireWritableFolder(outDir, "--out");
+            if (!mapFile.empty())
+                requireReadableFile(mapFile, "--map");
+            fs::create_directories(outDir);
+            sim::WorldOptions wopt;
+            wopt.seed = std::uint64_t(worldSeed);
+            const sim::World w = sim::loadWorld(world, wopt);
+            if (mapFile.empty())
             {
-                const auto &q = queries[next % queries.size()];
-                run["query INTEGER"] = std::to_string(next);
-                run["query_distance REAL"] = std::to_string((q.goal - q.start).norm());
-                ++next;
-            });
-        ompl::tools::Benchmark::Request req(timeLimit, memoryMb, unsigned(queries.size()));
-        req.displayProgress = true;
-        req.saveConsoleOutput = false;
-        b.benchmark(req);
-        const std::string log =
-            (fs::path(outDir) / ("roadmap_" + episode::worldTag(world) + ".log")).string();
-        b.saveResultsToFile(log.c_str());
-        printSummary(b);
+                episode::EpisodeConfig cfg;
+                cfg.world = world;
+                cfg.seed = worldSeed;
+                cfg.timeLimit = exploreTime;
+                cfg.outDir = (fs::path(outDir) / "exploration").string();
+                cfg.pictures = false;
+                std::cout << "exploring " << world << " for " << exploreTime << " simulated s ..."
+                          << std::endl;
+                const auto r = episode::runEpisode(cfg);
+                std::cout << "coverage " << r.summary["coverage"] << ", map " << cfg.outDir
+                          << "/map.bt" << std::endl;
+                mapFile = cfg.outDir + "/map.bt";
+            }
+            MapParams mp;
+            mp.bounds = w.bounds;
+            std::shared_ptr<const OccupancyMap> map = OccupancyMap::load(mapFile, mp);
 
-        episode::ResultsParams rp;
-        const std::string db = (fs::path(outDir) / "roadmap.db").string();
-        if (!fs::exists(rp.statisticsScript))
-            std::cout << "skipped " << db << ": " << rp.statisticsScript << " is missing\n";
-        else
-        {
-            const auto r = episode::runOmplStatistics({log}, db, rp);
-            std::cout << (r.ok() ? "database " + db
-                                 : "ompl_benchmark_statistics failed: " + r.describe() + " (" + db +
-                                       ".txt)")
-                      << "\n";
-        }
-        std::cout << "log " << log << std::endl;
-        return 0;
-    }
-    catch (const InvalidInput &e)
-    {
-        std::cerr << "hire_roadmap_benchmark: " << e.what() << std::endl;
-        return 2;
-    }
+            auto space = std::make_shared<spaces::PositionYawStateSpace>(w.bounds);
+            auto si = std::make_shared<ob::SpaceInformation>(space);
+            validity::installOctomapValidity(si, map);
+            si->setup();
+            const auto reachable = episode::reachableFreePositions(si, w.start, qp);
+            const auto queries = episode::makePointQueries(reachable, qp);
+            std::cout << reachable.size() << " reachable lattice positions, " << queries.size()
+                      << " queries" << std::endl;
+
+            og::SimpleSetup ss(si);
+            ob::ScopedState<> start(space), goal(space);
+            auto setQuery = [&](const episode::PointQuery &q)
+            {
+                spaces::PositionYawStateSpace::set(start.get(), q.start, q.startYaw);
+                spaces::PositionYawStateSpace::set(goal.get(), q.goal, q.goalYaw);
+                ss.setStartAndGoalStates(start, goal);
+            };
+            setQuery(queries.front());
+            ompl::tools::Benchmark b(ss, "hire-roadmap-" + episode::worldTag(world));
+            std::stringstream list(planners);
+            for (std::string n; std::getline(list, n, ',');)
+                b.addPlanner(makePlanner(n, si, map, int(qp.seed)));
+            b.addExperimentParameter("world", "VARCHAR(1024)", world);
+            b.addExperimentParameter("map", "VARCHAR(1024)", mapFile);
+            b.addExperimentParameter("query_seed", "INTEGER", std::to_string(qp.seed));
+            b.addExperimentParameter("min_distance", "REAL", std::to_string(qp.minDistance));
+            // Every planner answers the same queries in the same order: run k = query k.
+            std::size_t next = 0;
+            b.setPlannerSwitchEvent([&](const ob::PlannerPtr &) { next = 0; });
+            b.setPreRunEvent([&](const ob::PlannerPtr &)
+                             { setQuery(queries[next % queries.size()]); });
+            b.setPostRunEvent(
+                [&](const ob::PlannerPtr &, ompl::tools::Benchmark::RunProperties &run)
+                {
+                    const auto &q = queries[next % queries.size()];
+                    run["query INTEGER"] = std::to_string(next);
+                    run["query_distance REAL"] = std::to_string((q.goal - q.start).norm());
+                    ++next;
+                });
+            ompl::tools::Benchmark::Request req(timeLimit, memoryMb, unsigned(queries.size()));
+            req.displayProgress = true;
+            req.saveConsoleOutput = false;
+            b.benchmark(req);
+            const std::string log =
+                (fs::path(outDir) / ("roadmap_" + episode::worldTag(world) + ".log")).string();
+            if (!b.saveResultsToFile(log.c_str()))
+                throw InvalidInput("cannot write the benchmark log " + log);
+            printSummary(b);
+
+            episode::ResultsParams rp;
+            const std::string db = (fs::path(outDir) / "roadmap.db").string();
+            if (!fs::exists(rp.statisticsScript))
+                std::cout << "skipped " << db << ": " << rp.statisticsScript << " is missing\n";
+            else
+            {
+                const auto r = episode::runOmplStatistics({log}, db, rp);
+                std::cout << (r.ok() ? "database " + db
+                                     : "ompl_benchmark_statistics failed: " + r.describe() + " (" +
+                                           db + ".txt)")
+                          << "\n";
+            }
+            std::cout << "log " << log << std::endl;
+            return 0;
+        });
 }

@@ -15,7 +15,9 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "ToolMain.h"
 #include "hire/episode/Episode.h"
+#include "hire/map/GridSize.h"
 #include "hire/sim/GroundTruth.h"
 #include "hire/sim/WorldLoader.h"
 #include "hire/sim/YamlWorld.h"
@@ -57,103 +59,96 @@ int main(int argc, char **argv)
     app.add_option("--export-bt", exportPath, "write the ground truth as an OctoMap .bt file");
     app.add_option("--export-yaml", exportYaml,
                    "write the world as a YAML world file (not for .bt worlds)");
-    try
-    {
-        app.parse(argc, argv);
-    }
-    catch (const CLI::CallForHelp &e)
-    {
-        return app.exit(e);
-    }
-    catch (const CLI::ParseError &e)
-    {
-        std::cerr << "hire_world: " << e.what() << "\n";
-        return 2;
-    }
-    try
-    {
-        if (!start.empty())
-            opt.start = hire::Vec3(start[0], start[1], start[2]);
-        if (!size.empty())
-            opt.size = hire::Vec3(size[0], size[1], size[2]);
-        const hire::sim::World world = hire::sim::loadWorld(spec, opt);
-        if (!world.startNote.empty())
-            std::cerr << "hire_world: note: " << world.startNote << "\n";
-        hire::sim::GroundTruth truth(world, gt);
-        // The robot of the default episode configuration (box, planning margin, floor
-        // clearance, camera range), as summary.json's viewable figures use it.
-        truth.computeRobotReach(world.start,
-                                hire::episode::robotReach(world, hire::episode::EpisodeConfig()));
+    app.add_option("--max-grid-voxels", gt.maxVoxels,
+                   "largest ground-truth grid (voxels over the bounds) accepted")
+        ->capture_default_str();
+    return hire::tools::runTool(
+        "hire_world", app, argc, argv,
+        [&]
+        {
+            if (!start.empty())
+                opt.start = hire::Vec3(start[0], start[1], start[2]);
+            if (!size.empty())
+                opt.size = hire::Vec3(size[0], size[1], size[2]);
+            const hire::sim::World world = hire::sim::loadWorld(spec, opt);
+            if (!world.startNote.empty())
+                std::cerr << "hire_world: note: " << world.startNote << "\n";
+            hire::requireGridWithin(world.bounds, gt.resolution, gt.maxVoxels,
+                                    "world '" + spec + "'", "--max-grid-voxels");
+            hire::sim::GroundTruth truth(world, gt);
+            // The robot of the default episode configuration (box, planning margin, floor
+            // clearance, camera range), as summary.json's viewable figures use it.
+            truth.computeRobotReach(
+                world.start, hire::episode::robotReach(world, hire::episode::EpisodeConfig()));
 
-        nlohmann::ordered_json j;
-        j["name"] = world.name;
-        j["world"] = spec;
-        j["seed"] = opt.seed;
-        j["bounds"] = {{"min", toJson(world.bounds.min())}, {"max", toJson(world.bounds.max())}};
-        j["start"] = {
-            {"position", toJson(world.start)}, {"yaw", world.startYaw}, {"note", world.startNote}};
-        j["floor"] = world.floor;
-        j["ground_truth_octree"] = bool(world.groundTruth);
-        j["counts"] = {{"boxes", world.boxes.size()},   {"cylinders", world.cylinders.size()},
-                       {"meshes", world.meshes.size()}, {"mesh_triangles", world.triangleCount()},
-                       {"people", world.people.size()}, {"events", world.events.size()}};
-        nlohmann::ordered_json speeds = nlohmann::ordered_json::array();
-        for (const auto &p : world.people)
-            speeds.push_back(p.speed);
-        j["people_speeds_mps"] = speeds;
-        j["reachable"] = {{"resolution_m", truth.resolution()},
-                          {"free_volume_m3", truth.reachableVolume()},
-                          {"voxels", truth.reachableCount()},
-                          {"occupied_voxels", truth.occupiedCount()},
-                          {"viewable_volume_m3", truth.viewableVolume()},
-                          {"box_centre_voxels", truth.boxReachableCount()}};
-        if (reference)
-        {
-            const auto t0 = std::chrono::steady_clock::now();
-            const hire::sim::ReferenceTour tour(
-                truth, world.start, hire::episode::referenceTour(hire::episode::EpisodeConfig()));
-            const double seconds =
-                std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-            nlohmann::ordered_json views = nlohmann::ordered_json::array();
-            for (const auto &v : tour.views())
-                views.push_back({{"position", toJson(v.position)}, {"yaw", v.yaw}});
-            j["reference_tour"] = {{"length_m", tour.length()},
-                                   {"coverage", tour.coverage()},
-                                   {"candidates", tour.candidateCount()},
-                                   {"time_s", seconds},
-                                   {"views", views}};
-        }
-        if (!mapPath.empty())
-        {
-            hire::MapParams mp;
-            mp.bounds = world.bounds;
-            mp.resolution = truth.resolution();
-            mp.distanceField = false;
-            const auto map = hire::OccupancyMap::load(mapPath, mp);
-            j["map"] = {{"file", mapPath},
-                        {"coverage", truth.coverage(*map)},
-                        {"coverage_viewable", truth.viewableCoverage(*map)}};
-        }
-        if (!exportPath.empty())
-        {
-            if (!truth.exportBt(exportPath))
+            nlohmann::ordered_json j;
+            j["name"] = world.name;
+            j["world"] = spec;
+            j["seed"] = opt.seed;
+            j["bounds"] = {{"min", toJson(world.bounds.min())},
+                           {"max", toJson(world.bounds.max())}};
+            j["start"] = {{"position", toJson(world.start)},
+                          {"yaw", world.startYaw},
+                          {"note", world.startNote}};
+            j["floor"] = world.floor;
+            j["ground_truth_octree"] = bool(world.groundTruth);
+            j["counts"] = {
+                {"boxes", world.boxes.size()},   {"cylinders", world.cylinders.size()},
+                {"meshes", world.meshes.size()}, {"mesh_triangles", world.triangleCount()},
+                {"people", world.people.size()}, {"events", world.events.size()}};
+            nlohmann::ordered_json speeds = nlohmann::ordered_json::array();
+            for (const auto &p : world.people)
+                speeds.push_back(p.speed);
+            j["people_speeds_mps"] = speeds;
+            j["reachable"] = {{"resolution_m", truth.resolution()},
+                              {"free_volume_m3", truth.reachableVolume()},
+                              {"voxels", truth.reachableCount()},
+                              {"occupied_voxels", truth.occupiedCount()},
+                              {"viewable_volume_m3", truth.viewableVolume()},
+                              {"box_centre_voxels", truth.boxReachableCount()}};
+            if (reference)
             {
-                std::cerr << "hire_world: cannot write '" << exportPath << "'\n";
-                return 1;
+                const auto t0 = std::chrono::steady_clock::now();
+                const hire::sim::ReferenceTour tour(
+                    truth, world.start,
+                    hire::episode::referenceTour(hire::episode::EpisodeConfig()));
+                const double seconds =
+                    std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+                nlohmann::ordered_json views = nlohmann::ordered_json::array();
+                for (const auto &v : tour.views())
+                    views.push_back({{"position", toJson(v.position)}, {"yaw", v.yaw}});
+                j["reference_tour"] = {{"length_m", tour.length()},
+                                       {"coverage", tour.coverage()},
+                                       {"candidates", tour.candidateCount()},
+                                       {"time_s", seconds},
+                                       {"views", views}};
             }
-            j["exported_bt"] = exportPath;
-        }
-        if (!exportYaml.empty())
-        {
-            hire::sim::saveYamlWorld(world, exportYaml);
-            j["exported_yaml"] = exportYaml;
-        }
-        std::cout << j.dump(2) << "\n";
-    }
-    catch (const hire::InvalidInput &e)
-    {
-        std::cerr << "hire_world: " << e.what() << "\n";
-        return 2;
-    }
-    return 0;
+            if (!mapPath.empty())
+            {
+                hire::MapParams mp;
+                mp.bounds = world.bounds;
+                mp.resolution = truth.resolution();
+                mp.distanceField = false;
+                const auto map = hire::OccupancyMap::load(mapPath, mp);
+                j["map"] = {{"file", mapPath},
+                            {"coverage", truth.coverage(*map)},
+                            {"coverage_viewable", truth.viewableCoverage(*map)}};
+            }
+            if (!exportPath.empty())
+            {
+                if (!truth.exportBt(exportPath))
+                {
+                    std::cerr << "hire_world: cannot write '" << exportPath << "'\n";
+                    return 1;
+                }
+                j["exported_bt"] = exportPath;
+            }
+            if (!exportYaml.empty())
+            {
+                hire::sim::saveYamlWorld(world, exportYaml);
+                j["exported_yaml"] = exportYaml;
+            }
+            std::cout << j.dump(2) << "\n";
+            return 0;
+        });
 }

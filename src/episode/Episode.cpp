@@ -1,14 +1,17 @@
 #include "hire/episode/Episode.h"
 
+#include <ompl/base/ScopedState.h>
 #include <ompl/base/SpaceInformation.h>
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
 
 #include "hire/episode/Pictures.h"
+#include "hire/map/FileAccess.h"
+#include "hire/map/GridSize.h"
 #include "hire/planners/PlannerFactory.h"
 #include "hire/sim/GroundTruth.h"
 #include "hire/spaces/PositionYawStateSpace.h"
@@ -117,17 +120,145 @@ namespace hire::episode
             return drawTopDown(map, layers);
         }
 
+        /// Through writeFileChecked: cv::imwrite reports no failed write (a full disk).
+        void writePng(const std::string &path, const cv::Mat &image)
+        {
+            std::vector<uchar> png;
+            if (!cv::imencode(".png", image, png))
+                throw InvalidInput("cannot encode the picture " + path);
+            writeFileChecked(path,
+                             [&](std::ostream &out) {
+                                 out.write(reinterpret_cast<const char *>(png.data()),
+                                           std::streamsize(png.size()));
+                             });
+        }
+
         void writePicture(const std::string &path, const OccupancyMap &map,
                           const exploration::Explorer &ex, const std::vector<Vec3> &flown,
                           const DynamicObstacles &people, double height)
         {
-            cv::imwrite(path, drawPicture(map, ex, flown, people, height));
+            writePng(path, drawPicture(map, ex, flown, people, height));
+        }
+
+        using TrajectorySample = std::array<double, 8>;  ///< t, x, y, z, yaw, vx, vy, vz
+        /// t, id, x, y, z, tracked (0: ground truth, 1: the explorer's track).
+        using PersonSample = std::array<double, 6>;
+
+        void writeTrajectory(const std::string &path, const std::vector<TrajectorySample> &rows)
+        {
+            writeFileChecked(path,
+                             [&](std::ostream &out)
+                             {
+                                 out << "t,x,y,z,yaw,vx,vy,vz\n";
+                                 for (const auto &s : rows)
+                                     out << s[0] << ',' << s[1] << ',' << s[2] << ',' << s[3] << ','
+                                         << s[4] << ',' << s[5] << ',' << s[6] << ',' << s[7]
+                                         << '\n';
+                             });
+        }
+
+        void writePeople(const std::string &path, const std::vector<PersonSample> &rows)
+        {
+            writeFileChecked(path,
+                             [&](std::ostream &out)
+                             {
+                                 out << "t,id,x,y,z,tracked\n";
+                                 for (const auto &r : rows)
+                                     out << r[0] << ',' << int(r[1]) << ',' << r[2] << ',' << r[3]
+                                         << ',' << r[4] << ',' << int(r[5]) << '\n';
+                             });
+        }
+
+        void writeIterations(const std::string &path,
+                             const std::vector<exploration::IterationRecord> &records)
+        {
+            writeFileChecked(
+                path,
+                [&](std::ostream &out)
+                {
+                    out << "time_s,reason,status,planner_ms,trajectory_ms,spline,reselections,"
+                           "goal_x,goal_y,goal_z,goal_gain_m3,gained_m3,flown_m\n";
+                    for (const auto &r : records)
+                        out << r.time << ',' << r.reason << ',' << r.status << ',' << r.plannerMs
+                            << ',' << r.trajectoryMs << ',' << int(r.spline) << ','
+                            << r.reselections << ',' << r.goal.x() << ',' << r.goal.y() << ','
+                            << r.goal.z() << ',' << r.goalGain << ',' << r.gainedVolume << ','
+                            << r.flownLength << '\n';
+                });
+        }
+
+        void writeProgress(const std::string &path, const std::vector<ProgressSample> &samples)
+        {
+            writeFileChecked(path,
+                             [&](std::ostream &out)
+                             {
+                                 out << "time_s,coverage,explored_volume_m3,trajectory_length_m\n";
+                                 for (const auto &p : samples)
+                                     out << p.time << ',' << p.coverage << ',' << p.exploredVolume
+                                         << ',' << p.trajectoryLength << '\n';
+                             });
+        }
+
+        /// The out folder, and every file an episode may write there, checked before the
+        /// mission so that its result is not lost at the end to a file that cannot be written.
+        void requireWritableOutputs(const std::string &dir)
+        {
+            requireWritableFolder(dir, "run.out (--out)");
+            for (const char *name :
+                 {"summary.json", "map.bt", "trajectory.csv", "people.csv", "iterations.csv",
+                  "progress.csv", "map.png", "coverage.png", "exploration.avi"})
+                requireWritableFile(dir + "/" + name);
+        }
+
+        std::string formatPoint(const Vec3 &p)
+        {
+            char text[96];
+            std::snprintf(text, sizeof text, "(%.2f, %.2f, %.2f)", p.x(), p.y(), p.z());
+            return text;
+        }
+
+        /**
+         * The planner refuses a start outside its state space on every iteration (HIRE:
+         * INVALID_START), and the robot would hover there for the whole mission: such a start
+         * is refused before any work. The bounds decide: the map around the start is cleared at
+         * take-off (Explorer's M_init), and the world has moved the robot box out of geometry.
+         */
+        void requirePlannableStart(const sim::World &world, const EpisodeConfig &cfg,
+                                   const ompl::base::StateSpacePtr &space)
+        {
+            ompl::base::ScopedState<> state(space);
+            spaces::PositionYawStateSpace::set(state.get(), world.start, world.startYaw);
+            if (space->satisfiesBounds(state.get()))
+                return;
+            const Box3 b = planningBounds(world, cfg);
+            char why[256];
+            if (world.start.z() < b.min().z())
+                std::snprintf(why, sizeof why,
+                              "below the lowest height the planner flies, z = %.2f m (the "
+                              "floor + the robot's half height + robot.floor_clearance %.2f m)",
+                              b.min().z(), cfg.floorClearance);
+            else if (world.start.z() > b.max().z())
+                std::snprintf(why, sizeof why,
+                              "above the highest height the planner flies, z = %.2f m (the top "
+                              "of the bounds - the planner box's half height)",
+                              b.max().z());
+            else
+                std::snprintf(why, sizeof why, "outside the planning bounds %s - %s",
+                              formatPoint(b.min()).c_str(), formatPoint(b.max()).c_str());
+            const std::string what =
+                cfg.start ? "run.start (--start) " + formatPoint(*cfg.start) : "the world's start";
+            const std::string moved = world.startNote.empty() ? "" : " (" + world.startNote + ")";
+            throw InvalidInput(what + moved + " is " + why +
+                               ": the planner would refuse to plan from it for the whole mission");
         }
     }  // namespace
 
     EpisodeResult runEpisode(const EpisodeConfig &cfg, const ProgressCallback &onProgress)
     {
         cfg.validate();
+        const bool write = !cfg.outDir.empty();
+        if (write)
+            requireWritableOutputs(cfg.outDir);
         const auto wall0 = std::chrono::steady_clock::now();
         sim::WorldOptions wopt = cfg.worldOptions;
         wopt.seed = std::uint64_t(cfg.seed);
@@ -135,8 +266,15 @@ namespace hire::episode
         if (cfg.start)
             wopt.start = cfg.start;
         sim::World world = sim::loadWorld(cfg.world, wopt);
+        // The ground truth and the map are grids over the world's bounds: refused here when too
+        // large, before either is allocated.
+        requireGridWithin(world.bounds, cfg.map.resolution, cfg.map.maxGridVoxels,
+                          "world '" + cfg.world + "'", "map.max_grid_voxels (--config)");
+        auto space = std::make_shared<spaces::PositionYawStateSpace>(planningBounds(world, cfg));
+        requirePlannableStart(world, cfg, space);
         sim::GroundTruthParams gtp;
         gtp.resolution = cfg.map.resolution;
+        gtp.maxVoxels = cfg.map.maxGridVoxels;
         // Coverage is of the world as it is after its last scheduled change (a moved box's old
         // place is free space to explore, its new place is not).
         for (const sim::WorldEvent &e : world.events)
@@ -156,7 +294,6 @@ namespace hire::episode
         MapParams mp = cfg.map;
         mp.bounds = world.bounds;
         auto map = std::make_shared<OccupancyMap>(mp);
-        auto space = std::make_shared<spaces::PositionYawStateSpace>(planningBounds(world, cfg));
         auto si = std::make_shared<ompl::base::SpaceInformation>(space);
         validity::installOctomapValidity(si, map, cfg.robot, cfg.unknown);
         si->setup();
@@ -169,9 +306,8 @@ namespace hire::episode
 
         EpisodeResult result;
         std::vector<Vec3> flown{simulator.uav().position()};
-        std::vector<std::array<double, 8>> samples;  // t, x, y, z, yaw, vx, vy, vz
-        // People's tracks: t, id, x, y, z, tracked (0: ground truth, 1: the explorer's track).
-        std::vector<std::array<double, 6>> peopleRows;
+        std::vector<TrajectorySample> samples;
+        std::vector<PersonSample> peopleRows;  // the people's tracks
         std::array<std::optional<double>, kCoverageMilestones.size()> reached, viewableReached;
         ReferenceState ref;
         ref.position = simulator.uav().position();
@@ -180,7 +316,6 @@ namespace hire::episode
                nextFrame = 0.0;
         cv::VideoWriter video;
         int picture = 0;
-        const bool write = !cfg.outDir.empty();
         if (write)
             std::filesystem::create_directories(cfg.outDir);
         auto sampleProgress = [&]()
@@ -372,43 +507,31 @@ namespace hire::episode
 
         if (write)
         {
-            std::ofstream(cfg.outDir + "/summary.json") << j.dump(2) << "\n";
-            map->save(cfg.outDir + "/map.bt");
-            std::ofstream traj(cfg.outDir + "/trajectory.csv");
-            traj << "t,x,y,z,yaw,vx,vy,vz\n";
-            for (const auto &s : samples)
-                traj << s[0] << ',' << s[1] << ',' << s[2] << ',' << s[3] << ',' << s[4] << ','
-                     << s[5] << ',' << s[6] << ',' << s[7] << '\n';
+            const std::string &dir = cfg.outDir;
+            writeFileChecked(dir + "/summary.json",
+                             [&](std::ostream &out) { out << j.dump(2) << "\n"; });
+            map->save(dir + "/map.bt");
+            writeTrajectory(dir + "/trajectory.csv", samples);
             if (!world.people.empty())
+                writePeople(dir + "/people.csv", peopleRows);
+            writeIterations(dir + "/iterations.csv", explorer.iterations());
+            writeProgress(dir + "/progress.csv", result.progress);
+            if (video.isOpened())
             {
-                std::ofstream people(cfg.outDir + "/people.csv");
-                people << "t,id,x,y,z,tracked\n";
-                for (const auto &r : peopleRows)
-                    people << r[0] << ',' << int(r[1]) << ',' << r[2] << ',' << r[3] << ',' << r[4]
-                           << ',' << int(r[5]) << '\n';
-            }
-            std::ofstream iterations(cfg.outDir + "/iterations.csv");
-            iterations << "time_s,reason,status,planner_ms,trajectory_ms,spline,reselections,"
-                          "goal_x,goal_y,goal_z,goal_gain_m3,gained_m3,flown_m\n";
-            for (const auto &r : explorer.iterations())
-                iterations << r.time << ',' << r.reason << ',' << r.status << ',' << r.plannerMs
-                           << ',' << r.trajectoryMs << ',' << int(r.spline) << ',' << r.reselections
-                           << ',' << r.goal.x() << ',' << r.goal.y() << ',' << r.goal.z() << ','
-                           << r.goalGain << ',' << r.gainedVolume << ',' << r.flownLength << '\n';
-            std::ofstream prog(cfg.outDir + "/progress.csv");
-            prog << "time_s,coverage,explored_volume_m3,trajectory_length_m\n";
-            std::vector<std::pair<double, double>> tc;
-            for (const auto &p : result.progress)
-            {
-                prog << p.time << ',' << p.coverage << ',' << p.exploredVolume << ','
-                     << p.trajectoryLength << '\n';
-                tc.emplace_back(p.time, p.coverage);
+                // cv::VideoWriter reports no failed write; an empty file at least is caught.
+                video.release();
+                std::error_code ec;
+                if (std::filesystem::file_size(dir + "/exploration.avi", ec) == 0 || ec)
+                    throw InvalidInput("writing '" + dir + "/exploration.avi' failed");
             }
             if (cfg.pictures)
             {
-                writePicture(cfg.outDir + "/map.png", *map, explorer, flown,
+                writePicture(dir + "/map.png", *map, explorer, flown,
                              world.peopleAt(simulator.time()), world.start.z());
-                cv::imwrite(cfg.outDir + "/coverage.png", drawCoverageChart(tc));
+                std::vector<std::pair<double, double>> tc;
+                for (const auto &p : result.progress)
+                    tc.emplace_back(p.time, p.coverage);
+                writePng(dir + "/coverage.png", drawCoverageChart(tc));
             }
         }
         return result;
