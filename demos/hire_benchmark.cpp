@@ -9,11 +9,14 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "ToolMain.h"
 #include "hire/episode/BenchmarkResults.h"
 #include "hire/episode/BenchmarkSweep.h"
 #include "hire/episode/ConfigFile.h"
 #include "hire/episode/PlannerVariant.h"
+#include "hire/map/FileAccess.h"
 #include "hire/planners/PlannerFactory.h"
+#include "hire/sim/WorldLoader.h"
 
 namespace fs = std::filesystem;
 using namespace hire::episode;
@@ -47,25 +50,41 @@ namespace
         return buf;
     }
 
-    /// Every planner and variant parses and its overrides are parameters the planner takes,
-    /// before the first episode runs.
-    void checkPlanners(const std::vector<std::string> &planners)
+    /// Runs check(item) for each item, naming the item in what it throws: the sweep's inputs
+    /// are checked before the first episode, or each episode would fail on its own and the
+    /// sweep end with exit code 0.
+    template <typename Check>
+    void checkEach(const std::vector<std::string> &items, const char *kind, Check &&check)
     {
-        for (const std::string &p : planners)
+        for (const std::string &item : items)
         {
-            const auto v = hire::episode::PlannerVariant::parse(p);
-            hire::episode::EpisodeConfig c;
-            c.planner = v.base;
-            c.plannerParams = v.params;
             try
             {
-                hire::episode::plannerParams(c);
+                check(item);
             }
             catch (const hire::InvalidInput &e)
             {
-                throw hire::InvalidInput("planner '" + p + "': " + e.what());
+                throw hire::InvalidInput(std::string(kind) + " '" + item + "': " + e.what());
             }
         }
+    }
+
+    /// Every planner and variant parses and its overrides are parameters the planner takes;
+    /// every world loads as hire_explore loads it (seed 1, the --model-path folders).
+    void checkSweepInputs(const SweepParams &sp)
+    {
+        checkEach(sp.planners, "planner",
+                  [](const std::string &p)
+                  {
+                      const auto v = hire::episode::PlannerVariant::parse(p);
+                      hire::episode::EpisodeConfig c;
+                      c.planner = v.base;
+                      c.plannerParams = v.params;
+                      hire::episode::plannerParams(c);
+                  });
+        hire::sim::WorldOptions opt;
+        opt.modelPaths = sp.modelPaths;
+        checkEach(sp.worlds, "world", [&](const std::string &w) { hire::sim::loadWorld(w, opt); });
     }
 
     int buildAndPrint(const std::string &outDir, const ResultsParams &rp)
@@ -80,6 +99,47 @@ namespace
         for (const std::string &m : out.messages)
             std::cout << "note     " << m << "\n";
         return 0;
+    }
+    /// Runs the sweep, a line per episode, then the report unless results is null or the sweep
+    /// is a shard. SIGINT or SIGTERM ends it with 128 + the signal once the episodes are reaped.
+    int sweep(const SweepParams &sp, const std::string &exploreBinary, const std::string &outDir,
+              const ResultsParams *results)
+    {
+        const std::size_t total = shardEpisodes(enumerateEpisodes(sp), sp.shard).size();
+        std::cout << "hire_benchmark: " << total << " episodes (" << sp.worlds.size()
+                  << " worlds x " << sp.planners.size() << " planners x " << sp.runs
+                  << " seeds, shard " << sp.shard.index << "/" << sp.shard.count << "), " << sp.jobs
+                  << " parallel, machine " << cpuDescription() << std::endl;
+        const auto onEpisode =
+            [&](const SweepProgress &p, const EpisodeSpec &e, const ProcessResult &r, bool reused)
+        {
+            const fs::path dir = fs::path(outDir) / e.relativeDir();
+            std::printf("[%zu/%zu] %s %s seed %d: %s%s | mean %.0f s/episode, ETA %s\n", p.done,
+                        p.total, e.worldTag.c_str(), e.planner.c_str(), e.seed,
+                        reused ? "reused, " : "", episodeNote(dir, r).c_str(), p.meanWallS,
+                        clock(p.etaS).c_str());
+            std::fflush(stdout);
+        };
+        SweepOutcome done;
+        try
+        {
+            done = runSweep(sp, exploreBinary, outDir, onEpisode);
+        }
+        catch (const Interrupted &e)
+        {
+            std::cerr << "hire_benchmark: " << e.what() << std::endl;
+            return e.exitCode();
+        }
+        std::cout << "ran " << done.run << " episodes (" << done.failed << " failed), reused "
+                  << done.reused << ", wall " << clock(done.wallTimeS) << std::endl;
+        if (results == nullptr || sp.shard.count > 1)
+        {
+            std::cout << "no report for " << (results == nullptr ? "--no-report" : "a shard")
+                      << "; build it with: hire_benchmark --merge --out DIR " << outDir
+                      << " [other shard dirs]\n";
+            return 0;
+        }
+        return buildAndPrint(outDir, *results);
     }
 }  // namespace
 
@@ -137,65 +197,31 @@ int main(int argc, char **argv)
                  "copy the episode folders of the SOURCE output directories into --out and "
                  "(re)build logs, database, plots and report there; no episode is run");
     app.add_option("sources", sources, "merge: output directories of shards");
-    CLI11_PARSE(app, argc, argv);
-
-    try
-    {
-        const std::string self = currentExecutable();
-        rp.plotScript = plotScript.empty() ? findPlotScript(self) : plotScript;
-        if (merge)
+    return hire::tools::runTool(
+        "hire_benchmark", app, argc, argv,
+        [&]
         {
-            fs::create_directories(outDir);
-            const std::size_t n = mergeEpisodeFolders(sources, outDir);
-            std::cout << "merged " << n << " episode folders into " << outDir << "\n";
-            return buildAndPrint(outDir, rp);
-        }
-        if (!sources.empty())
-            throw hire::InvalidInput("positional arguments are only for --merge");
-        sp.planners = hire::episode::splitPlannerList(plannerList);
-        checkPlanners(sp.planners);
-        sp.shard = Shard::parse(shard);
-        if (app.count("--planner-budget") > 0)
-            sp.plannerBudget = budget;
-        for (const std::string &dir : modelPaths)  // children may resolve from elsewhere
-            sp.modelPaths.push_back(fs::absolute(dir).string());
-        if (exploreBinary.empty())
-            exploreBinary = (fs::path(self).parent_path() / "hire_explore").string();
-        const std::size_t total = shardEpisodes(enumerateEpisodes(sp), sp.shard).size();
-        std::cout << "hire_benchmark: " << total << " episodes (" << sp.worlds.size()
-                  << " worlds x " << sp.planners.size() << " planners x " << sp.runs
-                  << " seeds, shard " << shard << "), " << sp.jobs << " parallel, machine "
-                  << cpuDescription() << std::endl;
-        const SweepOutcome done = runSweep(
-            sp, exploreBinary, outDir,
-            [&](const SweepProgress &p, const EpisodeSpec &e, const ProcessResult &r, bool reused)
+            hire::requireWritableFolder(outDir, "--out");
+            const std::string self = currentExecutable();
+            rp.plotScript = plotScript.empty() ? findPlotScript(self) : plotScript;
+            if (merge)
             {
-                const fs::path dir = fs::path(outDir) / e.relativeDir();
-                std::printf("[%zu/%zu] %s %s seed %d: %s%s | mean %.0f s/episode, ETA %s\n", p.done,
-                            p.total, e.worldTag.c_str(), e.planner.c_str(), e.seed,
-                            reused ? "reused, " : "", episodeNote(dir, r).c_str(), p.meanWallS,
-                            clock(p.etaS).c_str());
-                std::fflush(stdout);
-            });
-        std::cout << "ran " << done.run << " episodes (" << done.failed << " failed), reused "
-                  << done.reused << ", wall " << clock(done.wallTimeS) << std::endl;
-        if (noReport || sp.shard.count > 1)
-        {
-            std::cout << "no report for " << (noReport ? "--no-report" : "a shard")
-                      << "; build it with: hire_benchmark --merge --out DIR " << outDir
-                      << " [other shard dirs]\n";
-            return 0;
-        }
-        return buildAndPrint(outDir, rp);
-    }
-    catch (const hire::InvalidInput &e)
-    {
-        std::cerr << "hire_benchmark: " << e.what() << std::endl;
-        return 2;
-    }
-    catch (const std::filesystem::filesystem_error &e)
-    {
-        std::cerr << "hire_benchmark: " << e.what() << std::endl;
-        return 2;
-    }
+                fs::create_directories(outDir);
+                const std::size_t n = mergeEpisodeFolders(sources, outDir);
+                std::cout << "merged " << n << " episode folders into " << outDir << "\n";
+                return buildAndPrint(outDir, rp);
+            }
+            if (!sources.empty())
+                throw hire::InvalidInput("positional arguments are only for --merge");
+            sp.planners = hire::episode::splitPlannerList(plannerList);
+            sp.shard = Shard::parse(shard);
+            if (app.count("--planner-budget") > 0)
+                sp.plannerBudget = budget;
+            for (const std::string &dir : modelPaths)  // children may resolve from elsewhere
+                sp.modelPaths.push_back(fs::absolute(dir).string());
+            checkSweepInputs(sp);
+            if (exploreBinary.empty())
+                exploreBinary = (fs::path(self).parent_path() / "hire_explore").string();
+            return sweep(sp, exploreBinary, outDir, noReport ? nullptr : &rp);
+        });
 }

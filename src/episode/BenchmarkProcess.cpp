@@ -5,12 +5,14 @@
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <atomic>
 #include <cerrno>
 #include <chrono>
 #include <csignal>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include "hire/map/Types.h"
 
@@ -25,6 +27,67 @@ namespace hire::episode
                 .count();
         }
 
+        /// The signals a forwarding pool passes on to its children.
+        constexpr int kForwarded[] = {SIGINT, SIGTERM};
+        /// The children of the forwarding pool, for the handler (0: a free slot); lock-free
+        /// atomics are async-signal-safe. As many as SweepParams::jobs allows.
+        std::atomic<pid_t> gForwardTo[1024];
+        volatile std::sig_atomic_t gReceived = 0;
+        std::atomic<bool> gForwarding{false};
+        struct sigaction gPrevious[std::size(kForwarded)];
+
+        extern "C" void forwardSignal(int signo)
+        {
+            gReceived = signo;
+            for (const auto &slot : gForwardTo)
+                if (const pid_t pid = slot.load(); pid > 0)
+                    kill(pid, signo);
+        }
+
+        void registerChild(pid_t pid)
+        {
+            for (auto &slot : gForwardTo)
+            {
+                pid_t expected = 0;
+                if (slot.compare_exchange_strong(expected, pid))
+                    return;
+            }
+            kill(pid, SIGTERM);  // cannot happen with at most 1024 jobs; never leave one unseen
+            throw InvalidInput("too many child processes to forward signals to");
+        }
+
+        void unregisterChild(pid_t pid)
+        {
+            for (auto &slot : gForwardTo)
+            {
+                pid_t expected = pid;
+                if (slot.compare_exchange_strong(expected, 0))
+                    return;
+            }
+        }
+
+        /// SIGINT and SIGTERM held back for a scope: one that arrives between fork() and the
+        /// child's registration is delivered after it, when the handler knows the child.
+        class HeldSignals
+        {
+        public:
+            HeldSignals()
+            {
+                sigset_t set;
+                sigemptyset(&set);
+                for (const int s : kForwarded)
+                    sigaddset(&set, s);
+                pthread_sigmask(SIG_BLOCK, &set, &previous_);
+            }
+            ~HeldSignals() { pthread_sigmask(SIG_SETMASK, &previous_, nullptr); }
+            HeldSignals(const HeldSignals &) = delete;
+            HeldSignals &operator=(const HeldSignals &) = delete;
+            const sigset_t &previous() const { return previous_; }
+
+        private:
+            sigset_t previous_;
+        };
+
         /// Child side: sends errno to the parent through the close-on-exec pipe and exits.
         [[noreturn]] void childFail(int reportFd)
         {
@@ -34,11 +97,17 @@ namespace hire::episode
             _exit(127);
         }
 
-        /// Child side of start(): redirect, limit, exec. Only async-signal-safe calls.
+        /// Child side of start(): redirect, limit, exec. Only async-signal-safe calls. The
+        /// forwarding handler gives way to the one before the pool (SIG_IGN stays ignored across
+        /// exec), then the signals held since before fork() are let through.
         [[noreturn]] void execChild(char *const *argv, const char *out, const char *err,
-                                    rlim_t memoryBytes, int reportFd)
+                                    rlim_t memoryBytes, int reportFd, bool forwarding,
+                                    const sigset_t &mask)
         {
             auto fail = [reportFd]() { childFail(reportFd); };
+            for (std::size_t i = 0; forwarding && i < std::size(kForwarded); ++i)
+                sigaction(kForwarded[i], &gPrevious[i], nullptr);
+            pthread_sigmask(SIG_SETMASK, &mask, nullptr);
             const int flags = O_WRONLY | O_CREAT | O_TRUNC;
             if (out != nullptr)
             {
@@ -77,12 +146,61 @@ namespace hire::episode
         requireInRange(memoryMb, 0.0, 1e7, "process memory limit (MiB)");
     }
 
+    Interrupted::Interrupted(int signal)
+        : std::runtime_error(std::string("interrupted by signal ") + std::to_string(signal) + " (" +
+                             strsignal(signal) + "); the running children were stopped"),
+          signal_(signal)
+    {
+    }
+
+    ProcessPool::ProcessPool(bool forwardSignals) : forwardSignals_(forwardSignals)
+    {
+        if (!forwardSignals_)
+            return;
+        if (gForwarding.exchange(true))
+            throw InvalidInput("another ProcessPool already forwards signals");
+        gReceived = 0;
+        struct sigaction action
+        {
+        };
+        action.sa_handler = forwardSignal;
+        sigemptyset(&action.sa_mask);
+        for (std::size_t i = 0; i < std::size(kForwarded); ++i)
+            sigaction(kForwarded[i], &action, &gPrevious[i]);
+    }
+
     ProcessPool::~ProcessPool()
     {
+        stopAll(SIGTERM);
+        if (!forwardSignals_)
+            return;
+        for (std::size_t i = 0; i < std::size(kForwarded); ++i)
+            sigaction(kForwarded[i], &gPrevious[i], nullptr);
+        gForwarding = false;
+    }
+
+    void ProcessPool::stopAll(int signo)
+    {
         for (const auto &entry : started_)
-            kill(entry.first, SIGTERM);
+            kill(entry.first, signo);
         for (const auto &entry : started_)
-            waitpid(entry.first, nullptr, 0);
+        {
+            while (waitpid(entry.first, nullptr, 0) < 0 && errno == EINTR)
+            {
+            }
+            if (forwardSignals_)
+                unregisterChild(entry.first);
+        }
+        started_.clear();
+    }
+
+    void ProcessPool::throwIfInterrupted()
+    {
+        if (!forwardSignals_ || gReceived == 0)
+            return;
+        const int signo = gReceived;
+        stopAll(signo);
+        throw Interrupted(signo);
     }
 
     pid_t ProcessPool::start(const std::vector<std::string> &argv, const std::string &stdoutPath,
@@ -102,6 +220,7 @@ namespace hire::episode
         if (pipe2(report, O_CLOEXEC) != 0)
             throw InvalidInput(std::string("pipe failed: ") + std::strerror(errno));
         const double t0 = nowSeconds();
+        const HeldSignals held;
         const pid_t pid = fork();
         if (pid < 0)
         {
@@ -113,8 +232,11 @@ namespace hire::episode
         {
             close(report[0]);
             execChild(args.data(), stdoutPath.empty() ? nullptr : stdoutPath.c_str(),
-                      stderrPath.empty() ? nullptr : stderrPath.c_str(), memoryBytes, report[1]);
+                      stderrPath.empty() ? nullptr : stderrPath.c_str(), memoryBytes, report[1],
+                      forwardSignals_, held.previous());
         }
+        if (forwardSignals_)
+            registerChild(pid);
         close(report[1]);
         int childErrno = 0;
         ssize_t n;
@@ -125,6 +247,8 @@ namespace hire::episode
         if (n == ssize_t(sizeof childErrno))
         {
             waitpid(pid, nullptr, 0);
+            if (forwardSignals_)
+                unregisterChild(pid);
             throw InvalidInput("cannot start '" + argv[0] + "' (output " + stdoutPath +
                                "): " + std::strerror(childErrno));
         }
@@ -138,6 +262,8 @@ namespace hire::episode
             throw InvalidInput("waitAny: no running child process");
         while (true)
         {
+            // A signal that arrives after this check kills the children, so wait4 returns.
+            throwIfInterrupted();
             int status = 0;
             rusage usage{};
             const pid_t pid = wait4(-1, &status, 0, &usage);
@@ -150,6 +276,8 @@ namespace hire::episode
             const auto it = started_.find(pid);
             if (it == started_.end())
                 continue;  // not one of ours (none is expected in the benchmark driver)
+            if (forwardSignals_)
+                unregisterChild(pid);
             ProcessResult r;
             r.wallTimeS = nowSeconds() - it->second;
             r.maxRssMb = double(usage.ru_maxrss) / 1024.0;  // Linux reports KiB
@@ -158,6 +286,7 @@ namespace hire::episode
             else if (WIFSIGNALED(status))
                 r.signal = WTERMSIG(status);
             started_.erase(it);
+            throwIfInterrupted();  // the child that ended may be one the signal stopped
             return {pid, r};
         }
     }

@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "hire/episode/PlannerVariant.h"
+#include "hire/map/FileAccess.h"
 #include "hire/map/Types.h"
 
 namespace fs = std::filesystem;
@@ -88,7 +89,8 @@ namespace hire::episode
             j["host"] = hostName();
             j["cpu"] = cpuDescription();
             j["command"] = command;
-            std::ofstream(dir / "run.json") << j.dump(2) << "\n";
+            writeFileChecked((dir / "run.json").string(),
+                             [&](std::ostream &out) { out << j.dump(2) << "\n"; });
         }
     }  // namespace
 
@@ -260,7 +262,8 @@ namespace hire::episode
             double load;
         };
         std::map<pid_t, Running> running;
-        ProcessPool pool;
+        // A sweep stopped by SIGINT or SIGTERM stops its episodes too (Interrupted).
+        ProcessPool pool(true);
         while (!queue.empty() || !running.empty())
         {
             while (!queue.empty() && int(running.size()) < params.jobs)
@@ -293,6 +296,7 @@ namespace hire::episode
             }
             report(done.episode, result, false);
         }
+        pool.throwIfInterrupted();
         outcome.wallTimeS =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
         return outcome;

@@ -3,6 +3,7 @@
 
 #include <sys/types.h>
 #include <map>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -29,6 +30,20 @@ namespace hire::episode
         void validate() const;
     };
 
+    /// Thrown by ProcessPool::waitAny() of a pool that forwards signals once SIGINT or SIGTERM
+    /// has arrived: the children got the signal too and have all been reaped.
+    class Interrupted : public std::runtime_error
+    {
+    public:
+        explicit Interrupted(int signal);
+        int signal() const { return signal_; }
+        /// The exit code a process stopped by the signal reports by convention: 128 + signal.
+        int exitCode() const { return 128 + signal_; }
+
+    private:
+        int signal_;
+    };
+
     /**
      * A pool of child processes (fork + exec, as `--jobs N` of hire_benchmark needs): start()
      * launches a program with its standard output and error redirected to files, waitAny() reaps
@@ -38,10 +53,18 @@ namespace hire::episode
     class ProcessPool
     {
     public:
-        ProcessPool() = default;
+        /**
+         * With forwardSignals, SIGINT and SIGTERM sent to this process while the pool lives are
+         * sent on to its running children, and waitAny() then reaps them all and throws
+         * Interrupted: a benchmark stopped through its own PID (kill, a job scheduler) leaves
+         * no episode running. Without it the children would outlive the parent, which the
+         * signal ends before any destructor runs. The previous handlers are restored with the
+         * pool; at most one pool forwards at a time (InvalidInput otherwise).
+         */
+        explicit ProcessPool(bool forwardSignals = false);
         ProcessPool(const ProcessPool &) = delete;
         ProcessPool &operator=(const ProcessPool &) = delete;
-        /// Kills (SIGTERM) and reaps the children still running.
+        /// Kills (SIGTERM) and reaps the children still running; restores the signal handlers.
         ~ProcessPool();
 
         /// Starts argv[0] (a path; no PATH search) with arguments argv; stdoutPath / stderrPath
@@ -51,13 +74,23 @@ namespace hire::episode
                     const std::string &stderrPath, const ProcessLimits &limits = ProcessLimits());
 
         /// Blocks until one of this pool's children ends; returns its pid and result. Throws
-        /// InvalidInput when the pool has no running child.
+        /// InvalidInput when the pool has no running child, Interrupted when it forwards signals
+        /// and one arrived.
         std::pair<pid_t, ProcessResult> waitAny();
 
         std::size_t running() const { return started_.size(); }
 
+        /// When the pool forwards signals and one has arrived: stops and reaps every child and
+        /// throws Interrupted. waitAny() calls it; call it after the last waitAny() too, for a
+        /// signal that came when no child was left.
+        void throwIfInterrupted();
+
     private:
+        /// Signals every running child with signo and reaps them all.
+        void stopAll(int signo);
+
         std::map<pid_t, double> started_;  ///< pid -> start time (steady clock seconds)
+        bool forwardSignals_;
     };
 
     /// Runs argv to completion (ProcessPool with one child) and returns how it ended.

@@ -95,7 +95,8 @@ namespace hire::episode
      * (world, planner, seed, settings, exit status, wall time, peak memory, command). A folder
      * whose run.json shows a successful run with the same settings is reused unless
      * params.rerun. A failing episode is recorded, not fatal. Throws InvalidInput for bad
-     * parameters or when exploreBinary is not executable.
+     * parameters or when exploreBinary is not executable, and Interrupted when SIGINT or
+     * SIGTERM arrives: the running episodes get the signal too and are reaped first.
      */
     SweepOutcome runSweep(const SweepParams &params, const std::string &exploreBinary,
                           const std::string &outDir, const SweepCallback &onEpisode = nullptr);
