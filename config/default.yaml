@@ -39,7 +39,7 @@ planner:  # OMPL parameters of run.planner (hire); its seed is run.seed
   neighbours: 15  # [1, 100]; OMPL parameter
   reconnect_failures: 500  # [0, 100000]; OMPL parameter
   reconnect_horizontal: 0.5  # [0, 1]; OMPL parameter
-  surface_gap_depth: 2  # [0, 126]; OMPL parameter
+  surface_gap_depth: 0  # [0, 126]; OMPL parameter
   tour_max_regions: 40  # [2, 500]; OMPL parameter
   tour_min_share: 0.1  # [0, 1]; OMPL parameter
   tour_order: true  # true or false; OMPL parameter

@@ -280,10 +280,11 @@ BOOST_AUTO_TEST_CASE(hire_paper_is_the_paper_s_algorithm)
         std::dynamic_pointer_cast<HIRE>(planners::makeExplorationPlanner("hire", w.si, w.map, 3));
     BOOST_TEST(ours->hireParams().nearCandidates == 10);
     BOOST_TEST(ours->hireParams().forgetUnseen);
-    BOOST_TEST(ours->gainParams().surfaceGapDepth == 2);
+    // Off by default (docs/design.md: it cost two false completions in the two-floor world).
+    BOOST_TEST(ours->gainParams().surfaceGapDepth == 0);
     // The gain's parameter is an OMPL parameter of the planner, validated like the others.
-    BOOST_TEST(ours->params().setParam("surface_gap_depth", "0"));
-    BOOST_TEST(ours->gainParams().surfaceGapDepth == 0);
+    BOOST_TEST(ours->params().setParam("surface_gap_depth", "2"));
+    BOOST_TEST(ours->gainParams().surfaceGapDepth == 2);
     BOOST_TEST(!ours->params().setParam("surface_gap_depth", "-1"));
-    BOOST_TEST(ours->gainParams().surfaceGapDepth == 0);
+    BOOST_TEST(ours->gainParams().surfaceGapDepth == 2);
 }

@@ -54,8 +54,6 @@ namespace hire::planners
             throw InvalidInput("HIRE needs an occupancy map");
         if (!dynamic_cast<const PositionYawStateSpace *>(si->getStateSpace().get()))
             throw InvalidInput("HIRE plans in hire::spaces::PositionYawStateSpace (R^3 x SO(2))");
-        // HIRE's default stops rays at gaps in mapped surfaces (ours; hire-paper sets 0).
-        gainParams_.surfaceGapDepth = 2;
         specs_.approximateSolutions = false;
         specs_.optimizingPaths = false;
         specs_.multithreaded = false;
