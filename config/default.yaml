@@ -124,6 +124,7 @@ explorer:  # the exploration loop
   escape_climb: 0.3  # [0, 2]; height change also tried for the side-step (m)
   escape_margin: 0.15  # [0, 1]; clearance of the side-step's path beyond the robot box (m)
   escape_horizon: 8  # [0.1, 60]; side-steps are compared by their gap to the people in view predicted this long (s)
+  escape_min_gain: 0.01  # [0, 1]; a side-step must widen that gap by more than this over staying (m)
   refuge_clearance: 0  # [0, 2]; a hovering robot may escape a person by climbing until its box is this far above the tallest person seen (m); 0 = off
   overfly_clearance: 0.1  # [0, 2]; once people are seen, plan with the robot box this far above the tallest person, where the bounds leave room (m); 0 = off
   overfly_reach: 3  # [0, 10]; farthest horizontal move of the climb to that altitude (m)

@@ -121,6 +121,41 @@ namespace hire::exploration
             trapezoid, yawParams, 0.0, velocity.norm()));
     }
 
+    bool Explorer::leavesContact(const Vec3 &a, const Vec3 &b) const
+    {
+        // Sampled at a tenth of a voxel, so that a box's corner cannot pass a voxel's corner
+        // between samples by more than that.
+        const double r = map_->resolution();
+        const Vec3 h = *robotHalf_;
+        auto range = [&](const Vec3 &c, Eigen::Vector3i &lo, Eigen::Vector3i &hi)
+        {
+            for (int i = 0; i < 3; ++i)
+            {
+                lo[i] = int(std::floor((c[i] - h[i]) / r));
+                hi[i] = int(std::floor((c[i] + h[i]) / r));
+            }
+        };
+        Eigen::Vector3i lo0, hi0, lo, hi;
+        range(a, lo0, hi0);
+        const int steps = int(std::ceil((b - a).norm() / (0.1 * r)));
+        for (int s = 1; s <= steps; ++s)
+        {
+            range(a + (b - a) * (double(s) / steps), lo, hi);
+            for (int z = lo.z(); z <= hi.z(); ++z)
+                for (int y = lo.y(); y <= hi.y(); ++y)
+                    for (int x = lo.x(); x <= hi.x(); ++x)
+                    {
+                        const Eigen::Vector3i k(x, y, z);
+                        const bool overlapped =
+                            (k.array() >= lo0.array()).all() && (k.array() <= hi0.array()).all();
+                        if (!overlapped && map_->state((k.cast<double>() + Vec3::Constant(0.5)) *
+                                                       r) == VoxelState::Occupied)
+                            return false;
+                    }
+        }
+        return true;
+    }
+
     std::vector<Vec3> Explorer::sideStepMoves() const
     {
         std::vector<Vec3> moves;
@@ -175,7 +210,8 @@ namespace hire::exploration
                                robotHalf_->z() + std::clamp(room, 0.0, params_.escapeMargin));
             if (!map_->isBoxFree(q, endHalf, UnknownPolicy::Occupied))
                 continue;
-            if (!map_->isSegmentFree(from, q, pathHalf, UnknownPolicy::Occupied))
+            if (!map_->isSegmentFree(from, q, pathHalf, UnknownPolicy::Occupied) ||
+                (clearFrom > 0.0 && !leavesContact(stop, from)))
                 continue;
             auto candidate = brakeAndMove(t, position, velocity, yaw, q);
             const double value = score(*candidate, q);
@@ -215,7 +251,7 @@ namespace hire::exploration
                 climbing = true;
             }
         }
-        // Moving must beat staying, or flying on with the side-step under way.
+        // Moving must beat staying, or flying on with the side-step under way, by escapeMinGain.
         const trajectory::Trajectory *underWay = escaping_ ? trajectory_.get() : nullptr;
         const double current =
             underWay
@@ -223,7 +259,7 @@ namespace hire::exploration
                               { return underWay->sample(t - underWay->startTime() + s).position; },
                               t)
                 : sideStepGap([&position](double) { return position; }, t);
-        if (!best || bestGap <= current)
+        if (!best || bestGap <= current + params_.escapeMinGain)
             return false;
         flySideStep(std::move(best), true);
         refuges_ += climbing ? 1 : 0;
@@ -254,13 +290,22 @@ namespace hire::exploration
 
     bool Explorer::recover(double t, const Vec3 &position, const Vec3 &velocity, double yaw)
     {
-        // The robot box overlaps mapped obstacles (a tracking error at a wall): every path from
-        // here is blocked at its start. Move to the nearby point farthest from the obstacles; the
-        // path is checked with the bare robot box from escapeDistance / 2 on (the overlap being
-        // left), its end with the escape margin.
+        // The robot box overlaps mapped obstacles (a tracking error at a wall), or the planner's
+        // box grown by its margin does: every path from here is blocked at its start. Move to the
+        // nearby point farthest from the obstacles, its end checked with the escape margin. Where
+        // the bare box overlaps, the path is checked with it from escapeDistance / 2 on (the
+        // overlap being left); where it does not, the whole path keeps the clearance the robot
+        // has, up to the planning margin: a move checked with the bare box from halfway grazed a
+        // wall's corner by under a millimetre (tall tunnel).
+        const Vec3 stop = stoppingPoint(position, velocity);
+        const bool overlapping =
+            robotHalf_ && !map_->isBoxFree(stop, *robotHalf_, UnknownPolicy::Occupied);
+        const double clearFrom = overlapping ? 0.5 * params_.escapeDistance : 0.0;
+        const double margin =
+            overlapping || !robotHalf_ ? 0.0 : (plannerHalf_ - *robotHalf_).minCoeff();
         double clearance = 0.0;
         auto best = bestSideStep(
-            t, position, velocity, yaw, sideStepMoves(), 0.5 * params_.escapeDistance, 0.0,
+            t, position, velocity, yaw, sideStepMoves(), clearFrom, margin,
             [&](const trajectory::Trajectory &c, const Vec3 &q)
             {
                 const double gap =

@@ -58,6 +58,9 @@ namespace hire::exploration
                       "ExplorerParams::escapeHorizon",
                       "side-steps are compared by their gap to the people in view predicted this "
                       "long (s)")
+                .real("escape_min_gain", &E::escapeMinGain, R::closed(0, 1),
+                      "ExplorerParams::escapeMinGain",
+                      "a side-step must widen that gap by more than this over staying (m)")
                 .real("refuge_clearance", &E::refugeClearance, R::closed(0, 2),
                       "ExplorerParams::refugeClearance",
                       "a hovering robot may escape a person by climbing until its box is this "

@@ -146,11 +146,36 @@ namespace hire::exploration
         trajectory::TrapezoidParams trapezoid;
         trapezoid.maxVel = params_.maxVelocity;
         trapezoid.maxAcc = params_.maxAcceleration;
+        std::vector<Vec3> polyline = points;
+        std::vector<double> polylineYaws = yaws;
+        const double startSpeed = lead > 0.0 ? 0.0 : brakeFirst(polyline, polylineYaws, velocity);
         trajectory_ =
             std::make_unique<trajectory::Trajectory>(trajectory::Trajectory::fromWaypoints(
-                points, yaws, startYaw, t, trapezoid, yawParams, lead));
+                polyline, polylineYaws, startYaw, t, trapezoid, yawParams, lead, startSpeed));
         lookAlong(*trajectory_);
         return personConflict(t) ? TrajectoryKind::Failed : TrajectoryKind::Polyline;
+    }
+
+    double Explorer::brakeFirst(std::vector<Vec3> &points, std::vector<double> &yaws,
+                                const Vec3 &velocity) const
+    {
+        // A polyline timed from rest where the robot flies at speed is tracked with an
+        // overshoot of up to the braking distance, off the planner's checked edges and past its
+        // margin (a contact in field.bt). The robot brakes along its velocity first, as it must,
+        // and joins the path straight from where it stops when that segment is clear, else back
+        // through where it was.
+        const Vec3 stop = stoppingPoint(points.front(), velocity);
+        if (points.size() < 2 || (stop - points.front()).norm() < 0.5 * map_->resolution())
+            return 0.0;
+        const Vec3 half = plannerHalf_;
+        if (!map_->isSegmentFree(stop, points[1], half, UnknownPolicy::Occupied))
+        {
+            points.insert(points.begin() + 1, points.front());
+            yaws.insert(yaws.begin() + 1, yaws.front());
+        }
+        points.insert(points.begin() + 1, stop);
+        yaws.insert(yaws.begin() + 1, yaws.front());
+        return velocity.norm();
     }
 
     bool Explorer::personConflict(double t)

@@ -87,6 +87,10 @@ namespace hire::exploration
         /// the second). In 20 corridor_dynamic_9 runs it changed neither the contacts (19 with
         /// people, as at 74ac22e) nor, much, the time (697 s, 673 s).
         double escapeHorizon{8.0};
+        /// A side-step is flown only when it widens that gap by more than escapeMinGain (m),
+        /// [0, 1], over staying (or flying on with the side-step under way): steps that each won
+        /// a millimetre inside a walker's predicted set carried the robot across its head.
+        double escapeMinGain{0.01};
         /// Hover above the people (IV-D "hover safely when nothing is feasible"): a hovering robot
         /// a person comes at may also escape straight up, through known free space, until its
         /// box is refugeClearance (m), [0, 2], above the tallest person detected, when that
@@ -297,6 +301,12 @@ namespace hire::exploration
         TrajectoryKind startTrajectory(double t, const std::vector<Vec3> &points,
                                        const std::vector<double> &yaws, double startYaw,
                                        const Vec3 &startVelocity, IterationRecord &rec);
+        /// Puts the braking from velocity before the polyline points (points.front() being the
+        /// robot): its stopping point, and the robot's position again when the straight way on
+        /// from there is not clear. Returns the speed the polyline starts at (0 when the braking
+        /// distance is under half a voxel and nothing changed).
+        double brakeFirst(std::vector<Vec3> &points, std::vector<double> &yaws,
+                          const Vec3 &velocity) const;
         /// True when the new trajectory meets a person (checkedPeople()): drops it and notes
         /// where in conflictPoints_.
         bool personConflict(double t);
@@ -366,6 +376,9 @@ namespace hire::exploration
         /// The largest clearance up to margin (m), in steps of a quarter voxel, that the robot box
         /// at start keeps from mapped and unknown space (0 when even the bare box touches).
         double startClearance(const Vec3 &start, double margin) const;
+        /// The bare robot box moved straight from a to b meets no voxel mapped occupied beyond
+        /// those it overlaps at a: the way out of a contact, before the path is checked whole.
+        bool leavesContact(const Vec3 &a, const Vec3 &b) const;
         /// The side-steps' moves from the stopping point: escapeDistance in each of
         /// escapeDirections directions, level or escapeClimb up or down.
         std::vector<Vec3> sideStepMoves() const;
@@ -374,9 +387,9 @@ namespace hire::exploration
         /// stopping point; e.g. sideStepMoves()) whose end keeps the
         /// robot box escapeMargin and whose path, from clearFrom (m) on, margin (m) clear of
         /// mapped and unknown space (or the startClearance of the stopping point, where that is
-        /// less), inside the planning bounds. A side-step built from rest where the robot flew
-        /// at speed overshot by the braking distance, unchecked, into a box's corner (tour and
-        /// hire-uniform in corridor_dynamic_9).
+        /// less), and before clearFrom leavesContact, inside the planning bounds. A side-step built
+        /// from rest where the robot flew at speed overshot by the braking distance, unchecked,
+        /// into a box's corner (tour and hire-uniform in corridor_dynamic_9).
         std::unique_ptr<trajectory::Trajectory> bestSideStep(double t, const Vec3 &position,
                                                              const Vec3 &velocity, double yaw,
                                                              const std::vector<Vec3> &moves,
