@@ -179,11 +179,11 @@ namespace hire::episode
                     out << "time_s,reason,status,planner_ms,trajectory_ms,spline,reselections,"
                            "goal_x,goal_y,goal_z,goal_gain_m3,gained_m3,flown_m\n";
                     for (const auto &r : records)
-                        out << r.time << ',' << r.reason << ',' << r.status << ',' << r.plannerMs
-                            << ',' << r.trajectoryMs << ',' << int(r.spline) << ','
-                            << r.reselections << ',' << r.goal.x() << ',' << r.goal.y() << ','
-                            << r.goal.z() << ',' << r.goalGain << ',' << r.gainedVolume << ','
-                            << r.flownLength << '\n';
+                        out << r.time << ',' << exploration::toString(r.reason) << ',' << r.status()
+                            << ',' << r.plannerMs << ',' << r.trajectoryMs << ',' << int(r.spline)
+                            << ',' << r.reselections << ',' << r.goal.x() << ',' << r.goal.y()
+                            << ',' << r.goal.z() << ',' << r.goalGain << ',' << r.gainedVolume
+                            << ',' << r.flownLength << '\n';
                 });
         }
 
@@ -253,6 +253,295 @@ namespace hire::episode
         }
     }  // namespace
 
+    namespace
+    {
+        /// The world of an episode, checked, and the planner's state space over it.
+        struct EpisodeWorld
+        {
+            sim::World world;
+            std::shared_ptr<spaces::PositionYawStateSpace> space;
+        };
+
+        EpisodeWorld loadEpisodeWorld(const EpisodeConfig &cfg)
+        {
+            sim::WorldOptions wopt = cfg.worldOptions;
+            wopt.seed = std::uint64_t(cfg.seed);
+            wopt.robotSize = cfg.robot.size;
+            if (cfg.start)
+                wopt.start = cfg.start;
+            EpisodeWorld w{sim::loadWorld(cfg.world, wopt), nullptr};
+            // The ground truth and the map are grids over the world's bounds: refused here when
+            // too large, before either is allocated.
+            requireGridWithin(w.world.bounds, cfg.map.resolution, cfg.map.maxGridVoxels,
+                              "world '" + cfg.world + "'", "map.max_grid_voxels (--config)");
+            w.space = std::make_shared<spaces::PositionYawStateSpace>(planningBounds(w.world, cfg));
+            requirePlannableStart(w.world, cfg, w.space);
+            return w;
+        }
+
+        sim::GroundTruthParams groundTruthParams(const sim::World &world, const EpisodeConfig &cfg)
+        {
+            sim::GroundTruthParams gtp;
+            gtp.resolution = cfg.map.resolution;
+            gtp.maxVoxels = cfg.map.maxGridVoxels;
+            // Coverage is of the world as it is after its last scheduled change (a moved box's
+            // old place is free space to explore, its new place is not).
+            for (const sim::WorldEvent &e : world.events)
+                gtp.time = std::max(gtp.time, e.time);
+            return gtp;
+        }
+
+        /// The known-map reference tour (sim::ReferenceTour, docs/benchmarks.md) and the
+        /// wall time it took: an approximation of a short tour that sees the viewable space,
+        /// not a bound.
+        struct Reference
+        {
+            std::optional<sim::ReferenceTour> tour;
+            double seconds{0.0};
+        };
+
+        Reference makeReference(const sim::GroundTruth &truth, const sim::World &world,
+                                const EpisodeConfig &cfg)
+        {
+            Reference r;
+            if (!cfg.referenceTour)
+                return r;
+            const auto t0 = std::chrono::steady_clock::now();
+            r.tour.emplace(truth, world.start, referenceTour(cfg));
+            r.seconds =
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+            return r;
+        }
+
+        /// What a mission records as it flies: the trajectory, the people, the progress curve
+        /// and its milestones, the pictures and the video.
+        class MissionLog
+        {
+        public:
+            MissionLog(const EpisodeConfig &cfg, const ProgressCallback &onProgress,
+                       const Vec3 &start)
+                : cfg_(cfg), onProgress_(onProgress), flown_{start}, nextPicture_(cfg.pictureEvery)
+            {
+            }
+
+            /// At every control step: the robot's state, the people as they are and as tracked.
+            void control(double t, const sim::UavModel &uav, const sim::World &world,
+                         const exploration::Explorer &explorer)
+            {
+                const Vec3 v = uav.velocity();
+                samples_.push_back({t, uav.position().x(), uav.position().y(), uav.position().z(),
+                                    uav.yaw(), v.x(), v.y(), v.z()});
+                if ((uav.position() - flown_.back()).norm() > 0.05)
+                    flown_.push_back(uav.position());
+                if (world.people.empty())
+                    return;
+                const DynamicObstacles truthNow = world.peopleAt(t);
+                for (std::size_t k = 0; k < truthNow.size(); ++k)
+                    people_.push_back({t, double(k), truthNow[k].position.x(),
+                                       truthNow[k].position.y(), truthNow[k].position.z(), 0.0});
+                for (const DynamicObstacle &p : explorer.people().people())
+                {
+                    const Vec3 c = p.predict(t);
+                    people_.push_back({t, double(p.id), c.x(), c.y(), c.z(), 1.0});
+                }
+            }
+
+            void progress(const ProgressSample &s)
+            {
+                for (std::size_t k = 0; k < reached_.size(); ++k)
+                {
+                    if (!reached_[k] && s.coverage >= kCoverageMilestones[k])
+                        reached_[k] = s.time;
+                    if (!viewableReached_[k] && s.viewableCoverage >= kCoverageMilestones[k])
+                        viewableReached_[k] = s.time;
+                }
+                progress_.push_back(s);
+                if (onProgress_)
+                    onProgress_(s, cfg_.timeLimit);
+            }
+
+            /// The periodic map pictures and video frames due at t (when writing).
+            void draw(double t, const OccupancyMap &map, const exploration::Explorer &explorer,
+                      const sim::World &world, double height)
+            {
+                if (cfg_.pictures && cfg_.pictureEvery > 0 && t >= nextPicture_)
+                {
+                    nextPicture_ += cfg_.pictureEvery;
+                    char name[64];
+                    std::snprintf(name, sizeof name, "/map_%04d.png", picture_++);
+                    writePicture(cfg_.outDir + name, map, explorer, flown_, world.peopleAt(t),
+                                 height);
+                }
+                if (cfg_.videoEvery <= 0 || t < nextFrame_)
+                    return;
+                nextFrame_ += cfg_.videoEvery;
+                const cv::Mat frame = drawPicture(map, explorer, flown_, world.peopleAt(t), height);
+                if (!video_.isOpened() && !video_.open(cfg_.outDir + "/exploration.avi",
+                                                       cv::VideoWriter::fourcc('M', 'J', 'P', 'G'),
+                                                       cfg_.videoFps, frame.size()))
+                    throw InvalidInput("cannot write " + cfg_.outDir + "/exploration.avi");
+                video_.write(frame);
+            }
+
+            /// time_to_coverage_s / time_to_viewable_coverage_s.
+            nlohmann::json milestones(bool viewable) const
+            {
+                const auto &times = viewable ? viewableReached_ : reached_;
+                nlohmann::json out;
+                for (std::size_t k = 0; k < times.size(); ++k)
+                {
+                    char key[16];
+                    std::snprintf(key, sizeof key, "%.2g", kCoverageMilestones[k]);
+                    out[key] = times[k] ? nlohmann::json(*times[k]) : nlohmann::json(nullptr);
+                }
+                return out;
+            }
+
+            /// The files of the log into cfg.outDir (the summary and the map are the caller's).
+            void write(const sim::World &world, const exploration::Explorer &explorer,
+                       const OccupancyMap &map, double endTime)
+            {
+                const std::string &dir = cfg_.outDir;
+                writeTrajectory(dir + "/trajectory.csv", samples_);
+                if (!world.people.empty())
+                    writePeople(dir + "/people.csv", people_);
+                writeIterations(dir + "/iterations.csv", explorer.iterations());
+                writeProgress(dir + "/progress.csv", progress_);
+                if (video_.isOpened())
+                {
+                    // cv::VideoWriter reports no failed write; an empty file at least is caught.
+                    video_.release();
+                    std::error_code ec;
+                    if (std::filesystem::file_size(dir + "/exploration.avi", ec) == 0 || ec)
+                        throw InvalidInput("writing '" + dir + "/exploration.avi' failed");
+                }
+                if (!cfg_.pictures)
+                    return;
+                writePicture(dir + "/map.png", map, explorer, flown_, world.peopleAt(endTime),
+                             world.start.z());
+                std::vector<std::pair<double, double>> tc;
+                for (const auto &p : progress_)
+                    tc.emplace_back(p.time, p.coverage);
+                writePng(dir + "/coverage.png", drawCoverageChart(tc));
+            }
+
+            const std::vector<ProgressSample> &progressSamples() const { return progress_; }
+
+        private:
+            const EpisodeConfig &cfg_;
+            const ProgressCallback &onProgress_;
+            std::vector<Vec3> flown_;
+            std::vector<TrajectorySample> samples_;
+            std::vector<PersonSample> people_;  // the people's tracks
+            std::vector<ProgressSample> progress_;
+            std::array<std::optional<double>, kCoverageMilestones.size()> reached_,
+                viewableReached_;
+            double nextPicture_{0.0}, nextFrame_{0.0};
+            int picture_{0};
+            cv::VideoWriter video_;
+        };
+
+        /// The planner's iterations in the summary: counts by reason and status, timings,
+        /// the spline fraction and the wall-clock safety nets that stopped work.
+        void summariseIterations(const std::vector<exploration::IterationRecord> &records,
+                                 nlohmann::json &j)
+        {
+            std::vector<double> plannerMs, frontier, roadmap, pruneIg, pathTraj;
+            int splines = 0, plans = 0, budgetHits = 0;
+            nlohmann::json reasons = nlohmann::json::object(), statuses = nlohmann::json::object();
+            for (const auto &r : records)
+            {
+                const std::string reason = exploration::toString(r.reason), status = r.status();
+                reasons[reason] = reasons.value(reason, 0) + 1;
+                statuses[status] = statuses.value(status, 0) + 1;
+                budgetHits += int(r.plannerBudgetHit) + r.optimizerBudgetHits;
+                if (r.action == exploration::LoopAction::Spin)
+                    continue;
+                plannerMs.push_back(r.plannerMs);
+                frontier.push_back(r.components.frontierMs);
+                roadmap.push_back(r.components.roadmapMs);
+                pruneIg.push_back(r.components.pruneGainMs);
+                pathTraj.push_back(r.components.pathMs + r.trajectoryMs);
+                if (r.trajectoryMs > 0 || r.spline)
+                {
+                    ++plans;
+                    splines += r.spline;
+                }
+            }
+            j["planner_iterations"] = plannerMs.size();
+            j["planner_time_ms"] = {{"median", percentile(plannerMs, 0.5)},
+                                    {"p95", percentile(plannerMs, 0.95)},
+                                    {"max", percentile(plannerMs, 1.0)}};
+            j["component_time_ms"] = {{"frontier", percentile(frontier, 0.5)},
+                                      {"roadmap", percentile(roadmap, 0.5)},
+                                      {"prune_ig", percentile(pruneIg, 0.5)},
+                                      {"path_traj", percentile(pathTraj, 0.5)}};
+            j["replan_reasons"] = reasons;
+            j["planner_statuses"] = statuses;
+            j["spline_fraction"] = plans > 0 ? double(splines) / plans : 0.0;
+            // A run with budget_hits > 0 depends on the machine's load and need not repeat
+            // with the same seed.
+            j["budget_hits"] = budgetHits;
+        }
+
+        /// Contacts and clearances (sim::CollisionMonitor) and the people module's counters.
+        void summariseSafety(const sim::CollisionMonitor &monitor, const sim::World &world,
+                             const exploration::Explorer &explorer, nlohmann::json &j)
+        {
+            j["collisions_static"] = monitor.staticCollisions();
+            j["collisions_dynamic"] = monitor.dynamicCollisions();
+            j["min_clearance_dynamic_m"] = world.people.empty()
+                                               ? nlohmann::json(nullptr)
+                                               : nlohmann::json(monitor.minClearanceDynamic());
+            j["min_clearance_static_m"] = monitor.minClearanceStatic();
+            nlohmann::json events = nlohmann::json::array();
+            for (const sim::CollisionEvent &ev : monitor.events())
+                events.push_back(
+                    {{"time_s", ev.time},
+                     {"kind", ev.kind == sim::CollisionEvent::Kind::Static ? "static" : "dynamic"},
+                     {"position", {ev.position.x(), ev.position.y(), ev.position.z()}},
+                     {"velocity", {ev.velocity.x(), ev.velocity.y(), ev.velocity.z()}}});
+            j["collision_events"] = events;
+            j["people_escapes"] = explorer.escapes();
+            j["people_refuges"] = explorer.refuges();
+            j["people_overfly_climbs"] = explorer.overflyClimbs();
+            j["people_unfreezes"] = explorer.unfreezes();
+            j["people_goal_cooldowns"] = explorer.goalCooldowns();
+        }
+
+        /// Coverage against the ground truth, the flight, and the efficiency against the
+        /// reference (null without one).
+        void summariseCoverage(const ProgressSample &last, const sim::GroundTruth &truth,
+                               const Reference &reference, double flownLength, nlohmann::json &j)
+        {
+            j["coverage"] = last.coverage;
+            j["explored_volume_m3"] = last.exploredVolume;
+            j["reachable_volume_m3"] = truth.reachableVolume();
+            // Coverage of what the planner's box can reach and see
+            // (GroundTruth::computeRobotReach), and the free space it can neither enter nor come
+            // within camera range of.
+            j["coverage_viewable"] = last.viewableCoverage;
+            j["viewable_volume_m3"] = truth.viewableVolume();
+            j["unviewable_free_m3"] = truth.reachableVolume() - truth.viewableVolume();
+            j["trajectory_length_m"] = flownLength;
+            nlohmann::json length, views, coverage, seconds, efficiency;  // null without one
+            if (reference.tour)
+            {
+                length = reference.tour->length();
+                views = reference.tour->views().size();
+                coverage = reference.tour->coverage();
+                seconds = reference.seconds;
+                if (reference.tour->length() > 0)
+                    efficiency = flownLength / reference.tour->length();
+            }
+            j["reference_length_m"] = length;
+            j["reference_views"] = views;
+            j["reference_coverage"] = coverage;
+            j["reference_time_s"] = seconds;
+            j["efficiency"] = efficiency;
+        }
+    }  // namespace
+
     EpisodeResult runEpisode(const EpisodeConfig &cfg, const ProgressCallback &onProgress)
     {
         cfg.validate();
@@ -260,81 +549,35 @@ namespace hire::episode
         if (write)
             requireWritableOutputs(cfg.outDir);
         const auto wall0 = std::chrono::steady_clock::now();
-        sim::WorldOptions wopt = cfg.worldOptions;
-        wopt.seed = std::uint64_t(cfg.seed);
-        wopt.robotSize = cfg.robot.size;
-        if (cfg.start)
-            wopt.start = cfg.start;
-        sim::World world = sim::loadWorld(cfg.world, wopt);
-        // The ground truth and the map are grids over the world's bounds: refused here when too
-        // large, before either is allocated.
-        requireGridWithin(world.bounds, cfg.map.resolution, cfg.map.maxGridVoxels,
-                          "world '" + cfg.world + "'", "map.max_grid_voxels (--config)");
-        auto space = std::make_shared<spaces::PositionYawStateSpace>(planningBounds(world, cfg));
-        requirePlannableStart(world, cfg, space);
-        sim::GroundTruthParams gtp;
-        gtp.resolution = cfg.map.resolution;
-        gtp.maxVoxels = cfg.map.maxGridVoxels;
-        // Coverage is of the world as it is after its last scheduled change (a moved box's old
-        // place is free space to explore, its new place is not).
-        for (const sim::WorldEvent &e : world.events)
-            gtp.time = std::max(gtp.time, e.time);
-        sim::GroundTruth truth(world, gtp);
+        const EpisodeWorld ew = loadEpisodeWorld(cfg);
+        const sim::World &world = ew.world;
+        sim::GroundTruth truth(world, groundTruthParams(world, cfg));
         truth.computeRobotReach(world.start, robotReach(world, cfg));
-        std::optional<sim::ReferenceTour> reference;
-        double referenceSeconds = 0.0;
-        if (cfg.referenceTour)
-        {
-            const auto t0 = std::chrono::steady_clock::now();
-            reference.emplace(truth, world.start, referenceTour(cfg));
-            referenceSeconds =
-                std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        }
+        const Reference reference = makeReference(truth, world, cfg);
 
         MapParams mp = cfg.map;
         mp.bounds = world.bounds;
         auto map = std::make_shared<OccupancyMap>(mp);
-        auto si = std::make_shared<ompl::base::SpaceInformation>(space);
+        auto si = std::make_shared<ompl::base::SpaceInformation>(ew.space);
         validity::installOctomapValidity(si, map, cfg.robot, cfg.unknown);
         si->setup();
-        ompl::base::PlannerPtr planner = makePlanner(cfg, si, map);
-        exploration::Explorer explorer(map, si, planner, explorerParams(cfg));
-
+        exploration::Explorer explorer(map, si, makePlanner(cfg, si, map), explorerParams(cfg));
         sim::SimulatorParams sp = cfg.simulator;
         sp.robotHalfExtents = cfg.robot.halfExtents();
         sim::Simulator simulator(world, sp);
 
-        EpisodeResult result;
-        std::vector<Vec3> flown{simulator.uav().position()};
-        std::vector<TrajectorySample> samples;
-        std::vector<PersonSample> peopleRows;  // the people's tracks
-        std::array<std::optional<double>, kCoverageMilestones.size()> reached, viewableReached;
+        MissionLog log(cfg, onProgress, simulator.uav().position());
         ReferenceState ref;
         ref.position = simulator.uav().position();
         ref.yaw = simulator.uav().yaw();
-        double nextControl = 0.0, nextProgress = 0.0, nextPicture = cfg.pictureEvery,
-               nextFrame = 0.0;
-        cv::VideoWriter video;
-        int picture = 0;
+        double nextControl = 0.0, nextProgress = 0.0;
         if (write)
             std::filesystem::create_directories(cfg.outDir);
         auto sampleProgress = [&]()
         {
-            ProgressSample s{simulator.time(), truth.coverage(*map),
-                             map->exploredVolume(world.bounds), simulator.uav().flownLength(),
-                             truth.viewableCoverage(*map)};
-            for (std::size_t k = 0; k < reached.size(); ++k)
-            {
-                if (!reached[k] && s.coverage >= kCoverageMilestones[k])
-                    reached[k] = s.time;
-                if (!viewableReached[k] && s.viewableCoverage >= kCoverageMilestones[k])
-                    viewableReached[k] = s.time;
-            }
-            result.progress.push_back(s);
-            if (onProgress)
-                onProgress(s, cfg.timeLimit);
+            log.progress({simulator.time(), truth.coverage(*map), map->exploredVolume(world.bounds),
+                          simulator.uav().flownLength(), truth.viewableCoverage(*map)});
         };
-
         while (simulator.time() < cfg.timeLimit && !explorer.complete())
         {
             const double t = simulator.time();
@@ -350,154 +593,33 @@ namespace hire::episode
                 nextControl += cfg.controlPeriod;
                 const auto &uav = simulator.uav();
                 ref = explorer.update(t, uav.position(), uav.velocity(), uav.yaw());
-                const Vec3 v = uav.velocity();
-                samples.push_back({t, uav.position().x(), uav.position().y(), uav.position().z(),
-                                   uav.yaw(), v.x(), v.y(), v.z()});
-                if ((uav.position() - flown.back()).norm() > 0.05)
-                    flown.push_back(uav.position());
-                if (!world.people.empty())
-                {
-                    const DynamicObstacles truthNow = world.peopleAt(t);
-                    for (std::size_t k = 0; k < truthNow.size(); ++k)
-                        peopleRows.push_back({t, double(k), truthNow[k].position.x(),
-                                              truthNow[k].position.y(), truthNow[k].position.z(),
-                                              0.0});
-                    for (const DynamicObstacle &p : explorer.people().people())
-                    {
-                        const Vec3 c = p.predict(t);
-                        peopleRows.push_back({t, double(p.id), c.x(), c.y(), c.z(), 1.0});
-                    }
-                }
+                log.control(t, uav, world, explorer);
             }
             if (t >= nextProgress - 1e-9)
             {
                 nextProgress += cfg.progressPeriod;
                 sampleProgress();
             }
-            if (write && cfg.pictures && cfg.pictureEvery > 0 && t >= nextPicture)
-            {
-                nextPicture += cfg.pictureEvery;
-                char name[64];
-                std::snprintf(name, sizeof name, "/map_%04d.png", picture++);
-                writePicture(cfg.outDir + name, *map, explorer, flown, world.peopleAt(t),
-                             simulator.uav().position().z());
-            }
-            if (write && cfg.videoEvery > 0 && t >= nextFrame)
-            {
-                nextFrame += cfg.videoEvery;
-                const cv::Mat frame = drawPicture(*map, explorer, flown, world.peopleAt(t),
-                                                  simulator.uav().position().z());
-                if (!video.isOpened() && !video.open(cfg.outDir + "/exploration.avi",
-                                                     cv::VideoWriter::fourcc('M', 'J', 'P', 'G'),
-                                                     cfg.videoFps, frame.size()))
-                    throw InvalidInput("cannot write " + cfg.outDir + "/exploration.avi");
-                video.write(frame);
-            }
+            if (write)
+                log.draw(t, *map, explorer, world, simulator.uav().position().z());
             simulator.step(ref);
         }
         sampleProgress();
 
-        std::vector<double> plannerMs, frontier, roadmap, pruneIg, pathTraj;
-        int splines = 0, plans = 0, budgetHits = 0;
-        nlohmann::json reasons = nlohmann::json::object(), statuses = nlohmann::json::object();
-        for (const auto &r : explorer.iterations())
-        {
-            reasons[r.reason] = reasons.value(r.reason, 0) + 1;
-            statuses[r.status] = statuses.value(r.status, 0) + 1;
-            budgetHits += int(r.plannerBudgetHit) + r.optimizerBudgetHits;
-            if (r.status == "spin")
-                continue;
-            plannerMs.push_back(r.plannerMs);
-            frontier.push_back(r.components.frontierMs);
-            roadmap.push_back(r.components.roadmapMs);
-            pruneIg.push_back(r.components.pruneGainMs);
-            pathTraj.push_back(r.components.pathMs + r.trajectoryMs);
-            if (r.trajectoryMs > 0 || r.spline)
-            {
-                ++plans;
-                splines += r.spline;
-            }
-        }
-        const ProgressSample &last = result.progress.back();
+        EpisodeResult result;
+        result.progress = log.progressSamples();
         nlohmann::json &j = result.summary;
         j["world"] = cfg.world;
         j["planner"] = cfg.plannerLabel.empty() ? cfg.planner : cfg.plannerLabel;
         j["seed"] = cfg.seed;
         j["completed"] = explorer.complete();
-        j["coverage"] = last.coverage;
-        j["explored_volume_m3"] = last.exploredVolume;
-        j["reachable_volume_m3"] = truth.reachableVolume();
-        // Coverage of what the planner's box can reach and see (GroundTruth::computeRobotReach),
-        // and the free space it can neither enter nor come within camera range of.
-        j["coverage_viewable"] = last.viewableCoverage;
-        j["viewable_volume_m3"] = truth.viewableVolume();
-        j["unviewable_free_m3"] = truth.reachableVolume() - truth.viewableVolume();
         j["exploration_time_s"] = simulator.time();
-        j["trajectory_length_m"] = simulator.uav().flownLength();
-        // The known-map reference tour (sim::ReferenceTour, docs/benchmarks.md): an
-        // approximation of a short tour that sees the viewable space, not a bound.
-        nlohmann::json referenceLength, referenceViews, referenceCoverage, referenceTime,
-            efficiency;  // null without a reference
-        if (reference)
-        {
-            referenceLength = reference->length();
-            referenceViews = reference->views().size();
-            referenceCoverage = reference->coverage();
-            referenceTime = referenceSeconds;
-            if (reference->length() > 0)
-                efficiency = simulator.uav().flownLength() / reference->length();
-        }
-        j["reference_length_m"] = referenceLength;
-        j["reference_views"] = referenceViews;
-        j["reference_coverage"] = referenceCoverage;
-        j["reference_time_s"] = referenceTime;
-        j["efficiency"] = efficiency;
-        j["collisions_static"] = simulator.monitor().staticCollisions();
-        j["collisions_dynamic"] = simulator.monitor().dynamicCollisions();
-        j["min_clearance_dynamic_m"] =
-            world.people.empty() ? nlohmann::json(nullptr)
-                                 : nlohmann::json(simulator.monitor().minClearanceDynamic());
-        j["min_clearance_static_m"] = simulator.monitor().minClearanceStatic();
-        nlohmann::json events = nlohmann::json::array();
-        for (const sim::CollisionEvent &ev : simulator.monitor().events())
-            events.push_back(
-                {{"time_s", ev.time},
-                 {"kind", ev.kind == sim::CollisionEvent::Kind::Static ? "static" : "dynamic"},
-                 {"position", {ev.position.x(), ev.position.y(), ev.position.z()}},
-                 {"velocity", {ev.velocity.x(), ev.velocity.y(), ev.velocity.z()}}});
-        j["collision_events"] = events;
-        j["people_escapes"] = explorer.escapes();
-        j["people_refuges"] = explorer.refuges();
-        j["people_overfly_climbs"] = explorer.overflyClimbs();
-        j["people_unfreezes"] = explorer.unfreezes();
-        j["people_goal_cooldowns"] = explorer.goalCooldowns();
-        j["planner_iterations"] = plannerMs.size();
-        j["planner_time_ms"] = {{"median", percentile(plannerMs, 0.5)},
-                                {"p95", percentile(plannerMs, 0.95)},
-                                {"max", percentile(plannerMs, 1.0)}};
-        j["component_time_ms"] = {{"frontier", percentile(frontier, 0.5)},
-                                  {"roadmap", percentile(roadmap, 0.5)},
-                                  {"prune_ig", percentile(pruneIg, 0.5)},
-                                  {"path_traj", percentile(pathTraj, 0.5)}};
-        const auto milestones = [](const auto &times)
-        {
-            nlohmann::json out;
-            for (std::size_t k = 0; k < times.size(); ++k)
-            {
-                char key[16];
-                std::snprintf(key, sizeof key, "%.2g", kCoverageMilestones[k]);
-                out[key] = times[k] ? nlohmann::json(*times[k]) : nlohmann::json(nullptr);
-            }
-            return out;
-        };
-        j["time_to_coverage_s"] = milestones(reached);
-        j["time_to_viewable_coverage_s"] = milestones(viewableReached);
-        j["replan_reasons"] = reasons;
-        j["planner_statuses"] = statuses;
-        j["spline_fraction"] = plans > 0 ? double(splines) / plans : 0.0;
-        // Wall-clock safety nets that stopped work: a run with budget_hits > 0 depends on the
-        // machine's load and need not repeat with the same seed.
-        j["budget_hits"] = budgetHits;
+        summariseCoverage(result.progress.back(), truth, reference, simulator.uav().flownLength(),
+                          j);
+        summariseSafety(simulator.monitor(), world, explorer, j);
+        summariseIterations(explorer.iterations(), j);
+        j["time_to_coverage_s"] = log.milestones(false);
+        j["time_to_viewable_coverage_s"] = log.milestones(true);
         j["start"] = {world.start.x(), world.start.y(), world.start.z()};
         j["start_note"] = world.startNote;
         j["world_notes"] = world.notes;
@@ -505,35 +627,12 @@ namespace hire::episode
             std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
         j["wall_time_s"] = wall;
         j["real_time_factor"] = wall > 0 ? simulator.time() / wall : 0.0;
-
         if (write)
         {
-            const std::string &dir = cfg.outDir;
-            writeFileChecked(dir + "/summary.json",
+            writeFileChecked(cfg.outDir + "/summary.json",
                              [&](std::ostream &out) { out << j.dump(2) << "\n"; });
-            map->save(dir + "/map.bt");
-            writeTrajectory(dir + "/trajectory.csv", samples);
-            if (!world.people.empty())
-                writePeople(dir + "/people.csv", peopleRows);
-            writeIterations(dir + "/iterations.csv", explorer.iterations());
-            writeProgress(dir + "/progress.csv", result.progress);
-            if (video.isOpened())
-            {
-                // cv::VideoWriter reports no failed write; an empty file at least is caught.
-                video.release();
-                std::error_code ec;
-                if (std::filesystem::file_size(dir + "/exploration.avi", ec) == 0 || ec)
-                    throw InvalidInput("writing '" + dir + "/exploration.avi' failed");
-            }
-            if (cfg.pictures)
-            {
-                writePicture(dir + "/map.png", *map, explorer, flown,
-                             world.peopleAt(simulator.time()), world.start.z());
-                std::vector<std::pair<double, double>> tc;
-                for (const auto &p : result.progress)
-                    tc.emplace_back(p.time, p.coverage);
-                writePng(dir + "/coverage.png", drawCoverageChart(tc));
-            }
+            map->save(cfg.outDir + "/map.bt");
+            log.write(world, explorer, *map, simulator.time());
         }
         return result;
     }

@@ -132,6 +132,89 @@ namespace hire::exploration
         return r;
     }
 
+    const char *toString(ReplanReason reason)
+    {
+        // In the enum's order.
+        static const char *const names[] = {"take-off",     "no trajectory",
+                                            "goal reached", "person conflict",
+                                            "path blocked", "goal no longer informative",
+                                            "overfly"};
+        return names[int(reason)];
+    }
+
+    const char *toString(LoopAction action)
+    {
+        static const char *const names[] = {"planned", "spin", "recovery", "completion check",
+                                            "climb"};
+        return names[int(action)];
+    }
+
+    std::string IterationRecord::status() const
+    {
+        return action == LoopAction::Planned ? plannerStatus : toString(action);
+    }
+
+    void Explorer::takeOff(double t, const Vec3 &position, double yaw)
+    {
+        // M_init: the space the robot occupies at take-off is free (it stands there), at least
+        // the box the planner checks its start with, and half a voxel more (so that no voxel the
+        // start's box touches is left unknown by rounding at its faces).
+        const Vec3 half = params_.takeoffClearance.cwiseMax(
+            plannerHalf_ + Vec3::Constant(0.5 * map_->resolution()));
+        map_->setBox(Box3(position - half, position + half), VoxelState::Free);
+        started_ = true;
+        lastGoalFlight_ = t;
+        hoverPosition_ = position;
+        hoverYaw_ = yaw;
+        hoverSince_ = t;
+        if (!params_.initialSpin)
+            return;
+        // A full turn on the spot, at the yaw-rate limit, in four quarter turns.
+        std::vector<Vec3> pts(5, position);
+        std::vector<double> yaws;
+        for (int k = 0; k <= 4; ++k)
+            yaws.push_back(yaw + k * 0.5 * M_PI);
+        IterationRecord rec;
+        startTrajectory(t, pts, yaws, yaw, Vec3::Zero(), rec);
+        rec.time = t;
+        rec.action = LoopAction::Spin;
+        rec.reason = ReplanReason::TakeOff;
+        records_.push_back(rec);
+    }
+
+    std::optional<ReplanReason> Explorer::replanReason(double t, const Vec3 &position,
+                                                       const Vec3 &velocity, double yaw)
+    {
+        if (!trajectory_)
+        {
+            if (t - lastPlan_ >= params_.idleReplanPeriod)
+                return ReplanReason::NoTrajectory;
+            return std::nullopt;
+        }
+        if (t >= trajectory_->endTime())
+            return ReplanReason::GoalReached;
+        if (t - lastCheck_ < params_.checkPeriod)
+            return std::nullopt;
+        lastCheck_ = t;
+        const bool conflict = tracker_.conflicts(*trajectory_, t, checkedPeople());
+        if (conflict && escaping_)
+        {
+            escapes_ += escape(t, position, velocity, yaw) ? 1 : 0;
+            return std::nullopt;
+        }
+        if (conflict)
+            return ReplanReason::PersonConflict;
+        if (pathBlocked(t))
+            return ReplanReason::PathBlocked;
+        if (t - lastInformativeCheck_ >= params_.informativeCheckPeriod && !path_.empty())
+        {
+            lastInformativeCheck_ = t;
+            if (exploration_->viewGain(path_.back()) < exploration_->minInformationGain())
+                return ReplanReason::GoalNotInformative;
+        }
+        return std::nullopt;
+    }
+
     ReferenceState Explorer::update(double t, const Vec3 &position, const Vec3 &velocity,
                                     double yaw)
     {
@@ -141,83 +224,31 @@ namespace hire::exploration
             throw InvalidInput("robot yaw and time must be finite");
         flown_.push_back(position);
         if (!started_)
-        {
-            // M_init: the space the robot occupies at take-off is free (it stands there), at
-            // least the box the planner checks its start with, and half a voxel more (so that no
-            // voxel the start's box touches is left unknown by rounding at its faces).
-            const Vec3 half = params_.takeoffClearance.cwiseMax(
-                plannerHalf_ + Vec3::Constant(0.5 * map_->resolution()));
-            map_->setBox(Box3(position - half, position + half), VoxelState::Free);
-            started_ = true;
-            lastGoalFlight_ = t;
-            hoverPosition_ = position;
-            hoverYaw_ = yaw;
-            hoverSince_ = t;
-            if (params_.initialSpin)
-            {
-                // A full turn on the spot, at the yaw-rate limit, in four quarter turns.
-                std::vector<Vec3> pts(5, position);
-                std::vector<double> yaws;
-                for (int k = 0; k <= 4; ++k)
-                    yaws.push_back(yaw + k * 0.5 * M_PI);
-                IterationRecord rec;
-                startTrajectory(t, pts, yaws, yaw, Vec3::Zero(), rec);
-                rec.time = t;
-                rec.status = "spin";
-                rec.reason = "take-off";
-                records_.push_back(rec);
-            }
-        }
+            takeOff(t, position, yaw);
         // The space the robot's body occupies is free (it is there): a person the tracker missed,
         // or a grazing measurement, mapped onto it must not block every path from here.
         if (robotHalf_ && !map_->isBoxFree(position, *robotHalf_, UnknownPolicy::Free))
             map_->setBox(Box3(position - *robotHalf_, position + *robotHalf_), VoxelState::Free);
         if (trajectory_ && !path_.empty() && !unfrozen_)
             lastGoalFlight_ = t;
-        if (complete_)
-            return guardedReference(t, position, velocity, yaw);
-        if (overfly(t, position, velocity, yaw))
+        if (complete_ || overfly(t, position, velocity, yaw))
             return guardedReference(t, position, velocity, yaw);
 
-        std::string reason;
-        if (!trajectory_)
-        {
-            if (t - lastPlan_ >= params_.idleReplanPeriod)
-                reason = "no trajectory";
-        }
-        else if (t >= trajectory_->endTime())
-            reason = "goal reached";
-        else if (t - lastCheck_ >= params_.checkPeriod)
-        {
-            lastCheck_ = t;
-            const bool conflict = tracker_.conflicts(*trajectory_, t, checkedPeople());
-            if (conflict && escaping_)
-                escapes_ += escape(t, position, velocity, yaw) ? 1 : 0;
-            else if (conflict)
-                reason = "person conflict";
-            else if (pathBlocked(t))
-                reason = "path blocked";
-            else if (t - lastInformativeCheck_ >= params_.informativeCheckPeriod && !path_.empty())
-            {
-                lastInformativeCheck_ = t;
-                if (exploration_->viewGain(path_.back()) < exploration_->minInformationGain())
-                    reason = "goal no longer informative";
-            }
-        }
-        if (reason == "goal reached")
+        const std::optional<ReplanReason> reason = replanReason(t, position, velocity, yaw);
+        if (reason == ReplanReason::GoalReached)
             blockedInARow_ = 0;
-        if (reason == "path blocked" && ++blockedInARow_ > params_.recoverAfter &&
+        if (reason == ReplanReason::PathBlocked && ++blockedInARow_ > params_.recoverAfter &&
             recover(t, position, velocity, yaw))
         {
             blockedInARow_ = 0;
             IterationRecord rec;
             rec.time = t;
-            rec.reason = reason;
-            rec.status = "recovery";
+            rec.reason = *reason;
+            rec.action = LoopAction::Recovery;
             records_.push_back(rec);
         }
-        else if (!reason.empty())
-            replan(t, position, velocity, yaw, reason);
+        else if (reason)
+            replan(t, position, velocity, yaw, *reason);
         return guardedReference(t, position, velocity, yaw);
     }
 
@@ -244,18 +275,66 @@ namespace hire::exploration
     }
 
     void Explorer::replan(double t, const Vec3 &position, const Vec3 &velocity, double yaw,
-                          const std::string &reason)
+                          ReplanReason reason)
     {
         IterationRecord rec;
         lastPlan_ = t;
         rec.time = t;
         rec.reason = reason;
+        noteOutcome(t, position, yaw, reason);
+        const ompl::base::PlannerStatus status = plan(position, yaw, rec);
+
+        hoverPosition_ = position;
+        hoverYaw_ = yaw;
+        hoverSince_ = t;
+        trajectory_.reset();
+        path_.clear();
+        const bool solved =
+            status == ompl::base::PlannerStatus::EXACT_SOLUTION && pdef_->getSolutionPath();
+        if (solved)
+        {
+            emptyIterations_ = 0;
+            unproductiveChecks_ = 0;
+        }
+        else if (exploration_->explorationComplete() && ++emptyIterations_ >= params_.completeAfter)
+        {
+            if (params_.completionCheck && unproductiveChecks_ < params_.completionCheckTries &&
+                flyToRemainingView(t, position, velocity, yaw, rec))
+            {
+                goalSource_ = GoalSource::CompletionCheck;
+                emptyIterations_ = 0;
+                records_.push_back(rec);
+                return;
+            }
+            complete_ = true;
+        }
+        const auto t1 = SteadyClock::now();
+        flyToGoal(t, position, velocity, yaw, solved, rec);
+        if (!trajectory_)
+            unfrozen_ = false;  // side-steps are checked against everyone's prediction
+        rec.trajectoryMs = millisecondsSince(t1);
+        // A start the planner cannot use (its box, grown by the planning margin, touches a wall
+        // the robot drifted to, and no roadmap node is near to plan from instead): no trajectory
+        // came of it, so move away from the obstacles as after a contact, or the robot would
+        // hover there for good.
+        // Over the people the side-steps' 1 m may not reach a usable start (the planner's box,
+        // 0.3 m from a wall voxel mapped after the climb, hung corridor_dynamic_9 seed 10 there
+        // for the rest of the mission): the moves to the altitude reach farther.
+        if (status == ompl::base::PlannerStatus::INVALID_START &&
+            (recover(t, position, velocity, yaw) ||
+             (overflying_ && moveToAltitude(t, position, velocity, yaw))))
+            rec.action = LoopAction::Recovery;
+        records_.push_back(rec);
+    }
+
+    void Explorer::noteOutcome(double t, const Vec3 &position, double yaw, ReplanReason reason)
+    {
         // A goal reached whose view added almost nothing (e.g. its predicted unknown voxels lie
         // inside an obstacle whose surface the map never closed): the planner is told not to
         // choose views around it again. That is all: the mission ends when the planner finds
-        // nothing informative (below), not after a count of such goals, which cut missions short
+        // nothing informative (replan), not after a count of such goals, which cut missions short
         // where predicted gains overrate what a view sees (the maze's thin unseen walls).
-        const bool arrived = reason == "goal reached" && !path_.empty();  // not a side-step's end
+        const bool arrived = reason == ReplanReason::GoalReached && !path_.empty();
         // What the map gained since the last iteration (m^3): the arrival's stall test, and the
         // previous record's outcome (expected against obtained).
         const double gained = (double(map_->knownVoxelCount()) - double(knownAtTrajectoryStart_)) *
@@ -285,7 +364,7 @@ namespace hire::exploration
         // seed, at cf57bd0). Not at the first cancel: retiring then changed HIRE, which does not
         // choose such a goal again, for the worse (10 runs per dynamic world: 13 contacts with
         // people instead of 8).
-        if (reason == "goal no longer informative" && !path_.empty())
+        if (reason == ReplanReason::GoalNotInformative && !path_.empty())
         {
             if (checkFlight)
                 ++unproductiveChecks_;
@@ -293,11 +372,15 @@ namespace hire::exploration
                 retireViews(path_.back());
             uninformativeGoal_ = path_.back();
         }
-        if (reason == "person conflict" && !path_.empty())
+        if (reason == ReplanReason::PersonConflict && !path_.empty())
             noteConflict(t, path_.back());
-        if (t - lastEnclosed_ >= params_.enclosed.period)
+    }
+
+    ompl::base::PlannerStatus Explorer::plan(const Vec3 &position, double yaw, IterationRecord &rec)
+    {
+        if (rec.time - lastEnclosed_ >= params_.enclosed.period)
         {
-            lastEnclosed_ = t;
+            lastEnclosed_ = rec.time;
             enclosed_.apply(*map_);
         }
         knownAtTrajectoryStart_ = map_->knownVoxelCount();
@@ -320,35 +403,15 @@ namespace hire::exploration
         rec.plannerMs = millisecondsSince(t0);
         rec.plannerBudgetHit = rec.plannerMs >= 1e3 * params_.plannerTimeBudget;
         rec.components = exploration_->componentTimes();
-        rec.status = status.asString();
+        rec.plannerStatus = status.asString();
+        return status;
+    }
 
-        hoverPosition_ = position;
-        hoverYaw_ = yaw;
-        hoverSince_ = t;
-        trajectory_.reset();
-        path_.clear();
-        bool solved =
-            status == ompl::base::PlannerStatus::EXACT_SOLUTION && pdef_->getSolutionPath();
-        if (solved)
-        {
-            emptyIterations_ = 0;
-            unproductiveChecks_ = 0;
-        }
-        else if (exploration_->explorationComplete() && ++emptyIterations_ >= params_.completeAfter)
-        {
-            if (params_.completionCheck && unproductiveChecks_ < params_.completionCheckTries &&
-                flyToRemainingView(t, position, velocity, yaw, rec))
-            {
-                goalSource_ = GoalSource::CompletionCheck;
-                emptyIterations_ = 0;
-                records_.push_back(rec);
-                return;
-            }
-            complete_ = true;
-        }
+    void Explorer::flyToGoal(double t, const Vec3 &position, const Vec3 &velocity, double yaw,
+                             bool solved, IterationRecord &rec)
+    {
         // IV-D: when people block the trajectory, re-select another roadmap path (no collision
         // checks needed) rather than stopping; hover when nothing is feasible.
-        const auto t1 = SteadyClock::now();
         // Goals refused: those on cool-down and those a tracked person walks into by the arrival.
         std::vector<Vec3> refusedGoals = cooledGoals(t);
         conflictPoints_.clear();
@@ -379,7 +442,7 @@ namespace hire::exploration
                 rec.goalGain = goalGain_;
                 lastInformativeCheck_ = t;
                 unfreezes_ += unfrozen_ ? 1 : 0;
-                break;
+                return;
             }
             ++rec.reselections;
             pdef_->clearSolutionPaths();
@@ -391,21 +454,6 @@ namespace hire::exploration
             solved = exploration_->reselect(blocked, tracker_.params().blockedRadius) &&
                      pdef_->getSolutionPath();
         }
-        if (!trajectory_)
-            unfrozen_ = false;  // side-steps are checked against everyone's prediction
-        rec.trajectoryMs = millisecondsSince(t1);
-        // A start the planner cannot use (its box, grown by the planning margin, touches a wall
-        // the robot drifted to, and no roadmap node is near to plan from instead): no trajectory
-        // came of it, so move away from the obstacles as after a contact, or the robot would
-        // hover there for good.
-        // Over the people the side-steps' 1 m may not reach a usable start (the planner's box,
-        // 0.3 m from a wall voxel mapped after the climb, hung corridor_dynamic_9 seed 10 there
-        // for the rest of the mission): the moves to the altitude reach farther.
-        if (status == ompl::base::PlannerStatus::INVALID_START &&
-            (recover(t, position, velocity, yaw) ||
-             (overflying_ && moveToAltitude(t, position, velocity, yaw))))
-            rec.status = "recovery";
-        records_.push_back(rec);
     }
 
     void Explorer::noteConflict(double t, const Vec3 &goal)

@@ -83,7 +83,7 @@ namespace hire::exploration
             if (kind == TrajectoryKind::Failed)
                 continue;
             rec.spline = kind == TrajectoryKind::Spline;
-            rec.status = "completion check";
+            rec.action = LoopAction::CompletionCheck;
             path_ = pts;
             goalGain_ = gain * std::pow(map_->resolution(), 3);
             rec.goal = goal;

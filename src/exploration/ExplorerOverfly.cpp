@@ -61,8 +61,8 @@ namespace hire::exploration
         ++overflyClimbs_;
         IterationRecord rec;
         rec.time = t;
-        rec.reason = "overfly";
-        rec.status = "climb";
+        rec.reason = ReplanReason::Overfly;
+        rec.action = LoopAction::Climb;
         records_.push_back(rec);
         return true;
     }

@@ -22,6 +22,8 @@
 
 using namespace hire;
 using exploration::ExplorerParams;
+using exploration::LoopAction;
+using exploration::ReplanReason;
 using spaces::PositionYawStateSpace;
 
 namespace
@@ -177,7 +179,7 @@ BOOST_AUTO_TEST_CASE(unproductive_goals_retire_views_but_do_not_end_the_mission)
     for (std::size_t i = 0; i < kViews.size(); ++i)
         BOOST_TEST((rig.planner->retired[i] - kViews[i]).norm() < 0.3, "view " << i);
     for (const exploration::IterationRecord &r : rig.explorer->iterations())
-        BOOST_TEST(r.status != "stalled");
+        BOOST_TEST(r.status() != "stalled");
     // Each iteration that started a trajectory records its goal (the view, in order) and that
     // goal's predicted gain; the others record none (iterations.csv's goal columns).
     std::size_t flown = 0;
@@ -219,7 +221,7 @@ BOOST_AUTO_TEST_CASE(a_goal_cancelled_twice_as_no_longer_informative_retires_its
         const auto &its = rig.explorer->iterations();
         return std::count_if(its.begin(), its.end(),
                              [](const exploration::IterationRecord &r)
-                             { return r.reason == "goal no longer informative"; });
+                             { return r.reason == ReplanReason::GoalNotInformative; });
     };
     Rig twice({dull, dull, next}, quietLoop());
     twice.planner->uninformative = dull;
@@ -252,8 +254,8 @@ BOOST_AUTO_TEST_CASE(the_mission_ends_when_the_planner_is_complete_complete_afte
     const auto &its = rig.explorer->iterations();
     BOOST_REQUIRE(its.size() >= kViews.size() + 3);
     for (std::size_t k = its.size() - 3; k < its.size(); ++k)
-        BOOST_TEST(its[k].status == aborted);
-    BOOST_TEST(its[its.size() - 4].status != aborted);
+        BOOST_TEST(its[k].status() == aborted);
+    BOOST_TEST(its[its.size() - 4].status() != aborted);
 
     // A planner with views left is never cut short: the loop keeps going to the time limit.
     std::vector<Vec3> backAndForth;
@@ -295,7 +297,7 @@ namespace
                     rig.explorer->setPeople(seen, t);
                 });
         for (const exploration::IterationRecord &r : rig.explorer->iterations())
-            if (r.reason == "person conflict")
+            if (r.reason == ReplanReason::PersonConflict)
                 conflicts.push_back(r.time);
         return rig;
     }
@@ -311,8 +313,8 @@ BOOST_AUTO_TEST_CASE(a_goal_people_keep_cutting_off_cools_down_and_is_flown_to_a
     bool alternativeFlown = false, goalAgain = false;
     for (const exploration::IterationRecord &r : rig.explorer->iterations())
     {
-        BOOST_TEST_MESSAGE("t " << r.time << " " << r.reason << ": goal " << r.goal.transpose()
-                                << " reselections " << r.reselections);
+        BOOST_TEST_MESSAGE("t " << r.time << " " << toString(r.reason) << ": goal "
+                                << r.goal.transpose() << " reselections " << r.reselections);
         if (!r.goal.allFinite() || r.time < cooledAt)
             continue;
         if ((r.goal - kAlternative).norm() < 1e-6)
@@ -555,7 +557,7 @@ BOOST_AUTO_TEST_CASE(the_loop_flies_to_a_view_the_planner_missed_before_it_compl
     BOOST_TEST(rig.explorer->complete());
     std::size_t checks = 0;
     for (const exploration::IterationRecord &r : rig.explorer->iterations())
-        if (r.status == "completion check")
+        if (r.action == LoopAction::CompletionCheck)
         {
             ++checks;
             BOOST_TEST(r.goal.x() > 7.0);
@@ -584,4 +586,27 @@ BOOST_AUTO_TEST_CASE(the_loop_flies_to_a_view_the_planner_missed_before_it_compl
     BOOST_TEST(control.explorer->complete());
     BOOST_TEST(control.planner->retired.empty());
     BOOST_TEST((control.ref.position - Vec3(1, 2, 1)).norm() < 1e-6);
+}
+
+BOOST_AUTO_TEST_CASE(replan_reasons_and_loop_actions_keep_their_csv_names)
+{
+    // iterations.csv and summary.json's replan_reasons / planner_statuses are read by scripts
+    // and earlier sweeps: the names are a contract.
+    BOOST_TEST(std::string(toString(ReplanReason::TakeOff)) == "take-off");
+    BOOST_TEST(std::string(toString(ReplanReason::NoTrajectory)) == "no trajectory");
+    BOOST_TEST(std::string(toString(ReplanReason::GoalReached)) == "goal reached");
+    BOOST_TEST(std::string(toString(ReplanReason::PersonConflict)) == "person conflict");
+    BOOST_TEST(std::string(toString(ReplanReason::PathBlocked)) == "path blocked");
+    BOOST_TEST(std::string(toString(ReplanReason::GoalNotInformative)) ==
+               "goal no longer informative");
+    BOOST_TEST(std::string(toString(ReplanReason::Overfly)) == "overfly");
+    exploration::IterationRecord r;
+    r.plannerStatus = "Exact solution";
+    BOOST_TEST(r.status() == "Exact solution");  // a planned iteration reports OMPL's status
+    r.action = LoopAction::Recovery;
+    BOOST_TEST(r.status() == "recovery");
+    r.action = LoopAction::CompletionCheck;
+    BOOST_TEST(r.status() == "completion check");
+    BOOST_TEST(std::string(toString(LoopAction::Spin)) == "spin");
+    BOOST_TEST(std::string(toString(LoopAction::Climb)) == "climb");
 }

@@ -19,6 +19,8 @@
 
 using namespace hire;
 using namespace hire::test;
+using exploration::LoopAction;
+using exploration::ReplanReason;
 
 namespace
 {
@@ -188,7 +190,7 @@ BOOST_AUTO_TEST_CASE(a_person_blocking_the_path_leads_to_reselection_not_a_stop)
     int reselected = 0, reselectedSpline = 0;
     for (const auto &r : rig.explorer->iterations())
     {
-        BOOST_TEST_MESSAGE("t " << r.time << " " << r.reason << ": " << r.status << ", "
+        BOOST_TEST_MESSAGE("t " << r.time << " " << toString(r.reason) << ": " << r.status() << ", "
                                 << r.reselections << " re-selections, spline " << r.spline);
         reselected += r.reselections > 0;
         reselectedSpline += r.reselections > 0 && r.spline;
@@ -272,7 +274,7 @@ BOOST_AUTO_TEST_CASE(a_hovering_robot_side_steps_a_person_walking_into_it)
     Rig rig = knownRoomWithWalker(hoverParams(), true);
     rig.run(kWalkDuration);
     for (const auto &r : rig.explorer->iterations())
-        BOOST_TEST_MESSAGE("t " << r.time << " " << r.reason << " " << r.status);
+        BOOST_TEST_MESSAGE("t " << r.time << " " << toString(r.reason) << " " << r.status());
     BOOST_TEST(rig.sawPeople);
     BOOST_TEST(rig.explorer->escapes() > 0);
     BOOST_TEST(!rig.explorer->complete());
@@ -577,8 +579,8 @@ BOOST_AUTO_TEST_CASE(a_robot_touching_a_wall_moves_away_and_explores_on)
         int blocked = 0, recoveries = 0;
         for (const auto &r : rig.explorer->iterations())
         {
-            blocked += r.reason == "path blocked";
-            recoveries += r.status == "recovery";
+            blocked += r.reason == ReplanReason::PathBlocked;
+            recoveries += r.action == LoopAction::Recovery;
         }
         BOOST_TEST_MESSAGE(blocked << " blocked, " << recoveries << " recoveries, robot at "
                                    << rig.sim->uav().position().transpose() << ", known "

@@ -203,6 +203,32 @@ namespace hire::exploration
         static const ParamTable<ExplorerParams> &table();
     };
 
+    /// Why the loop ran an iteration (iterations.csv's reason, summary.json's replan_reasons).
+    enum class ReplanReason
+    {
+        TakeOff,             ///< the turn on the spot at the first update
+        NoTrajectory,        ///< hovering, idleReplanPeriod after the last iteration
+        GoalReached,         ///< the trajectory (to a goal or a side-step's end) is over
+        PersonConflict,      ///< a person's prediction meets the trajectory
+        PathBlocked,         ///< the map now has an obstacle on the rest of the trajectory
+        GoalNotInformative,  ///< the goal's view gain fell below the planner's minimum
+        Overfly              ///< the climb to the altitude above the people
+    };
+    /// The reason as the CSV and the summary write it ("goal reached", ...).
+    const char *toString(ReplanReason reason);
+
+    /// What the loop did in an iteration besides asking the planner.
+    enum class LoopAction
+    {
+        Planned,          ///< the planner was asked (its status is the record's status)
+        Spin,             ///< the take-off turn, no planner call
+        Recovery,         ///< a move off the obstacles that block every path (Explorer::recover)
+        CompletionCheck,  ///< a flight to a view the planner missed (completionCheck)
+        Climb             ///< the climb to the overflight altitude
+    };
+    /// The action as the CSV and the summary write it ("spin", ...).
+    const char *toString(LoopAction action);
+
     /// What happened in one planning iteration.
     struct IterationRecord
     {
@@ -222,8 +248,11 @@ namespace hire::exploration
         /// the distance flown (m) from this iteration to the next; NaN for the last one.
         double gainedVolume{std::numeric_limits<double>::quiet_NaN()};
         double flownLength{std::numeric_limits<double>::quiet_NaN()};
-        std::string status;  ///< OMPL planner status
-        std::string reason;  ///< why the loop replanned
+        ReplanReason reason{ReplanReason::NoTrajectory};  ///< why the loop replanned
+        LoopAction action{LoopAction::Planned};
+        std::string plannerStatus;  ///< OMPL's status of the planner call, if any
+        /// The planner's status for a planned iteration, else the action ("recovery", ...).
+        std::string status() const;
     };
 
     /**
@@ -286,8 +315,25 @@ namespace hire::exploration
         /// becomes a side-step first (also after completion).
         ReferenceState guardedReference(double t, const Vec3 &position, const Vec3 &velocity,
                                         double yaw);
+        /// M_init and the take-off turn (ExplorerParams::initialSpin), at the first update.
+        void takeOff(double t, const Vec3 &position, double yaw);
+        /// Why the loop replans now, if it does (an escape under way may side-step again here).
+        std::optional<ReplanReason> replanReason(double t, const Vec3 &position,
+                                                 const Vec3 &velocity, double yaw);
+        /// One iteration: the last goal's outcome, the planner's call, completion, the trajectory
+        /// to the goal found, or a recovery when the planner refuses the start.
         void replan(double t, const Vec3 &position, const Vec3 &velocity, double yaw,
-                    const std::string &reason);
+                    ReplanReason reason);
+        /// What the last goal came to (the previous record's gain and flight, views retired,
+        /// conflicts counted), before the planner is asked again.
+        void noteOutcome(double t, const Vec3 &position, double yaw, ReplanReason reason);
+        /// Hands the map's changes and the flown path to the planner and runs it from position
+        /// (timings and status into rec).
+        ompl::base::PlannerStatus plan(const Vec3 &position, double yaw, IterationRecord &rec);
+        /// Flies the planner's path (solved) or, when people refuse it, a re-selected one (IV-D);
+        /// no trajectory when none is feasible.
+        void flyToGoal(double t, const Vec3 &position, const Vec3 &velocity, double yaw,
+                       bool solved, IterationRecord &rec);
         bool pathBlocked(double t) const;
         enum class TrajectoryKind
         {
