@@ -16,35 +16,38 @@ run:  # what to run and where to write
   reference_tour: true  # true or false; compute the known-map reference tour (summary.json reference_length_m, efficiency)
 
 planner:  # OMPL parameters of run.planner (hire); its seed is run.seed
-  alpha: 0.5  # [0, 1]; OMPL parameter
-  extension_distance: 1  # [0.05, 20]; OMPL parameter
-  forget_unseen: true  # true or false; OMPL parameter
-  frontier_failures: 100  # [1, 100000]; OMPL parameter
-  gain_update_radius: 1  # [0, 50]; OMPL parameter
-  global_failures: 100  # [1, 100000]; OMPL parameter
-  heuristic_sampling: true  # true or false; OMPL parameter
-  local_failures: 200  # [1, 100000]; OMPL parameter
-  local_region_xy: 5  # [0.5, 100]; OMPL parameter
-  local_region_z: 2  # [0.1, 100]; OMPL parameter
-  max_candidates: 10  # [1, 1000]; OMPL parameter
-  max_edge_length: 1.5  # [0.1, 20]; OMPL parameter
-  max_gain_refresh: 30  # [0, 10000]; OMPL parameter
-  max_goal_visits: 3  # [1, 1000]; OMPL parameter
-  max_velocity: 1  # [0.01, 20]; OMPL parameter
-  max_yaw_rate: 0.8  # [0.01, 20]; OMPL parameter
-  min_information_gain: 500  # [0, 1000000]; OMPL parameter
-  min_node_distance: 0.8  # [0.05, 10]; OMPL parameter
-  min_path_time: 0.1  # [0.001, 10]; OMPL parameter
-  near_candidates: 10  # [0, 1000]; OMPL parameter
-  neighbours: 15  # [1, 100]; OMPL parameter
-  reconnect_failures: 500  # [0, 100000]; OMPL parameter
-  reconnect_horizontal: 0.5  # [0, 1]; OMPL parameter
-  surface_gap_depth: 0  # [0, 126]; OMPL parameter
-  tour_max_regions: 40  # [2, 500]; OMPL parameter
-  tour_min_share: 0.1  # [0, 1]; OMPL parameter
-  tour_order: true  # true or false; OMPL parameter
-  tour_region_radius: 6  # [0.1, 50]; OMPL parameter
-  waypoint_gain_weight: 1  # [0, 1]; OMPL parameter
+  alpha: 0.5  # [0, 1]; candidates while IG >= alpha * IG_max
+  beam_width_voxels: 2  # [1, 8]; occlusion beam width: a shadow edge is placed to within it (voxels)
+  extension_distance: 1  # [0.05, 20]; delta: a sample farther from its nearest node is moved this close (m; ours)
+  forget_unseen: true  # true or false; unknown voxels still unseen after a look from a goal no longer count (ours; false: eq. 2)
+  frontier_failures: 100  # an integer in [1, 100000]; N_max of the frontier sampling stage
+  gain_update_radius: 1  # [0, 50]; nodes this close to the flown path get their gain re-evaluated (m)
+  global_failures: 100  # an integer in [1, 100000]; N_max of the global sampling stage
+  heuristic_sampling: true  # true or false; frontier sampling stage on (false: the hire-uniform ablation)
+  local_failures: 200  # an integer in [1, 100000]; N_max of the local sampling stage
+  local_region_xy: 5  # [0.5, 100]; half side of the local sampling box in x, y (m)
+  local_region_z: 2  # [0.1, 100]; half side of the local sampling box in z (m)
+  max_candidates: 10  # an integer in [1, 1000]; candidates scored (Alg. 2)
+  max_edge_length: 1.5  # [0.1, 20]; d_max: longest roadmap edge (m)
+  max_gain_refresh: 30  # an integer in [0, 10000]; stale candidates re-evaluated per selection
+  max_goal_visits: 3  # an integer in [1, 1000]; nodes reached this often as goals are retired
+  max_velocity: 1  # [0.01, 20]; linear speed of t_est (m/s)
+  max_yaw_rate: 0.8  # [0.01, 20]; yaw rate of t_est (rad/s)
+  min_information_gain: 500  # [0, 1000000]; IG (voxels) below which a node is no candidate
+  min_node_distance: 0.8  # [0.05, 10]; d_min: least distance between nodes (m)
+  min_path_time: 0.1  # [0.001, 10]; lower bound of t_est (s)
+  near_candidates: 10  # an integer in [0, 1000]; goals nearest by roadmap distance also scored; 0 = Alg. 2 (ours)
+  neighbours: 15  # an integer in [1, 100]; k nearest nodes for extension and connection
+  ray_jitter: 0.5  # [0, 0.5]; jitter of the occlusion rays against aliasing (cell widths)
+  reconnect_failures: 500  # an integer in [0, 100000]; failed samples of the start-component expansion; 0 = off (ours)
+  reconnect_horizontal: 0.5  # [0, 1]; share of those samples moved to the height of their node
+  surface_gap_depth: 0  # an integer in [0, 126]; unknown voxels a ray counts past a hole in a mapped surface; 0 = eq. 2 (ours)
+  tour_max_regions: 40  # an integer in [2, 500]; regions in that tour at most
+  tour_min_share: 0.1  # [0, 1]; a region enters the tour when its seed's IG is this share of IG_max
+  tour_order: true  # true or false; goals in the order of a tour over goal regions (ours; false: Alg. 2)
+  tour_region_radius: 6  # [0.1, 50]; radius of a goal region of that tour (m)
+  waypoint_gain_weight: 1  # [0, 1]; weight of the waypoints' gains before the goal in S; 1 = eq. 3 (ours)
+  yaw_bins: 32  # an integer in [1, 4096]; stored view directions B
 
 map:  # the occupancy map (bounds come from the world)
   resolution: 0.1  # (0, 10]; voxel edge (m)

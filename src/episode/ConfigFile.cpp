@@ -11,6 +11,7 @@
 
 #include "hire/map/FileAccess.h"
 #include "hire/planners/PlannerFactory.h"
+#include "hire/planners/PlannerParams.h"
 #include "hire/sim/YamlDocument.h"
 #include "hire/spaces/PositionYawStateSpace.h"
 #include "hire/validity/OctomapMotionValidator.h"
@@ -183,21 +184,36 @@ namespace hire::episode
             ompl::base::ParamSet &params() { return planner->params(); }
         };
 
-        bool isBoolParam(const ompl::base::GenericParam &p)
+        /// What the planner declares of a parameter: every planner of this library declares
+        /// ParamTable rows (planners::DescribedParam); another OMPL parameter reads as a number
+        /// in its range suggestion.
+        const planners::DescribedParam *described(const ompl::base::GenericParam &p)
         {
-            return p.getRangeSuggestion() == "0,1";
+            return dynamic_cast<const planners::DescribedParam *>(&p);
         }
 
-        /// "[lo, hi]" from OMPL's "lo:step:hi" suggestion (bools: "true or false").
+        bool isBoolParam(const ompl::base::GenericParam &p)
+        {
+            const auto *d = described(p);
+            return d != nullptr ? d->kind() == ParamKind::Bool : p.getRangeSuggestion() == "0,1";
+        }
+
+        /// The accepted values ("[lo, hi]", "an integer in [lo, hi]", "true or false").
         std::string rangeText(const ompl::base::GenericParam &p)
         {
+            if (const auto *d = described(p))
+                return d->allowed();
             const std::string r = p.getRangeSuggestion();
-            if (isBoolParam(p))
-                return "true or false";
             const auto a = r.find(':'), b = r.rfind(':');
             if (a == std::string::npos || a == b)
                 return r;
             return "[" + r.substr(0, a) + ", " + r.substr(b + 1) + "]";
+        }
+
+        std::string docText(const ompl::base::GenericParam &p)
+        {
+            const auto *d = described(p);
+            return d != nullptr ? d->doc() : "OMPL parameter";
         }
 
         /// Sets one planner parameter from YAML text, refusing bad text naming planner.key.
@@ -218,6 +234,7 @@ namespace hire::episode
             }
             const ompl::base::GenericParam &p = *probe.params().getParam(key);
             const std::string allowed = rangeText(p);
+            const auto *d = described(p);
             if (isBoolParam(p))
             {
                 if (text == "true" || text == "false")
@@ -228,15 +245,16 @@ namespace hire::episode
             else
             {
                 double v;
-                const bool integer = probe.defaults[key].find('.') == std::string::npos;
+                const bool integer = d != nullptr && d->kind() == ParamKind::Integer;
                 if (!param_detail::parseNumber(text, v) ||
                     (integer && text.find_first_of(".eE") != std::string::npos))
-                    throw InvalidInput(what + " must be " + (integer ? "an integer" : "a number") +
-                                       " in " + allowed + ", got '" + text + "'");
+                    throw InvalidInput(what + " must be " + (integer ? "" : "a number in ") +
+                                       allowed + ", got '" + text + "'");
             }
+            const bool integer = d != nullptr && d->kind() == ParamKind::Integer;
             if (!probe.params().setParam(key, text))
-                throw InvalidInput(what + " must be in " + allowed + " (and agree with the other " +
-                                   "planner parameters), got " + text);
+                throw InvalidInput(what + " must be " + (integer ? "" : "in ") + allowed +
+                                   " (and agree with the other planner parameters), got " + text);
         }
 
         std::string plannerValueText(const ompl::base::GenericParam &p)
@@ -309,7 +327,7 @@ namespace hire::episode
             if (n != "seed")
             {
                 const ompl::base::GenericParam &p = *probe.params().getParam(n);
-                out.push_back({n, plannerValueText(p), rangeText(p), isBoolParam(p)});
+                out.push_back({n, plannerValueText(p), rangeText(p), docText(p), isBoolParam(p)});
             }
         return out;
     }
@@ -423,7 +441,7 @@ namespace hire::episode
                 out << "\nplanner:  # OMPL parameters of run.planner (" << cfg.planner
                     << "); its seed is run.seed\n";
                 for (const PlannerParam &p : plannerParams(cfg))
-                    line(p.name, p.value, p.range, "OMPL parameter");
+                    line(p.name, p.value, p.range, p.doc);
             }
         }
         return out.str();
@@ -456,7 +474,7 @@ namespace hire::episode
                                       "` (`ompl::base::ParamSet`; other planners declare "
                                       "their own; the seed is `run.seed`)");
                 for (const PlannerParam &p : plannerParams(cfg))
-                    row(p.name, p.value, p.range, "see the planner's params struct");
+                    row(p.name, p.value, p.range, p.doc);
             }
         }
         return out.str();

@@ -540,6 +540,50 @@ namespace hire::episode
             j["reference_time_s"] = seconds;
             j["efficiency"] = efficiency;
         }
+        /// The mission: the camera, the loop at the control period and the progress samples on
+        /// the simulated clock, until the time limit or the explorer's completion.
+        void flyMission(const EpisodeConfig &cfg, const sim::World &world,
+                        const sim::GroundTruth &truth, const OccupancyMap &map,
+                        exploration::Explorer &explorer, sim::Simulator &simulator, MissionLog &log)
+        {
+            ReferenceState ref;
+            ref.position = simulator.uav().position();
+            ref.yaw = simulator.uav().yaw();
+            double nextControl = 0.0, nextProgress = 0.0;
+            auto sampleProgress = [&]()
+            {
+                log.progress({simulator.time(), truth.coverage(map),
+                              map.exploredVolume(world.bounds), simulator.uav().flownLength(),
+                              truth.viewableCoverage(map)});
+            };
+            while (simulator.time() < cfg.timeLimit && !explorer.complete())
+            {
+                const double t = simulator.time();
+                if (simulator.cameraDue())
+                {
+                    const DepthImage depth = simulator.renderDepth();
+                    explorer.setPeople(simulator.detectPeople(), t);
+                    explorer.integrateDepth(depth, simulator.camera().intrinsics(),
+                                            simulator.pose(), t);
+                }
+                if (t >= nextControl - 1e-9)
+                {
+                    nextControl += cfg.controlPeriod;
+                    const auto &uav = simulator.uav();
+                    ref = explorer.update(t, uav.position(), uav.velocity(), uav.yaw());
+                    log.control(t, uav, world, explorer);
+                }
+                if (t >= nextProgress - 1e-9)
+                {
+                    nextProgress += cfg.progressPeriod;
+                    sampleProgress();
+                }
+                if (!cfg.outDir.empty())
+                    log.draw(t, map, explorer, world, simulator.uav().position().z());
+                simulator.step(ref);
+            }
+            sampleProgress();
+        }
     }  // namespace
 
     EpisodeResult runEpisode(const EpisodeConfig &cfg, const ProgressCallback &onProgress)
@@ -567,44 +611,9 @@ namespace hire::episode
         sim::Simulator simulator(world, sp);
 
         MissionLog log(cfg, onProgress, simulator.uav().position());
-        ReferenceState ref;
-        ref.position = simulator.uav().position();
-        ref.yaw = simulator.uav().yaw();
-        double nextControl = 0.0, nextProgress = 0.0;
         if (write)
             std::filesystem::create_directories(cfg.outDir);
-        auto sampleProgress = [&]()
-        {
-            log.progress({simulator.time(), truth.coverage(*map), map->exploredVolume(world.bounds),
-                          simulator.uav().flownLength(), truth.viewableCoverage(*map)});
-        };
-        while (simulator.time() < cfg.timeLimit && !explorer.complete())
-        {
-            const double t = simulator.time();
-            if (simulator.cameraDue())
-            {
-                const DepthImage depth = simulator.renderDepth();
-                explorer.setPeople(simulator.detectPeople(), t);
-                explorer.integrateDepth(depth, simulator.camera().intrinsics(), simulator.pose(),
-                                        t);
-            }
-            if (t >= nextControl - 1e-9)
-            {
-                nextControl += cfg.controlPeriod;
-                const auto &uav = simulator.uav();
-                ref = explorer.update(t, uav.position(), uav.velocity(), uav.yaw());
-                log.control(t, uav, world, explorer);
-            }
-            if (t >= nextProgress - 1e-9)
-            {
-                nextProgress += cfg.progressPeriod;
-                sampleProgress();
-            }
-            if (write)
-                log.draw(t, *map, explorer, world, simulator.uav().position().z());
-            simulator.step(ref);
-        }
-        sampleProgress();
+        flyMission(cfg, world, truth, *map, explorer, simulator, log);
 
         EpisodeResult result;
         result.progress = log.progressSamples();

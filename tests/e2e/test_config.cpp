@@ -186,6 +186,41 @@ BOOST_AUTO_TEST_CASE(refusals_name_the_key_and_range)
     BOOST_TEST(refusal("map: {resolution: 0.2}\nplanner: {alpha: 0.7}\n").empty());
 }
 
+BOOST_AUTO_TEST_CASE(planner_keys_have_their_kind_and_meaning)
+{
+    // Every planner declares its keys from ParamTables (planners::declareParams): the kind
+    // comes from the table, not from the default's text. Real keys whose default is whole
+    // (extension_distance 1, max_velocity 1, view_radius_max 2.5 -> 2) took fractions as
+    // "must be an integer" before.
+    const EpisodeConfig c = applyConfigYaml(
+        "planner: {extension_distance: 1.5, max_velocity: 0.75, local_region_z: 2.5}\n",
+        EpisodeConfig(), "test");
+    BOOST_TEST(c.plannerParams.size() == 3u);
+    for (const char *planner : {"hire", "hire-paper", "hire-uniform", "tour", "frontier", "nbvp"})
+    {
+        EpisodeConfig cfg;
+        cfg.planner = planner;
+        const std::vector<PlannerParam> params = plannerParams(cfg);
+        BOOST_TEST(params.size() >= 4u);
+        for (const PlannerParam &q : params)
+        {
+            BOOST_TEST_INFO(planner << " " << q.name);
+            BOOST_TEST(!q.doc.empty());
+            BOOST_TEST(q.doc != "OMPL parameter");
+            // The camera model follows the sensor section, never a planner key.
+            BOOST_TEST(q.name != "hfov_deg");
+            BOOST_TEST(q.name != "range");
+        }
+    }
+    // A refused value changes nothing (ParamSet::setParam is false, the old value stays).
+    BOOST_TEST(
+        has(refusal("planner: {min_node_distance: 3}\n"), "must be in [0.05, 10] (and agree"));
+    BOOST_TEST(has(refusal("planner: {extension_distance: 0.01}\n"),
+                   "planner.extension_distance must be in [0.05, 20]"));
+    BOOST_TEST(has(refusal("run: {planner: tour}\nplanner: {view_radial_steps: 2.5}\n"),
+                   "planner.view_radial_steps must be an integer in [1, 100]"));
+}
+
 BOOST_AUTO_TEST_CASE(nothing_partial_is_applied)
 {
     EpisodeConfig base;

@@ -211,6 +211,21 @@ BOOST_AUTO_TEST_CASE(parameters_have_ranges_and_refuse_bad_values)
     BOOST_TEST(!w.planner->params().setParam("waypoint_gain_weight", "1.5"));
     BOOST_TEST(w.planner->params().setParam("waypoint_gain_weight", "0.25"));
     BOOST_TEST(w.planner->hireParams().waypointGainWeight == 0.25);
+    // Flags read and write as OMPL's 0 and 1; a fraction is kept exactly.
+    BOOST_TEST(w.planner->params().setParam("heuristic_sampling", "0"));
+    BOOST_TEST(!w.planner->hireParams().heuristicSampling);
+    BOOST_TEST(w.planner->params()["heuristic_sampling"].getValue() == "0");
+    BOOST_TEST(w.planner->params()["heuristic_sampling"].getRangeSuggestion() == "0,1");
+    BOOST_TEST(w.planner->params().setParam("extension_distance", "1.25"));
+    BOOST_TEST(w.planner->params()["extension_distance"].getValue() == "1.25");
+    BOOST_TEST(!w.planner->params().setParam("neighbours", "2.5"));
+    BOOST_TEST(w.planner->hireParams().neighbours == 15);
+    // The information gain's tunables are planner keys; its camera is not (it follows the
+    // sensor: setCameraModel).
+    BOOST_TEST(w.planner->params().setParam("surface_gap_depth", "2"));
+    BOOST_TEST(w.planner->gainParams().surfaceGapDepth == 2);
+    BOOST_TEST(!w.planner->params().setParam("surface_gap_depth", "127"));
+    BOOST_TEST(!w.planner->params().hasParam("hfov_deg"));
 }
 
 BOOST_AUTO_TEST_CASE(frontier_sampler_draws_valid_states_inside_the_circles)

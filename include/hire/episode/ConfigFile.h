@@ -31,7 +31,8 @@ namespace hire::episode
     {
         std::string name;
         std::string value;  ///< YAML text: a number, or true / false
-        std::string range;
+        std::string range;  ///< the accepted values
+        std::string doc;    ///< its meaning, with the unit
         bool isBool{false};
     };
 

@@ -7,6 +7,7 @@
 #include <functional>
 #include <set>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -320,6 +321,34 @@ namespace hire
                 entries_.push_back(std::move(e));
             }
             return *this;
+        }
+
+        /// Adds the entries of a base class's table (T derives from U).
+        template <typename U>
+        ParamTable &inherit(const ParamTable<U> &sub)
+        {
+            static_assert(std::is_base_of_v<U, T>, "inherit() takes a base class's table");
+            for (const auto &s : sub.entries())
+            {
+                Entry e = base(s.key, s.field, s.doc, s.kind, s.range);
+                e.choices = s.choices;
+                e.get = [g = s.get](const T &t) { return g(t); };
+                e.set = [f = s.set](T &t, const std::string &text, const std::string &what)
+                { f(t, text, what); };
+                e.check = [c = s.check](const T &t, const std::string &what) { c(t, what); };
+                entries_.push_back(std::move(e));
+            }
+            return *this;
+        }
+
+        /// A copy without the entries called keys.
+        ParamTable without(const std::set<std::string> &keys) const
+        {
+            ParamTable t;
+            for (const auto &e : entries_)
+                if (keys.count(e.key) == 0)
+                    t.entries_.push_back(e);
+            return t;
         }
 
         const std::vector<Entry> &entries() const { return entries_; }

@@ -12,12 +12,29 @@ namespace hire::planners
 {
     using spaces::PositionYawStateSpace;
 
+    const ParamTable<ClearanceParams> &ClearanceParams::table()
+    {
+        using P = ClearanceParams;
+        using R = ParamRange;
+        static const ParamTable<P> t =
+            ParamTable<P>()
+                .real("height_margin", &P::heightMargin, R::closed(0, 5),
+                      "ClearanceParams::heightMargin",
+                      "cells this close to the bottom or top of the bounds are invalid (m)")
+                .real("min_clearance", &P::minClearance, R::closed(0, 5),
+                      "ClearanceParams::minClearance",
+                      "cells with less distance-field clearance are invalid (m)")
+                .real("clearance", &P::clearance, R::closed(0, 5), "ClearanceParams::clearance",
+                      "clearance wanted from mapped obstacles (m)")
+                .real("clearance_penalty", &P::penalty, R::closed(0, 100),
+                      "ClearanceParams::penalty",
+                      "a move costs length * (1 + penalty * max(0, 1 - d / clearance))");
+        return t;
+    }
+
     void ClearanceParams::validate() const
     {
-        requireInRange(heightMargin, 0, 5, "height margin (m)");
-        requireInRange(minClearance, 0, 5, "minimum clearance (m)");
-        requireInRange(clearance, 0, 5, "clearance (m)");
-        requireInRange(penalty, 0, 100, "clearance penalty");
+        table().check(*this);
     }
 
     FreeSpaceGrid::FreeSpaceGrid(const ompl::base::SpaceInformationPtr &si, const OccupancyMap &map,

@@ -6,11 +6,28 @@
 
 namespace hire::planners
 {
+    const ParamTable<FrontierClusterParams> &FrontierClusterParams::table()
+    {
+        using P = FrontierClusterParams;
+        using R = ParamRange;
+        static const ParamTable<P> t =
+            ParamTable<P>()
+                .integer("min_cluster_size", &P::minClusterSize, R::closed(1, 1e6),
+                         "FrontierClusterParams::minClusterSize",
+                         "smaller frontier components are ignored as noise (voxels)")
+                .real(
+                    "max_cluster_extent", &P::maxClusterExtent, R::closed(0.2, 1000),
+                    "FrontierClusterParams::maxClusterExtent",
+                    "components reaching farther than half this from their centroid are split (m)")
+                .integer("max_goal_visits", &P::maxGoalVisits, R::closed(1, 100),
+                         "FrontierClusterParams::maxGoalVisits",
+                         "strikes after which a frontier voxel is retired");
+        return t;
+    }
+
     void FrontierClusterParams::validate() const
     {
-        requireInRange(minClusterSize, 1, 1e6, "frontier min_cluster_size");
-        requireInRange(maxClusterExtent, 0.2, 1000, "frontier max_cluster_extent");
-        requireInRange(maxGoalVisits, 1, 100, "frontier max_goal_visits");
+        table().check(*this);
     }
 
     FrontierClusterer::FrontierClusterer(const FrontierClusterParams &params) : params_(params)

@@ -8,16 +8,26 @@
 
 namespace hire::planners
 {
+    const ParamTable<FrontierExplorationParams> &FrontierExplorationParams::table()
+    {
+        static const ParamTable<FrontierExplorationParams> t =
+            ParamTable<FrontierExplorationParams>().real(
+                "view_radius", &FrontierExplorationParams::viewRadius, ParamRange::closed(0.1, 10),
+                "FrontierExplorationParams::viewRadius",
+                "a cluster's view is searched among the reachable cells this close to it (m)");
+        return t;
+    }
+
     void FrontierExplorationParams::validate() const
     {
-        requireInRange(viewRadius, 0.1, 10, "frontier view_radius");
+        table().check(*this);
     }
 
     FrontierExploration::FrontierExploration(const ompl::base::SpaceInformationPtr &si,
                                              std::shared_ptr<const OccupancyMap> map)
         : FrontierPlannerBase(si, std::move(map), "Frontier")
     {
-        declare("view_radius", params_, &FrontierExplorationParams::viewRadius, "0.1:0.1:10");
+        declareParams(Planner::params(), FrontierExplorationParams::table(), &params_);
     }
 
     void FrontierExploration::setup()

@@ -13,13 +13,33 @@ namespace hire::planners
 {
     using spaces::PositionYawStateSpace;
 
+    const ParamTable<FrontierPlannerParams> &FrontierPlannerParams::table()
+    {
+        using P = FrontierPlannerParams;
+        using R = ParamRange;
+        static const ParamTable<P> t =
+            ParamTable<P>()
+                .integer("grid_stride", &P::gridStride, R::closed(1, 16),
+                         "FrontierPlannerParams::gridStride",
+                         "spacing of the free-space lattice (voxels)")
+                .real("start_search_radius", &P::startSearchRadius, R::closed(0.05, 10),
+                      "FrontierPlannerParams::startSearchRadius",
+                      "the robot plans from the nearest valid lattice cell this close (m)")
+                .real("goal_reached_radius", &P::goalReachedRadius, R::closed(0.01, 10),
+                      "FrontierPlannerParams::goalReachedRadius",
+                      "a goal is reached when the flown path came this close (m)")
+                .real("max_waypoint_spacing", &P::maxWaypointSpacing, R::closed(0.1, 20),
+                      "FrontierPlannerParams::maxWaypointSpacing",
+                      "waypoints of the returned path at most this far apart (m)")
+                .real("min_information_gain", &P::minInformationGain, R::closed(0, 1e6),
+                      "FrontierPlannerParams::minInformationGain",
+                      "IG (voxels) below which the loop calls the goal's view uninformative");
+        return t;
+    }
+
     void FrontierPlannerParams::validate() const
     {
-        requireInRange(gridStride, 1, 16, "frontier grid_stride");
-        requireInRange(startSearchRadius, 0.05, 10, "frontier start_search_radius");
-        requireInRange(goalReachedRadius, 0.01, 10, "frontier goal_reached_radius");
-        requireInRange(maxWaypointSpacing, 0.1, 20, "frontier max_waypoint_spacing");
-        requireInRange(minInformationGain, 0, 1e6, "frontier min_information_gain");
+        table().check(*this);
     }
 
     FrontierPlannerBase::FrontierPlannerBase(const ompl::base::SpaceInformationPtr &si,
@@ -49,25 +69,10 @@ namespace hire::planners
 
     void FrontierPlannerBase::declareCommonParameters()
     {
-        declare("grid_stride", common_, &FrontierPlannerParams::gridStride, "1:1:16");
-        declare("start_search_radius", common_, &FrontierPlannerParams::startSearchRadius,
-                "0.05:0.05:10");
-        declare("goal_reached_radius", common_, &FrontierPlannerParams::goalReachedRadius,
-                "0.01:0.01:10");
-        declare("max_waypoint_spacing", common_, &FrontierPlannerParams::maxWaypointSpacing,
-                "0.1:0.1:20");
-        declare("min_information_gain", common_, &FrontierPlannerParams::minInformationGain,
-                "0:1:1000000");
-        declare("height_margin", clearanceParams_, &ClearanceParams::heightMargin, "0:0.05:5");
-        declare("min_clearance", clearanceParams_, &ClearanceParams::minClearance, "0:0.05:5");
-        declare("clearance", clearanceParams_, &ClearanceParams::clearance, "0:0.05:5");
-        declare("clearance_penalty", clearanceParams_, &ClearanceParams::penalty, "0:0.5:100");
-        declare("min_cluster_size", clusterParams_, &FrontierClusterParams::minClusterSize,
-                "1:1:1000000");
-        declare("max_cluster_extent", clusterParams_, &FrontierClusterParams::maxClusterExtent,
-                "0.2:0.1:1000");
-        declare("max_goal_visits", clusterParams_, &FrontierClusterParams::maxGoalVisits,
-                "1:1:100");
+        declareParams(Planner::params(), FrontierPlannerParams::table(), &common_);
+        declareParams(Planner::params(), ClearanceParams::table(), &clearanceParams_);
+        declareParams(Planner::params(), FrontierClusterParams::table(), &clusterParams_);
+        declareParams(Planner::params(), InformationGainParams::plannerTable(), &gainParams_);
     }
 
     void FrontierPlannerBase::setup()

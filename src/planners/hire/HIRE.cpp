@@ -5,6 +5,7 @@
 #include <ompl/base/goals/GoalSampleableRegion.h>
 #include <cmath>
 
+#include "hire/planners/PlannerParams.h"
 #include "hire/planners/hire/FrontierValidStateSampler.h"
 #include "hire/spaces/PositionYawStateSpace.h"
 #include "hire/validity/OctomapValidityChecker.h"
@@ -13,36 +14,57 @@ namespace hire::planners
 {
     using spaces::PositionYawStateSpace;
 
+    const ParamTable<HIREParams> &HIREParams::table()
+    {
+        using P = HIREParams;
+        using R = ParamRange;
+        static const ParamTable<P> t =
+            ParamTable<P>()
+                .integer("neighbours", &P::neighbours, R::closed(1, 100), "HIREParams::neighbours",
+                         "k nearest nodes for extension and connection")
+                .real("min_node_distance", &P::minNodeDistance, R::closed(0.05, 10),
+                      "HIREParams::minNodeDistance", "d_min: least distance between nodes (m)")
+                .real("max_edge_length", &P::maxEdgeLength, R::closed(0.1, 20),
+                      "HIREParams::maxEdgeLength", "d_max: longest roadmap edge (m)")
+                .real("extension_distance", &P::extensionDistance, R::closed(0.05, 20),
+                      "HIREParams::extensionDistance",
+                      "delta: a sample farther from its nearest node is moved this close (m; ours)")
+                .integer("frontier_failures", &P::frontierFailures, R::closed(1, 1e5),
+                         "HIREParams::frontierFailures", "N_max of the frontier sampling stage")
+                .integer("local_failures", &P::localFailures, R::closed(1, 1e5),
+                         "HIREParams::localFailures", "N_max of the local sampling stage")
+                .integer("global_failures", &P::globalFailures, R::closed(1, 1e5),
+                         "HIREParams::globalFailures", "N_max of the global sampling stage")
+                .real("local_region_xy", &P::localRegionXY, R::closed(0.5, 100),
+                      "HIREParams::localRegionXY",
+                      "half side of the local sampling box in x, y (m)")
+                .real("local_region_z", &P::localRegionZ, R::closed(0.1, 100),
+                      "HIREParams::localRegionZ", "half side of the local sampling box in z (m)")
+                .real("gain_update_radius", &P::gainUpdateRadius, R::closed(0, 50),
+                      "HIREParams::gainUpdateRadius",
+                      "nodes this close to the flown path get their gain re-evaluated (m)")
+                .integer("reconnect_failures", &P::reconnectFailures, R::closed(0, 1e5),
+                         "HIREParams::reconnectFailures",
+                         "failed samples of the start-component expansion; 0 = off (ours)")
+                .real("reconnect_horizontal", &P::reconnectHorizontal, R::closed(0, 1),
+                      "HIREParams::reconnectHorizontal",
+                      "share of those samples moved to the height of their node")
+                .flag("heuristic_sampling", &P::heuristicSampling, "HIREParams::heuristicSampling",
+                      "frontier sampling stage on (false: the hire-uniform ablation)")
+                .flag("forget_unseen", &P::forgetUnseen, "HIREParams::forgetUnseen",
+                      "unknown voxels still unseen after a look from a goal no longer count "
+                      "(ours; false: eq. 2)")
+                .integer("seed", &P::seed, R::closed(0, 2147483647.0), "HIREParams::seed",
+                         "planner random seed")
+                .inherit(PathSelectionParams::table());
+        return t;
+    }
+
     void HIREParams::validate() const
     {
-        requireInRange(neighbours, 1, 100, "HIRE neighbours");
-        requireInRange(minNodeDistance, 0.05, 10, "HIRE min_node_distance");
-        requireInRange(maxEdgeLength, 0.1, 20, "HIRE max_edge_length");
+        table().check(*this);
         if (minNodeDistance > maxEdgeLength)
             throw InvalidInput("HIRE min_node_distance must not exceed max_edge_length");
-        requireInRange(extensionDistance, 0.05, 20, "HIRE extension_distance");
-        requireInRange(frontierFailures, 1, 1e5, "HIRE frontier_failures");
-        requireInRange(localFailures, 1, 1e5, "HIRE local_failures");
-        requireInRange(globalFailures, 1, 1e5, "HIRE global_failures");
-        requireInRange(localRegionXY, 0.5, 100, "HIRE local_region_xy");
-        requireInRange(localRegionZ, 0.1, 100, "HIRE local_region_z");
-        requireInRange(alpha, 0, 1, "HIRE alpha");
-        requireInRange(maxCandidates, 1, 1000, "HIRE max_candidates");
-        requireInRange(nearCandidates, 0, 1000, "HIRE near_candidates");
-        requireInRange(gainUpdateRadius, 0, 50, "HIRE gain_update_radius");
-        requireInRange(reconnectFailures, 0, 1e5, "HIRE reconnect_failures");
-        requireInRange(reconnectHorizontal, 0, 1, "HIRE reconnect_horizontal");
-        requireInRange(maxGainRefresh, 0, 10000, "HIRE max_gain_refresh");
-        requireInRange(minInformationGain, 0, 1e6, "HIRE min_information_gain");
-        requireInRange(maxVelocity, 0.01, 20, "HIRE max_velocity");
-        requireInRange(maxYawRate, 0.01, 20, "HIRE max_yaw_rate");
-        requireInRange(minPathTime, 1e-3, 10, "HIRE min_path_time");
-        requireInRange(maxGoalVisits, 1, 1000, "HIRE max_goal_visits");
-        requireInRange(waypointGainWeight, 0, 1, "HIRE waypoint_gain_weight");
-        requireInRange(tourRegionRadius, 0.1, 50, "HIRE tour_region_radius");
-        requireInRange(tourMaxRegions, 2, 500, "HIRE tour_max_regions");
-        requireInRange(tourMinShare, 0, 1, "HIRE tour_min_share");
-        requireInRange(seed, 0, 2147483647.0, "HIRE seed");
     }
 
     HIRE::HIRE(const ompl::base::SpaceInformationPtr &si, std::shared_ptr<const OccupancyMap> map)
@@ -80,86 +102,8 @@ namespace hire::planners
 
     void HIRE::declareParameters()
     {
-        auto &ps = Planner::params();
-        auto real =
-            [&](const std::string &name, double HIREParams::*field, const std::string &range)
-        {
-            ps.declareParam<double>(
-                name,
-                [this, field, name](double v)
-                {
-                    HIREParams p = params_;
-                    p.*field = v;
-                    p.validate();
-                    params_ = p;
-                },
-                [this, field] { return params_.*field; });
-            ps[name].setRangeSuggestion(range);
-        };
-        auto integer =
-            [&](const std::string &name, int HIREParams::*field, const std::string &range)
-        {
-            ps.declareParam<int>(
-                name,
-                [this, field](int v)
-                {
-                    HIREParams p = params_;
-                    p.*field = v;
-                    p.validate();
-                    params_ = p;
-                },
-                [this, field] { return params_.*field; });
-            ps[name].setRangeSuggestion(range);
-        };
-        integer("neighbours", &HIREParams::neighbours, "1:1:100");
-        real("min_node_distance", &HIREParams::minNodeDistance, "0.05:0.05:10");
-        real("max_edge_length", &HIREParams::maxEdgeLength, "0.1:0.1:20");
-        real("extension_distance", &HIREParams::extensionDistance, "0.05:0.05:20");
-        integer("frontier_failures", &HIREParams::frontierFailures, "1:1:100000");
-        integer("local_failures", &HIREParams::localFailures, "1:1:100000");
-        integer("global_failures", &HIREParams::globalFailures, "1:1:100000");
-        real("local_region_xy", &HIREParams::localRegionXY, "0.5:0.5:100");
-        real("local_region_z", &HIREParams::localRegionZ, "0.1:0.1:100");
-        real("alpha", &HIREParams::alpha, "0:0.05:1");
-        integer("max_candidates", &HIREParams::maxCandidates, "1:1:1000");
-        integer("near_candidates", &HIREParams::nearCandidates, "0:1:1000");
-        real("gain_update_radius", &HIREParams::gainUpdateRadius, "0:0.1:50");
-        integer("reconnect_failures", &HIREParams::reconnectFailures, "0:1:100000");
-        real("reconnect_horizontal", &HIREParams::reconnectHorizontal, "0:0.05:1");
-        integer("max_gain_refresh", &HIREParams::maxGainRefresh, "0:1:10000");
-        real("min_information_gain", &HIREParams::minInformationGain, "0:1:1000000");
-        real("max_velocity", &HIREParams::maxVelocity, "0.01:0.01:20");
-        real("max_yaw_rate", &HIREParams::maxYawRate, "0.01:0.01:20");
-        real("min_path_time", &HIREParams::minPathTime, "0.001:0.001:10");
-        integer("max_goal_visits", &HIREParams::maxGoalVisits, "1:1:1000");
-        real("waypoint_gain_weight", &HIREParams::waypointGainWeight, "0:0.05:1");
-        real("tour_region_radius", &HIREParams::tourRegionRadius, "0.1:0.1:50");
-        integer("tour_max_regions", &HIREParams::tourMaxRegions, "2:1:500");
-        real("tour_min_share", &HIREParams::tourMinShare, "0:0.05:1");
-        integer("seed", &HIREParams::seed, "0:1:2147483647");
-        ps.declareParam<bool>(
-            "heuristic_sampling", [this](bool v) { params_.heuristicSampling = v; },
-            [this] { return params_.heuristicSampling; });
-        ps["heuristic_sampling"].setRangeSuggestion("0,1");
-        ps.declareParam<bool>(
-            "forget_unseen", [this](bool v) { params_.forgetUnseen = v; },
-            [this] { return params_.forgetUnseen; });
-        ps["forget_unseen"].setRangeSuggestion("0,1");
-        ps.declareParam<bool>(
-            "tour_order", [this](bool v) { params_.tourOrder = v; },
-            [this] { return params_.tourOrder; });
-        ps["tour_order"].setRangeSuggestion("0,1");
-        ps.declareParam<int>(
-            "surface_gap_depth",
-            [this](int v)
-            {
-                InformationGainParams p = gainParams_;
-                p.surfaceGapDepth = v;
-                p.validate();
-                gainParams_ = p;
-            },
-            [this] { return gainParams_.surfaceGapDepth; });
-        ps["surface_gap_depth"].setRangeSuggestion("0:1:126");
+        declareParams(Planner::params(), HIREParams::table(), &params_);
+        declareParams(Planner::params(), InformationGainParams::plannerTable(), &gainParams_);
     }
 
     void HIRE::setup()

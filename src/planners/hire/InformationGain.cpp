@@ -30,24 +30,45 @@ namespace hire::planners
         range = camera.range;
     }
 
+    const ParamTable<InformationGainParams> &InformationGainParams::table()
+    {
+        using P = InformationGainParams;
+        using R = ParamRange;
+        static const ParamTable<P> t =
+            ParamTable<P>()
+                .integer("yaw_bins", &P::yawBins, R::closed(1, detail::kMaxYawBins),
+                         "InformationGainParams::yawBins", "stored view directions B")
+                .real("hfov_deg", &P::hfovDeg, R::open(0, 180), "InformationGainParams::hfovDeg",
+                      "horizontal field of view of the camera model (deg)")
+                .real("vfov_deg", &P::vfovDeg, R::open(0, 180), "InformationGainParams::vfovDeg",
+                      "vertical field of view of the camera model (deg)")
+                .real("range", &P::range, R::openClosed(0, 100), "InformationGainParams::range",
+                      "farthest voxel counted (m)")
+                .real("beam_width_voxels", &P::beamWidthVoxels, R::closed(1, 8),
+                      "InformationGainParams::beamWidthVoxels",
+                      "occlusion beam width: a shadow edge is placed to within it (voxels)")
+                .real("ray_jitter", &P::rayJitter, R::closed(0, 0.5),
+                      "InformationGainParams::rayJitter",
+                      "jitter of the occlusion rays against aliasing (cell widths)")
+                .integer("surface_gap_depth", &P::surfaceGapDepth,
+                         R::closed(0, detail::kMaxRangeVoxels),
+                         "InformationGainParams::surfaceGapDepth",
+                         "unknown voxels a ray counts past a hole in a mapped surface; 0 = eq. 2 "
+                         "(ours)");
+        return t;
+    }
+
+    const ParamTable<InformationGainParams> &InformationGainParams::plannerTable()
+    {
+        // The camera model follows the configured sensor (setCamera), never a planner key.
+        static const ParamTable<InformationGainParams> t =
+            table().without({"hfov_deg", "vfov_deg", "range"});
+        return t;
+    }
+
     void InformationGainParams::validate() const
     {
-        if (yawBins < 1 || yawBins > detail::kMaxYawBins)
-            throw InvalidInput("InformationGain yawBins must be in [1, 4096], got " +
-                               std::to_string(yawBins));
-        if (!(hfovDeg > 0.0 && hfovDeg < 180.0))
-            throw InvalidInput("InformationGain hfovDeg must be in (0, 180), got " +
-                               std::to_string(hfovDeg));
-        if (!(vfovDeg > 0.0 && vfovDeg < 180.0))
-            throw InvalidInput("InformationGain vfovDeg must be in (0, 180), got " +
-                               std::to_string(vfovDeg));
-        if (!(range > 0.0 && range <= 100.0))
-            throw InvalidInput("InformationGain range must be in (0, 100], got " +
-                               std::to_string(range));
-        requireInRange(beamWidthVoxels, 1.0, 8.0, "InformationGain beamWidthVoxels");
-        requireInRange(rayJitter, 0.0, 0.5, "InformationGain rayJitter");
-        requireInRange(surfaceGapDepth, 0, int(detail::kMaxRangeVoxels),
-                       "InformationGain surfaceGapDepth");
+        table().check(*this);
     }
 
     // ---------------------------------------------------------------- YawGains

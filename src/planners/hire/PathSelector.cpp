@@ -9,6 +9,50 @@
 
 namespace hire::planners
 {
+    const ParamTable<PathSelectionParams> &PathSelectionParams::table()
+    {
+        using P = PathSelectionParams;
+        using R = ParamRange;
+        static const ParamTable<P> t =
+            ParamTable<P>()
+                .real("alpha", &P::alpha, R::closed(0, 1), "PathSelectionParams::alpha",
+                      "candidates while IG >= alpha * IG_max")
+                .integer("max_candidates", &P::maxCandidates, R::closed(1, 1000),
+                         "PathSelectionParams::maxCandidates", "candidates scored (Alg. 2)")
+                .integer("near_candidates", &P::nearCandidates, R::closed(0, 1000),
+                         "PathSelectionParams::nearCandidates",
+                         "goals nearest by roadmap distance also scored; 0 = Alg. 2 (ours)")
+                .real("min_information_gain", &P::minInformationGain, R::closed(0, 1e6),
+                      "PathSelectionParams::minInformationGain",
+                      "IG (voxels) below which a node is no candidate")
+                .real("max_velocity", &P::maxVelocity, R::closed(0.01, 20),
+                      "PathSelectionParams::maxVelocity", "linear speed of t_est (m/s)")
+                .real("max_yaw_rate", &P::maxYawRate, R::closed(0.01, 20),
+                      "PathSelectionParams::maxYawRate", "yaw rate of t_est (rad/s)")
+                .real("min_path_time", &P::minPathTime, R::closed(1e-3, 10),
+                      "PathSelectionParams::minPathTime", "lower bound of t_est (s)")
+                .integer("max_gain_refresh", &P::maxGainRefresh, R::closed(0, 10000),
+                         "PathSelectionParams::maxGainRefresh",
+                         "stale candidates re-evaluated per selection")
+                .integer("max_goal_visits", &P::maxGoalVisits, R::closed(1, 1000),
+                         "PathSelectionParams::maxGoalVisits",
+                         "nodes reached this often as goals are retired")
+                .real("waypoint_gain_weight", &P::waypointGainWeight, R::closed(0, 1),
+                      "PathSelectionParams::waypointGainWeight",
+                      "weight of the waypoints' gains before the goal in S; 1 = eq. 3 (ours)")
+                .flag("tour_order", &P::tourOrder, "PathSelectionParams::tourOrder",
+                      "goals in the order of a tour over goal regions (ours; false: Alg. 2)")
+                .real("tour_region_radius", &P::tourRegionRadius, R::closed(0.1, 50),
+                      "PathSelectionParams::tourRegionRadius",
+                      "radius of a goal region of that tour (m)")
+                .integer("tour_max_regions", &P::tourMaxRegions, R::closed(2, 500),
+                         "PathSelectionParams::tourMaxRegions", "regions in that tour at most")
+                .real("tour_min_share", &P::tourMinShare, R::closed(0, 1),
+                      "PathSelectionParams::tourMinShare",
+                      "a region enters the tour when its seed's IG is this share of IG_max");
+        return t;
+    }
+
     namespace
     {
         /// 2-opt sweeps of the region tour: tens of regions settle in a few.

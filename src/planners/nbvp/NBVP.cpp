@@ -7,6 +7,7 @@
 #include <type_traits>
 
 #include "hire/planners/HeightBand.h"
+#include "hire/planners/PlannerParams.h"
 #include "hire/planners/hire/InformativeViewGoal.h"
 #include "hire/spaces/PositionYawStateSpace.h"
 
@@ -14,21 +15,49 @@ namespace hire::planners
 {
     using spaces::PositionYawStateSpace;
 
+    const ParamTable<NBVPParams> &NBVPParams::table()
+    {
+        using P = NBVPParams;
+        using R = ParamRange;
+        static const ParamTable<P> t =
+            ParamTable<P>()
+                .real("max_edge_length", &P::maxEdgeLength, R::closed(0.1, 20),
+                      "NBVPParams::maxEdgeLength", "RRT extension range: longest tree edge (m)")
+                .integer("initial_nodes", &P::initialNodes, R::closed(1, 1e5),
+                         "NBVPParams::initialNodes",
+                         "nodes the tree gets before the best branch may be taken (N_init)")
+                .integer("max_nodes", &P::maxNodes, R::closed(1, 1e6), "NBVPParams::maxNodes",
+                         "tree size at which growth stops without an informative branch (N_TOL)")
+                .integer("max_failures", &P::maxFailures, R::closed(1, 1e7),
+                         "NBVPParams::maxFailures", "consecutive failed extensions that end growth")
+                .real("lambda", &P::lambda, R::closed(0, 10), "NBVPParams::lambda",
+                      "gain discount exp(-lambda * path cost) (1/m)")
+                .real("min_branch_gain", &P::minBranchGain, R::closed(0, 1e6),
+                      "NBVPParams::minBranchGain",
+                      "g_zero: a branch is informative from this gain (voxels, discounted)")
+                .integer("complete_after", &P::completeAfter, R::closed(1, 100),
+                         "NBVPParams::completeAfter",
+                         "iterations in a row without an informative branch that end exploration")
+                .real("min_clearance", &P::minClearance, R::closed(0, 5),
+                      "NBVPParams::minClearance",
+                      "nodes and edges this far from mapped obstacles (m)")
+                .real("height_margin", &P::heightMargin, R::closed(0, 5),
+                      "NBVPParams::heightMargin",
+                      "samples this far inside the bottom and top of the bounds (m)")
+                .real("start_search_radius", &P::startSearchRadius, R::closed(0.05, 10),
+                      "NBVPParams::startSearchRadius",
+                      "an invalid robot pose roots the tree at the nearest valid point this close "
+                      "(m)")
+                .integer("seed", &P::seed, R::closed(0, 2147483647.0), "NBVPParams::seed",
+                         "planner random seed");
+        return t;
+    }
+
     void NBVPParams::validate() const
     {
-        requireInRange(maxEdgeLength, 0.1, 20, "NBVP max_edge_length");
-        requireInRange(initialNodes, 1, 1e5, "NBVP initial_nodes");
-        requireInRange(maxNodes, 1, 1e6, "NBVP max_nodes");
+        table().check(*this);
         if (maxNodes < initialNodes)
             throw InvalidInput("NBVP max_nodes must not be below initial_nodes");
-        requireInRange(maxFailures, 1, 1e7, "NBVP max_failures");
-        requireInRange(lambda, 0, 10, "NBVP lambda");
-        requireInRange(minBranchGain, 0, 1e6, "NBVP min_branch_gain");
-        requireInRange(completeAfter, 1, 100, "NBVP complete_after");
-        requireInRange(minClearance, 0, 5, "NBVP min_clearance");
-        requireInRange(heightMargin, 0, 5, "NBVP height_margin");
-        requireInRange(startSearchRadius, 0.05, 10, "NBVP start_search_radius");
-        requireInRange(seed, 0, 2147483647.0, "NBVP seed");
     }
 
     NBVP::NBVP(const ompl::base::SpaceInformationPtr &si, std::shared_ptr<const OccupancyMap> map)
@@ -64,33 +93,8 @@ namespace hire::planners
 
     void NBVP::declareParameters()
     {
-        auto &ps = Planner::params();
-        auto declare = [&](const std::string &name, auto field, const std::string &range)
-        {
-            using T = std::remove_reference_t<decltype(params_.*field)>;
-            ps.declareParam<T>(
-                name,
-                [this, field](T v)
-                {
-                    NBVPParams p = params_;
-                    p.*field = v;
-                    p.validate();
-                    params_ = p;
-                },
-                [this, field] { return params_.*field; });
-            ps[name].setRangeSuggestion(range);
-        };
-        declare("max_edge_length", &NBVPParams::maxEdgeLength, "0.1:0.1:20");
-        declare("initial_nodes", &NBVPParams::initialNodes, "1:1:100000");
-        declare("max_nodes", &NBVPParams::maxNodes, "1:1:1000000");
-        declare("max_failures", &NBVPParams::maxFailures, "1:1:10000000");
-        declare("lambda", &NBVPParams::lambda, "0:0.05:10");
-        declare("min_branch_gain", &NBVPParams::minBranchGain, "0:1:1000000");
-        declare("complete_after", &NBVPParams::completeAfter, "1:1:100");
-        declare("min_clearance", &NBVPParams::minClearance, "0:0.05:5");
-        declare("height_margin", &NBVPParams::heightMargin, "0:0.05:5");
-        declare("start_search_radius", &NBVPParams::startSearchRadius, "0.05:0.05:10");
-        declare("seed", &NBVPParams::seed, "0:1:2147483647");
+        declareParams(Planner::params(), NBVPParams::table(), &params_);
+        declareParams(Planner::params(), InformationGainParams::plannerTable(), &gainParams_);
     }
 
     void NBVP::setup()

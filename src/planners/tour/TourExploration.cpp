@@ -9,25 +9,25 @@
 
 namespace hire::planners
 {
+    const ParamTable<TourParams> &TourParams::table()
+    {
+        static const ParamTable<TourParams> t = ParamTable<TourParams>().integer(
+            "max_two_opt_passes", &TourParams::maxTwoOptPasses, ParamRange::closed(0, 1e6),
+            "TourParams::maxTwoOptPasses", "2-opt sweeps over the tour per iteration");
+        return t;
+    }
+
     void TourParams::validate() const
     {
-        requireInRange(maxTwoOptPasses, 0, 1e6, "tour max_two_opt_passes");
+        table().check(*this);
     }
 
     TourExploration::TourExploration(const ompl::base::SpaceInformationPtr &si,
                                      std::shared_ptr<const OccupancyMap> map)
         : FrontierPlannerBase(si, std::move(map), "Tour")
     {
-        declare("max_two_opt_passes", params_, &TourParams::maxTwoOptPasses, "0:1:1000000");
-        declare("view_radius_min", viewParams_, &ViewpointParams::radiusMin, "0:0.1:20");
-        declare("view_radius_max", viewParams_, &ViewpointParams::radiusMax, "0:0.1:20");
-        declare("view_radial_steps", viewParams_, &ViewpointParams::radialSteps, "1:1:100");
-        declare("view_angular_step_deg", viewParams_, &ViewpointParams::angularStepDeg, "1:1:180");
-        declare("view_height_steps", viewParams_, &ViewpointParams::heightSteps, "0:1:20");
-        declare("view_height_step", viewParams_, &ViewpointParams::heightStep, "0.05:0.05:5");
-        declare("view_max_samples", viewParams_, &ViewpointParams::maxSamples, "1:1:100000");
-        declare("min_visible_voxels", viewParams_, &ViewpointParams::minVisibleVoxels,
-                "0:1:1000000");
+        declareParams(Planner::params(), TourParams::table(), &params_);
+        declareParams(Planner::params(), ViewpointParams::plannerTable(), &viewParams_);
     }
 
     void TourExploration::setup()

@@ -6,20 +6,54 @@
 
 namespace hire::planners
 {
+    const ParamTable<ViewpointParams> &ViewpointParams::table()
+    {
+        using P = ViewpointParams;
+        using R = ParamRange;
+        static const ParamTable<P> t =
+            ParamTable<P>()
+                .real("view_radius_min", &P::radiusMin, R::closed(0, 20),
+                      "ViewpointParams::radiusMin",
+                      "nearest candidate ring around a cluster's centroid (m)")
+                .real("view_radius_max", &P::radiusMax, R::closed(0, 20),
+                      "ViewpointParams::radiusMax",
+                      "farthest candidate ring, at least view_radius_min (m)")
+                .integer("view_radial_steps", &P::radialSteps, R::closed(1, 100),
+                         "ViewpointParams::radialSteps", "rings from the nearest to the farthest")
+                .real("view_angular_step_deg", &P::angularStepDeg, R::closed(1, 180),
+                      "ViewpointParams::angularStepDeg", "candidate spacing on a ring (deg)")
+                .integer("view_height_steps", &P::heightSteps, R::closed(0, 20),
+                         "ViewpointParams::heightSteps",
+                         "candidate heights: the centroid's plus k * view_height_step, |k| <= this")
+                .real("view_height_step", &P::heightStep, R::closed(0.05, 5),
+                      "ViewpointParams::heightStep", "step of the candidate heights (m)")
+                .integer("view_max_samples", &P::maxSamples, R::closed(1, 1e5),
+                         "ViewpointParams::maxSamples", "cluster voxels tested per candidate")
+                .real("min_visible_voxels", &P::minVisibleVoxels, R::closed(0, 1e6),
+                      "ViewpointParams::minVisibleVoxels",
+                      "views seeing fewer cluster voxels are dropped")
+                .real("hfov_deg", &P::hfovDeg, R::open(0, 180), "ViewpointParams::hfovDeg",
+                      "camera horizontal field of view (deg)")
+                .real("vfov_deg", &P::vfovDeg, R::open(0, 180), "ViewpointParams::vfovDeg",
+                      "camera vertical field of view (deg)")
+                .real("range", &P::range, R::openClosed(0, 100), "ViewpointParams::range",
+                      "camera range (m)");
+        return t;
+    }
+
+    const ParamTable<ViewpointParams> &ViewpointParams::plannerTable()
+    {
+        // The camera follows the configured sensor (ExplorationPlanner::setCameraModel).
+        static const ParamTable<ViewpointParams> t =
+            table().without({"hfov_deg", "vfov_deg", "range"});
+        return t;
+    }
+
     void ViewpointParams::validate() const
     {
-        requireInRange(radiusMin, 0, 20, "viewpoint radius_min");
-        requireInRange(radiusMax, radiusMin, 20, "viewpoint radius_max (>= radius_min)");
-        requireInRange(radialSteps, 1, 100, "viewpoint radial_steps");
-        requireInRange(angularStepDeg, 1, 180, "viewpoint angular_step_deg");
-        requireInRange(heightSteps, 0, 20, "viewpoint height_steps");
-        requireInRange(heightStep, 0.05, 5, "viewpoint height_step");
-        requireInRange(maxSamples, 1, 1e5, "viewpoint max_samples");
-        requireInRange(minVisibleVoxels, 0, 1e6, "viewpoint min_visible_voxels");
-        if (!(hfovDeg > 0 && hfovDeg < 180) || !(vfovDeg > 0 && vfovDeg < 180))
-            throw InvalidInput("viewpoint camera fields of view must be in (0, 180) deg");
-        if (!(range > 0 && range <= 100))
-            throw InvalidInput("viewpoint camera range must be in (0, 100] m");
+        table().check(*this);
+        if (radiusMax < radiusMin)
+            throw InvalidInput("ViewpointParams::radiusMax must be at least radiusMin");
     }
 
     ViewpointSampler::ViewpointSampler(const ViewpointParams &params) : params_(params)

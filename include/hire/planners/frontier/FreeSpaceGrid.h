@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "hire/map/OccupancyMap.h"
+#include "hire/map/ParamTable.h"
 
 namespace hire::planners
 {
@@ -35,6 +36,7 @@ namespace hire::planners
         /// so paths keep their distance where a detour is short. 0 = pure shortest paths.
         double penalty{2.0};
         void validate() const;  ///< throws InvalidInput naming the bad field
+        static const ParamTable<ClearanceParams> &table();  ///< keys, ranges and meanings
     };
 
     /**

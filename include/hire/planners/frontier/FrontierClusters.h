@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "hire/map/OccupancyMap.h"
+#include "hire/map/ParamTable.h"
 
 namespace hire::planners
 {
@@ -26,6 +27,7 @@ namespace hire::planners
         /// "inaccessible frontier" list, for unknown space no view can reveal, [1, 100].
         int maxGoalVisits{2};
         void validate() const;  ///< throws InvalidInput naming the bad field
+        static const ParamTable<FrontierClusterParams> &table();  ///< keys, ranges and meanings
     };
 
     /// One cluster of frontier voxels.

@@ -14,6 +14,7 @@ namespace hire::planners
         /// distance the vertical field of view needs to reach it from the nearest valid height.
         double viewRadius{1.5};
         void validate() const;  ///< throws InvalidInput naming the bad field
+        static const ParamTable<FrontierExplorationParams> &table();  ///< keys, ranges, meanings
     };
 
     /**

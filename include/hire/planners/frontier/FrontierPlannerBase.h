@@ -9,6 +9,7 @@
 
 #include "hire/map/OccupancyMap.h"
 #include "hire/planners/ExplorationPlanner.h"
+#include "hire/planners/PlannerParams.h"
 #include "hire/planners/frontier/FreeSpaceGrid.h"
 #include "hire/planners/frontier/FrontierClusters.h"
 #include "hire/planners/hire/InformationGain.h"
@@ -36,6 +37,7 @@ namespace hire::planners
         /// 900 s limit in every seed). 50 voxels, HIRE's former threshold.
         double minInformationGain{50.0};
         void validate() const;  ///< throws InvalidInput naming the bad field
+        static const ParamTable<FrontierPlannerParams> &table();  ///< keys, ranges and meanings
     };
 
     /// The view a frontier baseline flies to.
@@ -109,10 +111,6 @@ namespace hire::planners
         virtual std::optional<FrontierTarget> chooseTarget(
             const ompl::base::PlannerTerminationCondition &ptc) = 0;
 
-        /// Declares a double / int parameter bound to a field of a validated params struct.
-        template <typename P, typename T>
-        void declare(const std::string &name, P &params, T P::*field, const std::string &range);
-
         /// Yaw facing the cluster from position p: toward its centroid, or along its outward
         /// direction when the centroid is (horizontally) within a lattice spacing of p.
         double facingYaw(const FrontierCluster &c, const Vec3 &p, double fallback) const;
@@ -148,25 +146,6 @@ namespace hire::planners
         bool complete_{false};
     };
 
-    template <typename P, typename T>
-    void FrontierPlannerBase::declare(const std::string &name, P &params, T P::*field,
-                                      const std::string &range)
-    {
-        P *target = &params;
-        // The setter validates a copy first, so a refused value leaves the planner unchanged
-        // (OMPL turns the InvalidInput into setParam() == false).
-        Planner::params().declareParam<T>(
-            name,
-            [target, field](T v)
-            {
-                P p = *target;
-                p.*field = v;
-                p.validate();
-                *target = p;
-            },
-            [target, field] { return (*target).*field; });
-        Planner::params()[name].setRangeSuggestion(range);
-    }
 }  // namespace hire::planners
 
 #endif

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "hire/map/OccupancyMap.h"
+#include "hire/map/ParamTable.h"
 #include "hire/planners/ExplorationPlanner.h"
 #include "hire/planners/hire/FrontierDetector.h"
 #include "hire/planners/hire/InformationGain.h"
@@ -42,7 +43,10 @@ namespace hire::planners
         /// information gain. false = eq. 2 counts every unknown voxel in view.
         bool forgetUnseen{true};
         int seed{1};  ///< planner random seed, [0, 2^31)
+        /// Throws InvalidInput naming the first field out of range (or min > max edge).
         void validate() const;
+        /// Keys, ranges and meanings (the OMPL parameters), PathSelectionParams' included.
+        static const ParamTable<HIREParams> &table();
     };
 
     /// What one solve() call did: the paper's Table III component times and counts.

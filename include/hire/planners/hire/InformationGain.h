@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "hire/map/OccupancyMap.h"
+#include "hire/map/ParamTable.h"
 #include "hire/map/Types.h"
 #include "hire/planners/ExplorationPlanner.h"
 #include "hire/planners/hire/VoxelMask.h"
@@ -55,10 +56,15 @@ namespace hire::planners
         int surfaceGapDepth{0};
         /// Seed of the ray jitter: the table, hence every result, is the same for the same seed.
         std::uint64_t seed{1};
-        /// Throws InvalidInput naming the first bad field.
         /// Field of view and range from camera (ExplorationPlanner::setCameraModel).
         void setCamera(const CameraModel &camera);
+        /// Throws InvalidInput naming the first bad field.
         void validate() const;
+        /// Keys, ranges and meanings of every field but the seed.
+        static const ParamTable<InformationGainParams> &table();
+        /// The rows a planner declares as its OMPL parameters: all but the camera model's, which
+        /// follows the configured sensor.
+        static const ParamTable<InformationGainParams> &plannerTable();
     };
 
     /**

@@ -6,6 +6,7 @@
 #include <unordered_set>
 #include <vector>
 
+#include "hire/map/ParamTable.h"
 #include "hire/planners/ExplorationPlanner.h"
 #include "hire/planners/hire/Roadmap.h"
 
@@ -36,6 +37,8 @@ namespace hire::planners
         int tourMaxRegions{40};        ///< regions in that tour at most, [2, 500]
         /// A region enters that tour when its seed's IG is at least this share of IG_max, [0, 1].
         double tourMinShare{0.1};
+        /// Keys, ranges and meanings (HIRE's OMPL parameters; HIREParams::table inherits them).
+        static const ParamTable<PathSelectionParams> &table();
     };
 
     /// The path Alg. 2 chose: roadmap nodes from the start, a yaw per node, its score S.

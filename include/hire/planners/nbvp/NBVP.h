@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "hire/map/OccupancyMap.h"
+#include "hire/map/ParamTable.h"
 #include "hire/planners/ExplorationPlanner.h"
 #include "hire/planners/hire/InformationGain.h"
 
@@ -49,8 +50,9 @@ namespace hire::planners
         /// When the robot's own pose is not valid the tree is rooted at the nearest valid point
         /// of a voxel lattice within this distance (m), [0.05, 10].
         double startSearchRadius{1.0};
-        int seed{1};            ///< random seed, [0, 2^31)
-        void validate() const;  ///< throws InvalidInput naming the bad field
+        int seed{1};                                   ///< random seed, [0, 2^31)
+        void validate() const;                         ///< throws InvalidInput naming the bad field
+        static const ParamTable<NBVPParams> &table();  ///< keys, ranges and meanings
     };
 
     /// One RRT node.

@@ -15,6 +15,7 @@ namespace hire::planners
     {
         int maxTwoOptPasses{100};  ///< 2-opt sweeps over the tour per iteration, [0, 1e6]
         void validate() const;     ///< throws InvalidInput naming the bad field
+        static const ParamTable<TourParams> &table();  ///< keys, ranges and meanings
     };
 
     /**

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "hire/map/OccupancyMap.h"
+#include "hire/map/ParamTable.h"
 #include "hire/planners/frontier/FreeSpaceGrid.h"
 #include "hire/planners/frontier/FrontierClusters.h"
 
@@ -31,6 +32,9 @@ namespace hire::planners
         double vfovDeg{57.0};   ///< camera vertical field of view (deg), (0, 180); Table I
         double range{5.0};      ///< camera range (m), (0, 100]; Table I
         void validate() const;  ///< throws InvalidInput naming the bad field
+        static const ParamTable<ViewpointParams> &table();  ///< keys, ranges and meanings
+        /// The rows a planner declares: all but the camera's, which follows the sensor.
+        static const ParamTable<ViewpointParams> &plannerTable();
     };
 
     /// A view point chosen for a cluster.
