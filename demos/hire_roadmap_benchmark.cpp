@@ -96,7 +96,9 @@ int main(int argc, char **argv)
     episode::QueryParams qp;
     app.add_option("--world", world, "world the map belongs to (bounds, start)")
         ->capture_default_str();
-    app.add_option("--world-seed", worldSeed, "seed of a procedural world")->capture_default_str();
+    app.add_option("--world-seed", worldSeed, "seed of a procedural world")
+        ->check(CLI::Range(std::int64_t(0), std::int64_t(2147483647)))
+        ->capture_default_str();
     app.add_option("--map", mapFile,
                    "map.bt of a finished hire_explore run (default: explore first)");
     app.add_option("--explore-time", exploreTime,
@@ -108,7 +110,10 @@ int main(int argc, char **argv)
     app.add_option("--queries", qp.count, "queries = runs per planner")->capture_default_str();
     app.add_option("--min-distance", qp.minDistance, "minimum start-goal distance (m)")
         ->capture_default_str();
+    // Checked on the text, before the conversion to the unsigned seed (which wraps -1) and
+    // before the exploration that builds the map.
     app.add_option("--seed", qp.seed, "seed of the queries and of OMPL's RNG")
+        ->check(CLI::Range(std::int64_t(0), std::int64_t(2147483647)))
         ->capture_default_str();
     app.add_option("--time", timeLimit, "planning time limit per query (s)")->capture_default_str();
     app.add_option("--memory", memoryMb, "memory limit per query (MB)")->capture_default_str();

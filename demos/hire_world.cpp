@@ -39,7 +39,9 @@ int main(int argc, char **argv)
     std::vector<double> start, size;
     app.add_option("world", spec, "corridor | office | maze | file.world | file.bt | file.yaml")
         ->required();
-    app.add_option("--seed", opt.seed, "seed of the procedural worlds");
+    app.add_option("--seed", opt.seed, "seed of the procedural worlds")
+        ->check(CLI::Range(std::int64_t(0),
+                           std::int64_t(2147483647)));  // before the conversion, which wraps -1
     app.add_option("--start", start, "take-off position X,Y,Z (m)")->delimiter(',')->expected(3);
     app.add_option("--size", size, "procedural world size X,Y,HEIGHT (m)")
         ->delimiter(',')

@@ -197,6 +197,13 @@ BOOST_AUTO_TEST_CASE(command_line_conversion_errors_exit_2)
         checkRefused(run(tool, name + " abc"), name);
         checkRefused(run(tool, option), name);
     }
+    // A negative seed into an unsigned one wrapped round (hire_world), or was refused only
+    // after the exploration that builds the map (hire_roadmap_benchmark's planner seed).
+    for (const auto &[tool, option] : std::vector<std::pair<std::string, std::string>>{
+             {"hire_world corridor", "--seed -1"},
+             {"hire_roadmap_benchmark --out x", "--seed -1"},
+             {"hire_roadmap_benchmark --out x", "--world-seed -1"}})
+        checkRefused(run(tool, option), option.substr(0, option.find(' ')));
     BOOST_TEST(!fs::exists("x"));
     BOOST_TEST(run("hire_explore", "--help").code == 0);
 }
