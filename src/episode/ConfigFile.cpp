@@ -235,6 +235,7 @@ namespace hire::episode
             const ompl::base::GenericParam &p = *probe.params().getParam(key);
             const std::string allowed = rangeText(p);
             const auto *d = described(p);
+            const bool integer = d != nullptr && d->kind() == ParamKind::Integer;
             if (isBoolParam(p))
             {
                 if (text == "true" || text == "false")
@@ -245,13 +246,11 @@ namespace hire::episode
             else
             {
                 double v;
-                const bool integer = d != nullptr && d->kind() == ParamKind::Integer;
                 if (!param_detail::parseNumber(text, v) ||
                     (integer && text.find_first_of(".eE") != std::string::npos))
                     throw InvalidInput(what + " must be " + (integer ? "" : "a number in ") +
                                        allowed + ", got '" + text + "'");
             }
-            const bool integer = d != nullptr && d->kind() == ParamKind::Integer;
             if (!probe.params().setParam(key, text))
                 throw InvalidInput(what + " must be " + (integer ? "" : "in ") + allowed +
                                    " (and agree with the other planner parameters), got " + text);
