@@ -163,9 +163,12 @@ namespace hire::exploration
         // overshoot of up to the braking distance, off the planner's checked edges and past its
         // margin (a contact in field.bt). The robot brakes along its velocity first, as it must,
         // and joins the path straight from where it stops when that segment is clear, else back
-        // through where it was.
+        // through where it was. At any speed: creeping below half a voxel of braking distance
+        // was enough to graze an arch during a storm of replans (the tall tunnel). Only a stop
+        // within a millimetre, a segment of no length, is left out.
+        constexpr double kNoBraking = 1e-3;  // m
         const Vec3 stop = stoppingPoint(points.front(), velocity);
-        if (points.size() < 2 || (stop - points.front()).norm() < 0.5 * map_->resolution())
+        if (points.size() < 2 || (stop - points.front()).norm() < kNoBraking)
             return 0.0;
         const Vec3 half = plannerHalf_;
         if (!map_->isSegmentFree(stop, points[1], half, UnknownPolicy::Occupied))
