@@ -38,59 +38,52 @@ namespace hire::episode
                 out << '\n';
             out << "|>>>\n";
         }
-    }  // namespace
 
-    void writeOmplLog(std::ostream &out, const ExperimentLog &log)
-    {
-        requireSafe(log.version, nullptr, "version line");
-        if (log.name.empty() || log.name.find_first_of(" \t\n") != std::string::npos)
-            throw InvalidInput("experiment name '" + log.name + "' must be one word");
-        if (log.host.empty() || log.host.find_first_of(" \t\n") != std::string::npos)
-            throw InvalidInput("host '" + log.host + "' must be one word");
-        out << log.version << "\n";
-        out << "Experiment " << log.name << "\n";
-        out << log.properties.size() << " experiment properties\n";
-        for (const auto &[key, value] : log.properties)
+        /// Everything before the planner blocks: version, experiment, properties, host, date,
+        /// setup, CPU, seed, limits and enums.
+        void writeHeader(std::ostream &out, const ExperimentLog &log)
         {
-            requireTyped(key, "experiment property");
-            requireSafe(value, " = ", "experiment property value");
-            out << key << " = " << value << "\n";
-        }
-        out << "Running on " << log.host << "\n";
-        requireSafe(log.date, nullptr, "date");
-        out << "Starting at " << log.date << "\n";
-        writeBlockText(out, log.setup, "setup text");
-        writeBlockText(out, log.cpuInfo, "CPU information");
-        requireSafe(log.seed, " ", "seed");
-        out << log.seed << " is the random seed\n";
-        out << formatLogReal(log.timeLimit) << " seconds per run\n";
-        out << formatLogReal(log.memoryLimit) << " MB per run\n";
-        out << log.runCount << " runs per planner\n";
-        out << formatLogReal(log.totalTime) << " seconds spent to collect the data\n";
-        out << log.enums.size() << (log.enums.size() == 1 ? " enum type\n" : " enum types\n");
-        for (const auto &[name, values] : log.enums)
-        {
-            out << name;
-            for (const std::string &v : values)
+            requireSafe(log.version, nullptr, "version line");
+            if (log.name.empty() || log.name.find_first_of(" \t\n") != std::string::npos)
+                throw InvalidInput("experiment name '" + log.name + "' must be one word");
+            if (log.host.empty() || log.host.find_first_of(" \t\n") != std::string::npos)
+                throw InvalidInput("host '" + log.host + "' must be one word");
+            out << log.version << "\n";
+            out << "Experiment " << log.name << "\n";
+            out << log.properties.size() << " experiment properties\n";
+            for (const auto &[key, value] : log.properties)
             {
-                requireSafe(v, "|", "enum value");
-                out << '|' << v;
-            }
-            out << "\n";
-        }
-        out << log.planners.size() << " planners\n";
-        for (const LogPlannerBlock &p : log.planners)
-        {
-            requireSafe(p.name, nullptr, "planner name");
-            out << p.name << "\n";
-            std::vector<std::pair<std::string, std::string>> common = p.common;
-            std::sort(common.begin(), common.end());
-            out << common.size() << " common properties\n";
-            for (const auto &[key, value] : common)
-            {
-                requireSafe(key + value, nullptr, "common property");
+                requireTyped(key, "experiment property");
+                requireSafe(value, " = ", "experiment property value");
                 out << key << " = " << value << "\n";
             }
+            out << "Running on " << log.host << "\n";
+            requireSafe(log.date, nullptr, "date");
+            out << "Starting at " << log.date << "\n";
+            writeBlockText(out, log.setup, "setup text");
+            writeBlockText(out, log.cpuInfo, "CPU information");
+            requireSafe(log.seed, " ", "seed");
+            out << log.seed << " is the random seed\n";
+            out << formatLogReal(log.timeLimit) << " seconds per run\n";
+            out << formatLogReal(log.memoryLimit) << " MB per run\n";
+            out << log.runCount << " runs per planner\n";
+            out << formatLogReal(log.totalTime) << " seconds spent to collect the data\n";
+            out << log.enums.size() << (log.enums.size() == 1 ? " enum type\n" : " enum types\n");
+            for (const auto &[name, values] : log.enums)
+            {
+                out << name;
+                for (const std::string &v : values)
+                {
+                    requireSafe(v, "|", "enum value");
+                    out << '|' << v;
+                }
+                out << "\n";
+            }
+        }
+
+        /// A block's run properties (the sorted union over its runs) and one row per run.
+        void writeRuns(std::ostream &out, const LogPlannerBlock &p)
+        {
             std::set<std::string> names;
             for (const auto &run : p.runs)
                 for (const auto &kv : run)
@@ -114,37 +107,62 @@ namespace hire::episode
                 }
                 out << "\n";
             }
-            if (!p.progress.empty())
+        }
+
+        /// A block's progress properties and one line of samples per run (none when empty).
+        void writeProgress(std::ostream &out, const LogPlannerBlock &p)
+        {
+            if (p.progress.empty())
+                return;
+            if (p.progress.size() != p.runs.size())
+                throw InvalidInput("planner " + p.name + ": progress rows for " +
+                                   std::to_string(p.progress.size()) + " runs, " +
+                                   std::to_string(p.runs.size()) + " runs");
+            out << p.progressProperties.size() << " progress properties for each run\n";
+            for (const std::string &n : p.progressProperties)
             {
-                if (p.progress.size() != p.runs.size())
-                    throw InvalidInput("planner " + p.name + ": progress rows for " +
-                                       std::to_string(p.progress.size()) + " runs, " +
-                                       std::to_string(p.runs.size()) + " runs");
-                out << p.progressProperties.size() << " progress properties for each run\n";
-                for (const std::string &n : p.progressProperties)
-                {
-                    requireTyped(n, "progress property");
-                    out << n << "\n";
-                }
-                out << p.progress.size() << " runs\n";
-                for (const auto &run : p.progress)
-                {
-                    for (const auto &sample : run)
-                    {
-                        if (sample.size() != p.progressProperties.size())
-                            throw InvalidInput("planner " + p.name +
-                                               ": progress sample of the wrong width");
-                        for (const std::string &v : sample)
-                        {
-                            if (v.find_first_of(",;\n") != std::string::npos)
-                                throw InvalidInput("progress value '" + v + "' has , or ;");
-                            out << v << ',';
-                        }
-                        out << ';';
-                    }
-                    out << "\n";
-                }
+                requireTyped(n, "progress property");
+                out << n << "\n";
             }
+            out << p.progress.size() << " runs\n";
+            for (const auto &run : p.progress)
+            {
+                for (const auto &sample : run)
+                {
+                    if (sample.size() != p.progressProperties.size())
+                        throw InvalidInput("planner " + p.name +
+                                           ": progress sample of the wrong width");
+                    for (const std::string &v : sample)
+                    {
+                        if (v.find_first_of(",;\n") != std::string::npos)
+                            throw InvalidInput("progress value '" + v + "' has , or ;");
+                        out << v << ',';
+                    }
+                    out << ';';
+                }
+                out << "\n";
+            }
+        }
+    }  // namespace
+
+    void writeOmplLog(std::ostream &out, const ExperimentLog &log)
+    {
+        writeHeader(out, log);
+        out << log.planners.size() << " planners\n";
+        for (const LogPlannerBlock &p : log.planners)
+        {
+            requireSafe(p.name, nullptr, "planner name");
+            out << p.name << "\n";
+            std::vector<std::pair<std::string, std::string>> common = p.common;
+            std::sort(common.begin(), common.end());
+            out << common.size() << " common properties\n";
+            for (const auto &[key, value] : common)
+            {
+                requireSafe(key + value, nullptr, "common property");
+                out << key << " = " << value << "\n";
+            }
+            writeRuns(out, p);
+            writeProgress(out, p);
             out << ".\n";
         }
     }

@@ -53,6 +53,62 @@ namespace hire::sim
             }
             return "move";
         }
+
+        void emitCylinders(YAML::Emitter &out, const std::vector<Cylinder> &cylinders)
+        {
+            if (cylinders.empty())
+                return;
+            out << YAML::Key << "cylinders" << YAML::Value << YAML::BeginSeq;
+            for (const auto &c : cylinders)
+            {
+                out << YAML::BeginMap << YAML::Key << "name" << YAML::Value << c.name;
+                out << YAML::Key << "center" << YAML::Value;
+                emitVec(out, c.center);
+                out << YAML::Key << "radius" << YAML::Value << c.radius;
+                out << YAML::Key << "height" << YAML::Value << c.height << YAML::EndMap;
+            }
+            out << YAML::EndSeq;
+        }
+
+        void emitPeople(YAML::Emitter &out, const std::vector<Person> &people)
+        {
+            if (people.empty())
+                return;
+            out << YAML::Key << "people" << YAML::Value << YAML::BeginSeq;
+            for (const auto &p : people)
+            {
+                out << YAML::BeginMap << YAML::Key << "name" << YAML::Value << p.name;
+                out << YAML::Key << "waypoints" << YAML::Value << YAML::BeginSeq;
+                for (const auto &q : p.waypoints)
+                    emitVec(out, q);
+                out << YAML::EndSeq << YAML::Key << "speed" << YAML::Value << p.speed;
+                out << YAML::Key << "size" << YAML::Value;
+                emitVec(out, p.size);
+                out << YAML::EndMap;
+            }
+            out << YAML::EndSeq;
+        }
+
+        void emitEvents(YAML::Emitter &out, const std::vector<WorldEvent> &events)
+        {
+            if (events.empty())
+                return;
+            out << YAML::Key << "events" << YAML::Value << YAML::BeginSeq;
+            for (const auto &e : events)
+            {
+                out << YAML::BeginMap << YAML::Key << "time" << YAML::Value << e.time;
+                out << YAML::Key << "kind" << YAML::Value << kindName(e.kind);
+                if (e.kind != WorldEvent::Kind::Add)
+                    out << YAML::Key << "target" << YAML::Value << e.target;
+                if (e.kind != WorldEvent::Kind::Remove)
+                {
+                    out << YAML::Key << "box" << YAML::Value;
+                    emitBox(out, e.box, e.kind == WorldEvent::Kind::Add);
+                }
+                out << YAML::EndMap;
+            }
+            out << YAML::EndSeq;
+        }
     }  // namespace
 
     std::string toYaml(const World &w)
@@ -87,53 +143,9 @@ namespace hire::sim
                 emitBox(out, b, true);
             out << YAML::EndSeq;
         }
-        if (!w.cylinders.empty())
-        {
-            out << YAML::Key << "cylinders" << YAML::Value << YAML::BeginSeq;
-            for (const auto &c : w.cylinders)
-            {
-                out << YAML::BeginMap << YAML::Key << "name" << YAML::Value << c.name;
-                out << YAML::Key << "center" << YAML::Value;
-                emitVec(out, c.center);
-                out << YAML::Key << "radius" << YAML::Value << c.radius;
-                out << YAML::Key << "height" << YAML::Value << c.height << YAML::EndMap;
-            }
-            out << YAML::EndSeq;
-        }
-        if (!w.people.empty())
-        {
-            out << YAML::Key << "people" << YAML::Value << YAML::BeginSeq;
-            for (const auto &p : w.people)
-            {
-                out << YAML::BeginMap << YAML::Key << "name" << YAML::Value << p.name;
-                out << YAML::Key << "waypoints" << YAML::Value << YAML::BeginSeq;
-                for (const auto &q : p.waypoints)
-                    emitVec(out, q);
-                out << YAML::EndSeq << YAML::Key << "speed" << YAML::Value << p.speed;
-                out << YAML::Key << "size" << YAML::Value;
-                emitVec(out, p.size);
-                out << YAML::EndMap;
-            }
-            out << YAML::EndSeq;
-        }
-        if (!w.events.empty())
-        {
-            out << YAML::Key << "events" << YAML::Value << YAML::BeginSeq;
-            for (const auto &e : w.events)
-            {
-                out << YAML::BeginMap << YAML::Key << "time" << YAML::Value << e.time;
-                out << YAML::Key << "kind" << YAML::Value << kindName(e.kind);
-                if (e.kind != WorldEvent::Kind::Add)
-                    out << YAML::Key << "target" << YAML::Value << e.target;
-                if (e.kind != WorldEvent::Kind::Remove)
-                {
-                    out << YAML::Key << "box" << YAML::Value;
-                    emitBox(out, e.box, e.kind == WorldEvent::Kind::Add);
-                }
-                out << YAML::EndMap;
-            }
-            out << YAML::EndSeq;
-        }
+        emitCylinders(out, w.cylinders);
+        emitPeople(out, w.people);
+        emitEvents(out, w.events);
         out << YAML::EndMap;
         return std::string(out.c_str()) + "\n";
     }
