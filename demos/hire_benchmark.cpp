@@ -1,4 +1,4 @@
-// hire_benchmark: the exploration benchmark (DESIGN.md §6). Runs planners x worlds x seeds 1..N,
+// hire_benchmark: the exploration benchmark. Runs planners x worlds x seeds 1..N,
 // each episode a hire_explore child process, and writes OMPL-format logs, the SQLite database
 // (ompl_benchmark_statistics), exploration-rate plots and a Markdown report.
 #include <CLI/CLI.hpp>

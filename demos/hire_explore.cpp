@@ -1,4 +1,4 @@
-// hire_explore: runs one exploration episode in the headless simulator (DESIGN.md §6).
+// hire_explore: runs one exploration episode in the headless simulator.
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 #include <unistd.h>

@@ -1,6 +1,6 @@
 // hire_world W [--seed N] [--start X,Y,Z] [--resolution R] [--map FILE] [--reference]
 // [--export-bt FILE] [--export-yaml FILE] [--model-path DIR]...
-// Prints a JSON summary of a world (DESIGN.md §6): bounds, start (+note), static primitives
+// Prints a JSON summary of a world: bounds, start (+note), static primitives
 // (boxes, cylinders, meshes and their triangles),
 // people, reachable free volume of the ground truth and the part of it the default robot can
 // reach and see (GroundTruth::computeRobotReach); with --reference, the known-map reference tour

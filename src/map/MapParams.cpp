@@ -1,4 +1,5 @@
-// Validation of the occupancy map parameters (DESIGN.md §4 defaults, OctoMap sensor model).
+// Validation of the occupancy map parameters (the OctoMap sensor model of docs/design.md,
+// "Defaults and their sources").
 #include <cmath>
 #include <cstdio>
 #include <string>

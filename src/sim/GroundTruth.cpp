@@ -1,4 +1,5 @@
-// Ground truth for coverage (DESIGN.md §6): reachable free voxels of a world by flood fill.
+// Ground truth for coverage (README "World and output formats"): reachable free voxels of a world
+// by flood fill.
 
 #include "hire/sim/GroundTruth.h"
 

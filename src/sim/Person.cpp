@@ -1,6 +1,6 @@
 // Walking people of the simulator: the authors' libobstaclePathPlugin.so behaviour (a box that
-// walks back and forth along its waypoints at constant speed, DESIGN.md §4: 0.5 m/s), and the
-// perfect-perception detector output World::peopleAt that feeds paper IV-D's prediction.
+// walks back and forth along its waypoints at constant speed, the authors' worlds: 0.5 m/s), and
+// the perfect-perception detector output World::peopleAt that feeds paper IV-D's prediction.
 
 #include <cmath>
 

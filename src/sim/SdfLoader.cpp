@@ -1,4 +1,4 @@
-// Gazebo worlds through SDFormat 12 (DESIGN.md §5). SDFormat's object model gives geometry and
+// Gazebo worlds through SDFormat 12 (docs/worlds.md). SDFormat's object model gives geometry and
 // model/link/collision poses but ignores the world's <state> section, whose link poses are in
 // the world frame and replace model x link poses; that part is read from the element tree.
 

@@ -1,5 +1,5 @@
 // Geometry queries of the simulator's ground truth (World.h): event epochs, their cached
-// acceleration structures, rays, point and box queries. DESIGN.md §1: the simulator stands in
+// acceleration structures, rays, point and box queries. The simulator stands in
 // for Gazebo, so every sensor reading and every collision count in the benchmarks comes from here.
 
 #include <octomap/OcTree.h>

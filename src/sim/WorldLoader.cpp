@@ -1,4 +1,4 @@
-// The one entry point for worlds (DESIGN.md §6: W = built-in name, .world, .bt or YAML file),
+// The one entry point for worlds (W = built-in name, .world, .bt or YAML file),
 // OctoMap ground-truth worlds, and the start pose (free for the paper's robot box, Table I).
 
 #include "hire/sim/WorldLoader.h"

@@ -78,7 +78,7 @@ BOOST_AUTO_TEST_CASE(default_yaml_is_the_built_in_defaults)
     BOOST_TEST(file == text, "config/default.yaml differs from hire_explore --print-config");
     for (const PlannerParam &p : plannerParams(builtIn))
         BOOST_TEST(has(file, "  " + p.name + ": " + p.value + "  #"));
-    // DESIGN.md §4 values.
+    // The paper's and the authors' values (docs/design.md "Defaults and their sources").
     BOOST_TEST(loaded.map.resolution == 0.1);
     BOOST_TEST(loaded.map.sensor.probHit == 0.70);
     BOOST_TEST(loaded.simulator.camera.hfovDeg == 86.0);

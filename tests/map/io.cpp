@@ -178,7 +178,7 @@ BOOST_AUTO_TEST_CASE(shared_box_world_loads)
     BOOST_TEST_MESSAGE("box.bt bounds " << map->bounds().min().transpose() << " .. "
                                         << map->bounds().max().transpose() << ", known voxels "
                                         << map->knownVoxelCount());
-    // DESIGN.md §5: a 23 x 18 x 4 m space (known voxels reach a little beyond it)
+    // box.bt holds a 23 x 18 x 4 m space (known voxels reach a little beyond it)
     BOOST_CHECK(extent.x() >= 23.0 && extent.x() < 26.0);
     BOOST_CHECK(extent.y() >= 18.0 && extent.y() < 21.0);
     BOOST_CHECK(extent.z() >= 4.0 && extent.z() < 7.0);

@@ -25,7 +25,7 @@ namespace
             map->setBox(Box3(Vec3(2.0, -3, 0), Vec3(2.2, 0, 2.5)), VoxelState::Occupied);
         }
         std::unique_ptr<OccupancyMap> map;
-        const Vec3 half{0.25, 0.25, 0.15};  // the robot box of DESIGN.md
+        const Vec3 half{0.25, 0.25, 0.15};  // the paper's 0.5 x 0.5 x 0.3 m robot box
     };
 
     /// A diagonal pass over the wall's end whose closest point is (2.4, 0.2, 1).
