@@ -60,6 +60,32 @@ namespace hire::sim
         return !viewable_.empty() && toIndex(p, i) && bit(viewable_, linear(i.x(), i.y(), i.z()));
     }
 
+    std::vector<char> GroundTruth::boxCentresBlocked(const Eigen::Vector3i &reach) const
+    {
+        const std::size_t n = std::size_t(size_.x()) * size_.y() * size_.z();
+        std::vector<char> blocked(n);
+        for (std::size_t i = 0; i < n; ++i)
+            blocked[i] = bit(occupied_, i);
+        for (int axis = 0; axis < 3; ++axis)
+            blocked = windowAny(blocked, size_, axis, reach[axis], reach[axis], true);
+        return blocked;
+    }
+
+    std::vector<char> GroundTruth::openSpace() const
+    {
+        const std::size_t n = std::size_t(size_.x()) * size_.y() * size_.z();
+        std::vector<char> open(n);
+        for (std::size_t i = 0; i < n; ++i)
+            open[i] = !bit(reachable_, i);
+        for (int axis = 0; axis < 3; ++axis)
+            open = windowAny(open, size_, axis, 1, 1, true);
+        for (std::size_t i = 0; i < n; ++i)
+            open[i] = !open[i];  // eroded
+        for (int axis = 0; axis < 3; ++axis)
+            open = windowAny(open, size_, axis, 1, 1, false);
+        return open;
+    }
+
     void GroundTruth::computeRobotReach(const Vec3 &start, const RobotReachParams &p)
     {
         p.validate();
@@ -73,19 +99,29 @@ namespace hire::sim
         Eigen::Vector3i reach;
         for (int k = 0; k < 3; ++k)
             reach[k] = std::max(0, int(std::ceil(p.halfExtents[k] / res_ + 0.5 - 1e-9)) - 1);
-        std::vector<char> blocked(n);
-        for (std::size_t i = 0; i < n; ++i)
-            blocked[i] = bit(occupied_, i);
+        const std::vector<char> blocked = boxCentresBlocked(reach);
+        const std::size_t seed = reachSeed(start, blocked, p.centreBounds);
+        if (seed == n)
+            return;
+        std::vector<char> body = boxCentresFrom(seed, blocked, p.centreBounds);
         for (int axis = 0; axis < 3; ++axis)
-            blocked = windowAny(blocked, size_, axis, reach[axis], reach[axis], true);
+            body = windowAny(body, size_, axis, reach[axis], reach[axis], false);
+        // Open space: reachable free voxels in some free 3 x 3 x 3 block (a morphological
+        // opening). A camera cannot look along a ray of free voxels one or two wide (a real
+        // sensor's rays through holes in walls and floors), and the walk does not pass
+        // through them.
+        walkViewable(body, openSpace(), p.range);
+    }
 
-        // Flood fill of the box's centre from the valid centre nearest the start (the start is
-        // placed for the bare box; the planner's margin may not fit exactly there).
-        const auto centreOk = [&](std::size_t i)
-        { return !blocked[i] && p.centreBounds.contains(voxelCenter(coordsOf(i))); };
+    std::size_t GroundTruth::reachSeed(const Vec3 &start, const std::vector<char> &blocked,
+                                       const Box3 &centreBounds) const
+    {
+        // The valid centre nearest the start (the start is placed for the bare box; the
+        // planner's margin may not fit exactly there).
+        const std::size_t n = std::size_t(size_.x()) * size_.y() * size_.z();
         Eigen::Vector3i s;
         if (!toIndex(start, s))
-            return;
+            return n;
         std::size_t seed = n;
         double best = HUGE_VAL;
         const int r = 5;
@@ -98,24 +134,31 @@ namespace hire::sim
                         continue;
                     const std::size_t i = linear(v.x(), v.y(), v.z());
                     const double d = Eigen::Vector3i(dx, dy, dz).squaredNorm();
-                    if (d < best && centreOk(i))
+                    if (d < best && centreOk(i, blocked, centreBounds))
                     {
                         best = d;
                         seed = i;
                     }
                 }
-        if (seed == n)
-            return;
-        std::vector<char> body(n, 0);  // first the box centres reached, then the body set
+        return seed;
+    }
+
+    std::vector<char> GroundTruth::boxCentresFrom(std::size_t seed,
+                                                  const std::vector<char> &blocked,
+                                                  const Box3 &centreBounds)
+    {
+        // Flood fill of the box's centre; fills boxReachable_ and its count.
+        const std::size_t n = std::size_t(size_.x()) * size_.y() * size_.z();
+        std::vector<char> centres(n, 0);
         std::vector<std::uint32_t> queue{std::uint32_t(seed)};
-        body[seed] = 1;
+        centres[seed] = 1;
         for (std::size_t head = 0; head < queue.size(); ++head)
             forEachNeighbour(queue[head],
                              [&](std::size_t j)
                              {
-                                 if (!body[j] && centreOk(j))
+                                 if (!centres[j] && centreOk(j, blocked, centreBounds))
                                  {
-                                     body[j] = 1;
+                                     centres[j] = 1;
                                      queue.push_back(std::uint32_t(j));
                                  }
                              });
@@ -123,25 +166,15 @@ namespace hire::sim
         boxReachable_.assign(reachable_.size(), 0);
         for (const std::uint32_t i : queue)
             set(boxReachable_, i);
-        for (int axis = 0; axis < 3; ++axis)
-            body = windowAny(body, size_, axis, reach[axis], reach[axis], false);
+        return centres;
+    }
 
-        // Open space: reachable free voxels in some free 3 x 3 x 3 block (a morphological
-        // opening). A camera cannot look along a ray of free voxels one or two wide (a real
-        // sensor's rays through holes in walls and floors), and the walk below does not pass
-        // through them.
-        std::vector<char> open(n);
-        for (std::size_t i = 0; i < n; ++i)
-            open[i] = !bit(reachable_, i);
-        for (int axis = 0; axis < 3; ++axis)
-            open = windowAny(open, size_, axis, 1, 1, true);
-        for (std::size_t i = 0; i < n; ++i)
-            open[i] = !open[i];  // eroded
-        for (int axis = 0; axis < 3; ++axis)
-            open = windowAny(open, size_, axis, 1, 1, false);
-
+    void GroundTruth::walkViewable(const std::vector<char> &body, const std::vector<char> &open,
+                                   double range)
+    {
         // Breadth-first walk through open space from the body set; each voxel carries the body
         // voxel its walk started from and is viewable within range of it.
+        const std::size_t n = body.size();
         std::vector<std::uint64_t> viewable(reachable_.size(), 0);
         std::vector<char> seen(n, 0);
         std::vector<std::pair<std::uint32_t, std::uint32_t>> walk;  // voxel, source
@@ -151,7 +184,7 @@ namespace hire::sim
                 walk.emplace_back(std::uint32_t(i), std::uint32_t(i));
                 seen[i] = 1;
             }
-        const double limit = std::pow(p.range / res_, 2);
+        const double limit = std::pow(range / res_, 2);
         for (std::size_t head = 0; head < walk.size(); ++head)
         {
             const auto [i, source] = walk[head];

@@ -22,7 +22,21 @@ namespace hire::trajectory
     {
         const int n = static_cast<int>(P.cols());
         G.setZero(3, n);
+        // Each term adds to f and G in turn, in this order (the sums are not regrouped: the
+        // same control points give the same bits).
         double f = 0.0;
+        addSmoothness(P, G, f);
+        addFeasibility(P, G, f);
+        for (int i = kFixedPoints; i < n; ++i)
+            addClearance(P, i, G, f);
+        addWaypoints(P, G, f);
+        G.leftCols(std::min(kFixedPoints, n)).setZero();
+        return f;
+    }
+
+    void CostModel::addSmoothness(const Eigen::Matrix3Xd &P, Eigen::Matrix3Xd &G, double &f) const
+    {
+        const int n = static_cast<int>(P.cols());
         // Smoothness: third differences (jerk * dt^3).
         for (int i = 0; i + 3 < n; ++i)
         {
@@ -34,6 +48,11 @@ namespace hire::trajectory
             G.col(i + 1) += 3.0 * g;
             G.col(i) -= g;
         }
+    }
+
+    void CostModel::addFeasibility(const Eigen::Matrix3Xd &P, Eigen::Matrix3Xd &G, double &f) const
+    {
+        const int n = static_cast<int>(P.cols());
         // Feasibility: hull velocities and accelerations over the limits, measured in
         // control-point units (|V_i| dt, |A_i| dt^2) so that all terms are in m^2 and the
         // problem stays well conditioned whatever dt is.
@@ -61,44 +80,49 @@ namespace hire::trajectory
             G.col(i + 1) -= 2.0 * g;
             G.col(i) += g;
         }
-        // Static and dynamic clearance at the free control points.
+    }
+
+    void CostModel::addClearance(const Eigen::Matrix3Xd &P, int i, Eigen::Matrix3Xd &G,
+                                 double &f) const
+    {
+        // Static and dynamic clearance at free control point i.
         const double horizon = p.people.prediction.horizon;
-        for (int i = kFixedPoints; i < n; ++i)
+        const Vec3 pt = P.col(i);
+        if (problem.distance && p.weightStatic > 0.0)
         {
-            const Vec3 pt = P.col(i);
-            if (problem.distance && p.weightStatic > 0.0)
+            Vec3 g = Vec3::Zero();
+            const double d = problem.distance(pt, &g);
+            const double e = p.staticThreshold - d;
+            if (e > 0.0)
             {
-                Vec3 g = Vec3::Zero();
-                const double d = problem.distance(pt, &g);
-                const double e = p.staticThreshold - d;
-                if (e > 0.0)
-                {
-                    f += p.weightStatic * e * e;
-                    G.col(i) -= 2.0 * p.weightStatic * e * g;
-                }
-            }
-            if (p.weightDynamic <= 0.0)
-                continue;
-            const double t = problem.startTime + std::clamp((i - 1) * dt, 0.0, duration);
-            for (const DynamicObstacle &o : problem.people)
-            {
-                const double tau = predictionAge(o, t, p.people.prediction);
-                if (tau < 0.0)
-                    continue;
-                const double thr =
-                    p.dynamicThreshold * (1.0 - p.dynamicThresholdTaper * tau / horizon);
-                Vec3 g;
-                const Vec3 half = o.halfExtentsAt(t);
-                const double d = signedDistanceToCylinder(pt, o.position + o.velocity * tau,
-                                                          half.head<2>().norm(), half.z(), &g);
-                const double e = thr - d;
-                if (e > 0.0)
-                {
-                    f += p.weightDynamic * e * e;
-                    G.col(i) -= 2.0 * p.weightDynamic * e * g;
-                }
+                f += p.weightStatic * e * e;
+                G.col(i) -= 2.0 * p.weightStatic * e * g;
             }
         }
+        if (p.weightDynamic <= 0.0)
+            return;
+        const double t = problem.startTime + std::clamp((i - 1) * dt, 0.0, duration);
+        for (const DynamicObstacle &o : problem.people)
+        {
+            const double tau = predictionAge(o, t, p.people.prediction);
+            if (tau < 0.0)
+                continue;
+            const double thr = p.dynamicThreshold * (1.0 - p.dynamicThresholdTaper * tau / horizon);
+            Vec3 g;
+            const Vec3 half = o.halfExtentsAt(t);
+            const double d = signedDistanceToCylinder(pt, o.position + o.velocity * tau,
+                                                      half.head<2>().norm(), half.z(), &g);
+            const double e = thr - d;
+            if (e > 0.0)
+            {
+                f += p.weightDynamic * e * e;
+                G.col(i) -= 2.0 * p.weightDynamic * e * g;
+            }
+        }
+    }
+
+    void CostModel::addWaypoints(const Eigen::Matrix3Xd &P, Eigen::Matrix3Xd &G, double &f) const
+    {
         // Waypoint following (the last waypoint is the goal).
         for (std::size_t k = 0; k < wpFirst.size(); ++k)
         {
@@ -110,7 +134,5 @@ namespace hire::trajectory
             for (int m = 0; m < 4; ++m)
                 G.col(wpFirst[k] + m) += 2.0 * w * wpWeights[k][m] * r;
         }
-        G.leftCols(std::min(kFixedPoints, n)).setZero();
-        return f;
     }
 }  // namespace hire::trajectory

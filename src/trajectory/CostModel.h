@@ -25,6 +25,14 @@ namespace hire::trajectory
         /// J(P); G receives dJ/dP (3 x N).
         double evaluate(const Eigen::Matrix3Xd &P, Eigen::Matrix3Xd &G) const;
 
+        /// The terms of J, each added to f and G: smoothness (third differences), feasibility
+        /// (hull velocities and accelerations over the limits), static and dynamic clearance at
+        /// free control point i, waypoint following.
+        void addSmoothness(const Eigen::Matrix3Xd &P, Eigen::Matrix3Xd &G, double &f) const;
+        void addFeasibility(const Eigen::Matrix3Xd &P, Eigen::Matrix3Xd &G, double &f) const;
+        void addClearance(const Eigen::Matrix3Xd &P, int i, Eigen::Matrix3Xd &G, double &f) const;
+        void addWaypoints(const Eigen::Matrix3Xd &P, Eigen::Matrix3Xd &G, double &f) const;
+
         const OptimizerParams &p;
         const TrajectoryProblem &problem;
         double dt{1.0};

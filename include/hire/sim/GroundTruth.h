@@ -185,6 +185,24 @@ namespace hire::sim
         void floodFill(const Vec3 &start);
         /// Runs of consecutive set bits of b along x.
         std::vector<Run> runsOf(const std::vector<std::uint64_t> &b) const;
+        /// computeRobotReach's steps: the voxels no box centre may occupy (occupied voxels
+        /// grown by reach), the valid centre nearest start (the grid's size if none), the
+        /// centres flood-filled from seed (fills boxReachable_), the reachable voxels in some
+        /// free 3 x 3 x 3 block, and the walk through those from the box's body (fills
+        /// viewable_).
+        std::vector<char> boxCentresBlocked(const Eigen::Vector3i &reach) const;
+        bool centreOk(std::size_t i, const std::vector<char> &blocked,
+                      const Box3 &centreBounds) const
+        {
+            return !blocked[i] && centreBounds.contains(voxelCenter(coordsOf(i)));
+        }
+        std::size_t reachSeed(const Vec3 &start, const std::vector<char> &blocked,
+                              const Box3 &centreBounds) const;
+        std::vector<char> boxCentresFrom(std::size_t seed, const std::vector<char> &blocked,
+                                         const Box3 &centreBounds);
+        std::vector<char> openSpace() const;
+        void walkViewable(const std::vector<char> &body, const std::vector<char> &open,
+                          double range);
         /// Voxels of runs the map knows (state Free or Occupied).
         std::size_t knownCount(const OccupancyMap &map, const std::vector<Run> &runs) const;
 
