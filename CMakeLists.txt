@@ -25,7 +25,10 @@ list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(HireDependencies)
 include(HireTargets)
 
-hire_add_module(map DEPS hire_deps_octomap Eigen3::Eigen)
+# core: general types and utilities (geometry, errors, parameter tables, timing, file access,
+# tours, people as boxes); every other module depends on it, it on none.
+hire_add_module(core DEPS Eigen3::Eigen)
+hire_add_module(map DEPS hire_core hire_deps_octomap)
 hire_add_module(spaces DEPS hire_map hire_deps_ompl)
 hire_add_module(validity DEPS hire_spaces hire_deps_fcl)
 hire_add_module(planners DEPS hire_validity hire_deps_opencv Boost::graph)

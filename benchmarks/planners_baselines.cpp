@@ -18,7 +18,7 @@
 #include "hire/sim/DepthCamera.h"
 #include "hire/sim/ProceduralWorlds.h"
 #include "hire/spaces/PositionYawStateSpace.h"
-#include "hire/validity/OctomapMotionValidator.h"
+#include "hire/validity/OctomapValidity.h"
 
 namespace
 {

@@ -10,11 +10,11 @@
 #include <nlohmann/json.hpp>
 
 #include "ToolMain.h"
+#include "hire/core/FileAccess.h"
 #include "hire/episode/BenchmarkResults.h"
 #include "hire/episode/BenchmarkSweep.h"
 #include "hire/episode/ConfigFile.h"
 #include "hire/episode/PlannerVariant.h"
-#include "hire/map/FileAccess.h"
 #include "hire/planners/PlannerFactory.h"
 #include "hire/sim/WorldLoader.h"
 

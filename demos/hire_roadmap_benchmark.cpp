@@ -18,15 +18,15 @@
 #include <iostream>
 
 #include "ToolMain.h"
+#include "hire/core/FileAccess.h"
 #include "hire/episode/BenchmarkQueries.h"
 #include "hire/episode/BenchmarkResults.h"
 #include "hire/episode/BenchmarkSweep.h"
 #include "hire/episode/Episode.h"
-#include "hire/map/FileAccess.h"
 #include "hire/planners/hire/HIRE.h"
 #include "hire/sim/WorldLoader.h"
 #include "hire/spaces/PositionYawStateSpace.h"
-#include "hire/validity/OctomapMotionValidator.h"
+#include "hire/validity/OctomapValidity.h"
 
 namespace fs = std::filesystem;
 namespace ob = ompl::base;

@@ -16,8 +16,8 @@
 #include <nlohmann/json.hpp>
 
 #include "ToolMain.h"
+#include "hire/core/GridSize.h"
 #include "hire/episode/Episode.h"
-#include "hire/map/GridSize.h"
 #include "hire/sim/GroundTruth.h"
 #include "hire/sim/WorldLoader.h"
 #include "hire/sim/YamlWorld.h"

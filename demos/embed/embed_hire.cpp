@@ -6,12 +6,8 @@
 #include <iostream>
 #include <memory>
 
-#include "hire/map/OccupancyMap.h"
-#include "hire/planners/hire/FrontierDetector.h"
-#include "hire/planners/hire/FrontierValidStateSampler.h"
-#include "hire/planners/hire/HIRE.h"
-#include "hire/spaces/PositionYawStateSpace.h"
-#include "hire/validity/OctomapMotionValidator.h"
+#include "hire/hire.h"
+#include "hire/planners/hire/FrontierDetector.h"  // the frontiers for the sampler (OpenCV)
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;

@@ -7,8 +7,8 @@
 #include <sstream>
 #include <tuple>
 
+#include "hire/core/Types.h"
 #include "hire/episode/BenchmarkLog.h"
-#include "hire/map/Types.h"
 
 namespace fs = std::filesystem;
 

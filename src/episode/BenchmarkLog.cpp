@@ -10,7 +10,7 @@
 #include <set>
 #include <sstream>
 
-#include "hire/map/Types.h"
+#include "hire/core/Types.h"
 
 namespace hire::episode
 {

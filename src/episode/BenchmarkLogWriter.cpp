@@ -4,8 +4,8 @@
 #include <set>
 #include <sstream>
 
+#include "hire/core/Types.h"
 #include "hire/episode/BenchmarkLog.h"
-#include "hire/map/Types.h"
 
 namespace hire::episode
 {

@@ -14,7 +14,7 @@
 #include <fstream>
 #include <iterator>
 
-#include "hire/map/Types.h"
+#include "hire/core/Types.h"
 
 namespace hire::episode
 {

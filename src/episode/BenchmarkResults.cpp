@@ -5,7 +5,7 @@
 #include <fstream>
 #include <map>
 
-#include "hire/map/Types.h"
+#include "hire/core/Types.h"
 
 namespace fs = std::filesystem;
 

@@ -13,9 +13,9 @@
 #include <set>
 #include <sstream>
 
+#include "hire/core/FileAccess.h"
+#include "hire/core/Types.h"
 #include "hire/episode/PlannerVariant.h"
-#include "hire/map/FileAccess.h"
-#include "hire/map/Types.h"
 
 namespace fs = std::filesystem;
 

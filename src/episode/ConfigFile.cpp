@@ -9,12 +9,12 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "hire/map/FileAccess.h"
+#include "hire/core/FileAccess.h"
 #include "hire/planners/PlannerFactory.h"
 #include "hire/planners/PlannerParams.h"
 #include "hire/sim/YamlDocument.h"
 #include "hire/spaces/PositionYawStateSpace.h"
-#include "hire/validity/OctomapMotionValidator.h"
+#include "hire/validity/OctomapValidity.h"
 
 namespace hire::episode
 {

@@ -11,13 +11,13 @@
 
 #include "EpisodeSummary.h"
 #include "MissionLog.h"
+#include "hire/core/FileAccess.h"
+#include "hire/core/GridSize.h"
 #include "hire/episode/Pictures.h"
-#include "hire/map/FileAccess.h"
-#include "hire/map/GridSize.h"
 #include "hire/planners/PlannerFactory.h"
 #include "hire/sim/GroundTruth.h"
 #include "hire/spaces/PositionYawStateSpace.h"
-#include "hire/validity/OctomapMotionValidator.h"
+#include "hire/validity/OctomapValidity.h"
 
 namespace hire::episode
 {

@@ -2,8 +2,8 @@
 
 #include <opencv2/imgcodecs.hpp>
 
+#include "hire/core/FileAccess.h"
 #include "hire/episode/Pictures.h"
-#include "hire/map/FileAccess.h"
 #include "hire/planners/hire/HIRE.h"
 
 namespace hire::episode

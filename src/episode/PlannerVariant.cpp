@@ -4,7 +4,7 @@
 #include <cctype>
 #include <set>
 
-#include "hire/map/Types.h"
+#include "hire/core/Types.h"
 #include "hire/planners/PlannerFactory.h"
 
 namespace hire::episode

@@ -1,5 +1,5 @@
 #include "hire/exploration/Explorer.h"
-#include "hire/map/Stopwatch.h"
+#include "hire/core/Stopwatch.h"
 
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/ProblemDefinition.h>
@@ -107,7 +107,7 @@ namespace hire::exploration
     void Explorer::retireViews(const Vec3 &p)
     {
         exploration_->retireViewsNear(p, params_.stallRadius);
-        retiredViews_.push_back(p);
+        retiredViews_.push_back({p, goalGain_});
     }
 
     void Explorer::setPeople(const DynamicObstacles &people, double now)

@@ -34,7 +34,36 @@ namespace hire::exploration
                 out.push_back(dc.second);
             return out;
         }
+
+        /// Yaws for a flight through pts: along each segment (yaw while hovering in place), and
+        /// arrivalYaw at the end, the view's best, unless it is NaN (no preferred heading). A
+        /// view the check flies to is judged by what the camera sees there: arriving along the
+        /// last segment, it looked at the stairwell's wall, not over the slab (two-floor seed 17).
+        std::vector<double> travelYaws(const std::vector<Vec3> &pts, double yaw, double arrivalYaw)
+        {
+            std::vector<double> yaws;
+            for (std::size_t k = 0; k + 1 < pts.size(); ++k)
+            {
+                const Vec3 d = pts[k + 1] - pts[k];
+                yaws.push_back(d.head<2>().norm() > 1e-6 ? std::atan2(d.y(), d.x())
+                                                         : (yaws.empty() ? yaw : yaws.back()));
+            }
+            yaws.push_back(std::isfinite(arrivalYaw) ? arrivalYaw
+                                                     : (yaws.empty() ? yaw : yaws.back()));
+            return yaws;
+        }
     }  // namespace
+
+    bool Explorer::hiddenByRetiredView(const Vec3 &view, double predictedGain) const
+    {
+        return std::any_of(retiredViews_.begin(), retiredViews_.end(),
+                           [&](const RetiredView &r)
+                           {
+                               return (r.position - view).norm() <= params_.stallRadius &&
+                                      predictedGain <=
+                                          params_.completionCheckGainRatio * r.predictedGain;
+                           });
+    }
 
     bool Explorer::flyToRemainingView(double t, const Vec3 &position, const Vec3 &velocity,
                                       double yaw, IterationRecord &rec)
@@ -56,12 +85,8 @@ namespace hire::exploration
             if (ptc || attempts > params_.maxReselections)
                 break;
             const Vec3 goal = grid.center(c);
-            if (std::any_of(retiredViews_.begin(), retiredViews_.end(),
-                            [&](const Vec3 &r)
-                            { return (r - goal).norm() <= params_.stallRadius; }))
-                continue;
             const double gain = exploration_->viewGain(goal);
-            if (gain < minGain)
+            if (gain < minGain || hiddenByRetiredView(goal, gain * std::pow(map_->resolution(), 3)))
                 continue;
             ++attempts;
             std::vector<Vec3> centres;
@@ -71,14 +96,7 @@ namespace hire::exploration
             if (pts.empty())
                 continue;
             pts.insert(pts.begin(), position);
-            std::vector<double> yaws;
-            for (std::size_t k = 0; k + 1 < pts.size(); ++k)
-            {
-                const Vec3 d = pts[k + 1] - pts[k];
-                yaws.push_back(d.head<2>().norm() > 1e-6 ? std::atan2(d.y(), d.x())
-                                                         : (yaws.empty() ? yaw : yaws.back()));
-            }
-            yaws.push_back(yaws.empty() ? yaw : yaws.back());
+            const std::vector<double> yaws = travelYaws(pts, yaw, exploration_->viewYaw(goal));
             const TrajectoryKind kind = startTrajectory(t, pts, yaws, yaw, velocity, rec);
             if (kind == TrajectoryKind::Failed)
                 continue;

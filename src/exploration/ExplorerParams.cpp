@@ -3,14 +3,16 @@
 
 namespace hire::exploration
 {
-    const ParamTable<ExplorerParams> &ExplorerParams::table()
+    namespace
     {
         using E = ExplorerParams;
         using R = ParamRange;
-        static const ParamTable<E> t =
-            ParamTable<E>()
-                .real("depth_min_range", &E::depthMinRange, R::closed(0, 10),
-                      "ExplorerParams::depthMinRange", "depth pixels closer are ignored (m)")
+
+        /// Mapping, planning budget, trajectory and flight.
+        void flightRows(ParamTable<E> &t)
+        {
+            t.real("depth_min_range", &E::depthMinRange, R::closed(0, 10),
+                   "ExplorerParams::depthMinRange", "depth pixels closer are ignored (m)")
                 .real("depth_max_range", &E::depthMaxRange, R::closed(0.1, 50),
                       "ExplorerParams::depthMaxRange", "camera range used for mapping (m)")
                 .real("planner_time_budget", &E::plannerTimeBudget, R::closed(0.001, 60),
@@ -40,9 +42,14 @@ namespace hire::exploration
                       "once people are seen, the flight direction stays this close to the camera "
                       "axis (rad; pi or more: off)")
                 .real("look_speed", &E::lookSpeed, R::closed(0, 20), "ExplorerParams::lookSpeed",
-                      "speed above which that holds (m/s)")
-                .real("escape_gap", &E::escapeGap, R::closed(0, 5), "ExplorerParams::escapeGap",
-                      "a hover closer than this to a person's prediction side-steps (m)")
+                      "speed above which that holds (m/s)");
+        }
+
+        /// Around people: side-steps, refuge, overflight, re-selection, cool-down, freeze.
+        void peopleRows(ParamTable<E> &t)
+        {
+            t.real("escape_gap", &E::escapeGap, R::closed(0, 5), "ExplorerParams::escapeGap",
+                   "a hover closer than this to a person's prediction side-steps (m)")
                 .real("escape_distance", &E::escapeDistance, R::closed(0.1, 5),
                       "ExplorerParams::escapeDistance", "length of the side-step (m)")
                 .integer("escape_directions", &E::escapeDirections, R::closed(4, 64),
@@ -97,10 +104,15 @@ namespace hire::exploration
                       "ExplorerParams::freezeTimeout",
                       "after this long without a trajectory to a goal, the next is checked "
                       "against the people's own boxes, not the out-of-view reachable sets (s; 0: "
-                      "off)")
-                .real("stall_fraction", &E::stallFraction, R::closed(0, 1),
-                      "ExplorerParams::stallFraction",
-                      "a goal adding less than this fraction of its predicted gain is unproductive")
+                      "off)");
+        }
+
+        /// Goals and the end of the mission: stalls, completion and its check, take-off.
+        void goalRows(ParamTable<E> &t)
+        {
+            t.real("stall_fraction", &E::stallFraction, R::closed(0, 1),
+                   "ExplorerParams::stallFraction",
+                   "a goal adding less than this fraction of its predicted gain is unproductive")
                 .real("stall_volume", &E::stallVolume, R::closed(0, 1e3),
                       "ExplorerParams::stallVolume",
                       "a goal adding less known volume is unproductive (m^3)")
@@ -125,12 +137,30 @@ namespace hire::exploration
                          "ExplorerParams::completionCheckTries",
                          "unproductive completion-check flights in a row after which it is not "
                          "run again until the planner finds a path")
+                .real("completion_check_gain_ratio", &E::completionCheckGainRatio,
+                      R::closed(1, 1e6), "ExplorerParams::completionCheckGainRatio",
+                      "that search still flies to a view near a retired one when it predicts more "
+                      "than this many times the retired goal's gain")
                 .real("idle_replan_period", &E::idleReplanPeriod, R::closed(0.01, 60),
                       "ExplorerParams::idleReplanPeriod",
                       "wait between iterations that found no path (s)")
                 .vec3("takeoff_clearance", &E::takeoffClearance, R::closed(0, 100),
                       "ExplorerParams::takeoffClearance",
                       "half extents of the box set free around the start at take-off, M_init (m)");
+        }
+
+    }  // namespace
+
+    const ParamTable<ExplorerParams> &ExplorerParams::table()
+    {
+        static const ParamTable<E> t = []
+        {
+            ParamTable<E> rows;
+            flightRows(rows);
+            peopleRows(rows);
+            goalRows(rows);
+            return rows;
+        }();
         return t;
     }
 

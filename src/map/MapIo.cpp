@@ -10,7 +10,7 @@
 
 #include "MapGrid.h"
 #include "MapTree.h"
-#include "hire/map/FileAccess.h"
+#include "hire/core/FileAccess.h"
 #include "hire/map/OccupancyMap.h"
 #include "hire/map/OctomapFile.h"
 

@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <string>
 
-#include "hire/map/GridSize.h"
+#include "hire/core/GridSize.h"
 #include "hire/map/OccupancyMap.h"
 
 namespace hire

@@ -8,7 +8,7 @@
 #include <cmath>
 #include <limits>
 
-#include "hire/map/GridSize.h"
+#include "hire/core/GridSize.h"
 #include "hire/sim/GeometryQueries.h"
 
 namespace hire::sim

@@ -10,7 +10,7 @@
 #include <limits>
 #include <queue>
 
-#include "hire/map/OpenTour.h"
+#include "hire/core/OpenTour.h"
 
 namespace hire::sim
 {

@@ -14,7 +14,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "hire/map/FileAccess.h"
+#include "hire/core/FileAccess.h"
 #include "hire/sim/GeometryQueries.h"
 #include "hire/sim/MeshLoader.h"
 

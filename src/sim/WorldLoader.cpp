@@ -12,7 +12,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "hire/map/FileAccess.h"
+#include "hire/core/FileAccess.h"
 #include "hire/map/OctomapFile.h"
 #include "hire/sim/ProceduralWorlds.h"
 #include "hire/sim/SdfLoader.h"

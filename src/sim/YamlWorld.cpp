@@ -10,7 +10,7 @@
 #include <filesystem>
 #include <set>
 
-#include "hire/map/FileAccess.h"
+#include "hire/core/FileAccess.h"
 #include "hire/sim/YamlDocument.h"
 
 namespace hire::sim

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "hire/map/Types.h"
+#include "hire/core/Types.h"
 #include "hire/trajectory/PeopleCheck.h"
 
 namespace hire::trajectory

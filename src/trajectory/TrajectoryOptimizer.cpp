@@ -1,5 +1,5 @@
 #include "hire/trajectory/TrajectoryOptimizer.h"
-#include "hire/map/Stopwatch.h"
+#include "hire/core/Stopwatch.h"
 
 #include <algorithm>
 #include <chrono>

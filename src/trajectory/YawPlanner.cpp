@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "hire/map/Types.h"
+#include "hire/core/Types.h"
 
 namespace hire::trajectory
 {

@@ -14,7 +14,7 @@
 #include "hire/episode/BenchmarkResults.h"
 #include "hire/episode/BenchmarkSweep.h"
 #include "hire/spaces/PositionYawStateSpace.h"
-#include "hire/validity/OctomapMotionValidator.h"
+#include "hire/validity/OctomapValidity.h"
 
 #include <ompl/base/ScopedState.h>
 

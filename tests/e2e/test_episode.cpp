@@ -10,7 +10,7 @@
 #include "hire/planners/hire/HIRE.h"
 #include "hire/planners/nbvp/NBVP.h"
 #include "hire/spaces/PositionYawStateSpace.h"
-#include "hire/validity/OctomapMotionValidator.h"
+#include "hire/validity/OctomapValidity.h"
 
 using namespace hire;
 

@@ -1,10 +1,10 @@
 #define BOOST_TEST_MODULE PlannerVariant
 #include <boost/test/unit_test.hpp>
 
+#include "hire/core/Types.h"
 #include "hire/episode/BenchmarkSweep.h"
 #include "hire/episode/ConfigFile.h"
 #include "hire/episode/PlannerVariant.h"
-#include "hire/map/Types.h"
 
 using namespace hire::episode;
 

@@ -15,7 +15,7 @@
 #include "hire/planners/PlannerFactory.h"
 #include "hire/sim/Simulator.h"
 #include "hire/spaces/PositionYawStateSpace.h"
-#include "hire/validity/OctomapMotionValidator.h"
+#include "hire/validity/OctomapValidity.h"
 
 namespace hire::test
 {

@@ -18,7 +18,7 @@
 
 #include "hire/exploration/Explorer.h"
 #include "hire/spaces/PositionYawStateSpace.h"
-#include "hire/validity/OctomapMotionValidator.h"
+#include "hire/validity/OctomapValidity.h"
 
 using namespace hire;
 using exploration::ExplorerParams;
@@ -77,6 +77,8 @@ namespace
         {
             if (informativeBeyond)
                 return p.x() > *informativeBeyond ? 1000.0 : 10.0;
+            if (richAbove && p.z() > richAbove->z() && (p - *richAbove).head<2>().norm() < 1.0)
+                return 10000.0;
             return uninformative && (p - *uninformative).norm() < 1e-6 ? 10.0 : 1000.0;
         }
         double minInformationGain() const override { return 50.0; }
@@ -89,6 +91,8 @@ namespace
         std::optional<Vec3> uninformative;  ///< a view whose gain is below the threshold
         /// When set, only views beyond this x are informative (and uninformative is ignored).
         std::optional<double> informativeBeyond;
+        /// When set, views less than 1 m from it horizontally and higher up gain 10 m^3.
+        std::optional<Vec3> richAbove;
 
     private:
         /// A straight path from the latest start state to goal, as the solution.
@@ -586,6 +590,39 @@ BOOST_AUTO_TEST_CASE(the_loop_flies_to_a_view_the_planner_missed_before_it_compl
     BOOST_TEST(control.explorer->complete());
     BOOST_TEST(control.planner->retired.empty());
     BOOST_TEST((control.ref.position - Vec3(1, 2, 1)).norm() < 1e-6);
+}
+
+// A retired view hides the views around it from the completion check only where they predict
+// what it did: one predicting more than completion_check_gain_ratio times its gain sees something
+// else (a stairwell's views over the slab's edge).
+BOOST_AUTO_TEST_CASE(a_retired_view_hides_only_views_that_predict_no_more_than_it_did)
+{
+    const Vec3 spent(5, 2, 1);
+    const auto firstCheck = [&](double ratio)
+    {
+        ExplorerParams ep = quietLoop();
+        ep.completionCheckGainRatio = ratio;
+        Rig rig({spent}, ep);
+        rig.planner->richAbove = spent;
+        rig.run(600.0);
+        BOOST_REQUIRE(!rig.planner->retired.empty());
+        BOOST_TEST((rig.planner->retired.front() - spent).norm() < 0.3);
+        for (const exploration::IterationRecord &r : rig.explorer->iterations())
+            if (r.action == LoopAction::CompletionCheck)
+                return std::make_pair(r.goal, r.goalGain);
+        BOOST_FAIL("no completion check flight");
+        return std::make_pair(Vec3(Vec3::Zero()), 0.0);
+    };
+    // The spent goal predicted 1 m^3 (1000 voxels of 0.1 m); within stall_radius 2 m the views
+    // above it predict 10 m^3 > 4 x 1: the check flies up there, the nearest view not hidden.
+    const auto [up, upGain] = firstCheck(4.0);
+    BOOST_TEST((up - spent).norm() <= quietLoop().stallRadius);
+    BOOST_TEST(up.z() > spent.z());
+    BOOST_TEST(std::abs(upGain - 10.0) < 1e-9);
+    // Control: with a ratio above 10 they are hidden too; the check's view lies beyond 2 m.
+    const auto [away, awayGain] = firstCheck(20.0);
+    BOOST_TEST((away - spent).norm() > quietLoop().stallRadius);
+    BOOST_TEST(std::abs(awayGain - 1.0) < 1e-9);
 }
 
 BOOST_AUTO_TEST_CASE(replan_reasons_and_loop_actions_keep_their_csv_names)

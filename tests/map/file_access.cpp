@@ -6,8 +6,8 @@
 #include <fstream>
 #include <string>
 
-#include "hire/map/FileAccess.h"
-#include "hire/map/GridSize.h"
+#include "hire/core/FileAccess.h"
+#include "hire/core/GridSize.h"
 
 using namespace hire;
 namespace fs = std::filesystem;

@@ -10,7 +10,7 @@
 #include "hire/map/OccupancyMap.h"
 #include "hire/planners/hire/InformativeViewGoal.h"
 #include "hire/spaces/PositionYawStateSpace.h"
-#include "hire/validity/OctomapMotionValidator.h"
+#include "hire/validity/OctomapValidity.h"
 #include "hire/validity/OctomapValidityChecker.h"
 
 namespace hire::test

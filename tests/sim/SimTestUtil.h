@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <string>
 
-#include "hire/map/Types.h"
+#include "hire/core/Types.h"
 
 namespace hire::test
 {

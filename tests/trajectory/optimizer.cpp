@@ -4,8 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "hire/core/Types.h"
 #include "hire/map/OccupancyMap.h"
-#include "hire/map/Types.h"
 #include "hire/trajectory/MapDistance.h"
 #include "hire/trajectory/PeopleCheck.h"
 #include "hire/trajectory/TrajectoryOptimizer.h"

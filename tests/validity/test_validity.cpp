@@ -7,7 +7,7 @@
 #include <random>
 
 #include "hire/spaces/PositionYawStateSpace.h"
-#include "hire/validity/OctomapMotionValidator.h"
+#include "hire/validity/OctomapValidity.h"
 
 using namespace hire;
 using spaces::PositionYawStateSpace;

@@ -87,7 +87,7 @@ namespace hire::episode
     /// planner and seed.
     std::vector<EpisodeRecord> collectEpisodes(const std::string &outDir);
 
-    /// Tunables of the exploration log (DESIGN.md §6).
+    /// Tunables of the exploration log (README).
     struct LogParams
     {
         /// A run is "solved" when the planner declared completion and coverage reached this

@@ -10,7 +10,7 @@
 
 namespace hire::episode
 {
-    /// How a child process ended, as the benchmark log records it (DESIGN.md §6: an episode that
+    /// How a child process ended, as the benchmark log records it (an episode that
     /// crashes is a run with status "Crash", not a missing run).
     struct ProcessResult
     {

@@ -5,11 +5,11 @@
 #include <cstdint>
 #include <vector>
 
-#include "hire/map/Types.h"
+#include "hire/core/Types.h"
 
 namespace hire::episode
 {
-    /// Point-to-point queries of the roadmap benchmark (DESIGN.md §2: with a GoalState, HIRE's
+    /// Point-to-point queries of the roadmap benchmark (with a GoalState, HIRE's
     /// roadmap answers them next to PRM, LazyPRM, RRTConnect, RRT*).
     struct QueryParams
     {

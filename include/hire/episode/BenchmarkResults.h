@@ -38,7 +38,7 @@ namespace hire::episode
     bool havePlotting(const ResultsParams &params);
 
     /**
-     * (Re)builds everything from the episode folders of outDir (DESIGN.md §6): one OMPL log per
+     * (Re)builds everything from the episode folders of outDir (README): one OMPL log per
      * world (buildWorldLog, DIR/<world-tag>.log), DIR/results.db through
      * ompl_benchmark_statistics, and the exploration-rate plots and DIR/report.md through
      * plot_benchmark.py. Missing tools are skipped with a message; a tool that fails is reported

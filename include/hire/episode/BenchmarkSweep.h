@@ -38,7 +38,7 @@ namespace hire::episode
         void validate() const;
     };
 
-    /// What hire_benchmark runs (DESIGN.md §6): planners x worlds x seeds 1..runs.
+    /// What hire_benchmark runs (README): planners x worlds x seeds 1..runs.
     struct SweepParams
     {
         std::vector<std::string> worlds;    ///< non-empty; tags must be distinct

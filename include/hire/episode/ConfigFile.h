@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "hire/core/ParamTable.h"
 #include "hire/episode/Episode.h"
-#include "hire/map/ParamTable.h"
 
 namespace hire::episode
 {

@@ -17,7 +17,7 @@
 
 namespace hire::episode
 {
-    /// One exploration episode as `hire_explore` runs it (DESIGN.md §6): world, planner, seed,
+    /// One exploration episode as `hire_explore` runs it (README): world, planner, seed,
     /// the parameters of every layer, and where to write.
     struct EpisodeConfig
     {
@@ -58,7 +58,7 @@ namespace hire::episode
     };
 
     /// The coverages whose first crossing summary.json reports (`time_to_coverage_s`) and the
-    /// coverage picture marks: DESIGN.md §6's 0.5 / 0.9 / 0.95, and 0.99, where the planners'
+    /// coverage picture marks: the 0.5 / 0.9 / 0.95, and 0.99, where the planners'
     /// different completion rules (HIRE: no view above min_information_gain; the frontier
     /// baselines: no frontier cluster) do not yet count.
     inline constexpr std::array<double, 4> kCoverageMilestones{0.5, 0.9, 0.95, 0.99};

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "hire/map/DynamicObstacle.h"
+#include "hire/core/DynamicObstacle.h"
 #include "hire/map/OccupancyMap.h"
 #include "hire/planners/hire/HIRE.h"
 

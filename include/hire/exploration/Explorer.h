@@ -9,11 +9,11 @@
 #include <string>
 #include <vector>
 
+#include "hire/core/DynamicObstacle.h"
+#include "hire/core/ReferenceState.h"
 #include "hire/exploration/EnclosedUnknownFilter.h"
 #include "hire/exploration/PeopleTracker.h"
-#include "hire/map/DynamicObstacle.h"
 #include "hire/map/OccupancyMap.h"
-#include "hire/map/ReferenceState.h"
 #include "hire/planners/ExplorationPlanner.h"
 #include "hire/trajectory/PeopleCheck.h"
 #include "hire/trajectory/Trajectory.h"
@@ -22,7 +22,7 @@
 
 namespace hire::exploration
 {
-    /// Tunables of the exploration loop (paper Sec. IV, main loop; DESIGN.md §1.6).
+    /// Tunables of the exploration loop (paper Sec. IV, main loop; docs/design.md).
     struct ExplorerParams
     {
         double depthMinRange{0.1};  ///< depth pixels closer are ignored (m), [0, 10]
@@ -175,10 +175,11 @@ namespace hire::exploration
         int completeAfter{3};
         /// Ours: before those iterations end the mission, the loop searches the map's known free
         /// space (a lattice of robot positions, planners::FreeSpaceGrid) outward from the robot
-        /// for a position whose view gain reaches the planner's minimum and that is not near a
-        /// retired view, and flies there (the planner's roadmap may not reach it: a start
-        /// component without goals, a gap its sampler missed). The mission ends only when there
-        /// is none. false = the planner's verdict alone.
+        /// for a position whose view gain reaches the planner's minimum and that no retired view
+        /// hides (completionCheckGainRatio), and flies there, arriving at the view's best yaw
+        /// (the planner's roadmap may not reach it: a start component without goals, a gap its
+        /// sampler missed). The mission ends only when there is none. false = the planner's
+        /// verdict alone.
         bool completionCheck{true};
         /// Lattice spacing of that search (m), [0.1, 2]; views are evaluated every other cell.
         double completionCheckSpacing{0.3};
@@ -188,6 +189,11 @@ namespace hire::exploration
         /// the small views the gain model overrates (unknown voxels inside walls seen through
         /// gaps in their mapped faces), which it would otherwise fly to one after another.
         int completionCheckTries{3};
+        /// A view within stallRadius of a retired one still counts for that search when it
+        /// predicts more than this many times the retired goal's predicted gain, [1, 1e6]: it
+        /// sees something else, not the same overrated voxels (in a stairwell, 0.4 m higher
+        /// over the slab's edge, 8 times as much).
+        double completionCheckGainRatio{4.0};
         double idleReplanPeriod{
             0.5};  ///< wait between iterations that found no path (s), [0.01, 60]
         /// M_init (paper Sec. III): half extents of the box set free around the start at the
@@ -403,8 +409,12 @@ namespace hire::exploration
         /// Tells the planner what the camera saw from position at yaw (notifyViewTaken), unless
         /// people are tracked.
         void noteViewTaken(const Vec3 &position, double yaw);
-        /// Retires the planner's views within stallRadius of p and remembers p (retiredViews_).
+        /// Retires the planner's views within stallRadius of p and remembers p with the current
+        /// goal's predicted gain (retiredViews_).
         void retireViews(const Vec3 &p);
+        /// True if view, predicted to gain predictedGain (m^3), lies within stallRadius of a
+        /// retired view and does not predict more than completionCheckGainRatio times its gain.
+        bool hiddenByRetiredView(const Vec3 &view, double predictedGain) const;
         /// ExplorerParams::completionCheck: flies to the nearest informative view that known free
         /// space leads to (sets the trajectory and path_, fills rec); false when there is none.
         bool flyToRemainingView(double t, const Vec3 &position, const Vec3 &velocity, double yaw,
@@ -527,7 +537,14 @@ namespace hire::exploration
         bool peopleSeen() const { return peopleTop_ > -kInfinity; }
         bool complete_{false};
         int emptyIterations_{0};
-        std::vector<Vec3> retiredViews_;  ///< where the loop retired views (retireViewsNear)
+        /// Where the loop retired views (retireViewsNear), and what the goal there was predicted
+        /// to gain (m^3).
+        struct RetiredView
+        {
+            Vec3 position;
+            double predictedGain;
+        };
+        std::vector<RetiredView> retiredViews_;
         std::size_t knownAtTrajectoryStart_{0};
         double goalGain_{0.0};  ///< predicted gain (m^3) of the goal being flown to
         /// Who chose the goal being flown to.

@@ -5,9 +5,9 @@
 #include <optional>
 #include <vector>
 
+#include "hire/core/DynamicObstacle.h"
 #include "hire/exploration/ReachableSet.h"
 #include "hire/map/DepthImage.h"
-#include "hire/map/DynamicObstacle.h"
 #include "hire/trajectory/PeopleCheck.h"
 #include "hire/trajectory/Trajectory.h"
 

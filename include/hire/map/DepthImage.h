@@ -3,7 +3,7 @@
 
 #include <vector>
 
-#include "hire/map/Types.h"
+#include "hire/core/Types.h"
 
 namespace hire
 {

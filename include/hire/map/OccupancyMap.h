@@ -7,9 +7,9 @@
 #include <unordered_map>
 #include <vector>
 
+#include "hire/core/ParamTable.h"
+#include "hire/core/Types.h"
 #include "hire/map/DepthImage.h"
-#include "hire/map/ParamTable.h"
-#include "hire/map/Types.h"
 
 namespace octomap
 {
@@ -41,7 +41,7 @@ namespace hire
         Free       ///< unknown space is traversable (optimistic)
     };
 
-    /// OctoMap's probabilistic sensor model (DESIGN.md §4 defaults).
+    /// OctoMap's probabilistic sensor model (the authors' defaults).
     struct SensorModel
     {
         double probHit{0.70};             ///< P(occupied | hit), range (0.5, 1)

@@ -1,6 +1,7 @@
 #ifndef HIRE_PLANNERS_EXPLORATION_PLANNER_H
 #define HIRE_PLANNERS_EXPLORATION_PLANNER_H
 
+#include <limits>
 #include <vector>
 
 #include "hire/map/OccupancyMap.h"
@@ -60,6 +61,12 @@ namespace hire::planners
         /// Information gain (voxels) of the best view from p (any yaw), for the loop's
         /// "goal no longer informative" check.
         virtual double viewGain(const Vec3 &p) const = 0;
+        /// The yaw (rad) of that best view, where a robot sent to p should look; NaN when the
+        /// planner's view model prefers no heading. Default: NaN.
+        virtual double viewYaw(const Vec3 & /*p*/) const
+        {
+            return std::numeric_limits<double>::quiet_NaN();
+        }
         /// The gain threshold below which a view is uninformative.
         virtual double minInformationGain() const = 0;
         /// Views near p proved unproductive (the robot reached a goal there and the map hardly

@@ -4,7 +4,7 @@
 #include <ompl/base/SpaceInformation.h>
 #include <utility>
 
-#include "hire/map/Types.h"
+#include "hire/core/Types.h"
 
 namespace hire::planners
 {

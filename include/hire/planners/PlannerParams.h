@@ -8,7 +8,7 @@
 #include <memory>
 #include <string>
 
-#include "hire/map/ParamTable.h"
+#include "hire/core/ParamTable.h"
 
 namespace hire::planners
 {

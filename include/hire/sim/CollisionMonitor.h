@@ -3,7 +3,7 @@
 
 #include <vector>
 
-#include "hire/map/ParamTable.h"
+#include "hire/core/ParamTable.h"
 #include "hire/sim/World.h"
 
 namespace hire::sim
@@ -12,7 +12,7 @@ namespace hire::sim
     struct CollisionMonitorParams
     {
         /// Static clearance is computed exactly up to this distance (m), range (0, 100]; farther
-        /// geometry counts as "clear" (+infinity). Well above DESIGN.md §4's 0.5 m thresholds.
+        /// geometry counts as "clear" (+infinity). Well above the authors' 0.5 m thresholds.
         double staticClearanceHorizon{5.0};
 
         /// Throws InvalidInput naming the first field out of range.
@@ -35,7 +35,7 @@ namespace hire::sim
     };
 
     /**
-     * Safety accounting of an episode (DESIGN.md §6 summary keys collisions_static,
+     * Safety accounting of an episode (summary.json keys collisions_static,
      * collisions_dynamic, min_clearance_dynamic_m): called once per simulation step with the
      * robot's axis-aligned collision box (paper Table I: 0.5 x 0.5 x 0.3 m). A collision EVENT
      * is a transition from not colliding to colliding, counted separately for static geometry

@@ -5,8 +5,8 @@
 #include <random>
 #include <vector>
 
+#include "hire/core/ParamTable.h"
 #include "hire/map/DepthImage.h"
-#include "hire/map/ParamTable.h"
 #include "hire/sim/World.h"
 
 namespace hire::sim

@@ -1,7 +1,7 @@
 #ifndef HIRE_SIM_GEOMETRY_QUERIES_H
 #define HIRE_SIM_GEOMETRY_QUERIES_H
 
-#include "hire/map/Types.h"
+#include "hire/core/Types.h"
 
 namespace hire::sim
 {

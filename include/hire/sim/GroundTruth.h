@@ -40,7 +40,7 @@ namespace hire::sim
     };
 
     /**
-     * What "explored" is measured against (DESIGN.md §6, summary.json `coverage`): the free
+     * What "explored" is measured against (README, summary.json `coverage`): the free
      * voxels inside the world's bounds that are reachable from the start, by a 6-connected flood
      * fill over voxel centres that are not inside static geometry (World::isOccupied at
      * params.time); a mesh surface occupies every voxel whose closed box a triangle meets. Voxels

@@ -4,8 +4,8 @@
 #include <cstdint>
 #include <random>
 
-#include "hire/map/DynamicObstacle.h"
-#include "hire/map/ParamTable.h"
+#include "hire/core/DynamicObstacle.h"
+#include "hire/core/ParamTable.h"
 #include "hire/sim/World.h"
 
 namespace hire::sim

@@ -7,10 +7,10 @@
 
 namespace hire::sim
 {
-    /// What the SDF loader needs to know beyond the file (DESIGN.md §5).
+    /// What the SDF loader needs to know beyond the file (docs/worlds.md).
     struct SdfLoadParams
     {
-        /// Person size when the model name has no `_X_Y_Z` suffix (DESIGN.md §4: 0.5 x 0.5 x
+        /// Person size when the model name has no `_X_Y_Z` suffix (the authors': 0.5 x 0.5 x
         /// 1.8 m); each component in (0, 10].
         Vec3 defaultPersonSize{0.5, 0.5, 1.8};
         /// Plugin file that marks a model as a walking person.
@@ -18,7 +18,7 @@ namespace hire::sim
     };
 
     /**
-     * Loads a Gazebo world through SDFormat 12 (DESIGN.md §5):
+     * Loads a Gazebo world through SDFormat 12 (docs/worlds.md):
      *  - static geometry = the collisions of every model except people: boxes become oriented
      *    boxes (roll/pitch/yaw of the world pose), upright cylinders become cylinders; spheres,
      *    capsules, ellipsoids and tilted cylinders become their oriented bounding box; planes

@@ -1,10 +1,10 @@
 #ifndef HIRE_SIM_SIMULATOR_H
 #define HIRE_SIM_SIMULATOR_H
 
+#include "hire/core/DynamicObstacle.h"
+#include "hire/core/ParamTable.h"
+#include "hire/core/ReferenceState.h"
 #include "hire/map/DepthImage.h"
-#include "hire/map/DynamicObstacle.h"
-#include "hire/map/ParamTable.h"
-#include "hire/map/ReferenceState.h"
 #include "hire/sim/CollisionMonitor.h"
 #include "hire/sim/DepthCamera.h"
 #include "hire/sim/PeopleDetector.h"

@@ -1,9 +1,9 @@
 #ifndef HIRE_SIM_UAV_MODEL_H
 #define HIRE_SIM_UAV_MODEL_H
 
-#include "hire/map/ParamTable.h"
-#include "hire/map/ReferenceState.h"
-#include "hire/map/Types.h"
+#include "hire/core/ParamTable.h"
+#include "hire/core/ReferenceState.h"
+#include "hire/core/Types.h"
 
 namespace hire::sim
 {

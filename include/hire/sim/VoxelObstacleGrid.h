@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "hire/map/Types.h"
+#include "hire/core/Types.h"
 
 namespace octomap
 {

@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "hire/map/DynamicObstacle.h"
-#include "hire/map/Types.h"
+#include "hire/core/DynamicObstacle.h"
+#include "hire/core/Types.h"
 
 namespace octomap
 {
@@ -46,7 +46,7 @@ namespace hire::sim
         Vec3 a{Vec3::Zero()}, b{Vec3::Zero()}, c{Vec3::Zero()};
     };
 
-    /// A static triangle mesh (an SDF collision `<mesh>`, DESIGN.md §5): a surface, not a solid
+    /// A static triangle mesh (an SDF collision `<mesh>`, docs/worlds.md): a surface, not a solid
     /// (docs/worlds.md, "Meshes"). Events do not move meshes.
     struct TriangleMesh
     {

@@ -6,12 +6,12 @@
 #include <string>
 #include <vector>
 
-#include "hire/map/ParamTable.h"
+#include "hire/core/ParamTable.h"
 #include "hire/sim/World.h"
 
 namespace hire::sim
 {
-    /// How a world is loaded and where the UAV takes off (DESIGN.md §5 and §6: `--world W`,
+    /// How a world is loaded and where the UAV takes off (docs/worlds.md and README: `--world W`,
     /// `--seed N`, `--start X,Y,Z`).
     struct WorldOptions
     {
@@ -45,7 +45,7 @@ namespace hire::sim
     };
 
     /**
-     * The one entry point for worlds (DESIGN.md §6). spec is
+     * The one entry point for worlds (README). spec is
      *  - a built-in name: `corridor`, `office`, `maze` (ProceduralWorlds.h; opt.seed, opt.size);
      *  - an SDFormat `.world`/`.sdf` file (SdfLoader.h);
      *  - an OctoMap `.bt` file used as ground truth (occupied voxels are obstacles, unknown ones

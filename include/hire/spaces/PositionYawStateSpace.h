@@ -4,12 +4,12 @@
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/base/spaces/SO2StateSpace.h>
 
-#include "hire/map/Types.h"
+#include "hire/core/Types.h"
 
 namespace hire::spaces
 {
     /**
-     * The UAV's configuration space R^3 x SO(2): position (x, y, z) and yaw (DESIGN.md §2). A
+     * The UAV's configuration space R^3 x SO(2): position (x, y, z) and yaw (docs/design.md). A
      * compound space so OMPL's planners, samplers and interpolation work unchanged; the state type
      * carries accessors so no caller indexes components by hand.
      */

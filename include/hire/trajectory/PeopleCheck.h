@@ -3,14 +3,15 @@
 
 #include <functional>
 
-#include "hire/map/DynamicObstacle.h"
-#include "hire/map/ParamTable.h"
-#include "hire/map/Types.h"
+#include "hire/core/DynamicObstacle.h"
+#include "hire/core/ParamTable.h"
+#include "hire/core/Types.h"
 #include "hire/trajectory/UniformBSpline.h"
 
 namespace hire::trajectory
 {
-    /// How far the constant-velocity prediction of a person is trusted (paper IV-D, DESIGN.md §4).
+    /// How far the constant-velocity prediction of a person is trusted (paper IV-D,
+    /// docs/design.md).
     struct PredictionParams
     {
         /// Prediction horizon (s) after the obstacle's measurement stamp, range (0, 60]; 2 s.

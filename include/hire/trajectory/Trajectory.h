@@ -4,8 +4,8 @@
 #include <optional>
 #include <vector>
 
-#include "hire/map/ReferenceState.h"
-#include "hire/map/Types.h"
+#include "hire/core/ReferenceState.h"
+#include "hire/core/Types.h"
 #include "hire/trajectory/TrapezoidPath.h"
 #include "hire/trajectory/UniformBSpline.h"
 #include "hire/trajectory/YawPlanner.h"

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "hire/map/DynamicObstacle.h"
-#include "hire/map/Types.h"
+#include "hire/core/DynamicObstacle.h"
+#include "hire/core/Types.h"
 #include "hire/trajectory/PeopleCheck.h"
 #include "hire/trajectory/UniformBSpline.h"
 
@@ -17,13 +17,14 @@ namespace hire::trajectory
     /// receive the gradient. Bind OccupancyMap::distance / distanceGradient, or an analytic field.
     using DistanceFunction = std::function<double(const Vec3 &p, Vec3 *grad)>;
 
-    /// Tunables of TrajectoryOptimizer (defaults: DESIGN.md §4 and paper Table I).
+    /// Tunables of TrajectoryOptimizer (defaults: paper Table I and the authors' code,
+    /// docs/design.md).
     struct OptimizerParams
     {
         // Initial spline.
-        /// Control-point spacing at cruise (m), (0, 5]; DESIGN.md §4: 0.25. The knot interval
+        /// Control-point spacing at cruise (m), (0, 5]; the authors': 0.25. The knot interval
         /// follows as dt = controlSpacing / maxVel (0.25 s) so that the nominal speed is
-        /// feasible; DESIGN.md's 0.2 s with 0.25 m would mean 1.25 m/s, above Table I's limit.
+        /// feasible; the authors' 0.2 s with 0.25 m would mean 1.25 m/s, above Table I's limit.
         double controlSpacing{0.25};
         double maxVel{1.0};  ///< speed limit (m/s), (0, 20]; Table I 1.0
         double maxAcc{1.0};  ///< acceleration limit (m/s^2), (0, 50]; 1.0

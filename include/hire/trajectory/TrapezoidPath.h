@@ -4,7 +4,7 @@
 #include <limits>
 #include <vector>
 
-#include "hire/map/Types.h"
+#include "hire/core/Types.h"
 
 namespace hire::trajectory
 {

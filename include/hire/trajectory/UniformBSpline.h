@@ -5,7 +5,7 @@
 
 #include <Eigen/Core>
 
-#include "hire/map/Types.h"
+#include "hire/core/Types.h"
 
 namespace hire::trajectory
 {

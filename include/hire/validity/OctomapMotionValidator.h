@@ -27,11 +27,6 @@ namespace hire::validity
     private:
         std::shared_ptr<const OctomapValidityChecker> checker_;
     };
-
-    /// Installs an OctomapValidityChecker and OctomapMotionValidator on si and returns the checker.
-    std::shared_ptr<OctomapValidityChecker> installOctomapValidity(
-        const ompl::base::SpaceInformationPtr &si, std::shared_ptr<const OccupancyMap> map,
-        CollisionBox box = CollisionBox(), UnknownPolicy unknown = UnknownPolicy::Occupied);
 }  // namespace hire::validity
 
 #endif

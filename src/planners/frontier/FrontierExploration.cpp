@@ -1,5 +1,5 @@
 #include "hire/planners/frontier/FrontierExploration.h"
-#include "hire/map/Stopwatch.h"
+#include "hire/core/Stopwatch.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,9 +1,10 @@
 #include "hire/planners/frontier/FrontierPlannerBase.h"
-#include "hire/map/Stopwatch.h"
+#include "hire/core/Stopwatch.h"
 
 #include <ompl/base/PlannerData.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <cmath>
+#include <limits>
 
 #include "hire/planners/hire/InformativeViewGoal.h"
 #include "hire/spaces/PositionYawStateSpace.h"
@@ -277,9 +278,12 @@ namespace hire::planners
 
     double FrontierPlannerBase::viewGain(const Vec3 &p) const
     {
-        if (!gain_ || !p.allFinite() || !map_->bounds().contains(p))
-            return 0.0;
-        return gain_->best(gain_->evaluate(*map_, p).values()).second;
+        return gain_ ? gain_->bestView(*map_, p).second : 0.0;
+    }
+
+    double FrontierPlannerBase::viewYaw(const Vec3 &p) const
+    {
+        return gain_ ? gain_->bestView(*map_, p).first : std::numeric_limits<double>::quiet_NaN();
     }
 
     void FrontierPlannerBase::retireViewsNear(const Vec3 &p, double radius)

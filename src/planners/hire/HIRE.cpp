@@ -1,9 +1,11 @@
 #include "hire/planners/hire/HIRE.h"
-#include "hire/map/Stopwatch.h"
+#include "hire/core/Stopwatch.h"
+#include "hire/planners/hire/FrontierDetector.h"
 
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/goals/GoalSampleableRegion.h>
 #include <cmath>
+#include <limits>
 
 #include "hire/planners/PlannerParams.h"
 #include "hire/planners/hire/FrontierValidStateSampler.h"
@@ -249,7 +251,13 @@ namespace hire::planners
 
     double HIRE::viewGain(const Vec3 &p) const
     {
-        return gain_ ? gain_->best(gain_->evaluate(*map_, p, &unseen_).values()).second : 0.0;
+        return gain_ ? gain_->bestView(*map_, p, &unseen_).second : 0.0;
+    }
+
+    double HIRE::viewYaw(const Vec3 &p) const
+    {
+        return gain_ ? gain_->bestView(*map_, p, &unseen_).first
+                     : std::numeric_limits<double>::quiet_NaN();
     }
 
     void HIRE::notifyViewTaken(const Vec3 &position, double yaw)

@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <string>
 
 namespace hire::planners
@@ -274,6 +275,15 @@ namespace hire::planners
             visit(en, v, s);
             ++i;
         }
+    }
+
+    std::pair<double, double> InformationGain::bestView(const OccupancyMap &map,
+                                                        const Vec3 &position,
+                                                        const VoxelMask *unseen) const
+    {
+        if (!position.allFinite() || !map.bounds().contains(position))
+            return {std::numeric_limits<double>::quiet_NaN(), 0.0};
+        return evaluate(map, position, unseen).best();
     }
 
     YawGains InformationGain::evaluate(const OccupancyMap &map, const Vec3 &position,

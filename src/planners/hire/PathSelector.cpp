@@ -4,7 +4,7 @@
 #include <cmath>
 #include <queue>
 
-#include "hire/map/OpenTour.h"
+#include "hire/core/OpenTour.h"
 #include "hire/planners/hire/InformationGainRateObjective.h"
 
 namespace hire::planners

@@ -1,5 +1,5 @@
 #include "hire/planners/nbvp/NBVP.h"
-#include "hire/map/Stopwatch.h"
+#include "hire/core/Stopwatch.h"
 
 #include <algorithm>
 #include <cmath>

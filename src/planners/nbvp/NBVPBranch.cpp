@@ -4,6 +4,7 @@
 #include <ompl/geometric/PathGeometric.h>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "hire/planners/nbvp/NBVP.h"
 #include "hire/spaces/PositionYawStateSpace.h"
@@ -80,9 +81,12 @@ namespace hire::planners
 
     double NBVP::viewGain(const Vec3 &p) const
     {
-        if (!gain_ || !p.allFinite() || !map_->bounds().contains(p))
-            return 0.0;
-        return gain_->best(gain_->evaluate(*map_, p).values()).second;
+        return gain_ ? gain_->bestView(*map_, p).second : 0.0;
+    }
+
+    double NBVP::viewYaw(const Vec3 &p) const
+    {
+        return gain_ ? gain_->bestView(*map_, p).first : std::numeric_limits<double>::quiet_NaN();
     }
 
     void NBVP::notifyMapChanges(const std::vector<VoxelChange> & /*changes*/)

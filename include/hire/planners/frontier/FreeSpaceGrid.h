@@ -7,12 +7,12 @@
 #include <limits>
 #include <vector>
 
+#include "hire/core/ParamTable.h"
 #include "hire/map/OccupancyMap.h"
-#include "hire/map/ParamTable.h"
 
 namespace hire::planners
 {
-    /// Clearance of lattice paths (DESIGN.md §4 static clearance threshold).
+    /// Clearance of lattice paths (the authors' static clearance threshold).
     struct ClearanceParams
     {
         /// Cells closer than this to the bottom or top of the map bounds are invalid (m), [0, 5]:

@@ -5,8 +5,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "hire/core/ParamTable.h"
 #include "hire/map/OccupancyMap.h"
-#include "hire/map/ParamTable.h"
 
 namespace hire::planners
 {

@@ -9,7 +9,7 @@ namespace hire::planners
     struct FrontierExplorationParams
     {
         /// A cluster's view point is searched among the reachable lattice cells within this
-        /// distance of its centroid (m), [0.1, 10]. 1.5 m = DESIGN.md §4 d_max. A centroid outside
+        /// distance of its centroid (m), [0.1, 10]. 1.5 m = the authors' d_max. A centroid outside
         /// the valid cells' heights with no view within it is searched for farther out, by the
         /// distance the vertical field of view needs to reach it from the nearest valid height.
         double viewRadius{1.5};

@@ -27,7 +27,7 @@ namespace hire::planners
         double startSearchRadius{1.0};
         /// A goal counts as reached when the flown path came this close (m), [0.01, 10].
         double goalReachedRadius{0.5};
-        /// Waypoints of the returned path are at most this far apart (m), [0.1, 20]: DESIGN.md §4
+        /// Waypoints of the returned path are at most this far apart (m), [0.1, 20]: the authors'
         /// d_max, so the trajectory optimiser gets waypoints as dense as HIRE's roadmap paths.
         double maxWaypointSpacing{1.5};
         /// IG (voxels) below which the loop calls the goal's view uninformative, [0, 1e6]. Not
@@ -89,6 +89,7 @@ namespace hire::planners
         ComponentTimes componentTimes() const override { return times_; }
         /// Best-yaw IG (eq. 2) of a camera at p (0 outside the map's grid).
         double viewGain(const Vec3 &p) const override;
+        double viewYaw(const Vec3 &p) const override;
         double minInformationGain() const override { return common_.minInformationGain; }
         /// Retires the clusters whose view lies within radius of p.
         void retireViewsNear(const Vec3 &p, double radius) override;

@@ -7,16 +7,17 @@
 #include <memory>
 #include <vector>
 
-#include "hire/planners/hire/FrontierDetector.h"
+#include "hire/planners/hire/FrontierRegion.h"
 
 namespace hire::planners
 {
     /**
      * Weighted sampling inside the heuristic frontier regions (paper IV-B,
      * "weightedSampleInFrontiers"): a circle is drawn with probability proportional to its weight
-     * (blob size squared, DESIGN.md §4), a point uniformly inside the disc at the circle's height,
-     * a yaw uniformly. As an OMPL ValidStateSampler only valid states are returned, so plain PRM
-     * can use it through SpaceInformation::setValidStateSamplerAllocator (see allocator()).
+     * (blob size squared, docs/design.md), a point uniformly inside the disc at the circle's
+     * height, a yaw uniformly. As an OMPL ValidStateSampler only valid states are returned, so
+     * plain PRM can use it through SpaceInformation::setValidStateSamplerAllocator (see
+     * allocator()).
      */
     class FrontierValidStateSampler : public ompl::base::ValidStateSampler
     {

@@ -9,18 +9,20 @@
 #include <utility>
 #include <vector>
 
+#include "hire/core/ParamTable.h"
 #include "hire/map/OccupancyMap.h"
-#include "hire/map/ParamTable.h"
 #include "hire/planners/ExplorationPlanner.h"
-#include "hire/planners/hire/FrontierDetector.h"
+#include "hire/planners/hire/FrontierRegion.h"
 #include "hire/planners/hire/InformationGain.h"
 #include "hire/planners/hire/PathSelector.h"
 #include "hire/planners/hire/Roadmap.h"
 
 namespace hire::planners
 {
-    /// Tunables of HIRE (DESIGN.md §4 defaults; each is also an OMPL planner parameter). The
-    /// path-selection ones (Alg. 2) are inherited from PathSelectionParams.
+    class FrontierDetector;
+
+    /// Tunables of HIRE (the authors' defaults, docs/design.md; each is also an OMPL planner
+    /// parameter). The path-selection ones (Alg. 2) are inherited from PathSelectionParams.
     struct HIREParams : PathSelectionParams
     {
         int neighbours{15};             ///< k nearest for extension and connection, [1, 100]
@@ -102,6 +104,7 @@ namespace hire::planners
         bool explorationComplete() const override { return complete_; }
         ComponentTimes componentTimes() const override { return stats_; }
         double viewGain(const Vec3 &p) const override;
+        double viewYaw(const Vec3 &p) const override;
         double minInformationGain() const override { return params_.minInformationGain; }
         /// Retires the nodes within radius of p as goals (as if visited max_goal_visits times),
         /// and every node added there later: the region stays retired until clear().

@@ -8,19 +8,19 @@
 #include <utility>
 #include <vector>
 
+#include "hire/core/ParamTable.h"
+#include "hire/core/Types.h"
 #include "hire/map/OccupancyMap.h"
-#include "hire/map/ParamTable.h"
-#include "hire/map/Types.h"
 #include "hire/planners/ExplorationPlanner.h"
 #include "hire/planners/hire/VoxelMask.h"
 
 namespace hire::planners
 {
-    /// Tunables of the information gain (paper IV-C; camera of paper Table I, DESIGN.md §4).
+    /// Tunables of the information gain (paper IV-C; camera of paper Table I, docs/design.md).
     struct InformationGainParams
     {
         /// Number B of stored view directions; bin i looks at yaw i * 2 pi / B. Range [1, 4096].
-        /// DESIGN.md §4 default 32 (the authors hard-coded the divisor 32; here B is used
+        /// The authors' default 32 (they hard-coded the divisor 32; here B is used
         /// everywhere).
         int yawBins{32};
         /// Horizontal field of view of the pinhole camera (deg), range (0, 180). Paper Table I: 86.
@@ -154,6 +154,11 @@ namespace hire::planners
         /// do not occlude either. Thread-safe; the first call for a resolution builds the table.
         YawGains evaluate(const OccupancyMap &map, const Vec3 &position,
                           const VoxelMask *unseen = nullptr) const;
+
+        /// (yaw in (-pi, pi], IG) of the best view from position (YawGains::best of
+        /// evaluate()); (NaN, 0) where position is not finite or lies outside the map's bounds.
+        std::pair<double, double> bestView(const OccupancyMap &map, const Vec3 &position,
+                                           const VoxelMask *unseen = nullptr) const;
 
         /// The unknown voxels (grid indices) that evaluate() counts for the camera at position
         /// with every yaw bin within marginBins of the bin nearest yaw (the core of the view,

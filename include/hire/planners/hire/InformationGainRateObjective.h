@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <functional>
 
-#include "hire/map/Types.h"
+#include "hire/core/Types.h"
 
 namespace hire::planners
 {

@@ -6,13 +6,13 @@
 #include <unordered_set>
 #include <vector>
 
-#include "hire/map/ParamTable.h"
+#include "hire/core/ParamTable.h"
 #include "hire/planners/ExplorationPlanner.h"
 #include "hire/planners/hire/Roadmap.h"
 
 namespace hire::planners
 {
-    /// Tunables of Alg. 2 (DESIGN.md §4).
+    /// Tunables of Alg. 2 (the authors' code).
     struct PathSelectionParams
     {
         double alpha{0.5};      ///< candidates while IG >= alpha * IG_max, [0, 1]

@@ -8,7 +8,7 @@
 #include <unordered_set>
 #include <vector>
 
-#include "hire/map/Types.h"
+#include "hire/core/Types.h"
 
 namespace hire::planners
 {

@@ -6,8 +6,8 @@
 #include <memory>
 #include <vector>
 
+#include "hire/core/ParamTable.h"
 #include "hire/map/OccupancyMap.h"
-#include "hire/map/ParamTable.h"
 #include "hire/planners/ExplorationPlanner.h"
 #include "hire/planners/hire/InformationGain.h"
 
@@ -17,7 +17,7 @@ namespace hire::planners
     struct NBVPParams
     {
         /// RRT extension range: longest tree edge (m), [0.1, 20]. Bircher et al.'s nbvplanner
-        /// uses 1 m; 1.5 m is DESIGN.md §4 d_max, HIRE's edge length, for a like-for-like budget.
+        /// uses 1 m; 1.5 m is the authors' d_max, HIRE's edge length, for a like-for-like budget.
         double maxEdgeLength{1.5};
         /// Nodes the tree gets before the best branch may be taken (N_init), [1, 1e5];
         /// nbvplanner: 15.
@@ -123,6 +123,7 @@ namespace hire::planners
         bool reselect(const std::vector<Vec3> &blocked, double radius) override;
         ComponentTimes componentTimes() const override { return stats_; }
         double viewGain(const Vec3 &p) const override;
+        double viewYaw(const Vec3 &p) const override;
         double minInformationGain() const override { return 0.0; }
 
         NBVPParams &nbvpParams() { return params_; }

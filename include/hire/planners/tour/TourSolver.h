@@ -5,7 +5,7 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "hire/map/OpenTour.h"
+#include "hire/core/OpenTour.h"
 
 namespace hire::planners
 {

@@ -4,8 +4,8 @@
 #include <optional>
 #include <vector>
 
+#include "hire/core/ParamTable.h"
 #include "hire/map/OccupancyMap.h"
-#include "hire/map/ParamTable.h"
 #include "hire/planners/frontier/FreeSpaceGrid.h"
 #include "hire/planners/frontier/FrontierClusters.h"
 

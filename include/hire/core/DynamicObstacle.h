@@ -4,12 +4,12 @@
 #include <algorithm>
 #include <vector>
 
-#include "hire/map/Types.h"
+#include "hire/core/Types.h"
 
 namespace hire
 {
     /// A moving obstacle (a person) as an onboard detector reports it: an axis-aligned box of
-    /// the given size centred at position, moving at velocity. Paper IV-D / DESIGN.md §4: people
+    /// the given size centred at position, moving at velocity. Paper IV-D / the authors': people
     /// are predicted at constant velocity over a short horizon. A person out of view is a
     /// reachable set instead: its box grows by spread per second since the stamp (at most
     /// maxGrowth on each side, per axis), so a turn at the end of its walk stays inside.

@@ -1,5 +1,5 @@
 // Checked reading and writing of the files a run reads and writes (issue 33: no silent output).
-#include "hire/map/FileAccess.h"
+#include "hire/core/FileAccess.h"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -9,7 +9,7 @@
 #include <fstream>
 #include <iterator>
 
-#include "hire/map/Types.h"
+#include "hire/core/Types.h"
 
 namespace fs = std::filesystem;
 

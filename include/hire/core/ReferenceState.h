@@ -1,7 +1,7 @@
 #ifndef HIRE_MAP_REFERENCE_STATE_H
 #define HIRE_MAP_REFERENCE_STATE_H
 
-#include "hire/map/Types.h"
+#include "hire/core/Types.h"
 
 namespace hire
 {

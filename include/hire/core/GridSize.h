@@ -4,7 +4,7 @@
 #include <cstddef>
 #include <string>
 
-#include "hire/map/Types.h"
+#include "hire/core/Types.h"
 
 namespace hire
 {

@@ -1,11 +1,11 @@
 // Open tours over a cost matrix: nearest neighbour + 2-opt (OpenTour.h).
 
-#include "hire/map/OpenTour.h"
+#include "hire/core/OpenTour.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "hire/map/Types.h"
+#include "hire/core/Types.h"
 
 namespace hire
 {

@@ -11,7 +11,7 @@
 #include <utility>
 #include <vector>
 
-#include "hire/map/Types.h"
+#include "hire/core/Types.h"
 
 namespace hire
 {
