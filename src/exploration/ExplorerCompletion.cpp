@@ -38,7 +38,7 @@ namespace hire::exploration
         /// Yaws for a flight through pts: along each segment (yaw while hovering in place), and
         /// arrivalYaw at the end, the view's best, unless it is NaN (no preferred heading). A
         /// view the check flies to is judged by what the camera sees there: arriving along the
-        /// last segment, it looked at the stairwell's wall, not over the slab (two-floor seed 17).
+        /// last segment, it looked at the stairwell's wall, not over the slab.
         std::vector<double> travelYaws(const std::vector<Vec3> &pts, double yaw, double arrivalYaw)
         {
             std::vector<double> yaws;

@@ -83,9 +83,7 @@ namespace hire::exploration
         /// escapeHorizon (s), [0.1, 60], the robot holding at the step's end (and to everyone
         /// over the hard check's horizon): longer than the check's 2 s, so a step along a
         /// walker's line (which keeps the gap for 2 s while the walker catches up) loses to one
-        /// across it (floorplan2_dynamic_5 seed 4: two 1 m steps ahead of a walker, caught at
-        /// the second). In 20 corridor_dynamic_9 runs it changed neither the contacts (19 with
-        /// people, as at 74ac22e) nor, much, the time (697 s, 673 s).
+        /// across it.
         double escapeHorizon{8.0};
         /// A side-step is flown only when it widens that gap by more than escapeMinGain (m),
         /// [0, 1], over staying (or flying on with the side-step under way): steps that each won
@@ -96,9 +94,7 @@ namespace hire::exploration
         /// box is refugeClearance (m), [0, 2], above the tallest person detected, when that
         /// keeps a larger gap than every side-step; 0 = off (the default). Set it above escapeGap
         /// (0.35 was measured), so that a person passing underneath does not make the robot
-        /// side-step again. Measured neutral over seeds 1-20 of both dynamic worlds (README):
-        /// 17 contacts with people instead of 20, missions 4 % longer; escaping up in preference
-        /// to any safe side-step was worse on the floor plan.
+        /// side-step again. Off because it measured neutral in the people worlds.
         double refugeClearance{0.0};
         /// Fly over the people (ours, beyond the paper's IV-D): once a person is detected, and
         /// where the bounds leave room for the planner's robot box above the tallest person
@@ -115,11 +111,8 @@ namespace hire::exploration
         /// side-steps, the re-selection and the trajectory's people check remain for the climb,
         /// for people taller than the room allows, and with it off. The default keeps the bare
         /// box 0.15 m above the people (0.1 + the 0.05 m planning margin), beyond the people
-        /// check's 0.1 m margin. HIRE seeds 1-10 of corridor_dynamic_9 and floorplan2_dynamic_5
-        /// (2.5 m bounds, 1.8 m people: the planner's heights are 2.1-2.3 m): no contact with
-        /// people (5 and 3 with it off), missions 429 s and 340 s (741 s and 473 s). The
-        /// altitude stays the planner's floor: space reachable only below it (a low door) is not
-        /// explored once the robot is up; set 0 for such buildings.
+        /// check's 0.1 m margin. The altitude stays the planner's floor: space reachable only
+        /// below it (a low door) is not explored once the robot is up; set 0 for such buildings.
         double overflyClearance{0.1};
         double overflyReach{3.0};
         /// After recoverAfter, [1, 1000], consecutive "path blocked" replans without reaching a
@@ -149,11 +142,8 @@ namespace hire::exploration
         /// trajectories are optimised and checked against each tracked person's own box at
         /// constant velocity (held beyond the prediction horizon), not against the reachable
         /// sets of the people out of view, until one reaches its goal; the people in view are
-        /// predicted as always. 0 = off. HIRE hovered that long in 2 of 20 runs of the two people
-        /// worlds (65 s and 87 s, corridor seeds 10 and 9). frontier in corridor_dynamic_9
-        /// (every seed at 0aef9a9) hovered from 672 s to the 1800 s limit: two walkers out of
-        /// view, whose 3 m sets covered the corridor's width, refused every path, while a third,
-        /// untracked, walked through the hovering robot 98 times.
+        /// predicted as always. 0 = off. Without it, out-of-view walkers whose sets span a
+        /// corridor refuse every path for the rest of the mission while the robot hovers.
         double freezeTimeout{30.0};
         PeopleTrackerParams people;
         EnclosedUnknownParams enclosed;  ///< fills unknown space enclosed by observed surfaces ///<
@@ -479,7 +469,7 @@ namespace hire::exploration
         /// the planning margin plus half a voxel that passes it (the trajectory starts at the
         /// robot and reaches it first). Without it a robot 0.3 m from a wall voxel mapped after
         /// it arrived, out of reach of every side-step, hovered there for the rest of the
-        /// mission (corridor_dynamic_9 seed 10, over the people).
+        /// mission.
         Vec3 plannerStart(const Vec3 &position) const;
         /// The planner's solution path as waypoints from the robot position, with yaws.
         void solutionWaypoints(const Vec3 &position, double yaw, std::vector<Vec3> &pts,

@@ -17,10 +17,8 @@ namespace hire::exploration
     struct PeopleTrackerParams
     {
         /// A track unseen for trackTimeout (s), [0, 60], is dropped. Out of view it is a reachable
-        /// set (below), at its 3 m cap after about 4 s. With 4 s, 10 of the 19 contacts with
-        /// people in 20 HIRE corridor_dynamic_9 runs (74ac22e) were with walkers last detected
-        /// more than 4 s before; with 12 s, 40 runs in the two people worlds had 22 contacts with
-        /// people instead of 37 (missions 5 % longer).
+        /// set (below), at its 3 m cap after about 4 s; 4 s dropped walkers that the robot then
+        /// met, 12 s halved the contacts for missions 5 % longer.
         double trackTimeout{12.0};
         double blockedStep{
             0.5};  ///< spacing of predicted points that block waypoints (s), [0.05, 10]
@@ -46,11 +44,8 @@ namespace hire::exploration
         /// places the camera has not seen empty. A place counts as seen when a person centred
         /// there is in the depth image, unoccluded and no farther than observeRange (m),
         /// [0, 50] (0: off, the boxes only grow); 4.5 m, the people detector's 5 m range (paper
-        /// Table I camera) less a margin, is the value to use. Off by default: in 40 HIRE runs
-        /// (corridor_dynamic_9 and floorplan2_dynamic_5, seeds 1-20) it was neutral, 19 contacts
-        /// with people instead of 20 and missions 0.9 % longer (faster on the floor plan seeds
-        /// 1-10, 434 s against 473 s, slower in the corridor); with it, tracks kept 30 s and
-        /// sets capped at 6 m made corridor missions far longer (seeds 1-4: 921 s).
+        /// Table I camera) less a margin, is the value to use. Off by default: it measured
+        /// neutral in the people worlds.
         double observeRange{0.0};
         /// The set's cells are reachStep (s), [0.05, 5], of walking long on each axis, at most
         /// reachMaxCells, [1, 1000], on each side of the last detection.
@@ -61,9 +56,8 @@ namespace hire::exploration
         /// A goal a tracked person walks into while the robot hovers there is refused: the
         /// hard check predicts people over its 2 s horizon, a goal is reached up to ~15 s
         /// later. The person's own box is followed at constant velocity for up to
-        /// arrivalHorizon (s), [0, 60] (0: no such check), after its last detection.
-        /// floorplan2_dynamic_5 seed 5: a goal on a pacing walker's line, 7 m ahead of it,
-        /// reached 14 s later as the walker got there.
+        /// arrivalHorizon (s), [0, 60] (0: no such check), after its last detection: a goal on
+        /// a pacing walker's line 7 m ahead of it is reached as the walker gets there.
         double arrivalHorizon{20.0};
         trajectory::PeopleCheckParams
             check;  ///< robot box, margin and prediction of the hard check

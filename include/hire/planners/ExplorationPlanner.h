@@ -13,9 +13,8 @@ namespace hire::planners
      * candidate threshold and its "goal no longer informative" check (the frontier baselines,
      * which do not choose goals by gain, keep 50 for that check). The paper and
      * the authors' code give none (the code never ends a mission). 500 voxels = 0.5 m^3 at the
-     * 0.1 m map resolution, chosen on corridor_static seed 1 (HIRE, coverage >= 0.9998 in each):
-     * 50 -> 645 s, 200 -> 450 s, 500 -> 259 s; below that, the tail after 99 % coverage chases
-     * views whose predicted unknown voxels the camera cannot complete.
+     * 0.1 m map resolution; below that, the tail after 99 % coverage chases views whose
+     * predicted unknown voxels the camera cannot complete.
      */
     constexpr double kDefaultMinInformationGain = 500.0;
 
