@@ -86,7 +86,8 @@ namespace hire::exploration
                 break;
             const Vec3 goal = grid.center(c);
             const double gain = exploration_->viewGain(goal);
-            if (gain < minGain || hiddenByRetiredView(goal, gain * std::pow(map_->resolution(), 3)))
+            const double gainVolume = gain * std::pow(map_->resolution(), 3);  // m^3
+            if (gain < minGain || hiddenByRetiredView(goal, gainVolume))
                 continue;
             ++attempts;
             std::vector<Vec3> centres;
@@ -103,7 +104,7 @@ namespace hire::exploration
             rec.spline = kind == TrajectoryKind::Spline;
             rec.action = LoopAction::CompletionCheck;
             path_ = pts;
-            goalGain_ = gain * std::pow(map_->resolution(), 3);
+            goalGain_ = gainVolume;
             rec.goal = goal;
             rec.goalGain = goalGain_;
             lastInformativeCheck_ = t;

@@ -93,7 +93,7 @@ namespace hire::sim
         // World::isOccupied is exact but loops over all primitives; only voxels inside a
         // primitive's axis-aligned bounds (or below the floor, or anywhere when an octree is the
         // truth) can be occupied, so only those are asked.
-        const std::size_t n = std::size_t(size_.x()) * size_.y() * size_.z();
+        const std::size_t n = voxelTotal();
         std::vector<char> candidate(world.groundTruth ? 0 : n, 0);
         const auto mark = [&](const Vec3 &lo, const Vec3 &hi)
         {

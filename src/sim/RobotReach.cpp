@@ -62,7 +62,7 @@ namespace hire::sim
 
     std::vector<char> GroundTruth::boxCentresBlocked(const Eigen::Vector3i &reach) const
     {
-        const std::size_t n = std::size_t(size_.x()) * size_.y() * size_.z();
+        const std::size_t n = voxelTotal();
         std::vector<char> blocked(n);
         for (std::size_t i = 0; i < n; ++i)
             blocked[i] = bit(occupied_, i);
@@ -73,7 +73,7 @@ namespace hire::sim
 
     std::vector<char> GroundTruth::openSpace() const
     {
-        const std::size_t n = std::size_t(size_.x()) * size_.y() * size_.z();
+        const std::size_t n = voxelTotal();
         std::vector<char> open(n);
         for (std::size_t i = 0; i < n; ++i)
             open[i] = !bit(reachable_, i);
@@ -93,7 +93,7 @@ namespace hire::sim
         viewable_.clear();
         boxReachable_.clear();
         viewableCount_ = boxReachableCount_ = 0;
-        const std::size_t n = std::size_t(size_.x()) * size_.y() * size_.z();
+        const std::size_t n = voxelTotal();
         // Voxels a box of half extent h centred on a voxel centre overlaps: offsets k with
         // k * res < h + res / 2.
         Eigen::Vector3i reach;
@@ -118,7 +118,7 @@ namespace hire::sim
     {
         // The valid centre nearest the start (the start is placed for the bare box; the
         // planner's margin may not fit exactly there).
-        const std::size_t n = std::size_t(size_.x()) * size_.y() * size_.z();
+        const std::size_t n = voxelTotal();
         Eigen::Vector3i s;
         if (!toIndex(start, s))
             return n;
@@ -148,7 +148,7 @@ namespace hire::sim
                                                   const Box3 &centreBounds)
     {
         // Flood fill of the box's centre; fills boxReachable_ and its count.
-        const std::size_t n = std::size_t(size_.x()) * size_.y() * size_.z();
+        const std::size_t n = voxelTotal();
         std::vector<char> centres(n, 0);
         std::vector<std::uint32_t> queue{std::uint32_t(seed)};
         centres[seed] = 1;

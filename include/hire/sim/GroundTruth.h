@@ -141,6 +141,11 @@ namespace hire::sim
         {
             std::int32_t x0, y, z, length;
         };
+        /// Voxels of the grid.
+        std::size_t voxelTotal() const
+        {
+            return std::size_t(size_.x()) * std::size_t(size_.y()) * std::size_t(size_.z());
+        }
         std::size_t linear(int x, int y, int z) const
         {
             return (std::size_t(z) * std::size_t(size_.y()) + std::size_t(y)) *
