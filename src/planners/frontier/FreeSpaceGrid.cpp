@@ -6,11 +6,8 @@
 #include <queue>
 #include <tuple>
 
-#include "hire/spaces/PositionYawStateSpace.h"
-
 namespace hire::planners
 {
-    using spaces::PositionYawStateSpace;
 
     const ParamTable<ClearanceParams> &ClearanceParams::table()
     {
@@ -45,6 +42,7 @@ namespace hire::planners
             throw InvalidInput("FreeSpaceGrid needs space information");
         requireInRange(stride, 1, 16, "free-space grid stride (voxels)");
         cost_.validate();
+        positions_ = std::make_unique<spaces::PositionChecker>(si_);
         spacing_ = stride_ * map.resolution();
         const Eigen::Vector3i voxels = map.gridSize();
         size_ = ((voxels.array() + stride_ - 1) / stride_).matrix().cwiseMax(1);
@@ -82,15 +80,9 @@ namespace hire::planners
                                     m.corners.emplace_back(sx * dx, sy * dy, sz * dz);
                     moves_.push_back(m);
                 }
-        scratchA_ = si_->allocState();
-        scratchB_ = si_->allocState();
     }
 
-    FreeSpaceGrid::~FreeSpaceGrid()
-    {
-        si_->freeState(scratchA_);
-        si_->freeState(scratchB_);
-    }
+    FreeSpaceGrid::~FreeSpaceGrid() = default;
 
     Eigen::Vector3i FreeSpaceGrid::coords(Cell c) const
     {
@@ -135,9 +127,8 @@ namespace hire::planners
         if (v < 0)
         {
             const Vec3 p = center(c);
-            PositionYawStateSpace::set(scratchA_, p, 0.0);
             v = p.z() >= zMin_ && p.z() <= zMax_ && map_->distance(p) >= cost_.minClearance &&
-                        si_->isValid(scratchA_)
+                        positions_->isValid(p)
                     ? 1
                     : 0;
         }
@@ -256,9 +247,7 @@ namespace hire::planners
 
     bool FreeSpaceGrid::checkMotion(const Vec3 &a, const Vec3 &b) const
     {
-        PositionYawStateSpace::set(scratchA_, a, 0.0);
-        PositionYawStateSpace::set(scratchB_, b, 0.0);
-        return si_->checkMotion(scratchA_, scratchB_);
+        return positions_->checkMotion(a, b);
     }
 
     std::vector<Vec3> FreeSpaceGrid::shortcut(const std::vector<Vec3> &points,

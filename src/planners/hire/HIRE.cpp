@@ -9,6 +9,7 @@
 
 #include "hire/planners/PlannerParams.h"
 #include "hire/planners/hire/FrontierValidStateSampler.h"
+#include "hire/spaces/PositionChecker.h"
 #include "hire/spaces/PositionYawStateSpace.h"
 #include "hire/validity/OctomapValidityChecker.h"
 
@@ -94,13 +95,7 @@ namespace hire::planners
                                    [this] { return std::to_string(stats_.bestGain); });
     }
 
-    HIRE::~HIRE()
-    {
-        if (scratchA_ != nullptr)
-            si_->freeState(scratchA_);
-        if (scratchB_ != nullptr)
-            si_->freeState(scratchB_);
-    }
+    HIRE::~HIRE() = default;
 
     void HIRE::declareParameters()
     {
@@ -121,11 +116,8 @@ namespace hire::planners
             si_->getStateValidityChecker().get());
         robotRadius_ =
             checker != nullptr ? checker->box().halfExtents().norm() : map_->resolution();
-        if (scratchA_ == nullptr)
-        {
-            scratchA_ = si_->allocState();
-            scratchB_ = si_->allocState();
-        }
+        if (!positions_)
+            positions_ = std::make_unique<spaces::PositionChecker>(si_);
     }
 
     void HIRE::clear()
@@ -275,17 +267,14 @@ namespace hire::planners
             unseen_.insert(v);
     }
 
-    bool HIRE::isFree(const Vec3 &p) const
+    bool HIRE::isFree(const Vec3 &p)
     {
-        PositionYawStateSpace::set(scratchA_, p, 0.0);
-        return si_->isValid(scratchA_);
+        return positions_->isValid(p);
     }
 
-    bool HIRE::isEdgeFree(const Vec3 &a, const Vec3 &b) const
+    bool HIRE::isEdgeFree(const Vec3 &a, const Vec3 &b)
     {
-        PositionYawStateSpace::set(scratchA_, a, 0.0);
-        PositionYawStateSpace::set(scratchB_, b, 0.0);
-        return si_->checkMotion(scratchA_, scratchB_);
+        return positions_->checkMotion(a, b);
     }
 
     Box3 HIRE::samplingBounds() const

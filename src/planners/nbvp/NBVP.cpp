@@ -9,6 +9,7 @@
 #include "hire/planners/HeightBand.h"
 #include "hire/planners/PlannerParams.h"
 #include "hire/planners/hire/InformativeViewGoal.h"
+#include "hire/spaces/PositionChecker.h"
 #include "hire/spaces/PositionYawStateSpace.h"
 
 namespace hire::planners
@@ -83,13 +84,7 @@ namespace hire::planners
                                    [this] { return std::to_string(stats_.bestGain); });
     }
 
-    NBVP::~NBVP()
-    {
-        if (scratchA_ != nullptr)
-            si_->freeState(scratchA_);
-        if (scratchB_ != nullptr)
-            si_->freeState(scratchB_);
-    }
+    NBVP::~NBVP() = default;
 
     void NBVP::declareParameters()
     {
@@ -103,11 +98,8 @@ namespace hire::planners
         params_.validate();
         gain_ = std::make_unique<InformationGain>(gainParams_);
         rng_ = ompl::RNG(std::uint_fast32_t(params_.seed));
-        if (scratchA_ == nullptr)
-        {
-            scratchA_ = si_->allocState();
-            scratchB_ = si_->allocState();
-        }
+        if (!positions_)
+            positions_ = std::make_unique<spaces::PositionChecker>(si_);
     }
 
     void NBVP::clear()
@@ -123,18 +115,17 @@ namespace hire::planners
         rng_ = ompl::RNG(std::uint_fast32_t(params_.seed));
     }
 
-    bool NBVP::isFree(const Vec3 &p) const
+    bool NBVP::isFree(const Vec3 &p)
     {
-        PositionYawStateSpace::set(scratchA_, p, 0.0);
-        return si_->isValid(scratchA_);
+        return positions_->isValid(p);
     }
 
-    bool NBVP::isNodeFree(const Vec3 &p) const
+    bool NBVP::isNodeFree(const Vec3 &p)
     {
         return map_->distance(p) >= params_.minClearance && isFree(p);
     }
 
-    bool NBVP::isEdgeFree(const Vec3 &a, const Vec3 &b) const
+    bool NBVP::isEdgeFree(const Vec3 &a, const Vec3 &b)
     {
         const double wanted = std::min(params_.minClearance, map_->distance(a));
         const double step = map_->resolution();
@@ -142,12 +133,10 @@ namespace hire::planners
         for (int k = 1; k <= n; ++k)
             if (map_->distance(a + (b - a) * (double(k) / n)) < wanted)
                 return false;
-        PositionYawStateSpace::set(scratchA_, a, 0.0);
-        PositionYawStateSpace::set(scratchB_, b, 0.0);
-        return si_->checkMotion(scratchA_, scratchB_);
+        return positions_->checkMotion(a, b);
     }
 
-    bool NBVP::findRoot(const Vec3 &robot, Vec3 &root) const
+    bool NBVP::findRoot(const Vec3 &robot, Vec3 &root)
     {
         if (isFree(robot))
         {

@@ -5,10 +5,12 @@
 #include <ompl/base/SpaceInformation.h>
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <vector>
 
 #include "hire/core/ParamTable.h"
 #include "hire/map/OccupancyMap.h"
+#include "hire/spaces/PositionChecker.h"
 
 namespace hire::planners
 {
@@ -168,8 +170,9 @@ namespace hire::planners
         mutable std::vector<float> clearance_;          ///< < 0: not evaluated
         mutable std::vector<std::uint32_t> masks_;      ///< kMaskUnknown: not evaluated
         mutable std::vector<float> factor_;  ///< costFactor() of each cell; 0: not evaluated
-        ompl::base::State *scratchA_;
-        ompl::base::State *scratchB_;
+        /// Fills valid_ and answers checkMotion(): a cache of the grid's, so written by const
+        /// queries like the others.
+        std::unique_ptr<spaces::PositionChecker> positions_;
     };
 
     /**

@@ -17,6 +17,11 @@
 #include "hire/planners/hire/PathSelector.h"
 #include "hire/planners/hire/Roadmap.h"
 
+namespace hire::spaces
+{
+    class PositionChecker;
+}
+
 namespace hire::planners
 {
     class FrontierDetector;
@@ -151,11 +156,12 @@ namespace hire::planners
         ompl::base::PlannerStatus solvePointToPoint(
             const ompl::base::PlannerTerminationCondition &ptc);
 
-        bool isFree(const Vec3 &p) const;
+        /// The checks of the roadmap's nodes and edges (write the checker's states: non-const).
+        bool isFree(const Vec3 &p);
         /// Where nodes are sampled: the map's bounds within the state space's position bounds
         /// (a node outside the latter is never valid; e.g. below a raised floor).
         Box3 samplingBounds() const;
-        bool isEdgeFree(const Vec3 &a, const Vec3 &b) const;
+        bool isEdgeFree(const Vec3 &a, const Vec3 &b);
         Vec3 uniformIn(const Box3 &box);
         Vec3 uniformInBall(const Vec3 &centre, double radius);
 
@@ -183,8 +189,7 @@ namespace hire::planners
         std::size_t iteration_{0};
         bool complete_{false};
         HIREIterationStats stats_;
-        ompl::base::State *scratchA_{nullptr};
-        ompl::base::State *scratchB_{nullptr};
+        std::unique_ptr<spaces::PositionChecker> positions_;  ///< made by setup()
     };
 
     using HIREPtr = std::shared_ptr<HIRE>;

@@ -11,6 +11,11 @@
 #include "hire/planners/ExplorationPlanner.h"
 #include "hire/planners/hire/InformationGain.h"
 
+namespace hire::spaces
+{
+    class PositionChecker;
+}
+
 namespace hire::planners
 {
     /// Tunables of the receding-horizon next-best-view planner (each is also an OMPL parameter).
@@ -137,14 +142,15 @@ namespace hire::planners
 
     private:
         void declareParameters();
-        bool isFree(const Vec3 &p) const;
+        // The checks below write the position checker's states: non-const.
+        bool isFree(const Vec3 &p);
         /// Collision-free (si->checkMotion) and clear: every point at least min(min_clearance,
         /// clearance at a) from mapped obstacles, sampled at the map resolution.
-        bool isEdgeFree(const Vec3 &a, const Vec3 &b) const;
+        bool isEdgeFree(const Vec3 &a, const Vec3 &b);
         /// Valid state with min_clearance.
-        bool isNodeFree(const Vec3 &p) const;
+        bool isNodeFree(const Vec3 &p);
         /// Root position: the robot's, or the nearest valid lattice point near it.
-        bool findRoot(const Vec3 &robot, Vec3 &root) const;
+        bool findRoot(const Vec3 &robot, Vec3 &root);
         std::size_t addNode(const Vec3 &p, double yaw, std::size_t parent);
         void reuseBranch(const ompl::base::PlannerTerminationCondition &ptc);
         void grow(const ompl::base::PlannerTerminationCondition &ptc);
@@ -168,8 +174,7 @@ namespace hire::planners
         bool complete_{false};
         NBVPStats stats_;
         double growMs_{0.0}, gainMs_{0.0};
-        ompl::base::State *scratchA_{nullptr};
-        ompl::base::State *scratchB_{nullptr};
+        std::unique_ptr<spaces::PositionChecker> positions_;  ///< made by setup()
     };
 
     using NBVPPtr = std::shared_ptr<NBVP>;
