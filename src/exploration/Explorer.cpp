@@ -295,11 +295,11 @@ namespace hire::exploration
         {
             emptyIterations_ = 0;
             unproductiveChecks_ = 0;
+            spentCheckGain_ = 0.0;
         }
         else if (exploration_->explorationComplete() && ++emptyIterations_ >= params_.completeAfter)
         {
-            if (params_.completionCheck && unproductiveChecks_ < params_.completionCheckTries &&
-                flyToRemainingView(t, position, velocity, yaw, rec))
+            if (params_.completionCheck && flyToRemainingView(t, position, velocity, yaw, rec))
             {
                 goalSource_ = GoalSource::CompletionCheck;
                 emptyIterations_ = 0;
@@ -353,7 +353,7 @@ namespace hire::exploration
             const bool unproductive =
                 gained < std::max(params_.stallVolume, params_.stallFraction * goalGain_);
             if (checkFlight)
-                unproductiveChecks_ = unproductive ? unproductiveChecks_ + 1 : 0;
+                noteCheckOutcome(unproductive);
             if (unproductive)
                 retireViews(path_.back());
             noteViewTaken(position, yaw);
@@ -367,7 +367,7 @@ namespace hire::exploration
         if (reason == ReplanReason::GoalNotInformative && !path_.empty())
         {
             if (checkFlight)
-                ++unproductiveChecks_;
+                noteCheckOutcome(true);
             if (uninformativeGoal_ && sameGoal(*uninformativeGoal_, path_.back()))
                 retireViews(path_.back());
             uninformativeGoal_ = path_.back();

@@ -65,6 +65,18 @@ namespace hire::exploration
                            });
     }
 
+    void Explorer::noteCheckOutcome(bool unproductive)
+    {
+        if (!unproductive)
+        {
+            unproductiveChecks_ = 0;
+            spentCheckGain_ = 0.0;
+            return;
+        }
+        ++unproductiveChecks_;
+        spentCheckGain_ = std::max(spentCheckGain_, goalGain_);
+    }
+
     bool Explorer::flyToRemainingView(double t, const Vec3 &position, const Vec3 &velocity,
                                       double yaw, IterationRecord &rec)
     {
@@ -79,6 +91,10 @@ namespace hire::exploration
         planners::GridSearch search;
         search.run(grid, source, ptc);
         const double minGain = exploration_->minInformationGain();
+        // Past the tries, only views that predict far more than the spent ones did (m^3).
+        const double spentBar = unproductiveChecks_ >= params_.completionCheckTries
+                                    ? params_.completionCheckGainRatio * spentCheckGain_
+                                    : 0.0;
         int attempts = 0;
         for (const Cell c : candidateCells(grid, search))
         {
@@ -87,7 +103,7 @@ namespace hire::exploration
             const Vec3 goal = grid.center(c);
             const double gain = exploration_->viewGain(goal);
             const double gainVolume = gain * std::pow(map_->resolution(), 3);  // m^3
-            if (gain < minGain || hiddenByRetiredView(goal, gainVolume))
+            if (gain < minGain || gainVolume <= spentBar || hiddenByRetiredView(goal, gainVolume))
                 continue;
             ++attempts;
             std::vector<Vec3> centres;

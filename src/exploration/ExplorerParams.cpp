@@ -135,8 +135,8 @@ namespace hire::exploration
                       "lattice spacing of that search (m)")
                 .integer("completion_check_tries", &E::completionCheckTries, R::closed(1, 100),
                          "ExplorerParams::completionCheckTries",
-                         "unproductive completion-check flights in a row after which it is not "
-                         "run again until the planner finds a path")
+                         "unproductive completion-check flights in a row after which it flies "
+                         "only to views predicting completion_check_gain_ratio times what they did")
                 .real("completion_check_gain_ratio", &E::completionCheckGainRatio,
                       R::closed(1, 1e6), "ExplorerParams::completionCheckGainRatio",
                       "that search still flies to a view near a retired one when it predicts more "

@@ -77,6 +77,8 @@ namespace
         {
             if (informativeBeyond)
                 return p.x() > *informativeBeyond ? 1000.0 : 10.0;
+            if (richBeyond)
+                return p.x() > *richBeyond ? 10000.0 : 1000.0;
             if (richAbove && p.z() > richAbove->z() && (p - *richAbove).head<2>().norm() < 1.0)
                 return 10000.0;
             return uninformative && (p - *uninformative).norm() < 1e-6 ? 10.0 : 1000.0;
@@ -91,6 +93,8 @@ namespace
         std::optional<Vec3> uninformative;  ///< a view whose gain is below the threshold
         /// When set, only views beyond this x are informative (and uninformative is ignored).
         std::optional<double> informativeBeyond;
+        /// When set, views beyond this x gain 10 m^3, the others 1 m^3.
+        std::optional<double> richBeyond;
         /// When set, views less than 1 m from it horizontally and higher up gain 10 m^3.
         std::optional<Vec3> richAbove;
 
@@ -572,7 +576,8 @@ BOOST_AUTO_TEST_CASE(the_loop_flies_to_a_view_the_planner_missed_before_it_compl
     BOOST_TEST(rig.planner->retired.size() == checks);
     for (const Vec3 &p : rig.planner->retired)
         BOOST_TEST(p.x() > 7.0);
-    // At most completion_check_tries unproductive check flights in a row (every one is here).
+    // At most completion_check_tries unproductive check flights in a row (every one is here:
+    // the views all predict 1 m^3, none the ratio's 4 times more that could still be flown to).
     BOOST_TEST(checks <= std::size_t(quietLoop().completionCheckTries));
     ExplorerParams once = quietLoop();
     once.completionCheckTries = 1;
@@ -623,6 +628,39 @@ BOOST_AUTO_TEST_CASE(a_retired_view_hides_only_views_that_predict_no_more_than_i
     const auto [away, awayGain] = firstCheck(20.0);
     BOOST_TEST((away - spent).norm() > quietLoop().stallRadius);
     BOOST_TEST(std::abs(awayGain - 1.0) < 1e-9);
+}
+
+// The spent tries do not hide a region the check has not flown to: past completion_check_tries
+// unproductive flights (here one, to the nearest view, 1 m^3 where the robot starts), the check
+// still flies to a view predicting more than completion_check_gain_ratio times the most they
+// predicted (the far end's 10 m^3 > 4 x 1), and ends after that one (40 m^3 would be needed).
+BOOST_AUTO_TEST_CASE(past_the_spent_tries_the_check_flies_only_to_views_predicting_far_more)
+{
+    const auto checkFlights = [](double ratio)
+    {
+        ExplorerParams ep = quietLoop();
+        ep.completionCheckTries = 1;
+        ep.completionCheckGainRatio = ratio;
+        Rig rig({}, ep);
+        rig.planner->richBeyond = 8.5;
+        rig.run(900.0);
+        BOOST_TEST(rig.explorer->complete());
+        std::vector<exploration::IterationRecord> flights;
+        for (const exploration::IterationRecord &r : rig.explorer->iterations())
+            if (r.action == LoopAction::CompletionCheck)
+                flights.push_back(r);
+        return flights;
+    };
+    const auto flights = checkFlights(4.0);
+    BOOST_REQUIRE(flights.size() == 2u);
+    BOOST_TEST(flights[0].goal.x() < 8.5);
+    BOOST_TEST(std::abs(flights[0].goalGain - 1.0) < 1e-9);
+    BOOST_TEST(flights[1].goal.x() > 8.5);
+    BOOST_TEST(std::abs(flights[1].goalGain - 10.0) < 1e-9);
+    // Control: with a ratio above 10 the spent try ends the mission near the start.
+    const auto control = checkFlights(20.0);
+    BOOST_REQUIRE(control.size() == 1u);
+    BOOST_TEST(control[0].goal.x() < 8.5);
 }
 
 BOOST_AUTO_TEST_CASE(replan_reasons_and_loop_actions_keep_their_csv_names)

@@ -174,15 +174,18 @@ namespace hire::exploration
         /// Lattice spacing of that search (m), [0.1, 2]; views are evaluated every other cell.
         double completionCheckSpacing{0.3};
         /// Flights of the completion check in a row that turn out unproductive (as for
-        /// stallVolume / stallFraction) after which the check is not run again until the planner
-        /// finds a path itself, [1, 100]: the check is for regions the planner missed, not for
-        /// the small views the gain model overrates (unknown voxels inside walls seen through
-        /// gaps in their mapped faces), which it would otherwise fly to one after another.
+        /// stallVolume / stallFraction) after which the check flies only to views predicting
+        /// more than completionCheckGainRatio times the most any of them predicted, until one is
+        /// productive or the planner finds a path itself, [1, 100]: the check is for regions the
+        /// planner missed, not for the small views the gain model overrates (unknown voxels
+        /// inside walls seen through gaps in their mapped faces), which it would otherwise fly
+        /// to one after another; nor may those small views, nearer, hide a room it missed.
         int completionCheckTries{3};
         /// A view within stallRadius of a retired one still counts for that search when it
         /// predicts more than this many times the retired goal's predicted gain, [1, 1e6]: it
         /// sees something else, not the same overrated voxels (in a stairwell, 0.4 m higher
-        /// over the slab's edge, 8 times as much).
+        /// over the slab's edge, 8 times as much). The same ratio over the spent tries
+        /// (completionCheckTries) bounds their flights: each raises the bar by this factor.
         double completionCheckGainRatio{4.0};
         double idleReplanPeriod{
             0.5};  ///< wait between iterations that found no path (s), [0.01, 60]
@@ -405,6 +408,8 @@ namespace hire::exploration
         /// True if view, predicted to gain predictedGain (m^3), lies within stallRadius of a
         /// retired view and does not predict more than completionCheckGainRatio times its gain.
         bool hiddenByRetiredView(const Vec3 &view, double predictedGain) const;
+        /// Counts a completion-check flight that was (un)productive (completionCheckTries).
+        void noteCheckOutcome(bool unproductive);
         /// ExplorerParams::completionCheck: flies to the nearest informative view that known free
         /// space leads to (sets the trajectory and path_, fills rec); false when there is none.
         bool flyToRemainingView(double t, const Vec3 &position, const Vec3 &velocity, double yaw,
@@ -544,7 +549,8 @@ namespace hire::exploration
             CompletionCheck
         };
         GoalSource goalSource_{GoalSource::Planner};
-        int unproductiveChecks_{0};  ///< completion-check flights in a row that gained little
+        int unproductiveChecks_{0};   ///< completion-check flights in a row that gained little
+        double spentCheckGain_{0.0};  ///< the most one of them predicted (m^3)
         std::vector<IterationRecord> records_;
     };
 }  // namespace hire::exploration
