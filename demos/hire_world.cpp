@@ -137,7 +137,8 @@ int main(int argc, char **argv)
                 const auto map = hire::OccupancyMap::load(mapPath, mp);
                 j["map"] = {{"file", mapPath},
                             {"coverage", truth.coverage(*map)},
-                            {"coverage_viewable", truth.viewableCoverage(*map)}};
+                            {"coverage_viewable", truth.viewableCoverage(*map)},
+                            {"false_free_voxels", truth.falseFreeCount(*map)}};
             }
             if (!exportPath.empty())
             {

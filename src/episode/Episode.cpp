@@ -287,8 +287,8 @@ namespace hire::episode
         j["seed"] = cfg.seed;
         j["completed"] = explorer.complete();
         j["exploration_time_s"] = simulator.time();
-        summariseCoverage(result.progress.back(), truth, reference, simulator.uav().flownLength(),
-                          j);
+        summariseCoverage(result.progress.back(), truth, *map, reference,
+                          simulator.uav().flownLength(), j);
         summariseSafety(simulator.monitor(), world, explorer, j);
         summariseIterations(explorer.iterations(), j);
         j["time_to_coverage_s"] = log.milestones(false);

@@ -84,7 +84,8 @@ namespace hire::episode
     }
 
     void summariseCoverage(const ProgressSample &last, const sim::GroundTruth &truth,
-                           const Reference &reference, double flownLength, nlohmann::json &j)
+                           const OccupancyMap &map, const Reference &reference, double flownLength,
+                           nlohmann::json &j)
     {
         j["coverage"] = last.coverage;
         j["explored_volume_m3"] = last.exploredVolume;
@@ -95,6 +96,8 @@ namespace hire::episode
         j["coverage_viewable"] = last.viewableCoverage;
         j["viewable_volume_m3"] = truth.viewableVolume();
         j["unviewable_free_m3"] = truth.reachableVolume() - truth.viewableVolume();
+        // Walls the map holds free (a sensor model clearing past the camera's range did that).
+        j["false_free_voxels"] = truth.falseFreeCount(map);
         j["trajectory_length_m"] = flownLength;
         nlohmann::json length, views, coverage, seconds, efficiency;  // null without one
         if (reference.tour)

@@ -30,10 +30,11 @@ namespace hire::episode
     /// Contacts and clearances (sim::CollisionMonitor) and the people module's counters.
     void summariseSafety(const sim::CollisionMonitor &monitor, const sim::World &world,
                          const exploration::Explorer &explorer, nlohmann::json &j);
-    /// Coverage against the ground truth, the flight, and the efficiency against the
-    /// reference (null without one).
+    /// Coverage of the final map against the ground truth, what it holds free wrongly, the
+    /// flight, and the efficiency against the reference (null without one).
     void summariseCoverage(const ProgressSample &last, const sim::GroundTruth &truth,
-                           const Reference &reference, double flownLength, nlohmann::json &j);
+                           const OccupancyMap &map, const Reference &reference, double flownLength,
+                           nlohmann::json &j);
 }  // namespace hire::episode
 
 #endif

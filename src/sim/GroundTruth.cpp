@@ -281,6 +281,17 @@ namespace hire::sim
         return double(knownReachableCount(map)) * res_ * res_ * res_;
     }
 
+    std::size_t GroundTruth::falseFreeCount(const OccupancyMap &map) const
+    {
+        std::size_t falseFree = 0;
+        Eigen::Vector3i idx;
+        for (std::size_t i = 0; i < voxelTotal(); ++i)
+            if (bit(occupied_, i) && map.toIndex(voxelCenter(coordsOf(i)), idx) &&
+                map.stateAt(idx) == VoxelState::Free)
+                ++falseFree;
+        return falseFree;
+    }
+
     bool GroundTruth::exportBt(const std::string &path) const
     {
         octomap::OcTree tree(res_);

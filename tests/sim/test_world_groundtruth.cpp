@@ -128,6 +128,23 @@ BOOST_AUTO_TEST_CASE(coverage_of_a_map)
     BOOST_TEST(gt.coverage(*coarse) > 0.5);
 }
 
+// false_free_voxels: the wall (x in [1.0, 1.2], 2 x 20 x 10 voxels of 0.1 m) is 400 voxels; a map
+// that holds a slab of it free (x in [1.0, 1.1], y in [0, 1]: 1 x 10 x 10) counts those 100, and
+// free space around the wall or an occupied wall counts nothing.
+BOOST_AUTO_TEST_CASE(false_free_voxels_are_the_walls_the_map_holds_free)
+{
+    const World w = splitRoom();
+    const GroundTruth gt(w);
+    std::unique_ptr<OccupancyMap> map(newMap(w.bounds, 0.1));
+    map->setBox(Box3(Vec3(0.02, 0.02, 0.02), Vec3(0.98, 1.98, 0.98)), VoxelState::Free);
+    map->setBox(Box3(Vec3(1.02, 0.02, 0.02), Vec3(1.18, 1.98, 0.98)), VoxelState::Occupied);
+    BOOST_TEST(gt.falseFreeCount(*map) == 0u);
+    map->setBox(Box3(Vec3(1.02, 0.02, 0.02), Vec3(1.08, 0.98, 0.98)), VoxelState::Free);
+    BOOST_TEST(gt.falseFreeCount(*map) == 100u);
+    map->setBox(Box3(Vec3(1.02, 0.02, 0.02), Vec3(1.18, 1.98, 0.98)), VoxelState::Free);
+    BOOST_TEST(gt.falseFreeCount(*map) == 400u);
+}
+
 BOOST_AUTO_TEST_CASE(export_as_octomap)
 {
     const World w = splitRoom();

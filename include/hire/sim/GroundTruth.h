@@ -85,6 +85,10 @@ namespace hire::sim
         double coverage(const OccupancyMap &map) const;
         /// knownReachableCount * resolution^3 (m^3).
         double exploredVolume(const OccupancyMap &map) const;
+        /// Voxels inside static geometry that the map holds free (summary.json
+        /// `false_free_voxels`): walls a sensor model carved out, by the voxel centres the map
+        /// can index. A map of another resolution is read at each of our voxels' centres.
+        std::size_t falseFreeCount(const OccupancyMap &map) const;
 
         /**
          * The part of the reachable free space the robot could map (summary.json
