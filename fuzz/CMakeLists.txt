@@ -1,6 +1,7 @@
-# libFuzzer targets (issue 7, hardening): the world loaders, the .bt loader and depth-image
-# insertion. Built with clang and HIRE_SANITIZE=ON (AddressSanitizer + UBSan, applied to every
-# target by cmake/HireTargets.cmake); scripts/fuzz configures build-fuzz that way and runs them.
+# libFuzzer targets (issue 7, hardening): the world loaders, the .bt loader, depth-image
+# insertion, the mesh loader and the run configuration file. Built with clang and
+# HIRE_SANITIZE=ON (AddressSanitizer + UBSan, applied to every target by
+# cmake/HireTargets.cmake); scripts/fuzz configures build-fuzz that way and runs them.
 # The top-level CMakeLists.txt adds this folder when HIRE_BUILD_FUZZ is set (-DHIRE_BUILD_FUZZ=ON).
 option(HIRE_BUILD_FUZZ "Build the libFuzzer targets in fuzz/ (clang only)" OFF)
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
@@ -13,7 +14,7 @@ endif()
 
 # Coverage feedback from the code under test, not only from the fuzz drivers: the modules the
 # targets reach are instrumented too (libFuzzer's runtime comes with the drivers' link).
-foreach(_m map sim)
+foreach(_m map sim episode)
   target_compile_options(hire_${_m} PRIVATE -fsanitize=fuzzer-no-link)
 endforeach()
 
@@ -31,6 +32,8 @@ hire_add_fuzz(sdf_world LIBS hire_sim)
 hire_add_fuzz(yaml_world LIBS hire_sim)
 hire_add_fuzz(octomap_bt LIBS hire_map hire_sim)
 hire_add_fuzz(depth_insert LIBS hire_map)
+hire_add_fuzz(mesh_file LIBS hire_sim)
+hire_add_fuzz(config_file LIBS hire_episode)
 
 # fuzz_make_seeds writes the binary seeds (a tiny .bt made by OccupancyMap::save) into
 # corpus/octomap_bt/; scripts/fuzz runs it before fuzzing.

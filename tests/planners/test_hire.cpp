@@ -222,8 +222,8 @@ BOOST_AUTO_TEST_CASE(parameters_have_ranges_and_refuse_bad_values)
     BOOST_TEST(w.planner->hireParams().neighbours == 15);
     // The information gain's tunables are planner keys; its camera is not (it follows the
     // sensor: setCameraModel).
-    BOOST_TEST(w.planner->params().setParam("surface_gap_depth", "2"));
-    BOOST_TEST(w.planner->gainParams().surfaceGapDepth == 2);
+    BOOST_TEST(w.planner->params().setParam("surface_gap_depth", "3"));
+    BOOST_TEST(w.planner->gainParams().surfaceGapDepth == 3);
     BOOST_TEST(!w.planner->params().setParam("surface_gap_depth", "127"));
     BOOST_TEST(!w.planner->params().hasParam("hfov_deg"));
 }
@@ -295,11 +295,12 @@ BOOST_AUTO_TEST_CASE(hire_paper_is_the_paper_s_algorithm)
         std::dynamic_pointer_cast<HIRE>(planners::makeExplorationPlanner("hire", w.si, w.map, 3));
     BOOST_TEST(ours->hireParams().nearCandidates == 10);
     BOOST_TEST(ours->hireParams().forgetUnseen);
-    // Off by default (docs/design.md: it cost two false completions in the two-floor world).
-    BOOST_TEST(ours->gainParams().surfaceGapDepth == 0);
+    // Ours: rays stop two voxels past a surface gap (docs/design.md); the parameter's value.
+    BOOST_TEST(ours->gainParams().surfaceGapDepth == 2);
+    BOOST_TEST(ours->params()["surface_gap_depth"].getValue() == "2");
     // The gain's parameter is an OMPL parameter of the planner, validated like the others.
-    BOOST_TEST(ours->params().setParam("surface_gap_depth", "2"));
-    BOOST_TEST(ours->gainParams().surfaceGapDepth == 2);
+    BOOST_TEST(ours->params().setParam("surface_gap_depth", "0"));
+    BOOST_TEST(ours->gainParams().surfaceGapDepth == 0);
     BOOST_TEST(!ours->params().setParam("surface_gap_depth", "-1"));
-    BOOST_TEST(ours->gainParams().surfaceGapDepth == 2);
+    BOOST_TEST(ours->gainParams().surfaceGapDepth == 0);
 }

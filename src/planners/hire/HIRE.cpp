@@ -17,6 +17,14 @@ namespace hire::planners
 {
     using spaces::PositionYawStateSpace;
 
+    namespace
+    {
+        /// HIRE's InformationGainParams::surfaceGapDepth (ours): rays count two unknown voxels
+        /// past a hole in a mapped surface. The struct's 0 (eq. 2) stays the baselines' gain and
+        /// hire-paper's (PlannerFactory); docs/design.md has the measurements.
+        constexpr int kSurfaceGapDepth = 2;
+    }  // namespace
+
     const ParamTable<HIREParams> &HIREParams::table()
     {
         using P = HIREParams;
@@ -84,6 +92,7 @@ namespace hire::planners
         specs_.multithreaded = false;
         specs_.directed = false;
         specs_.recognizedGoal = ompl::base::GOAL_ANY;
+        gainParams_.surfaceGapDepth = kSurfaceGapDepth;
         declareParameters();
         addPlannerProgressProperty("iterations INTEGER",
                                    [this] { return std::to_string(iteration_); });
