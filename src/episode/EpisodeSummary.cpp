@@ -23,6 +23,7 @@ namespace hire::episode
     {
         std::vector<double> plannerMs, frontier, roadmap, pruneIg, pathTraj;
         int splines = 0, plans = 0, budgetHits = 0;
+        double backtrack = 0.0;  // flown back over earlier flight (IterationRecord)
         nlohmann::json reasons = nlohmann::json::object(), statuses = nlohmann::json::object();
         for (const auto &r : records)
         {
@@ -30,6 +31,8 @@ namespace hire::episode
             reasons[reason] = reasons.value(reason, 0) + 1;
             statuses[status] = statuses.value(status, 0) + 1;
             budgetHits += int(r.plannerBudgetHit) + r.optimizerBudgetHits;
+            if (std::isfinite(r.backtrackLength))
+                backtrack += r.backtrackLength;
             if (r.action == exploration::LoopAction::Spin)
                 continue;
             plannerMs.push_back(r.plannerMs);
@@ -44,6 +47,7 @@ namespace hire::episode
             }
         }
         j["planner_iterations"] = plannerMs.size();
+        j["backtrack_length_m"] = backtrack;
         j["planner_time_ms"] = {{"median", percentile(plannerMs, 0.5)},
                                 {"p95", percentile(plannerMs, 0.95)},
                                 {"max", percentile(plannerMs, 1.0)}};

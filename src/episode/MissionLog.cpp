@@ -73,13 +73,13 @@ namespace hire::episode
             [&](std::ostream &out)
             {
                 out << "time_s,reason,status,planner_ms,trajectory_ms,spline,reselections,"
-                       "goal_x,goal_y,goal_z,goal_gain_m3,gained_m3,flown_m\n";
+                       "goal_x,goal_y,goal_z,goal_gain_m3,gained_m3,flown_m,backtrack_m\n";
                 for (const auto &r : records)
                     out << r.time << ',' << exploration::toString(r.reason) << ',' << r.status()
                         << ',' << r.plannerMs << ',' << r.trajectoryMs << ',' << int(r.spline)
                         << ',' << r.reselections << ',' << r.goal.x() << ',' << r.goal.y() << ','
                         << r.goal.z() << ',' << r.goalGain << ',' << r.gainedVolume << ','
-                        << r.flownLength << '\n';
+                        << r.flownLength << ',' << r.backtrackLength << '\n';
             });
     }
 

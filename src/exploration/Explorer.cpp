@@ -222,6 +222,7 @@ namespace hire::exploration
         requireFinite(velocity, "robot velocity");
         if (!std::isfinite(yaw) || !std::isfinite(t))
             throw InvalidInput("robot yaw and time must be finite");
+        backtrack_.add(t, position);
         flown_.push_back(position);
         if (!started_)
             takeOff(t, position, yaw);
@@ -343,6 +344,7 @@ namespace hire::exploration
         {
             records_.back().gainedVolume = gained;
             records_.back().flownLength = polylineLength(flown_);
+            records_.back().backtrackLength = backtrack_.total() - backtrackAtIteration_;
         }
         const bool checkFlight = goalSource_ == GoalSource::CompletionCheck;
         goalSource_ = GoalSource::Planner;
@@ -387,6 +389,7 @@ namespace hire::exploration
         exploration_->notifyMapChanges(map_->takeChanges());
         exploration_->notifyFlownPath(flown_);
         flown_.clear();
+        backtrackAtIteration_ = backtrack_.total();
 
         pdef_->clearStartStates();
         pdef_->clearSolutionPaths();

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "hire/core/BacktrackMeter.h"
 #include "hire/core/DynamicObstacle.h"
 #include "hire/core/ReferenceState.h"
 #include "hire/exploration/EnclosedUnknownFilter.h"
@@ -247,6 +248,9 @@ namespace hire::exploration
         /// the distance flown (m) from this iteration to the next; NaN for the last one.
         double gainedVolume{std::numeric_limits<double>::quiet_NaN()};
         double flownLength{std::numeric_limits<double>::quiet_NaN()};
+        /// Of flownLength, the part flown back over earlier flight (BacktrackMeter with its
+        /// defaults: 1 m cells left 30 s ago or more; m, NaN for the last one).
+        double backtrackLength{std::numeric_limits<double>::quiet_NaN()};
         ReplanReason reason{ReplanReason::NoTrajectory};  ///< why the loop replanned
         LoopAction action{LoopAction::Planned};
         std::string plannerStatus;  ///< OMPL's status of the planner call, if any
@@ -552,6 +556,8 @@ namespace hire::exploration
         int unproductiveChecks_{0};   ///< completion-check flights in a row that gained little
         double spentCheckGain_{0.0};  ///< the most one of them predicted (m^3)
         std::vector<IterationRecord> records_;
+        BacktrackMeter backtrack_;          ///< IterationRecord::backtrackLength
+        double backtrackAtIteration_{0.0};  ///< backtrack_.total() at the last iteration
     };
 }  // namespace hire::exploration
 
