@@ -30,7 +30,7 @@ namespace hire
     private:
         double cell_, age_;
         std::unordered_map<std::int64_t, double> lastVisit_;  ///< cell -> end of its last stay
-        std::int64_t current_{0};   ///< the cell of the stay under way
+        std::int64_t current_{0};                             ///< the cell of the stay under way
         bool backtracking_{false};  ///< that stay came back to a cell left age ago or more
         Vec3 last_{Vec3::Zero()};
         double lastTime_{0.0};
