@@ -272,3 +272,38 @@ BOOST_AUTO_TEST_CASE(tour_order_takes_the_first_region_of_the_shortest_tour)
     BOOST_REQUIRE(best);
     BOOST_TEST(best->nodes.back() == r1);
 }
+
+BOOST_AUTO_TEST_CASE(tour_local_radius_takes_the_goals_near_the_robot_before_the_tour)
+{
+    // The line of the test above: L (100) 1 m behind S, R1 (300) 2 m ahead, R2 (200) 4 m ahead.
+    Roadmap rm;
+    const std::size_t s = rm.addNode(Vec3(0, 0, 1));
+    const std::size_t l = rm.addNode(Vec3(-1, 0, 1));
+    const std::size_t r1 = rm.addNode(Vec3(2, 0, 1));
+    const std::size_t r2 = rm.addNode(Vec3(4, 0, 1));
+    rm.addEdge(s, l);
+    rm.addEdge(s, r1);
+    rm.addEdge(r1, r2);
+    setGains(rm, {0, 100, 300, 200});
+    rm.node(l).bestYaw = M_PI;
+    auto gainAt = [&rm](std::size_t i, double) { return rm.node(i).bestGain; };
+    PathSelectionParams p = handParams();
+    p.tourOrder = true;
+    p.tourRegionRadius = 0.5;
+    p.tourMinShare = 0.5;  // L (100 < 0.5 * 300) founds no region: the tour goes to R1
+    auto best = PathSelector(p).select(rm, s, 0.0, {}, {}, gainAt, nullptr);
+    BOOST_REQUIRE(best);
+    BOOST_TEST(best->nodes.back() == r1);
+    // Within 1.5 m along the roadmap only L: it comes first, share or not (S = 100 / 3.93).
+    p.tourLocalRadius = 1.5;
+    best = PathSelector(p).select(rm, s, 0.0, {}, {}, gainAt, nullptr);
+    BOOST_REQUIRE(best);
+    BOOST_TEST((best->nodes == std::vector<std::size_t>{s, l}));
+    BOOST_TEST(std::abs(best->score - 100.0 / (M_PI / 0.8)) < 1e-9);
+    // Within 2.5 m L and R1: eq. 3 chooses between them, R1 (300 / 2 s = 150 > 25.5).
+    p.tourLocalRadius = 2.5;
+    best = PathSelector(p).select(rm, s, 0.0, {}, {}, gainAt, nullptr);
+    BOOST_REQUIRE(best);
+    BOOST_TEST(best->nodes.back() == r1);
+    BOOST_TEST(std::abs(best->score - 150.0) < 1e-9);
+}

@@ -49,7 +49,10 @@ namespace hire::planners
                          "PathSelectionParams::tourMaxRegions", "regions in that tour at most")
                 .real("tour_min_share", &P::tourMinShare, R::closed(0, 1),
                       "PathSelectionParams::tourMinShare",
-                      "a region enters the tour when its seed's IG is this share of IG_max");
+                      "a region enters the tour when its seed's IG is this share of IG_max")
+                .real("tour_local_radius", &P::tourLocalRadius, R::closed(0, 50),
+                      "PathSelectionParams::tourLocalRadius",
+                      "goals this close along the roadmap come before the tour (m; 0: off)");
         return t;
     }
 
@@ -217,6 +220,16 @@ namespace hire::planners
             return ga > gb || (ga == gb && a < b);
         };
         std::sort(ranked.begin(), ranked.end(), higher);
+        // Local goals first: the best-scoring one within tourLocalRadius of the start.
+        if (params_.tourLocalRadius > 0.0)
+        {
+            std::optional<SelectedPath> local;
+            for (std::size_t i : ranked)
+                if (distance[i] <= params_.tourLocalRadius && (!refresh(i) || eligible(i)))
+                    keepIfBetter(roadmap, start, i, predecessor, startYaw, gainAt, local);
+            if (local)
+                return local;
+        }
         // Regions, highest gain first; a seed's gain is refreshed before it founds a region.
         std::vector<std::size_t> seeds;
         std::vector<std::vector<std::size_t>> members;

@@ -37,6 +37,10 @@ namespace hire::planners
         int tourMaxRegions{40};        ///< regions in that tour at most, [2, 500]
         /// A region enters that tour when its seed's IG is at least this share of IG_max, [0, 1].
         double tourMinShare{0.1};
+        /// Goals this close to the start along the roadmap (m) come before the tour's first
+        /// region, whatever their share, [0, 50]; 0 = off (ours: a room's small pockets are
+        /// taken while the robot is there, not in a tail across the map).
+        double tourLocalRadius{0.0};
         /// Keys, ranges and meanings (HIRE's OMPL parameters; HIREParams::table inherits them).
         static const ParamTable<PathSelectionParams> &table();
     };
