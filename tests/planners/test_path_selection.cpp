@@ -41,6 +41,26 @@ namespace
         std::size_t s, b, c, d;
     };
 
+    /// A line: L at x = -1, start S at 0, R1 at 2, R2 at 4 (edges S-L, S-R1, R1-R2). Gains L 100,
+    /// R1 300, R2 200; L's best view faces -x, along the way there; the robot faces +x.
+    struct Line
+    {
+        Line()
+        {
+            s = rm.addNode(Vec3(0, 0, 1));
+            l = rm.addNode(Vec3(-1, 0, 1));
+            r1 = rm.addNode(Vec3(2, 0, 1));
+            r2 = rm.addNode(Vec3(4, 0, 1));
+            rm.addEdge(s, l);
+            rm.addEdge(s, r1);
+            rm.addEdge(r1, r2);
+            setGains(rm, {0, 100, 300, 200});
+            rm.node(l).bestYaw = M_PI;
+        }
+        Roadmap rm;
+        std::size_t s, l, r1, r2;
+    };
+
     /// The paper's Alg. 2 (no near candidates) at this roadmap's scale: its gains are 100-300
     /// voxels, below the default threshold (kDefaultMinInformationGain), so the threshold is 50.
     PathSelectionParams handParams()
@@ -220,18 +240,9 @@ BOOST_AUTO_TEST_CASE(waypoint_gain_weight_scales_the_waypoints_terms_of_eq_3)
 
 BOOST_AUTO_TEST_CASE(tour_order_takes_the_first_region_of_the_shortest_tour)
 {
-    // A line: L at x = -1, start S at 0, R1 at 2, R2 at 4 (edges S-L, S-R1, R1-R2).
-    // Gains L 100, R1 300, R2 200; the robot faces +x.
-    Roadmap rm;
-    const std::size_t s = rm.addNode(Vec3(0, 0, 1));
-    const std::size_t l = rm.addNode(Vec3(-1, 0, 1));
-    const std::size_t r1 = rm.addNode(Vec3(2, 0, 1));
-    const std::size_t r2 = rm.addNode(Vec3(4, 0, 1));
-    rm.addEdge(s, l);
-    rm.addEdge(s, r1);
-    rm.addEdge(r1, r2);
-    setGains(rm, {0, 100, 300, 200});
-    rm.node(l).bestYaw = M_PI;  // L's best view faces -x, along the way there
+    Line line;
+    Roadmap &rm = line.rm;
+    const std::size_t s = line.s, l = line.l, r1 = line.r1;
     auto gainAt = [&rm](std::size_t i, double) { return rm.node(i).bestGain; };
 
     // By rate: R1 (0 + 300) / 2 s = 150 beats R2 (0 + 300 + 200) / 4 s = 125; L (100 < 0.5 *
@@ -275,17 +286,9 @@ BOOST_AUTO_TEST_CASE(tour_order_takes_the_first_region_of_the_shortest_tour)
 
 BOOST_AUTO_TEST_CASE(tour_local_radius_takes_the_goals_near_the_robot_before_the_tour)
 {
-    // The line of the test above: L (100) 1 m behind S, R1 (300) 2 m ahead, R2 (200) 4 m ahead.
-    Roadmap rm;
-    const std::size_t s = rm.addNode(Vec3(0, 0, 1));
-    const std::size_t l = rm.addNode(Vec3(-1, 0, 1));
-    const std::size_t r1 = rm.addNode(Vec3(2, 0, 1));
-    const std::size_t r2 = rm.addNode(Vec3(4, 0, 1));
-    rm.addEdge(s, l);
-    rm.addEdge(s, r1);
-    rm.addEdge(r1, r2);
-    setGains(rm, {0, 100, 300, 200});
-    rm.node(l).bestYaw = M_PI;
+    Line line;
+    Roadmap &rm = line.rm;
+    const std::size_t s = line.s, l = line.l, r1 = line.r1;
     auto gainAt = [&rm](std::size_t i, double) { return rm.node(i).bestGain; };
     PathSelectionParams p = handParams();
     p.tourOrder = true;
