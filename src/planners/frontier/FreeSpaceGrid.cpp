@@ -348,7 +348,9 @@ namespace hire::planners
         {
             if (++pops % kPollEvery == 0 && ptc)
                 return false;
-            const auto [d, c] = open.top();
+            // Not a structured binding: the lambda below captures both (C++17 forbids that).
+            const float d = open.top().first;
+            const Cell c = open.top().second;
             open.pop();
             if (settled_[c])
                 continue;
