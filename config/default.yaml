@@ -146,7 +146,7 @@ explorer:  # the exploration loop
   view_note_period: 0  # [0, 60]; while flying, tell the planner what the camera just saw this often (s; 0: only at goals)
   complete_after: 3  # an integer in [1, 100]; consecutive empty iterations (the planner reporting completion) that end exploration
   completion_check: true  # true or false; before ending, search known free space for a reachable view with the planner's minimum gain and fly there
-  completion_check_spacing: 0.3  # [0.1, 2]; lattice spacing of that search (m)
+  completion_check_spacing: 0.2  # [0.1, 2]; lattice spacing of that search (m)
   completion_check_tries: 3  # an integer in [1, 100]; unproductive completion-check flights in a row after which it flies only to views predicting completion_check_gain_ratio times what they did
   completion_check_gain_ratio: 4  # [1, 1000000]; that search still flies to a view near a retired one when it predicts more than this many times the retired goal's gain
   idle_replan_period: 0.5  # [0.01, 60]; wait between iterations that found no path (s)

@@ -173,7 +173,10 @@ namespace hire::exploration
         /// verdict alone.
         bool completionCheck{true};
         /// Lattice spacing of that search (m), [0.1, 2]; views are evaluated every other cell.
-        double completionCheckSpacing{0.3};
+        /// The lattice keeps 0.45 m from mapped voxels (ClearanceParams::minClearance): a 1 m
+        /// doorway (jamb voxel centres 1.1 m apart) leaves a band of centres 0.2 m wide, which
+        /// a 0.3 m lattice missed by its alignment and the check never passed the door.
+        double completionCheckSpacing{0.2};
         /// Flights of the completion check in a row that turn out unproductive (as for
         /// stallVolume / stallFraction) after which the check flies only to views predicting
         /// more than completionCheckGainRatio times the most any of them predicted, until one is
