@@ -40,6 +40,7 @@ planner:  # OMPL parameters of run.planner (hire); its seed is run.seed
   neighbours: 15  # an integer in [1, 100]; k nearest nodes for extension and connection
   ray_jitter: 0.5  # [0, 0.5]; jitter of the occlusion rays against aliasing (cell widths)
   reconnect_failures: 500  # an integer in [0, 100000]; failed samples of the start-component expansion; 0 = off (ours)
+  reconnect_goal_bias: 0  # [0, 1]; share of those samples stepping towards a goal outside the component
   reconnect_horizontal: 0.5  # [0, 1]; share of those samples moved to the height of their node
   surface_gap_depth: 2  # an integer in [0, 126]; unknown voxels a ray counts past a hole in a mapped surface; 0 = eq. 2 (ours)
   tour_local_radius: 0  # [0, 50]; goals this close along the roadmap come before the tour (m; 0: off)

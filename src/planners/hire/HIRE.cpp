@@ -60,6 +60,9 @@ namespace hire::planners
                 .real("reconnect_horizontal", &P::reconnectHorizontal, R::closed(0, 1),
                       "HIREParams::reconnectHorizontal",
                       "share of those samples moved to the height of their node")
+                .real("reconnect_goal_bias", &P::reconnectGoalBias, R::closed(0, 1),
+                      "HIREParams::reconnectGoalBias",
+                      "share of those samples stepping towards a goal outside the component")
                 .flag("heuristic_sampling", &P::heuristicSampling, "HIREParams::heuristicSampling",
                       "frontier sampling stage on (false: the hire-uniform ablation)")
                 .flag("forget_unseen", &P::forgetUnseen, "HIREParams::forgetUnseen",

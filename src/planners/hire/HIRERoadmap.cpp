@@ -131,10 +131,10 @@ namespace hire::planners
         // candidate is reachable or reconnect_failures samples have failed.
         const PathSelector goals(params_);
         goalVisits_.resize(roadmap_.nodeCount(), 0);
-        std::vector<char> member;  // in the start's component, by node
-        std::vector<std::size_t> component;
-        bool reached = false;    // a goal candidate in the component
-        bool elsewhere = false;  // a goal candidate outside it
+        std::vector<char> member;                     // in the start's component, by node
+        std::vector<std::size_t> component, outside;  // outside: goal candidates not in it
+        bool reached = false;                         // a goal candidate in the component
+        bool elsewhere = false;                       // a goal candidate outside it
         auto findComponent = [&]
         {
             std::vector<double> distance;
@@ -142,6 +142,7 @@ namespace hire::planners
             roadmap_.shortestPaths(startNode_, distance, predecessor);
             member.assign(roadmap_.nodeCount(), 0);
             component.clear();
+            outside.clear();
             reached = elsewhere = false;
             for (std::size_t i = 0; i < roadmap_.nodeCount(); ++i)
             {
@@ -150,6 +151,8 @@ namespace hire::planners
                     component.push_back(i);
                 const bool goal = goals.isGoalCandidate(roadmap_, i, goalVisits_);
                 (member[i] ? reached : elsewhere) |= goal;
+                if (goal && !member[i])
+                    outside.push_back(i);
             }
         };
         findComponent();
@@ -157,12 +160,19 @@ namespace hire::planners
         int failures = 0;
         while (!reached && elsewhere && failures < params_.reconnectFailures && !ptc)
         {
-            const std::size_t from =
-                component[std::size_t(rng_.uniformInt(0, int(component.size()) - 1))];
+            std::size_t from;
+            Vec3 p;
+            if (params_.reconnectGoalBias > 0.0 && rng_.uniform01() < params_.reconnectGoalBias)
+                p = stepTowardsGoal(component, outside, from);
+            else
+            {
+                from = component[std::size_t(rng_.uniformInt(0, int(component.size()) - 1))];
+                const Vec3 &start = roadmap_.node(from).position;
+                p = uniformInBall(start, params_.maxEdgeLength);
+                if (rng_.uniform01() < params_.reconnectHorizontal)
+                    p.z() = start.z();  // a level step: the pockets are slabs (above a box)
+            }
             const Vec3 a = roadmap_.node(from).position;
-            Vec3 p = uniformInBall(a, params_.maxEdgeLength);
-            if (rng_.uniform01() < params_.reconnectHorizontal)
-                p.z() = a.z();  // a level step: the pockets are slabs (above a box, under a table)
             // d_min spaces the component's own nodes only: the sample may (and should) come
             // close to the other components' nodes, which the motions it bridges lead to.
             bool crowded = false;
@@ -189,5 +199,24 @@ namespace hire::planners
         }
         stats_.reconnected = roadmap_.nodeCount() - before;
         return reached;
+    }
+
+    Vec3 HIRE::stepTowardsGoal(const std::vector<std::size_t> &component,
+                               const std::vector<std::size_t> &outside, std::size_t &from)
+    {
+        const Vec3 goal =
+            roadmap_.node(outside[std::size_t(rng_.uniformInt(0, int(outside.size()) - 1))])
+                .position;
+        from = component.front();
+        for (std::size_t n : component)
+            if ((roadmap_.node(n).position - goal).squaredNorm() <
+                (roadmap_.node(from).position - goal).squaredNorm())
+                from = n;
+        const Vec3 &a = roadmap_.node(from).position;
+        const double d = (goal - a).norm();
+        // A jitter of a quarter step keeps repeated tries from the same node from being one try.
+        const Vec3 step =
+            d > params_.maxEdgeLength ? a + (goal - a) * (params_.maxEdgeLength / d) : goal;
+        return step + uniformInBall(Vec3::Zero(), 0.25 * params_.maxEdgeLength);
     }
 }  // namespace hire::planners

@@ -44,6 +44,11 @@ namespace hire::planners
         int reconnectFailures{500};
         /// Share of those samples moved to the height of their node (level steps), [0, 1].
         double reconnectHorizontal{0.5};
+        /// Share of those samples that step from the component's node nearest a goal candidate
+        /// outside it towards that goal (RRT-Connect's greedy step), [0, 1]; 0 = uniform steps
+        /// from random nodes only (a component of hundreds of nodes then rarely finds the one
+        /// doorway to a room whose nodes are cut off).
+        double reconnectGoalBias{0.0};
         bool heuristicSampling{true};  ///< frontier stage on (false = the hire-uniform ablation)
         /// Ours: unknown voxels the view model counted from a goal the robot reached and looked
         /// from, and which stayed unknown (notifyViewTaken), no longer count in any node's
@@ -143,6 +148,10 @@ namespace hire::planners
         void connectNewNodes(const ompl::base::PlannerTerminationCondition &ptc);
         void connectNode(std::size_t i);
         bool reconnectStart(const ompl::base::PlannerTerminationCondition &ptc);
+        /// reconnectGoalBias's sample: a step of d_max from the component's node nearest a
+        /// random goal candidate outside it (sets from) towards that goal, jittered.
+        Vec3 stepTowardsGoal(const std::vector<std::size_t> &component,
+                             const std::vector<std::size_t> &outside, std::size_t &from);
         // IV-C
         void pruneChanged();
         void updateGains(const ompl::base::PlannerTerminationCondition &ptc);
