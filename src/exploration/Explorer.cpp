@@ -295,8 +295,7 @@ namespace hire::exploration
         if (solved)
         {
             emptyIterations_ = 0;
-            unproductiveChecks_ = 0;
-            spentCheckGain_ = 0.0;
+            resetCheckTries();
         }
         else if (exploration_->explorationComplete() && ++emptyIterations_ >= params_.completeAfter)
         {

@@ -69,12 +69,17 @@ namespace hire::exploration
     {
         if (!unproductive)
         {
-            unproductiveChecks_ = 0;
-            spentCheckGain_ = 0.0;
+            resetCheckTries();
             return;
         }
         ++unproductiveChecks_;
         spentCheckGain_ = std::max(spentCheckGain_, goalGain_);
+    }
+
+    void Explorer::resetCheckTries()
+    {
+        unproductiveChecks_ = 0;
+        spentCheckGain_ = 0.0;
     }
 
     bool Explorer::flyToRemainingView(double t, const Vec3 &position, const Vec3 &velocity,
@@ -91,10 +96,9 @@ namespace hire::exploration
         planners::GridSearch search;
         search.run(grid, source, ptc);
         const double minGain = exploration_->minInformationGain();
-        // Past the tries, only views that predict far more than the spent ones did (m^3).
-        const double spentBar = unproductiveChecks_ >= params_.completionCheckTries
-                                    ? params_.completionCheckGainRatio * spentCheckGain_
-                                    : 0.0;
+        // Past the tries, only views that predict far more than the spent ones did.
+        const bool pastTries = unproductiveChecks_ >= params_.completionCheckTries;
+        const double spentBar = params_.completionCheckGainRatio * spentCheckGain_;  // m^3
         int attempts = 0;
         for (const Cell c : candidateCells(grid, search))
         {
@@ -103,7 +107,8 @@ namespace hire::exploration
             const Vec3 goal = grid.center(c);
             const double gain = exploration_->viewGain(goal);
             const double gainVolume = gain * std::pow(map_->resolution(), 3);  // m^3
-            if (gain < minGain || gainVolume <= spentBar || hiddenByRetiredView(goal, gainVolume))
+            if (gain < minGain || (pastTries && gainVolume <= spentBar) ||
+                hiddenByRetiredView(goal, gainVolume))
                 continue;
             ++attempts;
             std::vector<Vec3> centres;

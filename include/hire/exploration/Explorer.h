@@ -417,6 +417,8 @@ namespace hire::exploration
         bool hiddenByRetiredView(const Vec3 &view, double predictedGain) const;
         /// Counts a completion-check flight that was (un)productive (completionCheckTries).
         void noteCheckOutcome(bool unproductive);
+        /// The tries start afresh: a productive check flight, or a path the planner found.
+        void resetCheckTries();
         /// ExplorerParams::completionCheck: flies to the nearest informative view that known free
         /// space leads to (sets the trajectory and path_, fills rec); false when there is none.
         bool flyToRemainingView(double t, const Vec3 &position, const Vec3 &velocity, double yaw,

@@ -134,7 +134,6 @@ namespace hire::planners
         std::vector<char> member;                     // in the start's component, by node
         std::vector<std::size_t> component, outside;  // outside: goal candidates not in it
         bool reached = false;                         // a goal candidate in the component
-        bool elsewhere = false;                       // a goal candidate outside it
         auto findComponent = [&]
         {
             std::vector<double> distance;
@@ -143,22 +142,24 @@ namespace hire::planners
             member.assign(roadmap_.nodeCount(), 0);
             component.clear();
             outside.clear();
-            reached = elsewhere = false;
+            reached = false;
             for (std::size_t i = 0; i < roadmap_.nodeCount(); ++i)
             {
                 member[i] = std::isfinite(distance[i]);
                 if (member[i])
                     component.push_back(i);
-                const bool goal = goals.isGoalCandidate(roadmap_, i, goalVisits_);
-                (member[i] ? reached : elsewhere) |= goal;
-                if (goal && !member[i])
+                if (!goals.isGoalCandidate(roadmap_, i, goalVisits_))
+                    continue;
+                if (member[i])
+                    reached = true;
+                else
                     outside.push_back(i);
             }
         };
         findComponent();
         const std::size_t before = roadmap_.nodeCount();
         int failures = 0;
-        while (!reached && elsewhere && failures < params_.reconnectFailures && !ptc)
+        while (!reached && !outside.empty() && failures < params_.reconnectFailures && !ptc)
         {
             std::size_t from;
             Vec3 p;
@@ -207,11 +208,13 @@ namespace hire::planners
         const Vec3 goal =
             roadmap_.node(outside[std::size_t(rng_.uniformInt(0, int(outside.size()) - 1))])
                 .position;
-        from = component.front();
+        double nearest = kInfinity;
         for (std::size_t n : component)
-            if ((roadmap_.node(n).position - goal).squaredNorm() <
-                (roadmap_.node(from).position - goal).squaredNorm())
+            if (const double d2 = (roadmap_.node(n).position - goal).squaredNorm(); d2 < nearest)
+            {
+                nearest = d2;
                 from = n;
+            }
         const Vec3 &a = roadmap_.node(from).position;
         const double d = (goal - a).norm();
         // A jitter of a quarter step keeps repeated tries from the same node from being one try.

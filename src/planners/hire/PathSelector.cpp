@@ -220,12 +220,14 @@ namespace hire::planners
             return ga > gb || (ga == gb && a < b);
         };
         std::sort(ranked.begin(), ranked.end(), higher);
+        // Still a candidate once its gain is current (refreshed if stale, within the budget).
+        auto current = [&](std::size_t i) { return !refresh(i) || eligible(i); };
         // Local goals first: the best-scoring one within tourLocalRadius of the start.
         if (params_.tourLocalRadius > 0.0)
         {
             std::optional<SelectedPath> local;
             for (std::size_t i : ranked)
-                if (distance[i] <= params_.tourLocalRadius && (!refresh(i) || eligible(i)))
+                if (distance[i] <= params_.tourLocalRadius && current(i))
                     keepIfBetter(roadmap, start, i, predecessor, startYaw, gainAt, local);
             if (local)
                 return local;
@@ -243,8 +245,7 @@ namespace hire::planners
             if (near != seeds.end())
                 members[std::size_t(near - seeds.begin())].push_back(i);
             else if (int(seeds.size()) < params_.tourMaxRegions &&
-                     roadmap.node(i).bestGain >= params_.tourMinShare * gainMax &&
-                     (!refresh(i) || eligible(i)))
+                     roadmap.node(i).bestGain >= params_.tourMinShare * gainMax && current(i))
             {
                 seeds.push_back(i);
                 members.push_back({i});
@@ -276,7 +277,7 @@ namespace hire::planners
 
         std::optional<SelectedPath> best;
         for (std::size_t i : members[std::size_t(order[1] - 1)])
-            if (!refresh(i) || eligible(i))
+            if (current(i))
                 keepIfBetter(roadmap, start, i, predecessor, startYaw, gainAt, best);
         return best;
     }
