@@ -104,10 +104,10 @@ namespace hire::exploration
             exploration_->notifyViewTaken(position, yaw);
     }
 
-    void Explorer::retireViews(const Vec3 &p)
+    void Explorer::retireViews(const Vec3 &p, double gained)
     {
         exploration_->retireViewsNear(p, params_.stallRadius);
-        retiredViews_.push_back({p, goalGain_});
+        retiredViews_.push_back({p, goalGain_, gained});
     }
 
     void Explorer::setPeople(const DynamicObstacles &people, double now)
@@ -356,7 +356,7 @@ namespace hire::exploration
             if (checkFlight)
                 noteCheckOutcome(unproductive);
             if (unproductive)
-                retireViews(path_.back());
+                retireViews(path_.back(), gained);
             noteViewTaken(position, yaw);
         }
         // A goal cancelled because its view gain fell below the threshold, and chosen again at
@@ -370,7 +370,7 @@ namespace hire::exploration
             if (checkFlight)
                 noteCheckOutcome(true);
             if (uninformativeGoal_ && sameGoal(*uninformativeGoal_, path_.back()))
-                retireViews(path_.back());
+                retireViews(path_.back(), gained);
             uninformativeGoal_ = path_.back();
         }
         if (reason == ReplanReason::PersonConflict && !path_.empty())

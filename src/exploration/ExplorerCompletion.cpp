@@ -54,14 +54,15 @@ namespace hire::exploration
         }
     }  // namespace
 
-    bool Explorer::hiddenByRetiredView(const Vec3 &view, double predictedGain) const
+    bool Explorer::hiddenByRetiredView(const Vec3 &view, double predictedGain, Hiding rule) const
     {
         return std::any_of(retiredViews_.begin(), retiredViews_.end(),
                            [&](const RetiredView &r)
                            {
+                               const double bar =
+                                   rule == Hiding::ByPrediction ? r.predictedGain : r.gained;
                                return (r.position - view).norm() <= params_.stallRadius &&
-                                      predictedGain <=
-                                          params_.completionCheckGainRatio * r.predictedGain;
+                                      predictedGain <= params_.completionCheckGainRatio * bar;
                            });
     }
 
@@ -82,6 +83,24 @@ namespace hire::exploration
         spentCheckGain_ = 0.0;
     }
 
+    bool Explorer::startCheckFlight(double t, const std::vector<Vec3> &pts, double yaw,
+                                    const Vec3 &velocity, double gainVolume, IterationRecord &rec)
+    {
+        const Vec3 &goal = pts.back();
+        const std::vector<double> yaws = travelYaws(pts, yaw, exploration_->viewYaw(goal));
+        const TrajectoryKind kind = startTrajectory(t, pts, yaws, yaw, velocity, rec);
+        if (kind == TrajectoryKind::Failed)
+            return false;
+        rec.spline = kind == TrajectoryKind::Spline;
+        rec.action = LoopAction::CompletionCheck;
+        path_ = pts;
+        goalGain_ = gainVolume;
+        rec.goal = goal;
+        rec.goalGain = goalGain_;
+        lastInformativeCheck_ = t;
+        return true;
+    }
+
     bool Explorer::flyToRemainingView(double t, const Vec3 &position, const Vec3 &velocity,
                                       double yaw, IterationRecord &rec)
     {
@@ -100,36 +119,44 @@ namespace hire::exploration
         const bool pastTries = unproductiveChecks_ >= params_.completionCheckTries;
         const double spentBar = params_.completionCheckGainRatio * spentCheckGain_;  // m^3
         int attempts = 0;
-        for (const Cell c : candidateCells(grid, search))
+        const auto fly = [&](Cell c, double gainVolume)
         {
-            if (ptc || attempts > params_.maxReselections)
-                break;
-            const Vec3 goal = grid.center(c);
-            const double gain = exploration_->viewGain(goal);
-            const double gainVolume = gain * std::pow(map_->resolution(), 3);  // m^3
-            if (gain < minGain || (pastTries && gainVolume <= spentBar) ||
-                hiddenByRetiredView(goal, gainVolume))
-                continue;
             ++attempts;
             std::vector<Vec3> centres;
             for (const Cell k : search.path(c))
                 centres.push_back(grid.center(k));
             std::vector<Vec3> pts = grid.shortcut(centres, 1.5);
             if (pts.empty())
-                continue;
+                return false;
             pts.insert(pts.begin(), position);
-            const std::vector<double> yaws = travelYaws(pts, yaw, exploration_->viewYaw(goal));
-            const TrajectoryKind kind = startTrajectory(t, pts, yaws, yaw, velocity, rec);
-            if (kind == TrajectoryKind::Failed)
+            return startCheckFlight(t, pts, yaw, velocity, gainVolume, rec);
+        };
+        // Views a retired one hides by its prediction but not by its outcome, nearest first:
+        // flown to only when no other view is left.
+        std::vector<std::pair<Cell, double>> fallback;
+        for (const Cell c : candidateCells(grid, search))
+        {
+            if (ptc || attempts > params_.maxReselections)
+                return false;
+            const Vec3 goal = grid.center(c);
+            const double gain = exploration_->viewGain(goal);
+            const double gainVolume = gain * std::pow(map_->resolution(), 3);  // m^3
+            if (gain < minGain || (pastTries && gainVolume <= spentBar))
                 continue;
-            rec.spline = kind == TrajectoryKind::Spline;
-            rec.action = LoopAction::CompletionCheck;
-            path_ = pts;
-            goalGain_ = gainVolume;
-            rec.goal = goal;
-            rec.goalGain = goalGain_;
-            lastInformativeCheck_ = t;
-            return true;
+            if (!hiddenByRetiredView(goal, gainVolume, Hiding::ByPrediction))
+            {
+                if (fly(c, gainVolume))
+                    return true;
+            }
+            else if (!hiddenByRetiredView(goal, gainVolume, Hiding::ByOutcome))
+                fallback.emplace_back(c, gainVolume);
+        }
+        for (const auto &[c, gainVolume] : fallback)
+        {
+            if (ptc || attempts > params_.maxReselections)
+                break;
+            if (fly(c, gainVolume))
+                return true;
         }
         return false;
     }

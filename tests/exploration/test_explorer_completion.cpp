@@ -77,6 +77,11 @@ namespace
         {
             if (informativeBeyond)
                 return p.x() > *informativeBeyond ? 1000.0 : 10.0;
+            if (informativeNear)
+                return (p - informativeNear->first).norm() <= informativeNear->second ||
+                               (farView && (p - *farView).norm() <= 0.5)
+                           ? 1000.0
+                           : 10.0;
             if (richBeyond)
                 return p.x() > *richBeyond ? 10000.0 : 1000.0;
             if (richAbove && p.z() > richAbove->z() && (p - *richAbove).head<2>().norm() < 1.0)
@@ -93,6 +98,10 @@ namespace
         std::optional<Vec3> uninformative;  ///< a view whose gain is below the threshold
         /// When set, only views beyond this x are informative (and uninformative is ignored).
         std::optional<double> informativeBeyond;
+        /// When set (centre, radius), only views within radius of centre, or within 0.5 m of
+        /// farView when that is set, are informative (1 m^3).
+        std::optional<std::pair<Vec3, double>> informativeNear;
+        std::optional<Vec3> farView;
         /// When set, views beyond this x gain 10 m^3, the others 1 m^3.
         std::optional<double> richBeyond;
         /// When set, views less than 1 m from it horizontally and higher up gain 10 m^3.
@@ -178,7 +187,11 @@ namespace
 
 BOOST_AUTO_TEST_CASE(unproductive_goals_retire_views_but_do_not_end_the_mission)
 {
-    Rig rig(kViews, quietLoop());
+    // The planner's views alone: the completion check, which has its own cases below, would
+    // fly on beside the retired ones (every view here predicts 1 m^3, every flight gains 0).
+    ExplorerParams ep = quietLoop();
+    ep.completionCheck = false;
+    Rig rig(kViews, ep);
     rig.run(300.0);
     // Every view was flown to although none added anything (the old rule stopped after four in
     // a row, with informative views left).
@@ -628,6 +641,41 @@ BOOST_AUTO_TEST_CASE(a_retired_view_hides_only_views_that_predict_no_more_than_i
     const auto [away, awayGain] = firstCheck(20.0);
     BOOST_TEST((away - spent).norm() > quietLoop().stallRadius);
     BOOST_TEST(std::abs(awayGain - 1.0) < 1e-9);
+}
+
+// A retired view hides the views around it by what it predicted, but the mission does not end
+// beside them: when no other view is left, those predicting more than
+// completion_check_gain_ratio times what the retired goal's flight gained are flown to (its
+// prediction was made on an older map). Here the one scripted view predicts 1 m^3 and its flight
+// gains nothing; every informative view lies within 1.5 m of it.
+BOOST_AUTO_TEST_CASE(the_views_a_retired_one_hides_are_flown_to_when_no_other_is_left)
+{
+    const Vec3 spent(5, 2, 1);
+    const auto checkGoals = [&](std::optional<Vec3> farView)
+    {
+        Rig rig({spent}, quietLoop());
+        rig.planner->informativeNear = std::make_pair(spent, 1.5);
+        rig.planner->farView = farView;
+        rig.run(900.0);
+        BOOST_TEST(rig.explorer->complete());
+        BOOST_REQUIRE(!rig.planner->retired.empty());
+        BOOST_TEST((rig.planner->retired.front() - spent).norm() < 0.3);
+        std::vector<Vec3> goals;
+        for (const exploration::IterationRecord &r : rig.explorer->iterations())
+            if (r.action == LoopAction::CompletionCheck)
+                goals.push_back(r.goal);
+        return goals;
+    };
+    // 1 m^3 <= 4 x 1 m^3 predicted: hidden; > 4 x 0 gained: flown to, nearest first, until
+    // completion_check_tries (3) flights in a row were unproductive (the bar is then 4 m^3).
+    const std::vector<Vec3> near = checkGoals(std::nullopt);
+    BOOST_TEST(near.size() == std::size_t(quietLoop().completionCheckTries));
+    for (const Vec3 &g : near)
+        BOOST_TEST((g - spent).norm() <= 1.5 + 1e-9);
+    // Control: a view left elsewhere (8.5, 2, 1) is flown to first, though farther.
+    const std::vector<Vec3> far = checkGoals(Vec3(8.5, 2, 1));
+    BOOST_REQUIRE(!far.empty());
+    BOOST_TEST((far.front() - Vec3(8.5, 2, 1)).norm() <= 0.5 + 1e-9);
 }
 
 // The spent tries do not hide a region the check has not flown to: past completion_check_tries

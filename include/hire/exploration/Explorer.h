@@ -188,8 +188,13 @@ namespace hire::exploration
         /// A view within stallRadius of a retired one still counts for that search when it
         /// predicts more than this many times the retired goal's predicted gain, [1, 1e6]: it
         /// sees something else, not the same overrated voxels (in a stairwell, 0.4 m higher
-        /// over the slab's edge, 8 times as much). The same ratio over the spent tries
-        /// (completionCheckTries) bounds their flights: each raises the bar by this factor.
+        /// over the slab's edge, 8 times as much). When no other view is left, those predicting
+        /// more than this many times what the retired goal's flight gained count as well: the
+        /// retired view's prediction was made on an older map (it looked up at a slab edge
+        /// still unknown; from there 15.7 m^3 predicted, 2.3 gained, and 0.5 m higher 27 m^3
+        /// with the edge mapped), and the mission must not end beside such a view. The same
+        /// ratio over the spent tries (completionCheckTries) bounds all these flights: each
+        /// raises the bar by this factor.
         double completionCheckGainRatio{4.0};
         double idleReplanPeriod{
             0.5};  ///< wait between iterations that found no path (s), [0.01, 60]
@@ -410,11 +415,17 @@ namespace hire::exploration
         /// people are tracked.
         void noteViewTaken(const Vec3 &position, double yaw);
         /// Retires the planner's views within stallRadius of p and remembers p with the current
-        /// goal's predicted gain (retiredViews_).
-        void retireViews(const Vec3 &p);
+        /// goal's predicted gain and the volume (m^3) its flight gained (retiredViews_).
+        void retireViews(const Vec3 &p, double gained);
         /// True if view, predicted to gain predictedGain (m^3), lies within stallRadius of a
-        /// retired view and does not predict more than completionCheckGainRatio times its gain.
-        bool hiddenByRetiredView(const Vec3 &view, double predictedGain) const;
+        /// retired view and does not predict more than completionCheckGainRatio times what that
+        /// one predicted (Hiding::ByPrediction) or gained (Hiding::ByOutcome).
+        enum class Hiding
+        {
+            ByPrediction,
+            ByOutcome
+        };
+        bool hiddenByRetiredView(const Vec3 &view, double predictedGain, Hiding rule) const;
         /// Counts a completion-check flight that was (un)productive (completionCheckTries).
         void noteCheckOutcome(bool unproductive);
         /// The tries start afresh: a productive check flight, or a path the planner found.
@@ -423,6 +434,10 @@ namespace hire::exploration
         /// space leads to (sets the trajectory and path_, fills rec); false when there is none.
         bool flyToRemainingView(double t, const Vec3 &position, const Vec3 &velocity, double yaw,
                                 IterationRecord &rec);
+        /// Starts the check's flight along pts (the robot's position first, the view last),
+        /// predicted to gain gainVolume (m^3); false if no trajectory follows them.
+        bool startCheckFlight(double t, const std::vector<Vec3> &pts, double yaw,
+                              const Vec3 &velocity, double gainVolume, IterationRecord &rec);
         /// Where a robot at position moving with velocity comes to rest braking straight at
         /// maxAcceleration (the start of a move that cannot go on from the velocity it has).
         Vec3 stoppingPoint(const Vec3 &position, const Vec3 &velocity) const;
@@ -541,12 +556,13 @@ namespace hire::exploration
         bool peopleSeen() const { return peopleTop_ > -kInfinity; }
         bool complete_{false};
         int emptyIterations_{0};
-        /// Where the loop retired views (retireViewsNear), and what the goal there was predicted
-        /// to gain (m^3).
+        /// Where the loop retired views (retireViewsNear), what the goal there was predicted to
+        /// gain and what its flight gained (m^3).
         struct RetiredView
         {
             Vec3 position;
             double predictedGain;
+            double gained;
         };
         std::vector<RetiredView> retiredViews_;
         std::size_t knownAtTrajectoryStart_{0};
