@@ -9,7 +9,10 @@
 #include <cmath>
 #include <functional>
 #include <memory>
+#include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "hire/exploration/Explorer.h"
 #include "hire/planners/PlannerFactory.h"
@@ -115,7 +118,8 @@ namespace hire::test
 
         Rig(sim::World w, const ExplorerParams &params,
             const std::function<void(OccupancyMap &, const sim::World &)> &prefill = nullptr,
-            const validity::CollisionBox &box = validity::CollisionBox())
+            const validity::CollisionBox &box = validity::CollisionBox(),
+            const std::vector<std::pair<std::string, std::string>> &plannerParams = {})
             : world(std::move(w))
         {
             MapParams mp;
@@ -128,6 +132,9 @@ namespace hire::test
             validity::installOctomapValidity(si, map, box, UnknownPolicy::Occupied);
             si->setup();
             auto planner = planners::makeExplorationPlanner("hire", si, map, 1);
+            for (const auto &[key, value] : plannerParams)
+                if (!planner->params().setParam(key, value))
+                    throw std::invalid_argument("planner parameter " + key + "=" + value);
             explorer = std::make_unique<exploration::Explorer>(map, si, planner, params);
             sim::SimulatorParams sp;
             sp.robotHalfExtents = validity::CollisionBox().halfExtents();

@@ -840,7 +840,9 @@ BOOST_AUTO_TEST_CASE(a_side_step_started_in_flight_starts_at_the_robots_velocity
     // over the walker's head, and no side-step came in flight.
     validity::CollisionBox bare;
     bare.planningMargin = 0.0;
-    Rig rig(w, ep, nullptr, bare);
+    // And the tour alone: with the goals within tour_local_radius of the start taken first, the
+    // robot was not flying at the walker when it came, and no side-step was needed at all.
+    Rig rig(w, ep, nullptr, bare, {{"tour_local_radius", "0"}});
     int escapes = 0, inFlight = 0;
     double worstMismatch = 0.0;
     rig.run(12.0,

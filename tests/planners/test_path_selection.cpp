@@ -63,12 +63,15 @@ namespace
 
     /// The paper's Alg. 2 (no near candidates) at this roadmap's scale: its gains are 100-300
     /// voxels, below the default threshold (kDefaultMinInformationGain), so the threshold is 50.
+    /// With the tour order switched on, the tour alone (no local goals first: this roadmap's
+    /// metres are few, tour_local_radius has its own case).
     PathSelectionParams handParams()
     {
         PathSelectionParams p;
         p.minInformationGain = 50;
         p.nearCandidates = 0;
         p.tourOrder = false;
+        p.tourLocalRadius = 0.0;
         return p;
     }
 }  // namespace
