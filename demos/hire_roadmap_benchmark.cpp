@@ -4,10 +4,6 @@
 // ompl::tools::Benchmark; writes the OMPL log and the ompl_benchmark_statistics database.
 #include <ompl/base/ScopedState.h>
 #include <ompl/geometric/SimpleSetup.h>
-#include <ompl/geometric/planners/prm/LazyPRM.h>
-#include <ompl/geometric/planners/prm/PRM.h>
-#include <ompl/geometric/planners/rrt/RRTConnect.h>
-#include <ompl/geometric/planners/rrt/RRTstar.h>
 #include <ompl/tools/benchmark/Benchmark.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
@@ -23,7 +19,7 @@
 #include "hire/episode/BenchmarkResults.h"
 #include "hire/episode/BenchmarkSweep.h"
 #include "hire/episode/Episode.h"
-#include "hire/planners/hire/HIRE.h"
+#include "hire/planners/PlannerFactory.h"
 #include "hire/sim/WorldLoader.h"
 #include "hire/spaces/PositionYawStateSpace.h"
 #include "hire/validity/OctomapValidity.h"
@@ -35,27 +31,6 @@ using namespace hire;
 
 namespace
 {
-    ob::PlannerPtr makePlanner(const std::string &name, const ob::SpaceInformationPtr &si,
-                               const std::shared_ptr<const OccupancyMap> &map, int seed)
-    {
-        if (name == "hire")
-        {
-            auto p = std::make_shared<planners::HIRE>(si, map);
-            p->hireParams().seed = seed;
-            return p;
-        }
-        if (name == "prm")
-            return std::make_shared<og::PRM>(si);
-        if (name == "lazyprm")
-            return std::make_shared<og::LazyPRM>(si);
-        if (name == "rrtconnect")
-            return std::make_shared<og::RRTConnect>(si);
-        if (name == "rrtstar")
-            return std::make_shared<og::RRTstar>(si);
-        throw InvalidInput("unknown planner '" + name +
-                           "' (known: hire, prm, lazyprm, rrtconnect, rrtstar)");
-    }
-
     /// Per planner: solved runs, median time, mean solution length (from the recorded data).
     void printSummary(const ompl::tools::Benchmark &b)
     {
@@ -104,9 +79,10 @@ int main(int argc, char **argv)
     app.add_option("--explore-time", exploreTime,
                    "without --map: simulated seconds of the HIRE exploration that builds the map")
         ->capture_default_str();
-    app.add_option("--planners", planners,
-                   "comma-separated: hire, prm, lazyprm, rrtconnect, rrtstar")
-        ->capture_default_str();
+    std::string names;
+    for (const std::string &n : planners::queryPlannerNames())
+        names += (names.empty() ? "" : ", ") + n;
+    app.add_option("--planners", planners, "comma-separated: " + names)->capture_default_str();
     app.add_option("--queries", qp.count, "queries = runs per planner")->capture_default_str();
     app.add_option("--min-distance", qp.minDistance, "minimum start-goal distance (m)")
         ->capture_default_str();
@@ -128,6 +104,16 @@ int main(int argc, char **argv)
             qp.validate();
             requireInRange(timeLimit, 1e-3, 3600, "time per query (s)");
             requireInRange(memoryMb, 1, 1e7, "memory per query (MB)");
+            std::vector<std::string> chosen;
+            std::stringstream list(planners);
+            for (std::string n; std::getline(list, n, ',');)
+            {
+                const auto known = planners::queryPlannerNames();
+                if (std::find(known.begin(), known.end(), n) == known.end())
+                    throw InvalidInput("--planners: unknown planner '" + n + "' (known: " + names +
+                                       ")");
+                chosen.push_back(n);
+            }
             requireWritableFolder(outDir, "--out");
             if (!mapFile.empty())
                 requireReadableFile(mapFile, "--map");
@@ -173,9 +159,8 @@ int main(int argc, char **argv)
             };
             setQuery(queries.front());
             ompl::tools::Benchmark b(ss, "hire-roadmap-" + episode::worldTag(world));
-            std::stringstream list(planners);
-            for (std::string n; std::getline(list, n, ',');)
-                b.addPlanner(makePlanner(n, si, map, int(qp.seed)));
+            for (const std::string &n : chosen)
+                b.addPlanner(planners::makeQueryPlanner(n, si, map, int(qp.seed)));
             b.addExperimentParameter("world", "VARCHAR(1024)", world);
             b.addExperimentParameter("map", "VARCHAR(1024)", mapFile);
             b.addExperimentParameter("query_seed", "INTEGER", std::to_string(qp.seed));

@@ -54,8 +54,10 @@ int main()
     hire::spaces::PositionYawStateSpace::set(goal.get(), Vec3(7.0, 1.0, 1.2), 1.57);
     ss.setStartAndGoalStates(start, goal);
 
-    // 6. The planner works on the same map.
-    ss.setPlanner(std::make_shared<hire::planners::HIRE>(si, map));
+    // 6. The planner works on the same map. An OMPL planner allocator builds it (any name of
+    //    hire::planners::explorationPlannerNames() or queryPlannerNames(), seeded); the class
+    //    itself would do as well: std::make_shared<hire::planners::HIRE>(si, map).
+    ss.setPlannerAllocator(hire::planners::allocator("hire", map, 1));
     ss.setup();
 
     const ob::PlannerStatus status = ss.solve(5.0);

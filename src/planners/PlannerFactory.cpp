@@ -1,5 +1,11 @@
 #include "hire/planners/PlannerFactory.h"
 
+#include <ompl/geometric/planners/prm/LazyPRM.h>
+#include <ompl/geometric/planners/prm/PRM.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/geometric/planners/rrt/RRTstar.h>
+#include <algorithm>
+
 #include "hire/planners/frontier/FrontierExploration.h"
 #include "hire/planners/hire/HIRE.h"
 #include "hire/planners/nbvp/NBVP.h"
@@ -7,6 +13,17 @@
 
 namespace hire::planners
 {
+    namespace
+    {
+        InvalidInput unknownName(const std::string &name, const std::vector<std::string> &known)
+        {
+            std::string list;
+            for (const std::string &n : known)
+                list += (list.empty() ? "" : ", ") + n;
+            return InvalidInput("unknown planner '" + name + "' (known: " + list + ")");
+        }
+    }  // namespace
+
     std::vector<std::string> explorationPlannerNames()
     {
         return {"hire", "hire-paper", "hire-uniform", "nbvp", "frontier", "tour"};
@@ -53,9 +70,48 @@ namespace hire::planners
             return std::make_shared<FrontierExploration>(si, map);
         if (name == "tour")
             return std::make_shared<TourExploration>(si, map);
-        std::string known;
-        for (const std::string &n : explorationPlannerNames())
-            known += (known.empty() ? "" : ", ") + n;
-        throw InvalidInput("unknown planner '" + name + "' (known: " + known + ")");
+        throw unknownName(name, explorationPlannerNames());
+    }
+
+    std::vector<std::string> queryPlannerNames()
+    {
+        return {"hire", "prm", "lazyprm", "rrtconnect", "rrtstar"};
+    }
+
+    ompl::base::PlannerPtr makeQueryPlanner(const std::string &name,
+                                            const ompl::base::SpaceInformationPtr &si,
+                                            const std::shared_ptr<const OccupancyMap> &map,
+                                            int seed)
+    {
+        namespace og = ompl::geometric;
+        if (name == "hire")
+            return makeExplorationPlanner(name, si, map, seed);
+        if (name == "prm")
+            return std::make_shared<og::PRM>(si);
+        if (name == "lazyprm")
+            return std::make_shared<og::LazyPRM>(si);
+        if (name == "rrtconnect")
+            return std::make_shared<og::RRTConnect>(si);
+        if (name == "rrtstar")
+            return std::make_shared<og::RRTstar>(si);
+        throw unknownName(name, queryPlannerNames());
+    }
+
+    ompl::base::PlannerAllocator allocator(const std::string &name,
+                                           std::shared_ptr<const OccupancyMap> map, int seed)
+    {
+        const auto has = [&](const std::vector<std::string> &names)
+        { return std::find(names.begin(), names.end(), name) != names.end(); };
+        if (has(explorationPlannerNames()))
+            return [name, map, seed](const ompl::base::SpaceInformationPtr &si)
+            { return makeExplorationPlanner(name, si, map, seed); };
+        if (has(queryPlannerNames()))
+            return [name, map, seed](const ompl::base::SpaceInformationPtr &si)
+            { return makeQueryPlanner(name, si, map, seed); };
+        std::vector<std::string> known = explorationPlannerNames();
+        for (const std::string &n : queryPlannerNames())
+            if (std::find(known.begin(), known.end(), n) == known.end())
+                known.push_back(n);
+        throw unknownName(name, known);
     }
 }  // namespace hire::planners
