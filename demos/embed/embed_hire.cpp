@@ -19,7 +19,8 @@ int main()
 {
     // 1. The map: an 8 x 6 x 3 m room, known free inside, walls all around and a dividing wall
     //    with a 1.4 m doorway. A real program would insert depth images or load a map:
-    //    hire::OccupancyMap::load("map.bt", params).
+    //    hire::OccupancyMap::load("map.bt") (the file's extent), or copy its own OctoMap:
+    //    hire::OccupancyMap::fromOctree(tree, params).
     hire::MapParams params;
     params.resolution = 0.1;
     params.bounds = Box3(Vec3(0, 0, 0), Vec3(8, 6, 3));

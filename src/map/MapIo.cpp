@@ -130,27 +130,52 @@ namespace hire
         return data;
     }
 
-    std::unique_ptr<OccupancyMap> OccupancyMap::load(const std::string &path, MapParams params)
+    std::unique_ptr<OccupancyMap> OccupancyMap::fromBinary(const std::string &data, double res,
+                                                           MapParams params,
+                                                           const std::string &what)
     {
         params.sensor.validate();
-        double res = 0.0;
-        const std::string data = readOctomapBinary(path, &res);
         auto tree = std::make_unique<MapTree>(res);
         grid::applySensorModel(*tree, params.sensor);
         std::istringstream body(data);
         if (!tree->readBinary(body))
-            throw badFile(path, "OctoMap could not read the tree");
+            throw InvalidInput(what + ": OctoMap could not read the tree");
 
         params.resolution = tree->getResolution();
         if (params.bounds.isEmpty())
         {
             if (!tree->getRoot())
-                throw badFile(path, "holds no voxels, so MapParams::bounds must be given");
+                throw InvalidInput(what + ": holds no voxels, so MapParams::bounds must be given");
             Vec3 lo, hi;
             tree->getMetricMin(lo.x(), lo.y(), lo.z());
             tree->getMetricMax(hi.x(), hi.y(), hi.z());
             params.bounds = Box3(lo, hi);
         }
         return std::unique_ptr<OccupancyMap>(new OccupancyMap(params, std::move(tree)));
+    }
+
+    std::unique_ptr<OccupancyMap> OccupancyMap::load(const std::string &path, MapParams params)
+    {
+        params.sensor.validate();
+        double res = 0.0;
+        const std::string data = readOctomapBinary(path, &res);
+        return fromBinary(data, res, params, "OctoMap file '" + path + "'");
+    }
+
+    std::unique_ptr<OccupancyMap> OccupancyMap::fromOctree(const octomap::OcTree &tree,
+                                                           MapParams params)
+    {
+        std::ostringstream data;
+        if (!tree.writeBinaryConst(data))
+            throw InvalidInput("OccupancyMap::fromOctree: OctoMap could not serialise the tree");
+        return fromBinary(data.str(), tree.getResolution(), params,
+                          "OccupancyMap::fromOctree: the tree");
+    }
+
+    std::unique_ptr<OccupancyMap> OccupancyMap::load(const std::string &path)
+    {
+        MapParams params;
+        params.bounds = Box3();
+        return load(path, params);
     }
 }  // namespace hire

@@ -327,6 +327,15 @@ namespace hire
         return Box3(lo, hi);
     }
 
+    std::size_t OccupancyMap::knownVoxelsOutsideBounds() const
+    {
+        const unsigned depth = tree_->getTreeDepth();
+        std::size_t inTree = 0;
+        for (auto it = tree_->begin_leafs(), end = tree_->end_leafs(); it != end; ++it)
+            inTree += std::size_t(1) << (3 * (depth - it.getDepth()));
+        return inTree - knownCount_;
+    }
+
     void OccupancyMap::updateDistanceField() const
     {
         // Deferred from every scan to the next read: one incremental update per planning round

@@ -1,4 +1,5 @@
 #define BOOST_TEST_MODULE MapIo
+#include <octomap/OcTree.h>
 #include <boost/test/unit_test.hpp>
 
 #include <cmath>
@@ -76,6 +77,25 @@ BOOST_AUTO_TEST_CASE(bt_round_trip_keeps_every_voxel_state)
     const double allKnown = map.exploredVolume(Box3(Vec3::Constant(-50), Vec3::Constant(50)));
     BOOST_CHECK_GT(allKnown, map.exploredVolume(map.bounds()));
     BOOST_CHECK_EQUAL(fromFile->knownVoxelCount(), std::size_t(std::lround(allKnown / 1e-3)));
+    BOOST_CHECK_EQUAL(fromFile->knownVoxelsOutsideBounds(), 0u);
+    // load(path) alone: the file's extent too, whatever MapParams' default bounds are
+    auto plain = OccupancyMap::load(path);
+    BOOST_CHECK(plain->bounds().contains(map.knownBounds()));
+    BOOST_CHECK_EQUAL(plain->knownVoxelCount(), fromFile->knownVoxelCount());
+    // bounds asked for crop what the grid holds, and the map says how much it left out
+    BOOST_CHECK_EQUAL(loaded->knownVoxelsOutsideBounds(),
+                      fromFile->knownVoxelCount() - loaded->knownVoxelCount());
+    BOOST_CHECK_GT(loaded->knownVoxelsOutsideBounds(), 0u);
+    // a program's own OcTree, copied: the same map as its .bt file gives
+    auto copied = OccupancyMap::fromOctree(map.octree(), ioParams());
+    BOOST_REQUIRE(copied->gridSize() == loaded->gridSize());
+    std::size_t copyDiff = 0;
+    for (int z = 0; z < s.z(); ++z)
+        for (int y = 0; y < s.y(); ++y)
+            for (int x = 0; x < s.x(); ++x)
+                copyDiff += copied->stateAt({x, y, z}) != loaded->stateAt({x, y, z});
+    BOOST_CHECK_EQUAL(copyDiff, 0u);
+    BOOST_CHECK_EQUAL(copied->knownVoxelsOutsideBounds(), loaded->knownVoxelsOutsideBounds());
     std::remove(path.c_str());
 }
 
@@ -152,6 +172,10 @@ BOOST_AUTO_TEST_CASE(missing_and_corrupt_files_throw_naming_the_file)
     noBounds.bounds = Box3();
     BOOST_CHECK_EXCEPTION(OccupancyMap::load(bad, noBounds), InvalidInput, MessageHas{"bounds"});
     BOOST_CHECK_EQUAL(OccupancyMap::load(bad, ioParams())->knownVoxelCount(), 0u);
+    const octomap::OcTree empty(0.1);
+    BOOST_CHECK_EXCEPTION(OccupancyMap::fromOctree(empty, noBounds), InvalidInput,
+                          MessageHas{"fromOctree"});
+    BOOST_CHECK_EQUAL(OccupancyMap::fromOctree(empty, ioParams())->knownVoxelCount(), 0u);
     MapParams badSensor = ioParams();
     badSensor.sensor.probHit = 2.0;
     BOOST_CHECK_EXCEPTION(OccupancyMap::load(good, badSensor), InvalidInput, MessageHas{"probHit"});

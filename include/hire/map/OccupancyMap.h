@@ -170,6 +170,11 @@ namespace hire
         /// Axis-aligned bounds of all known voxels (empty box if nothing is known).
         Box3 knownBounds() const;
 
+        /// Known voxels of the octree outside the grid (not mirrored, so invisible to the
+        /// planners and to knownVoxelCount()): a loaded file larger than the bounds asked for,
+        /// or insertion with MapParams::mapBeyondBounds. O(octree leaves).
+        std::size_t knownVoxelsOutsideBounds() const;
+
         /// Grid voxels whose state differs from their state at the last call (a voxel that
         /// changed and changed back is not reported), in grid order; resets the change set.
         /// Voxels outside the grid are not tracked. A loaded map starts with an empty set.
@@ -207,7 +212,18 @@ namespace hire
         /// (Box3()) the bounds of the file's tree are used. Throws InvalidInput naming the file
         /// when it is missing or not a valid OctoMap binary tree: the header and the node stream
         /// are checked before OctoMap parses them, so corrupt or truncated files are rejected.
+        /// Bounds given (MapParams' default is a 20 x 20 x 3 m box) crop what the planners see:
+        /// knownVoxelsOutsideBounds() tells how much was left out.
         static std::unique_ptr<OccupancyMap> load(const std::string &path, MapParams params);
+        /// load(path, params) with the file's extent as bounds and the other parameters'
+        /// defaults.
+        static std::unique_ptr<OccupancyMap> load(const std::string &path);
+        /// A map of a copy of tree (a program's own OctoMap), as load() would read it saved as
+        /// a .bt file: free and occupied leaves at the clamping log-odds of params.sensor, the
+        /// tree's resolution, params.bounds or (Box3()) the tree's extent. The tree is not
+        /// adopted: the map owns an OcTree subclass (change tracking).
+        static std::unique_ptr<OccupancyMap> fromOctree(const octomap::OcTree &tree,
+                                                        MapParams params);
 
         /// The underlying octree (read-only).
         const octomap::OcTree &octree() const { return *tree_; }
@@ -230,6 +246,10 @@ namespace hire
         {
             return (std::size_t(idx.z()) * size_.y() + idx.y()) * size_.x() + idx.x();
         }
+        /// The map of an OctoMap binary stream (.bt contents, header checked by the caller) of
+        /// resolution res; what names its source at the start of an error's message.
+        static std::unique_ptr<OccupancyMap> fromBinary(const std::string &data, double res,
+                                                        MapParams params, const std::string &what);
         /// Adopts an already filled octree (load()): builds mirror and distance field from it.
         OccupancyMap(const MapParams &params, std::unique_ptr<MapTree> tree);
         /// Grid geometry (origin, size, keys) from params_; throws if the grid is too large.
