@@ -87,6 +87,40 @@ namespace
         checkEach(sp.worlds, "world", [&](const std::string &w) { hire::sim::loadWorld(w, opt); });
     }
 
+    /// word quoted for a POSIX shell when it holds anything beyond [A-Za-z0-9_./=:,+-].
+    std::string shellQuoted(const std::string &word)
+    {
+        const bool plain =
+            !word.empty() && word.find_first_not_of(
+                                 "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz"
+                                 "0123456789_./=:,+-") == std::string::npos;
+        if (plain)
+            return word;
+        std::string q = "'";
+        for (char c : word)
+            q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+        return q + "'";
+    }
+
+    /// --list: a line per episode of the selection, "ordinal<TAB>folder<TAB>hire_explore
+    /// command", the folder and command as the sweep would run them.
+    int listEpisodes(const SweepParams &sp, const std::string &exploreBinary,
+                     const std::string &outDir)
+    {
+        const std::vector<EpisodeSpec> all = enumerateEpisodes(sp);
+        for (std::size_t k = 0; k < all.size(); ++k)
+        {
+            if (sp.episode ? k != *sp.episode : !sp.shard.contains(k))
+                continue;
+            const std::string dir = (fs::path(outDir) / all[k].relativeDir()).string();
+            std::string cmd;
+            for (const std::string &w : exploreCommand(exploreBinary, sp, all[k], dir))
+                cmd += (cmd.empty() ? "" : " ") + shellQuoted(w);
+            std::cout << k << "\t" << dir << "\t" << cmd << "\n";
+        }
+        return 0;
+    }
+
     int buildAndPrint(const std::string &outDir, const ResultsParams &rp)
     {
         const ResultsOutcome out = buildResults(outDir, rp);
@@ -105,7 +139,7 @@ namespace
     int sweep(const SweepParams &sp, const std::string &exploreBinary, const std::string &outDir,
               const ResultsParams *results)
     {
-        const std::size_t total = shardEpisodes(enumerateEpisodes(sp), sp.shard).size();
+        const std::size_t total = selectedEpisodes(sp).size();
         std::cout << "hire_benchmark: " << total << " episodes (" << sp.worlds.size()
                   << " worlds x " << sp.planners.size() << " planners x " << sp.runs
                   << " seeds, shard " << sp.shard.index << "/" << sp.shard.count << "), " << sp.jobs
@@ -132,9 +166,11 @@ namespace
         }
         std::cout << "ran " << done.run << " episodes (" << done.failed << " failed), reused "
                   << done.reused << ", wall " << clock(done.wallTimeS) << std::endl;
-        if (results == nullptr || sp.shard.count > 1)
+        if (results == nullptr || sp.shard.count > 1 || sp.episode)
         {
-            std::cout << "no report for " << (results == nullptr ? "--no-report" : "a shard")
+            std::cout << "no report for "
+                      << (results == nullptr ? "--no-report"
+                                             : (sp.episode ? "one episode" : "a shard"))
                       << "; build it with: hire_benchmark --merge --out DIR " << outDir
                       << " [other shard dirs]\n";
             return 0;
@@ -176,6 +212,13 @@ int main(int argc, char **argv)
                    "run only episodes k with k mod N == I (I/N, 0-based; canonical order world, "
                    "seed, planner)")
         ->capture_default_str();
+    std::size_t episode = 0;
+    bool list = false;
+    app.add_option("--episode", episode,
+                   "run only episode K (0-based ordinal of --list), e.g. one GNU parallel or Slurm "
+                   "array task; no report (--merge builds it)");
+    app.add_flag("--list", list,
+                 "print a line per episode (ordinal, folder, hire_explore command) and run none");
     app.add_option("--time-limit", sp.timeLimit, "simulated time limit per episode (s)")
         ->capture_default_str();
     app.add_option("--planner-budget", budget,
@@ -219,9 +262,14 @@ int main(int argc, char **argv)
                 sp.plannerBudget = budget;
             for (const std::string &dir : modelPaths)  // children may resolve from elsewhere
                 sp.modelPaths.push_back(fs::absolute(dir).string());
+            if (app.count("--episode") > 0)
+                sp.episode = episode;
             checkSweepInputs(sp);
+            selectedEpisodes(sp);  // --episode in range
             if (exploreBinary.empty())
                 exploreBinary = (fs::path(self).parent_path() / "hire_explore").string();
+            if (list)
+                return listEpisodes(sp, exploreBinary, outDir);
             return sweep(sp, exploreBinary, outDir, noReport ? nullptr : &rp);
         });
 }

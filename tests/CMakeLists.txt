@@ -20,3 +20,9 @@ set(HIRE_PYTHON /usr/bin/python3 CACHE FILEPATH "python3 with matplotlib and num
 add_test(NAME scripts/test_plot_benchmark
          COMMAND ${HIRE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_plot_benchmark.py)
 set_tests_properties(scripts/test_plot_benchmark PROPERTIES LABELS scripts TIMEOUT 300)
+
+# A sweep through GNU parallel (hire_benchmark --list / --episode / --merge) against a local one.
+add_test(NAME scripts/test_benchmark_parallel
+         COMMAND ${HIRE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_benchmark_parallel.py
+                 $<TARGET_FILE:hire_benchmark>)
+set_tests_properties(scripts/test_benchmark_parallel PROPERTIES LABELS scripts TIMEOUT 300)

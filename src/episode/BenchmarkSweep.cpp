@@ -179,6 +179,17 @@ namespace hire::episode
         return mine;
     }
 
+    std::vector<EpisodeSpec> selectedEpisodes(const SweepParams &params)
+    {
+        const std::vector<EpisodeSpec> all = enumerateEpisodes(params);
+        if (!params.episode)
+            return shardEpisodes(all, params.shard);
+        if (*params.episode >= all.size())
+            throw InvalidInput("--episode " + std::to_string(*params.episode) +
+                               ": the sweep has episodes 0.." + std::to_string(all.size() - 1));
+        return {all[*params.episode]};
+    }
+
     std::vector<std::string> exploreCommand(const std::string &exploreBinary,
                                             const SweepParams &params, const EpisodeSpec &e,
                                             const std::string &dir)
@@ -218,8 +229,7 @@ namespace hire::episode
     SweepOutcome runSweep(const SweepParams &params, const std::string &exploreBinary,
                           const std::string &outDir, const SweepCallback &onEpisode)
     {
-        const std::vector<EpisodeSpec> mine =
-            shardEpisodes(enumerateEpisodes(params), params.shard);
+        const std::vector<EpisodeSpec> mine = selectedEpisodes(params);
         if (!isExecutable(exploreBinary))
             throw InvalidInput("hire_explore binary '" + exploreBinary + "' is not executable");
         const auto wall0 = std::chrono::steady_clock::now();

@@ -279,6 +279,21 @@ BOOST_AUTO_TEST_CASE(shards_cover_every_episode_once)
             BOOST_TEST(seen.count(e.relativeDir()) == 1u);
         BOOST_TEST(largest - smallest <= 1u);
     }
+    // As many shards as planners: each shard still runs every planner (k mod 3 gave each one).
+    for (int i = 0; i < 3; ++i)
+    {
+        std::set<std::string> planners;
+        for (const auto &e : shardEpisodes(all, Shard{i, 3}))
+            planners.insert(e.planner);
+        BOOST_TEST(planners.size() == 3u, "shard " << i);
+    }
+    // --episode k: that episode alone, k in range.
+    SweepParams one = sp;
+    one.episode = 7;
+    BOOST_REQUIRE(selectedEpisodes(one).size() == 1u);
+    BOOST_TEST(selectedEpisodes(one).front().relativeDir() == all[7].relativeDir());
+    one.episode = all.size();
+    BOOST_CHECK_THROW(selectedEpisodes(one), hire::InvalidInput);
     for (const char *bad : {"2/2", "-1/3", "1/0", "a/b", "1/2x", "1"})
         BOOST_CHECK_THROW(Shard::parse(bad), hire::InvalidInput);
     SweepParams dup = sp;

@@ -24,7 +24,10 @@ namespace hire::episode
     };
 
     /// `--shard i/n`: the sweep's episodes with ordinal k (0-based, canonical order of
-    /// enumerateEpisodes) such that k mod n == i. index in [0, count), count in [1, 100000].
+    /// enumerateEpisodes) such that (k + floor(k / n)) mod n == i. index in [0, count), count in
+    /// [1, 100000]. Each run of n consecutive episodes gives every shard one, and the rotation
+    /// by floor(k / n) mixes planners and worlds in every shard (with k mod n, n a multiple of
+    /// the planner count gave each shard one planner, and the slow planners' shards ran long).
     struct Shard
     {
         int index{0};
@@ -33,7 +36,8 @@ namespace hire::episode
         static Shard parse(const std::string &text);
         bool contains(std::size_t ordinal) const
         {
-            return int(ordinal % std::size_t(count)) == index;
+            const std::size_t n = std::size_t(count);
+            return int((ordinal + ordinal / n) % n) == index;
         }
         void validate() const;
     };
@@ -49,8 +53,11 @@ namespace hire::episode
         std::optional<double> plannerBudget;
         /// hire_explore --model-path, each (folders of model:// meshes).
         std::vector<std::string> modelPaths;
-        int jobs{1};        ///< episodes run in parallel child processes, [1, 1024]
-        Shard shard;        ///< which slice of the sweep this invocation runs
+        int jobs{1};  ///< episodes run in parallel child processes, [1, 1024]
+        Shard shard;  ///< which slice of the sweep this invocation runs
+        /// `--episode k`: only the episode of ordinal k (enumerateEpisodes), instead of a shard;
+        /// k below the sweep's episode count.
+        std::optional<std::size_t> episode;
         bool rerun{false};  ///< run episodes again even when a finished folder matches
         ProcessLimits limits;
         void validate() const;
@@ -66,6 +73,10 @@ namespace hire::episode
 
     /// The episodes of a shard (Shard::contains on their ordinals).
     std::vector<EpisodeSpec> shardEpisodes(const std::vector<EpisodeSpec> &all, const Shard &shard);
+
+    /// The episodes this invocation runs: params.episode alone when set (InvalidInput naming
+    /// --episode when it is out of range), else the shard's.
+    std::vector<EpisodeSpec> selectedEpisodes(const SweepParams &params);
 
     /// The hire_explore command line of one episode writing into dir.
     std::vector<std::string> exploreCommand(const std::string &exploreBinary,
