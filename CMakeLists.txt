@@ -38,6 +38,21 @@ hire_add_module(sim DEPS hire_map hire_deps_sdformat hire_deps_assimp hire_deps_
                 nlohmann_json::nlohmann_json)
 # The glue that runs one simulated exploration episode (hire_explore, hire_benchmark).
 hire_add_module(episode DEPS hire_exploration hire_sim)
+# The build's identity (version, git describe, compiler and flags) for each episode's build.json,
+# regenerated at every build (episode::buildInfo).
+string(TOUPPER "${CMAKE_BUILD_TYPE}" _hire_bt)
+add_custom_target(hire_build_info
+  COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_CURRENT_SOURCE_DIR}
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/generated/HireBuildInfoData.h
+          -DVERSION=${PROJECT_VERSION}
+          "-DCOMPILER=${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}"
+          "-DFLAGS=${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_hire_bt}}"
+          -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/HireBuildInfo.cmake
+  BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/generated/HireBuildInfoData.h
+  COMMENT "HIRE build identity")
+add_dependencies(hire_episode hire_build_info)
+target_include_directories(hire_episode PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 
 # Umbrella target: everything a user embeds.
 add_library(hire INTERFACE)

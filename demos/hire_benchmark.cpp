@@ -166,6 +166,8 @@ namespace
         }
         std::cout << "ran " << done.run << " episodes (" << done.failed << " failed), reused "
                   << done.reused << ", wall " << clock(done.wallTimeS) << std::endl;
+        for (const std::string &r : done.refused)
+            std::cout << "not reused (ran again): " << r << "\n";
         if (results == nullptr || sp.shard.count > 1 || sp.episode)
         {
             std::cout << "no report for "

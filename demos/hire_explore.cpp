@@ -8,6 +8,7 @@
 #include <iostream>
 
 #include "ToolMain.h"
+#include "hire/episode/BuildInfo.h"
 #include "hire/episode/ConfigFile.h"
 #include "hire/episode/Episode.h"
 #include "hire/episode/PlannerVariant.h"
@@ -23,7 +24,7 @@ namespace
         EpisodeConfig values;
         std::string start, configFile;
         std::vector<std::string> modelPaths, params;
-        bool quiet{false}, printConfig{false}, markdown{false}, noPictures{false};
+        bool quiet{false}, printConfig{false}, markdown{false}, noPictures{false}, buildInfo{false};
     };
 
     hire::Vec3 parseVec3(const std::string &s, const std::string &what)
@@ -81,6 +82,8 @@ namespace
                      "print the effective configuration as YAML (loadable by --config) and exit");
         app.add_flag("--markdown", c.markdown,
                      "with --print-config: the parameter reference as Markdown tables instead");
+        app.add_flag("--build-info", c.buildInfo,
+                     "print this build's identity as JSON (as each episode's build.json) and exit");
     }
 
     /// The configuration file, then the command-line options, then --param.
@@ -197,6 +200,12 @@ int main(int argc, char **argv)
                                 [&]
                                 {
                                     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+                                    if (c.buildInfo)
+                                    {
+                                        std::cout << hire::episode::buildInfo().toJson().dump(2)
+                                                  << "\n";
+                                        return 0;
+                                    }
                                     const EpisodeConfig cfg = effectiveConfig(app, c);
                                     if (!c.printConfig)
                                         return explore(cfg, c.quiet);

@@ -1,5 +1,6 @@
 #include "hire/episode/BenchmarkSweep.h"
 
+#include <unistd.h>
 #include <algorithm>
 #include <cctype>
 #include <chrono>
@@ -15,6 +16,7 @@
 
 #include "hire/core/FileAccess.h"
 #include "hire/core/Types.h"
+#include "hire/episode/BuildInfo.h"
 #include "hire/episode/PlannerVariant.h"
 
 namespace fs = std::filesystem;
@@ -53,19 +55,63 @@ namespace hire::episode
             return load;
         }
 
-        /// True when dir holds a successful run of episode with these settings.
-        bool reusable(const fs::path &dir, const EpisodeSpec &e, const SweepParams &params)
+        /// The explore binary's build identity (hire_explore --build-info); null when it gives
+        /// none (a binary without the option), and then only folders without build.json match.
+        nlohmann::json exploreBuild(const std::string &exploreBinary)
         {
-            const fs::path runFile = dir / "run.json", summary = dir / "summary.json";
-            if (!fs::exists(runFile) || !fs::exists(summary))
-                return false;
-            const nlohmann::json run = nlohmann::json::parse(readFile(runFile), nullptr, false);
-            if (run.is_discarded() || !run.is_object())
-                return false;
-            const nlohmann::json s = settingsJson(params);
-            return run.value("exit_code", -1) == 0 && run.value("signal", -1) == 0 &&
-                   run.value("world", "") == e.world && run.value("planner", "") == e.planner &&
-                   run.value("seed", -1) == e.seed && run.value("settings", nlohmann::json()) == s;
+            const fs::path out = fs::temp_directory_path() /
+                                 ("hire_build_info_" + std::to_string(::getpid()) + ".json");
+            const ProcessResult r = runProcess({exploreBinary, "--build-info"}, out.string());
+            nlohmann::json j = nlohmann::json::parse(readFile(out), nullptr, false);
+            std::error_code ec;
+            fs::remove(out, ec);
+            return r.exitCode == 0 && r.signal == 0 && j.is_object() ? j : nlohmann::json();
+        }
+
+        /// The JSON object in file, null when it is missing or not an object.
+        nlohmann::json readJsonObject(const fs::path &file)
+        {
+            if (!fs::exists(file))
+                return nlohmann::json();
+            nlohmann::json j = nlohmann::json::parse(readFile(file), nullptr, false);
+            return j.is_object() ? j : nlohmann::json();
+        }
+
+        /// Whether dir holds a successful run of episode with these settings by this build;
+        /// refusal says why a finished run there is not (another build or other settings).
+        struct Reuse
+        {
+            bool ok{false};
+            std::string refusal;
+        };
+        Reuse reusable(const fs::path &dir, const EpisodeSpec &e, const SweepParams &params,
+                       const nlohmann::json &build)
+        {
+            const nlohmann::json run = readJsonObject(dir / "run.json");
+            if (run.is_null() || !fs::exists(dir / "summary.json") ||
+                run.value("exit_code", -1) != 0 || run.value("signal", -1) != 0 ||
+                run.value("world", "") != e.world || run.value("planner", "") != e.planner ||
+                run.value("seed", -1) != e.seed)
+                return {};
+            const nlohmann::json settings = run.value("settings", nlohmann::json());
+            if (settings != settingsJson(params))
+                return {false,
+                        "settings " + settings.dump() + " != " + settingsJson(params).dump()};
+            const nlohmann::json made = readJsonObject(dir / "build.json");
+            if (made == build)
+                return {true, ""};
+            if (made.is_object() && build.is_object())
+            {
+                try
+                {
+                    return {false, "build " + BuildInfo::fromJson(made).difference(
+                                                  BuildInfo::fromJson(build))};
+                }
+                catch (const InvalidInput &)
+                {
+                }
+            }
+            return {false, "build " + made.dump() + " != " + build.dump()};
         }
 
         void writeRunJson(const fs::path &dir, const EpisodeSpec &e, const SweepParams &params,
@@ -232,6 +278,7 @@ namespace hire::episode
         const std::vector<EpisodeSpec> mine = selectedEpisodes(params);
         if (!isExecutable(exploreBinary))
             throw InvalidInput("hire_explore binary '" + exploreBinary + "' is not executable");
+        const nlohmann::json build = exploreBuild(exploreBinary);
         const auto wall0 = std::chrono::steady_clock::now();
         SweepOutcome outcome;
         SweepProgress progress;
@@ -254,7 +301,10 @@ namespace hire::episode
         for (const EpisodeSpec &e : mine)
         {
             const fs::path dir = fs::path(outDir) / e.relativeDir();
-            if (!params.rerun && reusable(dir, e, params))
+            const Reuse reuse = params.rerun ? Reuse{} : reusable(dir, e, params, build);
+            if (!reuse.refusal.empty())
+                outcome.refused.push_back(e.relativeDir() + ": " + reuse.refusal);
+            if (reuse.ok)
             {
                 ++outcome.reused;
                 ++progress.reused;
@@ -312,6 +362,44 @@ namespace hire::episode
         return outcome;
     }
 
+    std::string episodeDifference(const std::string &a, const std::string &b)
+    {
+        const fs::path pa(a), pb(b);
+        const nlohmann::json ra = readJsonObject(pa / "run.json"),
+                             rb = readJsonObject(pb / "run.json");
+        for (const char *key : {"world", "planner", "seed", "settings", "exit_code", "signal"})
+        {
+            const nlohmann::json va = ra.is_object() ? ra.value(key, nlohmann::json()) : nullptr;
+            const nlohmann::json vb = rb.is_object() ? rb.value(key, nlohmann::json()) : nullptr;
+            if (va != vb)
+                return std::string("run.json ") + key + " " + va.dump() + " != " + vb.dump();
+        }
+        const nlohmann::json ba = readJsonObject(pa / "build.json"),
+                             bb = readJsonObject(pb / "build.json");
+        if (ba != bb)
+            return "build.json " + ba.dump() + " != " + bb.dump();
+        nlohmann::json sa = readJsonObject(pa / "summary.json"),
+                       sb = readJsonObject(pb / "summary.json");
+        // What depends on the machine's clock and load, not on the mission.
+        for (const char *key : {"wall_time_s", "real_time_factor", "planner_time_ms",
+                                "component_time_ms", "reference_time_s", "budget_hits"})
+        {
+            if (sa.is_object())
+                sa.erase(key);
+            if (sb.is_object())
+                sb.erase(key);
+        }
+        if (sa == sb)
+            return "";
+        if (!sa.is_object() || !sb.is_object())
+            return "summary.json missing or unreadable";
+        for (const auto &[key, value] : sa.items())
+            if (!sb.contains(key) || sb.at(key) != value)
+                return "summary.json " + key + " " + value.dump() +
+                       " != " + (sb.contains(key) ? sb.at(key).dump() : std::string("(none)"));
+        return "summary.json keys differ";
+    }
+
     std::size_t mergeEpisodeFolders(const std::vector<std::string> &sources,
                                     const std::string &outDir)
     {
@@ -332,11 +420,12 @@ namespace hire::episode
                 const fs::path target = dest / fs::relative(folder, root);
                 if (fs::exists(target / "run.json"))
                 {
-                    if (readFile(target / "run.json") == readFile(entry.path()))
-                        continue;
+                    const std::string why = episodeDifference(target, folder);
+                    if (why.empty())
+                        continue;  // the same episode, run twice: one copy is kept
                     throw InvalidInput("episode " + fs::relative(folder, root).string() +
                                        " is in several sources with different results (" + src +
-                                       ")");
+                                       "): " + why);
                 }
                 fs::create_directories(target);
                 fs::copy(folder, target,

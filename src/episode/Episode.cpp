@@ -13,6 +13,8 @@
 #include "MissionLog.h"
 #include "hire/core/FileAccess.h"
 #include "hire/core/GridSize.h"
+#include "hire/episode/BuildInfo.h"
+#include "hire/episode/ConfigFile.h"
 #include "hire/episode/Pictures.h"
 #include "hire/planners/PlannerFactory.h"
 #include "hire/sim/GroundTruth.h"
@@ -104,9 +106,9 @@ namespace hire::episode
         void requireWritableOutputs(const std::string &dir)
         {
             requireWritableFolder(dir, "run.out (--out)");
-            for (const char *name :
-                 {"summary.json", "map.bt", "trajectory.csv", "people.csv", "iterations.csv",
-                  "progress.csv", "map.png", "coverage.png", "exploration.avi"})
+            for (const char *name : {"summary.json", "map.bt", "trajectory.csv", "people.csv",
+                                     "iterations.csv", "progress.csv", "map.png", "coverage.png",
+                                     "exploration.avi", "config.yaml", "build.json"})
                 requireWritableFile(dir + "/" + name);
         }
 
@@ -276,7 +278,14 @@ namespace hire::episode
 
         MissionLog log(cfg, onProgress, simulator.uav().position());
         if (write)
+        {
+            // Provenance first, so that a mission that fails still says what ran it.
             std::filesystem::create_directories(cfg.outDir);
+            writeFileChecked(cfg.outDir + "/config.yaml",
+                             [&](std::ostream &out) { out << configToYaml(cfg); });
+            writeFileChecked(cfg.outDir + "/build.json", [&](std::ostream &out)
+                             { out << buildInfo().toJson().dump(2) << "\n"; });
+        }
         flyMission(cfg, world, truth, *map, explorer, simulator, log);
 
         EpisodeResult result;

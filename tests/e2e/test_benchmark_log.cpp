@@ -13,6 +13,7 @@
 #include "hire/episode/BenchmarkQueries.h"
 #include "hire/episode/BenchmarkResults.h"
 #include "hire/episode/BenchmarkSweep.h"
+#include "hire/episode/BuildInfo.h"
 #include "hire/spaces/PositionYawStateSpace.h"
 #include "hire/validity/OctomapValidity.h"
 
@@ -76,13 +77,25 @@ namespace
         return ss.str();
     }
 
+    std::string readText(const fs::path &file)
+    {
+        std::ifstream in(file);
+        std::stringstream ss;
+        ss << in.rdbuf();
+        return ss.str();
+    }
+
+    // A stand-in for hire_explore: its build identity is the build.json beside it, copied into
+    // each episode folder as the real one writes its own.
     const char *const kFakeExplore = R"(#!/bin/sh
+if [ "$1" = --build-info ]; then cat "$(dirname "$0")/build.json"; exit 0; fi
 while [ $# -gt 0 ]; do
   case "$1" in
     --out) out="$2"; shift;; --seed) seed="$2"; shift;; --planner) planner="$2"; shift;;
   esac
   shift
 done
+cp "$(dirname "$0")/build.json" "$out/build.json"
 if [ "$seed" = 2 ]; then echo "simulated crash" >&2; exit 3; fi
 completed=true; cov=0.97
 if [ "$seed" = 3 ]; then completed=false; cov=0.5; fi
@@ -332,6 +345,13 @@ BOOST_AUTO_TEST_CASE(sweep_runs_children_in_parallel_and_merges_shards)
     const fs::path fake = dir.path / "fake_explore";
     std::ofstream(fake) << kFakeExplore;
     fs::permissions(fake, fs::perms::owner_all);
+    const auto setBuild = [&](const std::string &describe)
+    {
+        hire::episode::BuildInfo b = hire::episode::buildInfo();
+        b.gitDescribe = describe;
+        std::ofstream(dir.path / "build.json") << b.toJson().dump();
+    };
+    setBuild("v1");
     SweepParams sp;
     sp.worlds = {"corridor"};
     sp.planners = {"hire", "tour"};
@@ -379,9 +399,29 @@ BOOST_AUTO_TEST_CASE(sweep_runs_children_in_parallel_and_merges_shards)
     BOOST_TEST(mergeEpisodeFolders({(dir.path / "shard0").string(), (dir.path / "shard1").string()},
                                    merged.string()) == 6u);
     BOOST_TEST(collectEpisodes(merged.string()).size() == 6u);
-    // merging again is a no-op; a conflicting copy is refused
+    // merging again is a no-op, and so is a duplicate run of the same episodes (other wall
+    // times and hosts in run.json, the same mission); a different result is refused, named
     BOOST_TEST(mergeEpisodeFolders({(dir.path / "shard0").string()}, merged.string()) == 0u);
-    BOOST_CHECK_THROW(mergeEpisodeFolders({out.string()}, merged.string()), hire::InvalidInput);
+    BOOST_TEST(mergeEpisodeFolders({out.string()}, merged.string()) == 0u);
+    const fs::path changed = out / "episodes/corridor/tour/seed_1/summary.json";
+    std::string text = readText(changed);
+    text.replace(text.find("0.97"), 4, "0.96");
+    std::ofstream(changed) << text;
+    BOOST_CHECK_EXCEPTION(
+        mergeEpisodeFolders({out.string()}, merged.string()), hire::InvalidInput,
+        [](const hire::InvalidInput &e)
+        { return std::string(e.what()).find("coverage 0.97 != 0.96") != std::string::npos; });
+
+    // An episode of another build is not reused: run again, the difference named.
+    setBuild("v2");
+    const SweepOutcome rebuilt = runSweep(sp, fake.string(), out.string());
+    BOOST_TEST(rebuilt.reused == 0u);
+    BOOST_TEST(rebuilt.run == 6u);
+    BOOST_REQUIRE(rebuilt.refused.size() ==
+                  4u);  // the four finished ones; failed ones rerun anyway
+    BOOST_TEST(rebuilt.refused.front().find("git_describe v1 != v2") != std::string::npos,
+               rebuilt.refused.front());
+    BOOST_TEST(runSweep(sp, fake.string(), out.string()).reused == 4u);  // now this build's
 
     BOOST_CHECK_THROW(runSweep(sp, (dir.path / "missing").string(), out.string()),
                       hire::InvalidInput);

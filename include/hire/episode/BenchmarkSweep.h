@@ -97,6 +97,9 @@ namespace hire::episode
     {
         std::size_t run{0}, reused{0}, failed{0};
         double wallTimeS{0};
+        /// Finished episode folders run again, each "folder: why" (another build, other
+        /// settings).
+        std::vector<std::string> refused;
     };
 
     /**
@@ -104,17 +107,25 @@ namespace hire::episode
      * exploreBinary writing into outDir/<EpisodeSpec::relativeDir()>, its stdout and stderr in
      * hire_explore.out / hire_explore.err there. When a child ends, run.json records the episode
      * (world, planner, seed, settings, exit status, wall time, peak memory, command). A folder
-     * whose run.json shows a successful run with the same settings is reused unless
-     * params.rerun. A failing episode is recorded, not fatal. Throws InvalidInput for bad
-     * parameters or when exploreBinary is not executable, and Interrupted when SIGINT or
-     * SIGTERM arrives: the running episodes get the signal too and are reaped first.
+     * whose run.json shows a successful run with the same settings, and whose build.json the
+     * same build as exploreBinary's (hire_explore --build-info), is reused unless params.rerun;
+     * a finished one of another build or settings is run again (SweepOutcome::refused). A failing
+     * episode is recorded, not fatal. Throws InvalidInput for bad parameters or when exploreBinary
+     * is not executable, and Interrupted when SIGINT or SIGTERM arrives: the running episodes get
+     * the signal too and are reaped first.
      */
     SweepOutcome runSweep(const SweepParams &params, const std::string &exploreBinary,
                           const std::string &outDir, const SweepCallback &onEpisode = nullptr);
 
+    /// Why the episode folders a and b hold different runs: the first of run.json's episode and
+    /// settings, build.json, or summary.json without its timing fields (wall time, real-time
+    /// factor, planner and component times, budget hits) that differs; "" when the same.
+    std::string episodeDifference(const std::string &a, const std::string &b);
+
     /// Copies the episode folders (those holding a run.json) of every source output directory
-    /// into outDir/episodes. An episode already in outDir with an identical run.json is kept;
-    /// with a different one InvalidInput is thrown (two shards ran the same episode differently).
+    /// into outDir/episodes. An episode already in outDir that is the same run
+    /// (episodeDifference) is kept; another one throws InvalidInput naming the difference (two
+    /// shards ran the same episode differently, or with different builds).
     /// Sources equal to outDir are skipped. Returns the number of folders copied.
     std::size_t mergeEpisodeFolders(const std::vector<std::string> &sources,
                                     const std::string &outDir);
