@@ -17,6 +17,7 @@
 #include "hire/core/FileAccess.h"
 #include "hire/core/Types.h"
 #include "hire/episode/BuildInfo.h"
+#include "hire/episode/Episode.h"
 #include "hire/episode/PlannerVariant.h"
 
 namespace fs = std::filesystem;
@@ -380,9 +381,7 @@ namespace hire::episode
             return "build.json " + ba.dump() + " != " + bb.dump();
         nlohmann::json sa = readJsonObject(pa / "summary.json"),
                        sb = readJsonObject(pb / "summary.json");
-        // What depends on the machine's clock and load, not on the mission.
-        for (const char *key : {"wall_time_s", "real_time_factor", "planner_time_ms",
-                                "component_time_ms", "reference_time_s", "budget_hits"})
+        for (const std::string &key : machineFields())
         {
             if (sa.is_object())
                 sa.erase(key);

@@ -2,6 +2,7 @@
 
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/SpaceInformation.h>
+#include <sys/resource.h>
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -110,6 +111,15 @@ namespace hire::episode
                                      "iterations.csv", "progress.csv", "map.png", "coverage.png",
                                      "exploration.avi", "config.yaml", "build.json"})
                 requireWritableFile(dir + "/" + name);
+        }
+
+        /// This process's peak resident set so far (MiB; getrusage), -1 when unknown.
+        double peakRssMb()
+        {
+            rusage usage{};
+            if (getrusage(RUSAGE_SELF, &usage) != 0)
+                return -1.0;
+            return double(usage.ru_maxrss) / 1024.0;  // Linux: KiB
         }
 
         std::string formatPoint(const Vec3 &p)
@@ -252,6 +262,14 @@ namespace hire::episode
         }
     }  // namespace
 
+    const std::vector<std::string> &machineFields()
+    {
+        static const std::vector<std::string> fields{
+            "wall_time_s",      "real_time_factor", "planner_time_ms", "component_time_ms",
+            "reference_time_s", "budget_hits",      "peak_rss_mb"};
+        return fields;
+    }
+
     EpisodeResult runEpisode(const EpisodeConfig &cfg, const ProgressCallback &onProgress)
     {
         cfg.validate();
@@ -309,6 +327,7 @@ namespace hire::episode
             std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
         j["wall_time_s"] = wall;
         j["real_time_factor"] = wall > 0 ? simulator.time() / wall : 0.0;
+        j["peak_rss_mb"] = peakRssMb();
         if (write)
         {
             writeFileChecked(cfg.outDir + "/summary.json",

@@ -55,8 +55,7 @@ namespace
     /// The summary without the fields that measure the machine (wall clock, planner times).
     nlohmann::json withoutWallClock(nlohmann::json j)
     {
-        for (const char *key : {"wall_time_s", "real_time_factor", "planner_time_ms",
-                                "component_time_ms", "load_average", "jobs", "reference_time_s"})
+        for (const std::string &key : episode::machineFields())
             j.erase(key);
         return j;
     }
@@ -68,6 +67,7 @@ BOOST_AUTO_TEST_CASE(same_seed_same_mission)
     c.timeLimit = 120;
     const auto a = episode::runEpisode(c).summary, b = episode::runEpisode(c).summary;
     BOOST_TEST(a["budget_hits"].get<int>() == 0);
+    BOOST_TEST(a["peak_rss_mb"].get<double>() > 10.0);  // measured (MiB), not a placeholder
     BOOST_TEST(withoutWallClock(a).dump(2) == withoutWallClock(b).dump(2));
     c.seed = 3;
     const auto other = episode::runEpisode(c).summary;

@@ -12,7 +12,7 @@ import tempfile
 
 # Wall-clock fields differ between any two runs of the same episode.
 TIMING = {"memory", "wall_time_s", "process_wall_time_s", "real_time_factor",
-          "reference_time_s", "budget_hits"}
+          "reference_time_s", "budget_hits", "peak_rss_mb"}
 
 
 def rows(db):

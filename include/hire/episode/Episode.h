@@ -115,6 +115,11 @@ namespace hire::episode
     /// ReferenceTourParams' defaults.
     sim::ReferenceTourParams referenceTour(const EpisodeConfig &config);
 
+    /// summary.json's fields that measure the machine (wall clock, planner times, budget hits
+    /// under load, memory), not the mission: left out wherever two runs of one mission are
+    /// compared (scripts/compare-missions keeps the same list).
+    const std::vector<std::string> &machineFields();
+
     /// Runs one episode in the simulator and, when outDir is set, writes summary.json, map.bt,
     /// trajectory.csv, progress.csv and pictures there. Throws InvalidInput for bad configuration
     /// or world files.
