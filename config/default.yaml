@@ -43,7 +43,7 @@ planner:  # OMPL parameters of run.planner (hire); its seed is run.seed
   reconnect_goal_bias: 0  # [0, 1]; share of those samples stepping towards a goal outside the component
   reconnect_horizontal: 0.5  # [0, 1]; share of those samples moved to the height of their node
   surface_gap_depth: 2  # an integer in [0, 126]; unknown voxels a ray counts past a hole in a mapped surface; 0 = eq. 2 (ours)
-  tour_local_radius: 0  # [0, 50]; goals this close along the roadmap come before the tour (m; 0: off)
+  tour_local_radius: 3  # [0, 50]; goals this close along the roadmap come before the tour (m; 0: off)
   tour_max_regions: 40  # an integer in [2, 500]; regions in that tour at most
   tour_min_share: 0.1  # [0, 1]; a region enters the tour when its seed's IG is this share of IG_max
   tour_order: true  # true or false; goals in the order of a tour over goal regions (ours; false: Alg. 2)

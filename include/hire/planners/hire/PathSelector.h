@@ -40,7 +40,7 @@ namespace hire::planners
         /// Goals this close to the start along the roadmap (m) come before the tour's first
         /// region, whatever their share, [0, 50]; 0 = off (ours: a room's small pockets are
         /// taken while the robot is there, not in a tail across the map).
-        double tourLocalRadius{0.0};
+        double tourLocalRadius{3.0};
         /// Keys, ranges and meanings (HIRE's OMPL parameters; HIREParams::table inherits them).
         static const ParamTable<PathSelectionParams> &table();
     };
