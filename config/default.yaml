@@ -14,6 +14,7 @@ run:  # what to run and where to write
   out: ""  # a string; output directory; empty: write nothing
   pictures: true  # true or false; write pictures
   reference_tour: true  # true or false; compute the known-map reference tour (summary.json reference_length_m, efficiency)
+  roadmap_graphml: false  # true or false; write roadmap.graphml, the planner's final PlannerData as GraphML
 
 planner:  # OMPL parameters of run.planner (hire); its seed is run.seed
   alpha: 0.5  # [0, 1]; candidates while IG >= alpha * IG_max

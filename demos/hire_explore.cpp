@@ -24,7 +24,8 @@ namespace
         EpisodeConfig values;
         std::string start, configFile;
         std::vector<std::string> modelPaths, params;
-        bool quiet{false}, printConfig{false}, markdown{false}, noPictures{false}, buildInfo{false};
+        bool quiet{false}, printConfig{false}, markdown{false}, noPictures{false}, buildInfo{false},
+            roadmapGraphml{false};
     };
 
     hire::Vec3 parseVec3(const std::string &s, const std::string &what)
@@ -71,6 +72,8 @@ namespace
                        "no video)")
             ->capture_default_str();
         app.add_flag("--no-pictures", c.noPictures, "write no pictures (default: pictures on)");
+        app.add_flag("--roadmap-graphml", c.roadmapGraphml,
+                     "also write roadmap.graphml, the planner's final PlannerData (GraphML)");
         app.add_flag("--quiet", c.quiet, "print only the summary (default: progress on stderr)");
         app.add_option("--model-path", c.modelPaths,
                        "folder searched first for an SDF world's model:// meshes (repeatable; "
@@ -122,6 +125,8 @@ namespace
             cfg.videoEvery = v.videoEvery;
         if (c.noPictures)
             cfg.pictures = false;
+        if (c.roadmapGraphml)
+            cfg.roadmapGraphml = true;
         if (!c.start.empty())
             cfg.start = parseVec3(c.start, "--start");
         cfg.worldOptions.modelPaths.insert(cfg.worldOptions.modelPaths.end(), c.modelPaths.begin(),

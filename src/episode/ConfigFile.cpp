@@ -85,7 +85,9 @@ namespace hire::episode
                 .flag("pictures", &C::pictures, "pictures", "write pictures")
                 .flag("reference_tour", &C::referenceTour, "reference tour",
                       "compute the known-map reference tour (summary.json reference_length_m, "
-                      "efficiency)");
+                      "efficiency)")
+                .flag("roadmap_graphml", &C::roadmapGraphml, "roadmap GraphML",
+                      "write roadmap.graphml, the planner's final PlannerData as GraphML");
         return t;
     }
 

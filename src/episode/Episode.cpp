@@ -1,5 +1,6 @@
 #include "hire/episode/Episode.h"
 
+#include <ompl/base/PlannerData.h>
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/SpaceInformation.h>
 #include <sys/resource.h>
@@ -333,6 +334,13 @@ namespace hire::episode
             writeFileChecked(cfg.outDir + "/summary.json",
                              [&](std::ostream &out) { out << j.dump(2) << "\n"; });
             map->save(cfg.outDir + "/map.bt");
+            if (cfg.roadmapGraphml)
+            {
+                ompl::base::PlannerData data(si);
+                explorer.planner()->getPlannerData(data);
+                writeFileChecked(cfg.outDir + "/roadmap.graphml",
+                                 [&](std::ostream &out) { data.printGraphML(out); });
+            }
             log.write(world, explorer, *map, simulator.time());
         }
         return result;

@@ -1,14 +1,18 @@
 #define BOOST_TEST_MODULE Episode
 #include <boost/test/unit_test.hpp>
 
+#include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <opencv2/videoio.hpp>
+#include <string>
 
 #include "hire/episode/Episode.h"
 #include "hire/planners/PlannerFactory.h"
 #include "hire/planners/frontier/FrontierPlannerBase.h"
 #include "hire/planners/hire/HIRE.h"
 #include "hire/planners/nbvp/NBVP.h"
+#include "hire/sim/WorldLoader.h"
 #include "hire/spaces/PositionYawStateSpace.h"
 #include "hire/validity/OctomapValidity.h"
 
@@ -101,6 +105,41 @@ BOOST_AUTO_TEST_CASE(video_has_one_frame_per_period)
     while (video.read(frame))
         ++frames;
     BOOST_TEST(frames == 10);  // t = 0, 1, ..., 9 of a 10 s mission
+    std::filesystem::remove_all(c.outDir);
+}
+
+// The episode folder's provenance and, on request, the planner's final roadmap as GraphML
+// (PlannerData::printGraphML): one node per roadmap node, "x,y,z,yaw" inside the world's
+// bounds, each undirected edge in both directions.
+BOOST_AUTO_TEST_CASE(episode_folders_hold_provenance_and_the_roadmap_graphml)
+{
+    auto c = smallCorridor(1);
+    c.timeLimit = 20;
+    c.pictures = false;
+    c.referenceTour = false;
+    c.roadmapGraphml = true;
+    c.outDir = (std::filesystem::temp_directory_path() / "hire-test-graphml").string();
+    std::filesystem::remove_all(c.outDir);
+    episode::runEpisode(c);
+    for (const char *f : {"config.yaml", "build.json"})
+        BOOST_TEST(std::filesystem::file_size(c.outDir + "/" + f) > 10u, f);
+    std::ifstream in(c.outDir + "/roadmap.graphml");
+    std::size_t nodes = 0, edges = 0, inBounds = 0;
+    const sim::World w = sim::loadWorld(c.world, c.worldOptions);
+    for (std::string line; std::getline(in, line);)
+    {
+        nodes += line.find("<node ") != std::string::npos;
+        edges += line.find("<edge ") != std::string::npos;
+        const auto at = line.find("<data key=\"key0\">");
+        double x, y, z, yaw;
+        if (at != std::string::npos &&
+            std::sscanf(line.c_str() + at + 17, "%lf,%lf,%lf,%lf", &x, &y, &z, &yaw) == 4)
+            inBounds += w.bounds.contains(Vec3(x, y, z)) ? 1 : 0;
+    }
+    BOOST_TEST(nodes > 10u);
+    BOOST_TEST(inBounds == nodes);
+    BOOST_TEST(edges > 0u);
+    BOOST_TEST(edges % 2 == 0u);
     std::filesystem::remove_all(c.outDir);
 }
 

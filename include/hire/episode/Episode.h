@@ -39,6 +39,10 @@ namespace hire::episode
         /// Compute the known-map reference tour (sim::ReferenceTour) for summary.json's
         /// reference_length_m and efficiency; about 0.5 s on the corridor, 2 s on the office.
         bool referenceTour{true};
+        /// Write roadmap.graphml: the planner's final ompl::base::PlannerData as GraphML
+        /// (HIRE's roadmap with each node's best gain as its tag, NBVP's tree, the frontier
+        /// planners' views).
+        bool roadmapGraphml{false};
         MapParams map;  ///< bounds are taken from the world
         validity::CollisionBox robot;
         UnknownPolicy unknown{UnknownPolicy::Occupied};
