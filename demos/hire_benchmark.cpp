@@ -69,17 +69,22 @@ namespace
         }
     }
 
-    /// Every planner and variant parses and its overrides are parameters the planner takes;
+    /// Every planner and variant parses and its overrides (the base configuration's, then the
+    /// variant's) are parameters the planner takes;
     /// every world loads as hire_explore loads it (seed 1, the --model-path folders).
     void checkSweepInputs(const SweepParams &sp)
     {
+        hire::episode::EpisodeConfig base;
+        if (!sp.configFile.empty())
+            base = hire::episode::loadConfigFile(sp.configFile, base);
         checkEach(sp.planners, "planner",
-                  [](const std::string &p)
+                  [&](const std::string &p)
                   {
                       const auto v = hire::episode::PlannerVariant::parse(p);
-                      hire::episode::EpisodeConfig c;
+                      hire::episode::EpisodeConfig c = base;
                       c.planner = v.base;
-                      c.plannerParams = v.params;
+                      c.plannerParams.insert(c.plannerParams.end(), v.params.begin(),
+                                             v.params.end());
                       hire::episode::plannerParams(c);
                   });
         hire::sim::WorldOptions opt;
@@ -233,6 +238,10 @@ int main(int argc, char **argv)
         ->capture_default_str();
     app.add_flag("--rerun", sp.rerun, "run episodes again even when a finished folder matches");
     app.add_flag("--no-report", noReport, "run the episodes only (no logs, database, report)");
+    std::string configFile;
+    app.add_option("--config", configFile,
+                   "YAML configuration every episode starts from (hire_explore --config; the "
+                   "sweep's planner, seed, world and time limit apply over it)");
     std::vector<std::string> modelPaths;
     app.add_option("--model-path", modelPaths,
                    "folder of model:// meshes, passed to each hire_explore (repeatable)");
@@ -264,6 +273,11 @@ int main(int argc, char **argv)
                 sp.plannerBudget = budget;
             for (const std::string &dir : modelPaths)  // children may resolve from elsewhere
                 sp.modelPaths.push_back(fs::absolute(dir).string());
+            if (!configFile.empty())
+            {
+                hire::requireReadableFile(configFile, "--config");
+                sp.configFile = fs::absolute(configFile).string();
+            }
             if (app.count("--episode") > 0)
                 sp.episode = episode;
             checkSweepInputs(sp);

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cctype>
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
 #include <ctime>
 #include <deque>
@@ -34,14 +35,26 @@ namespace hire::episode
             return ss.str();
         }
 
-        /// The settings that make two runs of one episode comparable.
+        /// The settings that make two runs of one episode comparable; a base configuration by
+        /// its path and its contents' FNV-1a hash (an edited file makes other episodes).
         nlohmann::json settingsJson(const SweepParams &params)
         {
-            return {
+            nlohmann::json j = {
                 {"time_limit_s", params.timeLimit},
                 {"planner_budget_s", params.plannerBudget ? nlohmann::json(*params.plannerBudget)
                                                           : nlohmann::json(nullptr)},
                 {"memory_limit_mb", params.limits.memoryMb}};
+            if (!params.configFile.empty())
+            {
+                std::uint64_t hash = 14695981039346656037ull;
+                for (const unsigned char c : readFile(params.configFile))
+                    hash = (hash ^ c) * 1099511628211ull;
+                char hex[17];
+                std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(hash));
+                j["config_file"] = params.configFile;
+                j["config_fnv1a"] = hex;
+            }
+            return j;
         }
 
         /// The 1-minute load average (/proc/loadavg), -1 when unreadable: an episode that hits a
@@ -264,6 +277,11 @@ namespace hire::episode
         {
             cmd.push_back("--planner-budget");
             cmd.push_back(num(*params.plannerBudget));
+        }
+        if (!params.configFile.empty())
+        {
+            cmd.push_back("--config");
+            cmd.push_back(params.configFile);
         }
         for (const std::string &dir : params.modelPaths)
         {

@@ -423,6 +423,22 @@ BOOST_AUTO_TEST_CASE(sweep_runs_children_in_parallel_and_merges_shards)
                rebuilt.refused.front());
     BOOST_TEST(runSweep(sp, fake.string(), out.string()).reused == 4u);  // now this build's
 
+    // A base configuration (--config) goes to every episode and is part of its settings: an
+    // edited file makes the finished episodes run again.
+    const fs::path base = dir.path / "base.yaml";
+    std::ofstream(base) << "run:\n  progress_period: 2\n";
+    sp.configFile = base.string();
+    const std::vector<std::string> cmd =
+        exploreCommand(fake.string(), sp, enumerateEpisodes(sp)[0], "/out/e");
+    BOOST_TEST(std::count(cmd.begin(), cmd.end(), std::string("--config")) == 1);
+    BOOST_TEST(runSweep(sp, fake.string(), out.string()).reused == 0u);  // none had it
+    BOOST_TEST(runSweep(sp, fake.string(), out.string()).reused == 4u);
+    std::ofstream(base) << "run:\n  progress_period: 3\n";
+    const SweepOutcome edited = runSweep(sp, fake.string(), out.string());
+    BOOST_TEST(edited.reused == 0u);
+    BOOST_REQUIRE(!edited.refused.empty());
+    BOOST_TEST(edited.refused.front().find("config_fnv1a") != std::string::npos);
+
     BOOST_CHECK_THROW(runSweep(sp, (dir.path / "missing").string(), out.string()),
                       hire::InvalidInput);
 }

@@ -53,6 +53,10 @@ namespace hire::episode
         std::optional<double> plannerBudget;
         /// hire_explore --model-path, each (folders of model:// meshes).
         std::vector<std::string> modelPaths;
+        /// hire_explore --config for every episode (a base configuration; the planner, seed,
+        /// world and time limit of each episode apply over it); empty = none. Its contents are
+        /// part of the settings an episode is reused with.
+        std::string configFile;
         int jobs{1};  ///< episodes run in parallel child processes, [1, 1024]
         Shard shard;  ///< which slice of the sweep this invocation runs
         /// `--episode k`: only the episode of ordinal k (enumerateEpisodes), instead of a shard;
