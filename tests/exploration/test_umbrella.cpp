@@ -13,6 +13,7 @@
 #include <ompl/tools/benchmark/Benchmark.h>
 #include <algorithm>
 #include <boost/test/unit_test.hpp>
+#include <filesystem>
 #include <memory>
 
 using namespace hire;
@@ -56,11 +57,17 @@ BOOST_AUTO_TEST_CASE(every_planner_by_name_from_the_umbrella_header)
 }
 
 // OMPL's allocator convention: planners::allocator(name, map, seed) builds a fresh planner in the
-// SpaceInformation it is handed, for SimpleSetup and for tools::Benchmark beside OMPL's own; an
-// unknown name is refused when the allocator is asked for, not at its first call.
+// SpaceInformation it is handed, for SimpleSetup and for tools::Benchmark beside OMPL's own (on a
+// map loaded from a .bt file); an unknown name is refused when the allocator is asked for, not at
+// its first call.
 BOOST_AUTO_TEST_CASE(planner_allocators_serve_simple_setup_and_the_benchmark)
 {
-    const auto map = room(Vec3(5.8, 3.8, 2.8));
+    // On a map loaded from its file, as a user's program would hold an explored map.bt.
+    const std::string file = (std::filesystem::temp_directory_path() / "hire_umbrella.bt").string();
+    room(Vec3(5.8, 3.8, 2.8))->save(file);
+    const std::shared_ptr<const OccupancyMap> map = OccupancyMap::load(file);
+    std::filesystem::remove(file);
+    BOOST_TEST(map->knownVoxelsOutsideBounds() == 0u);
     auto space = std::make_shared<spaces::PositionYawStateSpace>(map->bounds());
     ompl::geometric::SimpleSetup ss(space);
     validity::installOctomapValidity(ss.getSpaceInformation(), map);
