@@ -16,6 +16,7 @@
 #include <sstream>
 
 #include "hire/core/FileAccess.h"
+#include "hire/core/Fnv1a.h"
 #include "hire/core/Types.h"
 #include "hire/episode/BuildInfo.h"
 #include "hire/episode/Episode.h"
@@ -46,11 +47,11 @@ namespace hire::episode
                 {"memory_limit_mb", params.limits.memoryMb}};
             if (!params.configFile.empty())
             {
-                std::uint64_t hash = 14695981039346656037ull;
-                for (const unsigned char c : readFile(params.configFile))
-                    hash = (hash ^ c) * 1099511628211ull;
+                Fnv1a hash;
+                hash.mixBytes(readFile(params.configFile));
                 char hex[17];
-                std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(hash));
+                std::snprintf(hex, sizeof hex, "%016llx",
+                              static_cast<unsigned long long>(hash.value()));
                 j["config_file"] = params.configFile;
                 j["config_fnv1a"] = hex;
             }

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 
+#include "hire/core/Fnv1a.h"
 #include "hire/planners/tour/TourSolver.h"
 
 namespace hire::planners
@@ -43,18 +44,14 @@ namespace hire::planners
 
     std::uint64_t TourExploration::clusterKey(const FrontierCluster &c)
     {
-        // FNV-1a over the (grid-ordered) voxel indices.
-        std::uint64_t h = 1469598103934665603ull;
-        auto mix = [&h](std::uint64_t v)
-        {
-            h ^= v;
-            h *= 1099511628211ull;
-        };
-        mix(c.voxels.size());
+        // A word per (grid-ordered) voxel index.
+        Fnv1a h;
+        h.mix(c.voxels.size());
         for (const Eigen::Vector3i &v : c.voxels)
-            mix((std::uint64_t(std::uint32_t(v.x())) << 42) ^
-                (std::uint64_t(std::uint32_t(v.y())) << 21) ^ std::uint64_t(std::uint32_t(v.z())));
-        return h;
+            h.mix((std::uint64_t(std::uint32_t(v.x())) << 42) ^
+                  (std::uint64_t(std::uint32_t(v.y())) << 21) ^
+                  std::uint64_t(std::uint32_t(v.z())));
+        return h.value();
     }
 
     void TourExploration::clear()
