@@ -112,16 +112,13 @@ namespace
     int listEpisodes(const SweepParams &sp, const std::string &exploreBinary,
                      const std::string &outDir)
     {
-        const std::vector<EpisodeSpec> all = enumerateEpisodes(sp);
-        for (std::size_t k = 0; k < all.size(); ++k)
+        for (const EpisodeSpec &e : selectedEpisodes(sp))
         {
-            if (sp.episode ? k != *sp.episode : !sp.shard.contains(k))
-                continue;
-            const std::string dir = (fs::path(outDir) / all[k].relativeDir()).string();
+            const std::string dir = (fs::path(outDir) / e.relativeDir()).string();
             std::string cmd;
-            for (const std::string &w : exploreCommand(exploreBinary, sp, all[k], dir))
+            for (const std::string &w : exploreCommand(exploreBinary, sp, e, dir))
                 cmd += (cmd.empty() ? "" : " ") + shellQuoted(w);
-            std::cout << k << "\t" << dir << "\t" << cmd << "\n";
+            std::cout << e.ordinal << "\t" << dir << "\t" << cmd << "\n";
         }
         return 0;
     }
@@ -281,7 +278,6 @@ int main(int argc, char **argv)
             if (app.count("--episode") > 0)
                 sp.episode = episode;
             checkSweepInputs(sp);
-            selectedEpisodes(sp);  // --episode in range
             if (exploreBinary.empty())
                 exploreBinary = (fs::path(self).parent_path() / "hire_explore").string();
             if (list)

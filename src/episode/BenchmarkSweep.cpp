@@ -18,7 +18,6 @@
 #include "hire/core/FileAccess.h"
 #include "hire/core/Fnv1a.h"
 #include "hire/core/Types.h"
-#include "hire/episode/BuildInfo.h"
 #include "hire/episode/Episode.h"
 #include "hire/episode/PlannerVariant.h"
 
@@ -92,6 +91,32 @@ namespace hire::episode
             return j.is_object() ? j : nlohmann::json();
         }
 
+        /// A JSON value as a message shows it: strings bare, the rest as JSON.
+        std::string shown(const nlohmann::json &v)
+        {
+            return v.is_string() ? v.get<std::string>() : v.dump();
+        }
+
+        /// "key a != b" for the first key whose values differ in two JSON objects (a's keys
+        /// first, then those only b has; a missing key is null); whole values when either is
+        /// not an object; "" when equal.
+        std::string firstDifference(const nlohmann::json &a, const nlohmann::json &b)
+        {
+            if (a == b)
+                return "";
+            if (!a.is_object() || !b.is_object())
+                return shown(a) + " != " + shown(b);
+            const auto at = [](const nlohmann::json &j, const std::string &key)
+            { return j.contains(key) ? j.at(key) : nlohmann::json(); };
+            for (const auto &[key, value] : a.items())
+                if (value != at(b, key))
+                    return key + " " + shown(value) + " != " + shown(at(b, key));
+            for (const auto &[key, value] : b.items())
+                if (!a.contains(key))
+                    return key + " null != " + shown(value);
+            return "";
+        }
+
         /// Whether dir holds a successful run of episode with these settings by this build;
         /// refusal says why a finished run there is not (another build or other settings).
         struct Reuse
@@ -99,7 +124,7 @@ namespace hire::episode
             bool ok{false};
             std::string refusal;
         };
-        Reuse reusable(const fs::path &dir, const EpisodeSpec &e, const SweepParams &params,
+        Reuse reusable(const fs::path &dir, const EpisodeSpec &e, const nlohmann::json &settings,
                        const nlohmann::json &build)
         {
             const nlohmann::json run = readJsonObject(dir / "run.json");
@@ -108,37 +133,23 @@ namespace hire::episode
                 run.value("world", "") != e.world || run.value("planner", "") != e.planner ||
                 run.value("seed", -1) != e.seed)
                 return {};
-            const nlohmann::json settings = run.value("settings", nlohmann::json());
-            if (settings != settingsJson(params))
-                return {false,
-                        "settings " + settings.dump() + " != " + settingsJson(params).dump()};
-            const nlohmann::json made = readJsonObject(dir / "build.json");
-            if (made == build)
-                return {true, ""};
-            if (made.is_object() && build.is_object())
-            {
-                try
-                {
-                    return {false, "build " + BuildInfo::fromJson(made).difference(
-                                                  BuildInfo::fromJson(build))};
-                }
-                catch (const InvalidInput &)
-                {
-                }
-            }
-            return {false, "build " + made.dump() + " != " + build.dump()};
+            const nlohmann::json used = run.value("settings", nlohmann::json());
+            if (used != settings)
+                return {false, "settings " + used.dump() + " != " + settings.dump()};
+            const std::string why = firstDifference(readJsonObject(dir / "build.json"), build);
+            return why.empty() ? Reuse{true, ""} : Reuse{false, "build " + why};
         }
 
         void writeRunJson(const fs::path &dir, const EpisodeSpec &e, const SweepParams &params,
-                          const std::vector<std::string> &command, const ProcessResult &r,
-                          std::time_t started, double loadAtStart)
+                          const nlohmann::json &settings, const std::vector<std::string> &command,
+                          const ProcessResult &r, std::time_t started, double loadAtStart)
         {
             nlohmann::json j;
             j["world"] = e.world;
             j["world_tag"] = e.worldTag;
             j["planner"] = e.planner;
             j["seed"] = e.seed;
-            j["settings"] = settingsJson(params);
+            j["settings"] = settings;
             j["exit_code"] = r.exitCode;
             j["signal"] = r.signal;
             j["result"] = r.describe();
@@ -225,7 +236,7 @@ namespace hire::episode
                                    "' have the same tag '" + tag + "'");
             for (int seed = 1; seed <= params.runs; ++seed)
                 for (const std::string &p : params.planners)
-                    all.push_back({w, tag, p, seed});
+                    all.push_back({w, tag, p, seed, all.size()});
         }
         return all;
     }
@@ -299,6 +310,7 @@ namespace hire::episode
         if (!isExecutable(exploreBinary))
             throw InvalidInput("hire_explore binary '" + exploreBinary + "' is not executable");
         const nlohmann::json build = exploreBuild(exploreBinary);
+        const nlohmann::json settings = settingsJson(params);
         const auto wall0 = std::chrono::steady_clock::now();
         SweepOutcome outcome;
         SweepProgress progress;
@@ -321,7 +333,7 @@ namespace hire::episode
         for (const EpisodeSpec &e : mine)
         {
             const fs::path dir = fs::path(outDir) / e.relativeDir();
-            const Reuse reuse = params.rerun ? Reuse{} : reusable(dir, e, params, build);
+            const Reuse reuse = params.rerun ? Reuse{} : reusable(dir, e, settings, build);
             if (!reuse.refusal.empty())
                 outcome.refused.push_back(e.relativeDir() + ": " + reuse.refusal);
             if (reuse.ok)
@@ -366,7 +378,8 @@ namespace hire::episode
             const Running done = it->second;
             running.erase(it);
             const fs::path dir = fs::path(outDir) / done.episode.relativeDir();
-            writeRunJson(dir, done.episode, params, done.command, result, done.started, done.load);
+            writeRunJson(dir, done.episode, params, settings, done.command, result, done.started,
+                         done.load);
             ++outcome.run;
             wallSum += result.wallTimeS;
             if (!result.ok())
@@ -385,37 +398,32 @@ namespace hire::episode
     std::string episodeDifference(const std::string &a, const std::string &b)
     {
         const fs::path pa(a), pb(b);
-        const nlohmann::json ra = readJsonObject(pa / "run.json"),
-                             rb = readJsonObject(pb / "run.json");
-        for (const char *key : {"world", "planner", "seed", "settings", "exit_code", "signal"})
+        // The episode and its settings from run.json, not its machine, time or command.
+        const auto episodeOf = [](const nlohmann::json &run)
         {
-            const nlohmann::json va = ra.is_object() ? ra.value(key, nlohmann::json()) : nullptr;
-            const nlohmann::json vb = rb.is_object() ? rb.value(key, nlohmann::json()) : nullptr;
-            if (va != vb)
-                return std::string("run.json ") + key + " " + va.dump() + " != " + vb.dump();
-        }
-        const nlohmann::json ba = readJsonObject(pa / "build.json"),
-                             bb = readJsonObject(pb / "build.json");
-        if (ba != bb)
-            return "build.json " + ba.dump() + " != " + bb.dump();
+            nlohmann::json j = nlohmann::json::object();
+            for (const char *key : {"world", "planner", "seed", "settings", "exit_code", "signal"})
+                j[key] = run.is_object() ? run.value(key, nlohmann::json()) : nullptr;
+            return j;
+        };
+        std::string why = firstDifference(episodeOf(readJsonObject(pa / "run.json")),
+                                          episodeOf(readJsonObject(pb / "run.json")));
+        if (!why.empty())
+            return "run.json " + why;
+        why = firstDifference(readJsonObject(pa / "build.json"), readJsonObject(pb / "build.json"));
+        if (!why.empty())
+            return "build.json " + why;
         nlohmann::json sa = readJsonObject(pa / "summary.json"),
                        sb = readJsonObject(pb / "summary.json");
+        if (!sa.is_object() || !sb.is_object())
+            return sa == sb ? "" : "summary.json missing or unreadable";
         for (const std::string &key : machineFields())
         {
-            if (sa.is_object())
-                sa.erase(key);
-            if (sb.is_object())
-                sb.erase(key);
+            sa.erase(key);
+            sb.erase(key);
         }
-        if (sa == sb)
-            return "";
-        if (!sa.is_object() || !sb.is_object())
-            return "summary.json missing or unreadable";
-        for (const auto &[key, value] : sa.items())
-            if (!sb.contains(key) || sb.at(key) != value)
-                return "summary.json " + key + " " + value.dump() +
-                       " != " + (sb.contains(key) ? sb.at(key).dump() : std::string("(none)"));
-        return "summary.json keys differ";
+        why = firstDifference(sa, sb);
+        return why.empty() ? "" : "summary.json " + why;
     }
 
     std::size_t mergeEpisodeFolders(const std::vector<std::string> &sources,

@@ -18,6 +18,7 @@ namespace hire::episode
         std::string worldTag;  ///< file-name-safe tag (worldTag()), names the log file
         std::string planner;
         int seed{1};
+        std::size_t ordinal{0};  ///< place in enumerateEpisodes' order (--list, --episode)
         /// Folder of the episode relative to the output directory:
         /// episodes/<world-tag>/<planner>/seed_<k>.
         std::string relativeDir() const;

@@ -15,13 +15,9 @@ namespace hire::episode
         std::string compiler;     ///< compiler id and version
         std::string flags;        ///< C++ flags of the build type
         std::string buildType;    ///< CMAKE_BUILD_TYPE
+        /// The fields as build.json holds them (version, git_describe, compiler, flags,
+        /// build_type), compared as JSON wherever two builds are.
         nlohmann::json toJson() const;
-        /// Throws InvalidInput naming the first missing or non-string field.
-        static BuildInfo fromJson(const nlohmann::json &j);
-        bool operator==(const BuildInfo &o) const;
-        bool operator!=(const BuildInfo &o) const { return !(*this == o); }
-        /// "git describe a != b" for the first field that differs; "" when equal.
-        std::string difference(const BuildInfo &o) const;
     };
 
     /// This build's identity.
