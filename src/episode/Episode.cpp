@@ -108,9 +108,10 @@ namespace hire::episode
         void requireWritableOutputs(const std::string &dir)
         {
             requireWritableFolder(dir, "run.out (--out)");
-            for (const char *name : {"summary.json", "map.bt", "trajectory.csv", "people.csv",
-                                     "iterations.csv", "progress.csv", "map.png", "coverage.png",
-                                     "exploration.avi", "config.yaml", "build.json"})
+            for (const char *name :
+                 {"summary.json", "map.bt", "trajectory.csv", "people.csv", "iterations.csv",
+                  "progress.csv", "map.png", "coverage.png", "exploration.avi", "config.yaml",
+                  "build.json", "roadmap.graphml"})
                 requireWritableFile(dir + "/" + name);
         }
 

@@ -86,6 +86,16 @@ BOOST_AUTO_TEST_CASE(a_folder_named_trajectory_csv_is_refused_at_the_start)
     BOOST_TEST(entries(out) == 1u);
 }
 
+// The optional outputs too: a roadmap.graphml that cannot be written would fail the mission's
+// last step, after all its work.
+BOOST_AUTO_TEST_CASE(a_folder_named_roadmap_graphml_is_refused_at_the_start)
+{
+    const fs::path out = scratch("graphml_folder");
+    fs::create_directory(out / "roadmap.graphml");
+    checkRefused(run("hire_explore", explore(out, "--roadmap-graphml")), "roadmap.graphml");
+    BOOST_TEST(entries(out) == 1u);
+}
+
 BOOST_AUTO_TEST_CASE(an_out_folder_that_cannot_be_created_is_refused)
 {
     const fs::path dir = scratch("out_under_file");
