@@ -108,10 +108,7 @@ int main(int argc, char **argv)
             std::stringstream list(planners);
             for (std::string n; std::getline(list, n, ',');)
             {
-                const auto known = planners::queryPlannerNames();
-                if (std::find(known.begin(), known.end(), n) == known.end())
-                    throw InvalidInput("--planners: unknown planner '" + n + "' (known: " + names +
-                                       ")");
+                planners::requirePlannerName(n, planners::queryPlannerNames(), "--planners");
                 chosen.push_back(n);
             }
             requireWritableFolder(outDir, "--out");

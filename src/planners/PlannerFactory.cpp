@@ -15,14 +15,28 @@ namespace hire::planners
 {
     namespace
     {
-        InvalidInput unknownName(const std::string &name, const std::vector<std::string> &known)
+        bool listed(const std::vector<std::string> &names, const std::string &name)
+        {
+            return std::find(names.begin(), names.end(), name) != names.end();
+        }
+
+        InvalidInput unknownName(const std::string &name, const std::vector<std::string> &known,
+                                 const std::string &what = "")
         {
             std::string list;
             for (const std::string &n : known)
                 list += (list.empty() ? "" : ", ") + n;
-            return InvalidInput("unknown planner '" + name + "' (known: " + list + ")");
+            return InvalidInput((what.empty() ? "" : what + ": ") + "unknown planner '" + name +
+                                "' (known: " + list + ")");
         }
     }  // namespace
+
+    void requirePlannerName(const std::string &name, const std::vector<std::string> &known,
+                            const std::string &what)
+    {
+        if (!listed(known, name))
+            throw unknownName(name, known, what);
+    }
 
     std::vector<std::string> explorationPlannerNames()
     {
@@ -102,17 +116,15 @@ namespace hire::planners
     ompl::base::PlannerAllocator allocator(const std::string &name,
                                            std::shared_ptr<const OccupancyMap> map, int seed)
     {
-        const auto has = [&](const std::vector<std::string> &names)
-        { return std::find(names.begin(), names.end(), name) != names.end(); };
-        if (has(explorationPlannerNames()))
+        if (listed(explorationPlannerNames(), name))
             return [name, map, seed](const ompl::base::SpaceInformationPtr &si)
             { return makeExplorationPlanner(name, si, map, seed); };
-        if (has(queryPlannerNames()))
+        if (listed(queryPlannerNames(), name))
             return [name, map, seed](const ompl::base::SpaceInformationPtr &si)
             { return makeQueryPlanner(name, si, map, seed); };
         std::vector<std::string> known = explorationPlannerNames();
         for (const std::string &n : queryPlannerNames())
-            if (std::find(known.begin(), known.end(), n) == known.end())
+            if (!listed(known, n))
                 known.push_back(n);
         throw unknownName(name, known);
     }

@@ -17,6 +17,11 @@ namespace hire::planners
     std::vector<std::string> explorationPlannerNames();
     std::vector<std::string> queryPlannerNames();
 
+    /// Throws InvalidInput ("what: unknown planner 'x' (known: ...)", what omitted when empty)
+    /// unless name is one of known: a tool's check of its options before any work.
+    void requirePlannerName(const std::string &name, const std::vector<std::string> &known,
+                            const std::string &what = "");
+
     /// Allocates the exploration planner called name in si, reading map, seeded with seed. Every
     /// planner returned implements ExplorationPlanner. Throws InvalidInput for an unknown name,
     /// listing the known ones.
