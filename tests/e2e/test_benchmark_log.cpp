@@ -9,6 +9,7 @@
 #include <set>
 #include <sstream>
 
+#include "hire/core/FileAccess.h"
 #include "hire/episode/BenchmarkLog.h"
 #include "hire/episode/BenchmarkQueries.h"
 #include "hire/episode/BenchmarkResults.h"
@@ -72,14 +73,6 @@ namespace
         const ProcessResult r = runProcess(argv, out.string(), "");
         BOOST_REQUIRE_MESSAGE(r.ok(), argv[0] + " failed: " + r.describe());
         std::ifstream in(out);
-        std::stringstream ss;
-        ss << in.rdbuf();
-        return ss.str();
-    }
-
-    std::string readText(const fs::path &file)
-    {
-        std::ifstream in(file);
         std::stringstream ss;
         ss << in.rdbuf();
         return ss.str();
@@ -404,7 +397,7 @@ BOOST_AUTO_TEST_CASE(sweep_runs_children_in_parallel_and_merges_shards)
     BOOST_TEST(mergeEpisodeFolders({(dir.path / "shard0").string()}, merged.string()) == 0u);
     BOOST_TEST(mergeEpisodeFolders({out.string()}, merged.string()) == 0u);
     const fs::path changed = out / "episodes/corridor/tour/seed_1/summary.json";
-    std::string text = readText(changed);
+    std::string text = hire::readFileText(changed.string(), "summary.json");
     text.replace(text.find("0.97"), 4, "0.96");
     std::ofstream(changed) << text;
     BOOST_CHECK_EXCEPTION(
