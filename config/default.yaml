@@ -15,6 +15,7 @@ run:  # what to run and where to write
   pictures: true  # true or false; write pictures
   reference_tour: true  # true or false; compute the known-map reference tour (summary.json reference_length_m, efficiency)
   roadmap_graphml: false  # true or false; write roadmap.graphml, the planner's final PlannerData as GraphML
+  replay_every: 0  # [0, 600]; replay.json frame period (simulated s) for the browser replay (scripts/view); 0: no replay
 
 planner:  # OMPL parameters of run.planner (hire); its seed is run.seed
   alpha: 0.5  # [0, 1]; candidates while IG >= alpha * IG_max

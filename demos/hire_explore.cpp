@@ -25,7 +25,7 @@ namespace
         std::string start, configFile;
         std::vector<std::string> modelPaths, params;
         bool quiet{false}, printConfig{false}, markdown{false}, noPictures{false}, buildInfo{false},
-            roadmapGraphml{false};
+            roadmapGraphml{false}, replay{false};
     };
 
     hire::Vec3 parseVec3(const std::string &s, const std::string &what)
@@ -74,6 +74,9 @@ namespace
         app.add_flag("--no-pictures", c.noPictures, "write no pictures (default: pictures on)");
         app.add_flag("--roadmap-graphml", c.roadmapGraphml,
                      "also write roadmap.graphml, the planner's final PlannerData (GraphML)");
+        app.add_flag("--replay", c.replay,
+                     "also write replay.json, a frame every run.replay_every simulated seconds "
+                     "(1 unless configured) for the browser replay: scripts/view OUT");
         app.add_flag("--quiet", c.quiet, "print only the summary (default: progress on stderr)");
         app.add_option("--model-path", c.modelPaths,
                        "folder searched first for an SDF world's model:// meshes (repeatable; "
@@ -127,6 +130,10 @@ namespace
             cfg.pictures = false;
         if (c.roadmapGraphml)
             cfg.roadmapGraphml = true;
+        if (c.replay && cfg.outDir.empty())
+            throw hire::InvalidInput("--replay writes replay.json into --out: name a folder");
+        if (c.replay && cfg.replayEvery == 0)
+            cfg.replayEvery = 1.0;
         if (!c.start.empty())
             cfg.start = parseVec3(c.start, "--start");
         cfg.worldOptions.modelPaths.insert(cfg.worldOptions.modelPaths.end(), c.modelPaths.begin(),

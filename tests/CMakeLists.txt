@@ -26,3 +26,17 @@ add_test(NAME scripts/test_benchmark_parallel
          COMMAND ${HIRE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_benchmark_parallel.py
                  $<TARGET_FILE:hire_benchmark>)
 set_tests_properties(scripts/test_benchmark_parallel PROPERTIES LABELS scripts TIMEOUT 300)
+
+# The browser replay (web/, docs/replay.md): a short corridor episode written with --replay,
+# played in headless Chromium by the page's own test (needs web/node_modules: scripts/install-deps).
+add_test(NAME web/replay_episode
+         COMMAND $<TARGET_FILE:hire_explore> --world corridor --seed 1 --time-limit 60 --replay
+                 --no-pictures --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/replay-episode)
+set_tests_properties(web/replay_episode PROPERTIES FIXTURES_SETUP replay_episode LABELS web
+                     TIMEOUT 300)
+find_program(HIRE_NODE node REQUIRED)
+add_test(NAME web/test_replay
+         COMMAND ${HIRE_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/web/test_replay.mjs
+                 ${CMAKE_CURRENT_BINARY_DIR}/replay-episode ${CMAKE_CURRENT_BINARY_DIR}/replay-mid.png)
+set_tests_properties(web/test_replay PROPERTIES FIXTURES_REQUIRED replay_episode LABELS web
+                     TIMEOUT 300)

@@ -87,7 +87,10 @@ namespace hire::episode
                       "compute the known-map reference tour (summary.json reference_length_m, "
                       "efficiency)")
                 .flag("roadmap_graphml", &C::roadmapGraphml, "roadmap GraphML",
-                      "write roadmap.graphml, the planner's final PlannerData as GraphML");
+                      "write roadmap.graphml, the planner's final PlannerData as GraphML")
+                .real("replay_every", &C::replayEvery, R::closed(0, 600), "replay frame period (s)",
+                      "replay.json frame period (simulated s) for the browser replay "
+                      "(scripts/view); 0: no replay");
         return t;
     }
 

@@ -13,6 +13,7 @@
 
 #include "EpisodeSummary.h"
 #include "MissionLog.h"
+#include "ReplayRecorder.h"
 #include "hire/core/FileAccess.h"
 #include "hire/core/GridSize.h"
 #include "hire/episode/BuildInfo.h"
@@ -111,7 +112,7 @@ namespace hire::episode
             for (const char *name :
                  {"summary.json", "map.bt", "trajectory.csv", "people.csv", "iterations.csv",
                   "progress.csv", "map.png", "coverage.png", "exploration.avi", "config.yaml",
-                  "build.json", "roadmap.graphml"})
+                  "build.json", "roadmap.graphml", "replay.json"})
                 requireWritableFile(dir + "/" + name);
         }
 
@@ -122,6 +123,11 @@ namespace hire::episode
             if (getrusage(RUSAGE_SELF, &usage) != 0)
                 return -1.0;
             return double(usage.ru_maxrss) / 1024.0;  // Linux: KiB
+        }
+
+        std::string plannerLabel(const EpisodeConfig &cfg)
+        {
+            return cfg.plannerLabel.empty() ? cfg.planner : cfg.plannerLabel;
         }
 
         std::string formatPoint(const Vec3 &p)
@@ -219,15 +225,17 @@ namespace hire::episode
         }
 
         /// The mission: the camera, the loop at the control period and the progress samples on
-        /// the simulated clock, until the time limit or the explorer's completion.
+        /// the simulated clock, until the time limit or the explorer's completion; the replay's
+        /// frames (when recording) at its period and at the end.
         void flyMission(const EpisodeConfig &cfg, const sim::World &world,
                         const sim::GroundTruth &truth, const OccupancyMap &map,
-                        exploration::Explorer &explorer, sim::Simulator &simulator, MissionLog &log)
+                        exploration::Explorer &explorer, sim::Simulator &simulator, MissionLog &log,
+                        ReplayRecorder *replay)
         {
             ReferenceState ref;
             ref.position = simulator.uav().position();
             ref.yaw = simulator.uav().yaw();
-            double nextControl = 0.0, nextProgress = 0.0;
+            double nextControl = 0.0, nextProgress = 0.0, nextReplay = 0.0;
             auto sampleProgress = [&]()
             {
                 log.progress({simulator.time(), truth.coverage(map),
@@ -256,11 +264,18 @@ namespace hire::episode
                     nextProgress += cfg.progressPeriod;
                     sampleProgress();
                 }
+                if (replay != nullptr && t >= nextReplay - 1e-9)
+                {
+                    nextReplay += cfg.replayEvery;
+                    replay->frame(t, simulator.uav(), world, explorer);
+                }
                 if (!cfg.outDir.empty())
                     log.draw(t, map, explorer, world, simulator.uav().position().z());
                 simulator.step(ref);
             }
             sampleProgress();
+            if (replay != nullptr)
+                replay->frame(simulator.time(), simulator.uav(), world, explorer);
         }
     }  // namespace
 
@@ -306,13 +321,19 @@ namespace hire::episode
             writeFileChecked(cfg.outDir + "/build.json", [&](std::ostream &out)
                              { out << buildInfo().toJson().dump(2) << "\n"; });
         }
-        flyMission(cfg, world, truth, *map, explorer, simulator, log);
+        std::optional<ReplayRecorder> replay;
+        if (write && cfg.replayEvery > 0)
+            replay.emplace(*map, nlohmann::json{{"world", cfg.world},
+                                                {"planner", plannerLabel(cfg)},
+                                                {"seed", cfg.seed},
+                                                {"time_limit", cfg.timeLimit}});
+        flyMission(cfg, world, truth, *map, explorer, simulator, log, replay ? &*replay : nullptr);
 
         EpisodeResult result;
         result.progress = log.progressSamples();
         nlohmann::json &j = result.summary;
         j["world"] = cfg.world;
-        j["planner"] = cfg.plannerLabel.empty() ? cfg.planner : cfg.plannerLabel;
+        j["planner"] = plannerLabel(cfg);
         j["seed"] = cfg.seed;
         j["completed"] = explorer.complete();
         j["exploration_time_s"] = simulator.time();
@@ -343,6 +364,8 @@ namespace hire::episode
                                  [&](std::ostream &out) { data.printGraphML(out); });
             }
             log.write(world, explorer, *map, simulator.time());
+            if (replay)
+                replay->write(cfg.outDir + "/replay.json");
         }
         return result;
     }

@@ -87,6 +87,17 @@ namespace hire::episode
         j["people_goal_cooldowns"] = explorer.goalCooldowns();
     }
 
+    std::size_t occupiedVoxels(const OccupancyMap &map)
+    {
+        const Eigen::Vector3i n = map.gridSize();
+        std::size_t count = 0;
+        for (int z = 0; z < n.z(); ++z)
+            for (int y = 0; y < n.y(); ++y)
+                for (int x = 0; x < n.x(); ++x)
+                    count += map.stateAt(Eigen::Vector3i(x, y, z)) == VoxelState::Occupied;
+        return count;
+    }
+
     void summariseCoverage(const ProgressSample &last, const sim::GroundTruth &truth,
                            const OccupancyMap &map, const Reference &reference, double flownLength,
                            nlohmann::json &j)
@@ -102,6 +113,8 @@ namespace hire::episode
         j["unviewable_free_m3"] = truth.reachableVolume() - truth.viewableVolume();
         // Walls the map holds free (a sensor model clearing past the camera's range did that).
         j["false_free_voxels"] = truth.falseFreeCount(map);
+        j["known_voxels"] = map.knownVoxelCount();
+        j["occupied_voxels"] = occupiedVoxels(map);
         j["trajectory_length_m"] = flownLength;
         nlohmann::json length, views, coverage, seconds, efficiency;  // null without one
         if (reference.tour)

@@ -30,6 +30,9 @@ namespace hire::episode
     /// Contacts and clearances (sim::CollisionMonitor) and the people module's counters.
     void summariseSafety(const sim::CollisionMonitor &monitor, const sim::World &world,
                          const exploration::Explorer &explorer, nlohmann::json &j);
+    /// Occupied voxels of the map's grid (summary.json's occupied_voxels, the replay's count).
+    std::size_t occupiedVoxels(const OccupancyMap &map);
+
     /// Coverage of the final map against the ground truth, what it holds free wrongly, the
     /// flight, and the efficiency against the reference (null without one).
     void summariseCoverage(const ProgressSample &last, const sim::GroundTruth &truth,

@@ -143,6 +143,65 @@ BOOST_AUTO_TEST_CASE(episode_folders_hold_provenance_and_the_roadmap_graphml)
     std::filesystem::remove_all(c.outDir);
 }
 
+// replay.json (docs/replay.md): a frame every period and one at the end; its voxel changes are
+// a consistent set history (a voxel is added only when absent, removed only when present) whose
+// sum is summary.json's occupied_voxels; roadmap edges name nodes it defined. Recording reads the
+// map and the planner only: the mission is the one without a replay.
+BOOST_AUTO_TEST_CASE(the_replay_is_the_mission_frame_by_frame_and_changes_nothing)
+{
+    auto c = smallCorridor(1);
+    c.timeLimit = 30;
+    c.referenceTour = false;
+    const std::string dir = (std::filesystem::temp_directory_path() / "hire-test-replay").string();
+    c.outDir = dir + "/without";
+    std::filesystem::remove_all(dir);
+    const nlohmann::json plain = episode::runEpisode(c).summary;
+    c.outDir = dir + "/with";
+    c.replayEvery = 2.0;
+    const nlohmann::json recorded = episode::runEpisode(c).summary;
+    BOOST_TEST(withoutWallClock(plain).dump(2) == withoutWallClock(recorded).dump(2));
+    BOOST_TEST(!std::filesystem::exists(dir + "/without/replay.json"));
+
+    std::ifstream in(c.outDir + "/replay.json");
+    const nlohmann::json replay = nlohmann::json::parse(in);
+    const auto &frames = replay.at("frames");
+    BOOST_TEST_REQUIRE(frames.size() == 16u);  // t = 0, 2, ..., 28 and the end, 30
+    BOOST_TEST(frames[1].at("t").get<double>() == 2.0);
+    BOOST_TEST(frames.back().at("t").get<double>() ==
+               recorded.at("exploration_time_s").get<double>());
+    const auto n = replay.at("grid_size").get<std::array<std::size_t, 3>>();
+    std::vector<bool> occupied(n[0] * n[1] * n[2], false);
+    std::size_t count = 0, badChanges = 0, nodes = 0, badEdges = 0;
+    for (const auto &f : frames)
+    {
+        for (const std::size_t lin : f.at("add").get<std::vector<std::size_t>>())
+        {
+            badChanges += lin >= occupied.size() || occupied[lin];
+            occupied.at(lin) = true;
+            ++count;
+        }
+        for (const std::size_t lin : f.at("del").get<std::vector<std::size_t>>())
+        {
+            badChanges += !occupied.at(lin);
+            occupied[lin] = false;
+            --count;
+        }
+        if (f.contains("nodes"))
+            nodes += f["nodes"].size();
+        for (const auto &e : f.value("roadmap_add", nlohmann::json::array()))
+            badEdges += e[0].get<std::size_t>() >= nodes || e[1].get<std::size_t>() >= nodes;
+    }
+    BOOST_TEST(badChanges == 0u);
+    BOOST_TEST(count > 1000u);
+    BOOST_TEST(count == recorded.at("occupied_voxels").get<std::size_t>());
+    BOOST_TEST(replay.at("occupied_voxels").get<std::size_t>() == count);
+    BOOST_TEST(frames.back().at("known").get<std::size_t>() ==
+               recorded.at("known_voxels").get<std::size_t>());
+    BOOST_TEST(nodes > 10u);
+    BOOST_TEST(badEdges == 0u);
+    std::filesystem::remove_all(dir);
+}
+
 BOOST_AUTO_TEST_CASE(bad_configuration_is_refused)
 {
     auto c = smallCorridor(1);

@@ -43,6 +43,9 @@ namespace hire::episode
         /// (HIRE's roadmap with each node's best gain as its tag, NBVP's tree, the frontier
         /// planners' views).
         bool roadmapGraphml{false};
+        /// replay.json frame period (simulated s), [0, 600]; 0: no replay. The browser replay
+        /// (scripts/view, docs/replay.md) plays it.
+        double replayEvery{0.0};
         MapParams map;  ///< bounds are taken from the world
         validity::CollisionBox robot;
         UnknownPolicy unknown{UnknownPolicy::Occupied};
@@ -125,8 +128,8 @@ namespace hire::episode
     const std::vector<std::string> &machineFields();
 
     /// Runs one episode in the simulator and, when outDir is set, writes summary.json, map.bt,
-    /// trajectory.csv, progress.csv and pictures there. Throws InvalidInput for bad configuration
-    /// or world files.
+    /// trajectory.csv, progress.csv, pictures and, with replayEvery, replay.json there. Throws
+    /// InvalidInput for bad configuration or world files.
     EpisodeResult runEpisode(const EpisodeConfig &config,
                              const ProgressCallback &onProgress = nullptr);
 }  // namespace hire::episode
