@@ -151,7 +151,6 @@ explorer:  # the exploration loop
   completion_check: true  # true or false; before ending, search known free space for a reachable view with the planner's minimum gain and fly there
   completion_check_spacing: 0.2  # [0.1, 2]; lattice spacing of that search (m)
   completion_check_tries: 3  # an integer in [1, 100]; unproductive completion-check flights in a row after which it flies only to views predicting completion_check_gain_ratio times what they did
-  completion_check_spent_radius: 5  # [0.1, 10000]; past those tries, the raised bar holds within this distance of their goals (m)
   completion_check_gain_ratio: 4  # [1, 1000000]; that search still flies to a view near a retired one when it predicts more than this many times the retired goal's gain
   idle_replan_period: 0.5  # [0.01, 60]; wait between iterations that found no path (s)
   takeoff_clearance: [0.35, 0.35, 0.25]  # 3 numbers, each in [0, 100]; half extents of the box set free around the start at take-off, M_init (m)

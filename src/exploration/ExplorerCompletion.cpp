@@ -74,24 +74,13 @@ namespace hire::exploration
             return;
         }
         ++unproductiveChecks_;
-        spentChecks_.push_back({path_.back(), goalGain_, 0.0});
-    }
-
-    double Explorer::spentCheckBar(const Vec3 &view) const
-    {
-        if (unproductiveChecks_ < params_.completionCheckTries)
-            return -kInfinity;
-        double most = 0.0;
-        for (const RetiredView &c : spentChecks_)
-            if ((c.position - view).norm() <= params_.completionCheckSpentRadius)
-                most = std::max(most, c.predictedGain);
-        return params_.completionCheckGainRatio * most;
+        spentCheckGain_ = std::max(spentCheckGain_, goalGain_);
     }
 
     void Explorer::resetCheckTries()
     {
         unproductiveChecks_ = 0;
-        spentChecks_.clear();
+        spentCheckGain_ = 0.0;
     }
 
     bool Explorer::startCheckFlight(double t, const std::vector<Vec3> &pts, double yaw,
@@ -126,6 +115,9 @@ namespace hire::exploration
         planners::GridSearch search;
         search.run(grid, source, ptc);
         const double minGain = exploration_->minInformationGain();
+        // Past the tries, only views that predict far more than the spent ones did.
+        const bool pastTries = unproductiveChecks_ >= params_.completionCheckTries;
+        const double spentBar = params_.completionCheckGainRatio * spentCheckGain_;  // m^3
         int attempts = 0;
         const auto fly = [&](Cell c, double gainVolume)
         {
@@ -149,7 +141,7 @@ namespace hire::exploration
             const Vec3 goal = grid.center(c);
             const double gain = exploration_->viewGain(goal);
             const double gainVolume = gain * std::pow(map_->resolution(), 3);  // m^3
-            if (gain < minGain || gainVolume <= spentCheckBar(goal))
+            if (gain < minGain || (pastTries && gainVolume <= spentBar))
                 continue;
             if (!hiddenByRetiredView(goal, gainVolume, Hiding::ByPrediction))
             {

@@ -137,10 +137,6 @@ namespace hire::exploration
                          "ExplorerParams::completionCheckTries",
                          "unproductive completion-check flights in a row after which it flies "
                          "only to views predicting completion_check_gain_ratio times what they did")
-                .real("completion_check_spent_radius", &E::completionCheckSpentRadius,
-                      R::closed(0.1, 1e4), "ExplorerParams::completionCheckSpentRadius",
-                      "past those tries, the raised bar holds within this distance of their "
-                      "goals (m)")
                 .real("completion_check_gain_ratio", &E::completionCheckGainRatio,
                       R::closed(1, 1e6), "ExplorerParams::completionCheckGainRatio",
                       "that search still flies to a view near a retired one when it predicts more "

@@ -681,16 +681,14 @@ BOOST_AUTO_TEST_CASE(the_views_a_retired_one_hides_are_flown_to_when_no_other_is
 // The spent tries do not hide a region the check has not flown to: past completion_check_tries
 // unproductive flights (here one, to the nearest view, 1 m^3 where the robot starts), the check
 // still flies to a view predicting more than completion_check_gain_ratio times the most they
-// predicted (the far end's 10 m^3 > 4 x 1), and ends after that one (40 m^3 would be needed; the
-// bar everywhere, completion_check_spent_radius 1e4).
+// predicted (the far end's 10 m^3 > 4 x 1), and ends after that one (40 m^3 would be needed).
 BOOST_AUTO_TEST_CASE(past_the_spent_tries_the_check_flies_only_to_views_predicting_far_more)
 {
-    const auto checkFlights = [](double ratio, double radius)
+    const auto checkFlights = [](double ratio)
     {
         ExplorerParams ep = quietLoop();
         ep.completionCheckTries = 1;
         ep.completionCheckGainRatio = ratio;
-        ep.completionCheckSpentRadius = radius;
         Rig rig({}, ep);
         rig.planner->richBeyond = 8.5;
         rig.run(900.0);
@@ -701,48 +699,16 @@ BOOST_AUTO_TEST_CASE(past_the_spent_tries_the_check_flies_only_to_views_predicti
                 flights.push_back(r);
         return flights;
     };
-    const auto flights = checkFlights(4.0, 1e4);
+    const auto flights = checkFlights(4.0);
     BOOST_REQUIRE(flights.size() == 2u);
     BOOST_TEST(flights[0].goal.x() < 8.5);
     BOOST_TEST(std::abs(flights[0].goalGain - 1.0) < 1e-9);
     BOOST_TEST(flights[1].goal.x() > 8.5);
     BOOST_TEST(std::abs(flights[1].goalGain - 10.0) < 1e-9);
     // Control: with a ratio above 10 the spent try ends the mission near the start.
-    const auto control = checkFlights(20.0, 1e4);
+    const auto control = checkFlights(20.0);
     BOOST_REQUIRE(control.size() == 1u);
     BOOST_TEST(control[0].goal.x() < 8.5);
-}
-
-// The spent tries raise the bar only within completion_check_spent_radius of their goals: a view
-// farther away looks at other space (a forest's pits, each seen only from its rim). Every view
-// here predicts 1 m^3 and every flight gains nothing. With one try and the radius 5 m, the first
-// flight goes to the nearest view (by the robot at x = 1), the next to a view more than 5 m from
-// it, and the check ends once every view lies within 5 m of a spent goal (the box is 10 m long).
-BOOST_AUTO_TEST_CASE(the_spent_tries_raise_the_bar_only_near_their_goals)
-{
-    const auto checkGoals = [](double radius)
-    {
-        ExplorerParams ep = quietLoop();
-        ep.completionCheckTries = 1;
-        ep.completionCheckSpentRadius = radius;
-        Rig rig({}, ep);
-        rig.run(900.0);
-        BOOST_TEST(rig.explorer->complete());
-        std::vector<Vec3> goals;
-        for (const exploration::IterationRecord &r : rig.explorer->iterations())
-            if (r.action == LoopAction::CompletionCheck)
-                goals.push_back(r.goal);
-        return goals;
-    };
-    const std::vector<Vec3> local = checkGoals(5.0);
-    BOOST_REQUIRE(local.size() >= 2u);
-    BOOST_TEST(local[0].x() < 3.0);
-    BOOST_TEST((local[1] - local[0]).norm() > 5.0);
-    BOOST_TEST(local.size() <= 3u);
-    // Control: the bar everywhere; the one spent try near the start ends the mission.
-    const std::vector<Vec3> global = checkGoals(1e4);
-    BOOST_REQUIRE(global.size() == 1u);
-    BOOST_TEST(global[0].x() < 3.0);
 }
 
 BOOST_AUTO_TEST_CASE(replan_reasons_and_loop_actions_keep_their_csv_names)

@@ -185,13 +185,6 @@ namespace hire::exploration
         /// inside walls seen through gaps in their mapped faces), which it would otherwise fly
         /// to one after another; nor may those small views, nearer, hide a room it missed.
         int completionCheckTries{3};
-        /// That raised bar holds within this distance (m) of the spent flights' goals, [0.1,
-        /// 1e4]: the voxels their views overrated lie within the camera's range of them, and a
-        /// view farther away looks at other space. A forest's ground has pits the camera sees
-        /// only from their rims, views of 1-2 m^3 each; with the bar global, three overrated
-        /// 0.7 m^3 views beside a tree ended the mission with 74 m^3 of them unseen. 1e4: the
-        /// bar everywhere.
-        double completionCheckSpentRadius{5.0};
         /// A view within stallRadius of a retired one still counts for that search when it
         /// predicts more than this many times the retired goal's predicted gain, [1, 1e6]: it
         /// sees something else, not the same overrated voxels (in a stairwell, 0.4 m higher
@@ -435,10 +428,6 @@ namespace hire::exploration
         bool hiddenByRetiredView(const Vec3 &view, double predictedGain, Hiding rule) const;
         /// Counts a completion-check flight that was (un)productive (completionCheckTries).
         void noteCheckOutcome(bool unproductive);
-        /// The gain (m^3) a completion-check view must exceed past the spent tries:
-        /// completionCheckGainRatio times the most a spent flight within
-        /// completionCheckSpentRadius predicted; -infinity before the tries are spent.
-        double spentCheckBar(const Vec3 &view) const;
         /// The tries start afresh: a productive check flight, or a path the planner found.
         void resetCheckTries();
         /// ExplorerParams::completionCheck: flies to the nearest informative view that known free
@@ -585,8 +574,8 @@ namespace hire::exploration
             CompletionCheck
         };
         GoalSource goalSource_{GoalSource::Planner};
-        int unproductiveChecks_{0};  ///< completion-check flights in a row that gained little
-        std::vector<RetiredView> spentChecks_;  ///< their goals (completionCheckSpentRadius)
+        int unproductiveChecks_{0};   ///< completion-check flights in a row that gained little
+        double spentCheckGain_{0.0};  ///< the most one of them predicted (m^3)
         std::vector<IterationRecord> records_;
         BacktrackMeter backtrack_;          ///< IterationRecord::backtrackLength
         double backtrackAtIteration_{0.0};  ///< backtrack_.total() at the last iteration
