@@ -196,6 +196,211 @@ namespace hire::sim
         }
     }  // namespace
 
+    namespace
+    {
+        /// The ground truth as the tour sees it: one byte a voxel for the rays, and cells of
+        /// cellSize with their viewable voxels (the cover's weights) and whether the box reaches
+        /// into them (the tour's free space).
+        struct TourGrids
+        {
+            Grid fine, cells;
+            std::vector<int> cellAxis[3];  ///< cell of a voxel per axis (no division in rays)
+            std::vector<std::uint8_t> voxel;
+            std::vector<std::uint32_t> weight;
+            std::vector<char> passable;
+            std::uint64_t totalWeight{0};
+
+            std::size_t cellOf(const Eigen::Vector3i &v) const
+            {
+                return cells.index(Eigen::Vector3i(cellAxis[0][std::size_t(v.x())],
+                                                   cellAxis[1][std::size_t(v.y())],
+                                                   cellAxis[2][std::size_t(v.z())]));
+            }
+        };
+
+        /// The grids, and the candidate views: per block of viewSpacing x viewSpacing x
+        /// heightSpacing, the box-reachable voxel nearest the block's centre.
+        TourGrids classify(const GroundTruth &truth, const ReferenceTourParams &p,
+                           std::vector<Eigen::Vector3i> &candidates)
+        {
+            const double res = truth.resolution();
+            const int k = voxels(p.cellSize, res);
+            TourGrids g;
+            g.fine = Grid{truth.gridSize()};
+            g.cells = Grid{(truth.gridSize().array() + k - 1) / k};
+            for (int a = 0; a < 3; ++a)
+                for (int x = 0; x < g.fine.size[a]; ++x)
+                    g.cellAxis[a].push_back(x / k);
+            g.voxel.assign(g.fine.count(), kFree);
+            g.weight.assign(g.cells.count(), 0);
+            g.passable.assign(g.cells.count(), 0);
+            const Eigen::Vector3i block(voxels(p.viewSpacing, res), voxels(p.viewSpacing, res),
+                                        voxels(p.heightSpacing, res));
+            const Grid blocks{(g.fine.size.array() + block.array() - 1) / block.array()};
+            std::vector<std::pair<double, Eigen::Vector3i>> best(
+                blocks.count(), {HUGE_VAL, Eigen::Vector3i::Zero()});
+            for (int z = 0; z < g.fine.size.z(); ++z)
+                for (int y = 0; y < g.fine.size.y(); ++y)
+                    for (int x = 0; x < g.fine.size.x(); ++x)
+                    {
+                        const Eigen::Vector3i v(x, y, z);
+                        const std::size_t i = g.fine.index(v);
+                        if (truth.occupiedAt(v))
+                            g.voxel[i] = kOccupied;
+                        else if (truth.viewableAt(v))
+                        {
+                            g.voxel[i] = kViewable;
+                            ++g.weight[g.cellOf(v)];
+                            ++g.totalWeight;
+                        }
+                        if (!truth.boxReachableAt(v))
+                            continue;
+                        g.passable[g.cellOf(v)] = 1;
+                        const Eigen::Vector3i b = v.array() / block.array();
+                        const Vec3 centre =
+                            (b.cast<double>().array() + 0.5) * block.cast<double>().array() - 0.5;
+                        const double d = (v.cast<double>() - centre).squaredNorm();
+                        auto &slot = best[blocks.index(b)];
+                        if (d < slot.first)  // scan order breaks ties: the lower index
+                            slot = {d, v};
+                    }
+            for (const auto &[d, v] : best)
+                if (d < HUGE_VAL)
+                    candidates.push_back(v);
+            return g;
+        }
+
+        /// Per candidate c, the cells it sees with the yaw bins that see them: entries
+        /// [first[c], first[c + 1]) of entryCell / entryMask.
+        struct Visibility
+        {
+            std::vector<std::size_t> first{0};
+            std::vector<std::uint32_t> entryCell, entryMask;
+        };
+
+        Visibility visibility(const TourGrids &g, const std::vector<Eigen::Vector3i> &candidates,
+                              const ReferenceTourParams &p, double res)
+        {
+            const RayFan fan(p);
+            const double reach = p.range / res;
+            Visibility vis;
+            std::vector<std::uint32_t> stamp(g.cells.count(),
+                                             std::numeric_limits<std::uint32_t>::max());
+            std::vector<std::uint32_t> slot(g.cells.count(), 0);
+            for (std::size_t c = 0; c < candidates.size(); ++c)
+            {
+                for (std::size_t r = 0; r < fan.directions.size(); ++r)
+                    castRay(g.fine, g.voxel, candidates[c], fan.directions[r], reach,
+                            [&](std::size_t i, const Eigen::Vector3i &v)
+                            {
+                                if (g.voxel[i] != kViewable)
+                                    return;
+                                const std::size_t cell = g.cellOf(v);
+                                if (stamp[cell] != c)
+                                {
+                                    stamp[cell] = std::uint32_t(c);
+                                    slot[cell] = std::uint32_t(vis.entryCell.size());
+                                    vis.entryCell.push_back(std::uint32_t(cell));
+                                    vis.entryMask.push_back(0);
+                                }
+                                vis.entryMask[slot[cell]] |= fan.masks[r];
+                            });
+                vis.first.push_back(vis.entryCell.size());
+            }
+            return vis;
+        }
+
+        /// Greedy set cover over views (candidate, yaw bin) until `target` of the weight is
+        /// seen, lazily re-evaluated: a view's gain only shrinks as cells are covered. The views
+        /// in the order chosen; `seen`, the weight they see.
+        std::vector<std::size_t> greedyCover(const TourGrids &g, const Visibility &vis,
+                                             std::size_t candidates, std::size_t bins,
+                                             double target, std::uint64_t &seen)
+        {
+            std::vector<char> covered(g.cells.count(), 0);
+            const auto gainOf = [&](std::size_t view)
+            {
+                const std::size_t c = view / bins;
+                const std::uint32_t bit = std::uint32_t(1) << (view % bins);
+                std::uint64_t gain = 0;
+                for (std::size_t e = vis.first[c]; e < vis.first[c + 1]; ++e)
+                    if ((vis.entryMask[e] & bit) && !covered[vis.entryCell[e]])
+                        gain += g.weight[vis.entryCell[e]];
+                return gain;
+            };
+            // Highest gain first, then the lowest view.
+            using Item = std::pair<std::uint64_t, std::int64_t>;  // gain, -view
+            std::priority_queue<Item> heap;
+            for (std::size_t view = 0; view < candidates * bins; ++view)
+                if (const std::uint64_t gain = gainOf(view))
+                    heap.emplace(gain, -std::int64_t(view));
+            seen = 0;
+            std::vector<std::size_t> chosen;
+            while (double(seen) < target - 1e-9 && !heap.empty())
+            {
+                const std::size_t view = std::size_t(-heap.top().second);
+                heap.pop();
+                const std::uint64_t gain = gainOf(view);
+                if (gain == 0)
+                    continue;
+                if (!heap.empty() && Item(gain, -std::int64_t(view)) < heap.top())
+                {
+                    heap.emplace(gain, -std::int64_t(view));
+                    continue;
+                }
+                chosen.push_back(view);
+                seen += gain;
+                const std::size_t c = view / bins;
+                const std::uint32_t bit = std::uint32_t(1) << (view % bins);
+                for (std::size_t e = vis.first[c]; e < vis.first[c + 1]; ++e)
+                    if (vis.entryMask[e] & bit)
+                        covered[vis.entryCell[e]] = 1;
+            }
+            return chosen;
+        }
+
+        /// The passable cell whose centre is nearest `start` (cells of edge m from `origin`).
+        std::size_t startCell(const TourGrids &g, const Vec3 &origin, double edge,
+                              const Vec3 &start)
+        {
+            std::size_t best = 0;
+            double nearest = HUGE_VAL;
+            for (std::size_t i = 0; i < g.cells.count(); ++i)
+            {
+                const Vec3 centre =
+                    origin + (g.cells.coords(i).cast<double>().array() + 0.5).matrix() * edge;
+                const double d = (centre - start).squaredNorm();
+                if (g.passable[i] && d < nearest)
+                {
+                    nearest = d;
+                    best = i;
+                }
+            }
+            return best;
+        }
+
+        /// Path lengths (m) over the passable cells between every two of `nodeCells`.
+        Eigen::MatrixXd tourCosts(const TourGrids &g, const std::vector<std::size_t> &nodeCells,
+                                  double edge)
+        {
+            const int n = int(nodeCells.size());
+            Eigen::MatrixXd cost(n, n);
+            cost.setZero();
+            for (int a = 0; a + 1 < n; ++a)
+            {
+                const std::vector<std::size_t> later(nodeCells.begin() + a + 1, nodeCells.end());
+                const std::vector<double> dist =
+                    cellDistances(g.cells, g.passable, nodeCells[std::size_t(a)], later, edge);
+                for (int b = a + 1; b < n; ++b)
+                    cost(a, b) = cost(b, a) = dist[nodeCells[std::size_t(b)]];
+            }
+            // Box-reachable centres are 6-connected, so their cells are connected too.
+            if (!cost.allFinite())
+                throw std::logic_error("ReferenceTour: a view's cell is cut off from the start");
+            return cost;
+        }
+    }  // namespace
+
     ReferenceTour::ReferenceTour(const GroundTruth &truth, const Vec3 &start,
                                  const ReferenceTourParams &p)
     {
@@ -203,178 +408,31 @@ namespace hire::sim
         if (truth.viewableCount() == 0 || truth.boxReachableCount() == 0)
             return;
         const double res = truth.resolution();
-        const Grid fine{truth.gridSize()};
-        const int k = voxels(p.cellSize, res);
-        const Grid cells{(fine.size.array() + k - 1) / k};
-        // Cell of a voxel by per-axis tables (no division in the rays' inner loop).
-        std::vector<int> cellAxis[3];
-        for (int a = 0; a < 3; ++a)
-            for (int x = 0; x < fine.size[a]; ++x)
-                cellAxis[a].push_back(x / k);
-        const auto cellOf = [&](const Eigen::Vector3i &v)
-        {
-            return cells.index(Eigen::Vector3i(cellAxis[0][std::size_t(v.x())],
-                                               cellAxis[1][std::size_t(v.y())],
-                                               cellAxis[2][std::size_t(v.z())]));
-        };
-
-        // The voxels as the rays see them; the cells' weights; the passable cells.
-        std::vector<std::uint8_t> voxel(fine.count(), kFree);
-        std::vector<std::uint32_t> weight(cells.count(), 0);
-        std::vector<char> passable(cells.count(), 0);
-        // Candidates: per block, the box-reachable voxel nearest the block's centre.
-        const Eigen::Vector3i block(voxels(p.viewSpacing, res), voxels(p.viewSpacing, res),
-                                    voxels(p.heightSpacing, res));
-        const Grid blocks{(fine.size.array() + block.array() - 1) / block.array()};
-        std::vector<std::pair<double, Eigen::Vector3i>> best(blocks.count(),
-                                                             {HUGE_VAL, Eigen::Vector3i::Zero()});
-        std::uint64_t totalWeight = 0;
-        for (int z = 0; z < fine.size.z(); ++z)
-            for (int y = 0; y < fine.size.y(); ++y)
-                for (int x = 0; x < fine.size.x(); ++x)
-                {
-                    const Eigen::Vector3i v(x, y, z);
-                    const std::size_t i = fine.index(v);
-                    if (truth.occupiedAt(v))
-                        voxel[i] = kOccupied;
-                    else if (truth.viewableAt(v))
-                    {
-                        voxel[i] = kViewable;
-                        ++weight[cellOf(v)];
-                        ++totalWeight;
-                    }
-                    if (!truth.boxReachableAt(v))
-                        continue;
-                    passable[cellOf(v)] = 1;
-                    const Eigen::Vector3i b = v.array() / block.array();
-                    const Vec3 centre =
-                        (b.cast<double>().array() + 0.5) * block.cast<double>().array() - 0.5;
-                    const double d = (v.cast<double>() - centre).squaredNorm();
-                    auto &slot = best[blocks.index(b)];
-                    if (d < slot.first)  // scan order breaks ties: the lower index
-                        slot = {d, v};
-                }
         std::vector<Eigen::Vector3i> candidates;
-        for (const auto &[d, v] : best)
-            if (d < HUGE_VAL)
-                candidates.push_back(v);
+        const TourGrids g = classify(truth, p, candidates);
         candidates_ = candidates.size();
-
-        // Visibility: per candidate, the cells it sees with the yaw bins that see them.
-        const RayFan fan(p);
-        const double reach = p.range / res;
-        std::vector<std::size_t> first{0};  // entries of candidate c: [first[c], first[c + 1])
-        std::vector<std::uint32_t> entryCell, entryMask;
-        std::vector<std::uint32_t> stamp(cells.count(), std::numeric_limits<std::uint32_t>::max());
-        std::vector<std::uint32_t> slot(cells.count(), 0);
-        for (std::size_t c = 0; c < candidates.size(); ++c)
-        {
-            for (std::size_t r = 0; r < fan.directions.size(); ++r)
-                castRay(fine, voxel, candidates[c], fan.directions[r], reach,
-                        [&](std::size_t i, const Eigen::Vector3i &v)
-                        {
-                            if (voxel[i] != kViewable)
-                                return;
-                            const std::size_t cell = cellOf(v);
-                            if (stamp[cell] != c)
-                            {
-                                stamp[cell] = std::uint32_t(c);
-                                slot[cell] = std::uint32_t(entryCell.size());
-                                entryCell.push_back(std::uint32_t(cell));
-                                entryMask.push_back(0);
-                            }
-                            entryMask[slot[cell]] |= fan.masks[r];
-                        });
-            first.push_back(entryCell.size());
-        }
-
-        // Greedy set cover over views (candidate, yaw bin), lazily re-evaluated: a view's gain
-        // only shrinks as cells are covered.
+        const Visibility vis = visibility(g, candidates, p, res);
         const std::size_t bins = std::size_t(p.yawBins);
-        std::vector<char> covered(cells.count(), 0);
-        const auto gainOf = [&](std::size_t view)
-        {
-            const std::size_t c = view / bins;
-            const std::uint32_t bit = std::uint32_t(1) << (view % bins);
-            std::uint64_t g = 0;
-            for (std::size_t e = first[c]; e < first[c + 1]; ++e)
-                if ((entryMask[e] & bit) && !covered[entryCell[e]])
-                    g += weight[entryCell[e]];
-            return g;
-        };
-        // Highest gain first, then the lowest view.
-        using Item = std::pair<std::uint64_t, std::int64_t>;  // gain, -view
-        std::priority_queue<Item> heap;
-        for (std::size_t view = 0; view < candidates.size() * bins; ++view)
-            if (const std::uint64_t g = gainOf(view))
-                heap.emplace(g, -std::int64_t(view));
         std::uint64_t seen = 0;
-        std::vector<std::size_t> chosen;
-        const double goal = p.coverageTarget * double(totalWeight);
-        while (double(seen) < goal - 1e-9 && !heap.empty())
-        {
-            const std::size_t view = std::size_t(-heap.top().second);
-            heap.pop();
-            const std::uint64_t g = gainOf(view);
-            if (g == 0)
-                continue;
-            if (!heap.empty() && Item(g, -std::int64_t(view)) < heap.top())
-            {
-                heap.emplace(g, -std::int64_t(view));
-                continue;
-            }
-            chosen.push_back(view);
-            seen += g;
-            const std::size_t c = view / bins;
-            const std::uint32_t bit = std::uint32_t(1) << (view % bins);
-            for (std::size_t e = first[c]; e < first[c + 1]; ++e)
-                if (entryMask[e] & bit)
-                    covered[entryCell[e]] = 1;
-        }
-        coverage_ = totalWeight > 0 ? double(seen) / double(totalWeight) : 0.0;
+        const std::vector<std::size_t> chosen = greedyCover(
+            g, vis, candidates.size(), bins, p.coverageTarget * double(g.totalWeight), seen);
+        coverage_ = g.totalWeight > 0 ? double(seen) / double(g.totalWeight) : 0.0;
         if (chosen.empty())
             return;
 
         // Tour nodes: the start's cell (the passable cell nearest it), then each chosen
         // position once, in the order chosen.
-        std::vector<std::size_t> nodes;  // candidate index + 1; 0 is the start
-        nodes.push_back(0);
+        std::vector<std::size_t> nodes{0};  // candidate index + 1; 0 is the start
         for (const std::size_t view : chosen)
             if (std::find(nodes.begin(), nodes.end(), view / bins + 1) == nodes.end())
                 nodes.push_back(view / bins + 1);
-        const double edge = k * res;
+        const double edge = voxels(p.cellSize, res) * res;
         const Vec3 origin = truth.voxelCenter(Eigen::Vector3i::Zero()) - Vec3::Constant(0.5 * res);
-        std::size_t startCell = 0;
-        double nearest = HUGE_VAL;
-        for (std::size_t i = 0; i < cells.count(); ++i)
-        {
-            const Eigen::Vector3i c = cells.coords(i);
-            const Vec3 centre = origin + (c.cast<double>().array() + 0.5).matrix() * edge;
-            const double d = (centre - start).squaredNorm();
-            if (passable[i] && d < nearest)
-            {
-                nearest = d;
-                startCell = i;
-            }
-        }
-        const auto nodeCell = [&](std::size_t n)
-        { return n == 0 ? startCell : cellOf(candidates[n - 1]); };
-        const int n = int(nodes.size());
-        Eigen::MatrixXd cost(n, n);
-        cost.setZero();
-        for (int a = 0; a + 1 < n; ++a)
-        {
-            std::vector<std::size_t> later;
-            for (int b = a + 1; b < n; ++b)
-                later.push_back(nodeCell(nodes[std::size_t(b)]));
-            const std::vector<double> dist =
-                cellDistances(cells, passable, nodeCell(nodes[std::size_t(a)]), later, edge);
-            for (int b = a + 1; b < n; ++b)
-                cost(a, b) = cost(b, a) = dist[nodeCell(nodes[std::size_t(b)])];
-        }
-        // Box-reachable centres are 6-connected, so their cells are connected too.
-        if (!cost.allFinite())
-            throw std::logic_error("ReferenceTour: a view's cell is cut off from the start");
+        std::vector<std::size_t> nodeCells;
+        for (const std::size_t node : nodes)
+            nodeCells.push_back(node == 0 ? startCell(g, origin, edge, start)
+                                          : g.cellOf(candidates[node - 1]));
+        const Eigen::MatrixXd cost = tourCosts(g, nodeCells, edge);
         const std::vector<int> order = OpenTour::solve(cost, p.maxTwoOptPasses);
         length_ = OpenTour::length(cost, order);
         for (const int o : order)
