@@ -287,6 +287,79 @@ namespace hire::episode
         return fields;
     }
 
+    namespace
+    {
+        /// config.yaml and build.json: first, so that a mission that fails still says what ran it.
+        void writeProvenance(const EpisodeConfig &cfg)
+        {
+            std::filesystem::create_directories(cfg.outDir);
+            writeFileChecked(cfg.outDir + "/config.yaml",
+                             [&](std::ostream &out) { out << configToYaml(cfg); });
+            writeFileChecked(cfg.outDir + "/build.json", [&](std::ostream &out)
+                             { out << buildInfo().toJson().dump(2) << "\n"; });
+        }
+
+        /// What a mission ran with and in, for the summary and the outputs.
+        struct Mission
+        {
+            const EpisodeConfig &cfg;
+            const sim::World &world;
+            const sim::GroundTruth &truth;
+            const OccupancyMap &map;
+            const ompl::base::SpaceInformationPtr &si;
+            const exploration::Explorer &explorer;
+            const sim::Simulator &simulator;
+            const MissionLog &log;
+        };
+
+        /// The summary.json contract (README "World and output formats").
+        nlohmann::json summarise(const Mission &m, const Reference &reference,
+                                 std::chrono::steady_clock::time_point wall0)
+        {
+            nlohmann::json j;
+            j["world"] = m.cfg.world;
+            j["planner"] = plannerLabel(m.cfg);
+            j["seed"] = m.cfg.seed;
+            j["completed"] = m.explorer.complete();
+            j["exploration_time_s"] = m.simulator.time();
+            summariseCoverage(m.log.progressSamples().back(), m.truth, m.map, reference,
+                              m.simulator.uav().flownLength(), j);
+            summariseSafety(m.simulator.monitor(), m.world, m.explorer, j);
+            summariseIterations(m.explorer.iterations(), j);
+            j["time_to_coverage_s"] = m.log.milestones(false);
+            j["time_to_viewable_coverage_s"] = m.log.milestones(true);
+            j["start"] = {m.world.start.x(), m.world.start.y(), m.world.start.z()};
+            j["start_note"] = m.world.startNote;
+            j["world_notes"] = m.world.notes;
+            const double wall =
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+            j["wall_time_s"] = wall;
+            j["real_time_factor"] = wall > 0 ? m.simulator.time() / wall : 0.0;
+            j["peak_rss_mb"] = peakRssMb();
+            return j;
+        }
+
+        /// summary.json, map.bt, the roadmap, the mission log's files and the replay.
+        void writeOutputs(const Mission &m, const nlohmann::json &summary,
+                          const ReplayRecorder *replay, MissionLog &log)
+        {
+            const std::string &dir = m.cfg.outDir;
+            writeFileChecked(dir + "/summary.json",
+                             [&](std::ostream &out) { out << summary.dump(2) << "\n"; });
+            m.map.save(dir + "/map.bt");
+            if (m.cfg.roadmapGraphml)
+            {
+                ompl::base::PlannerData data(m.si);
+                m.explorer.planner()->getPlannerData(data);
+                writeFileChecked(dir + "/roadmap.graphml",
+                                 [&](std::ostream &out) { data.printGraphML(out); });
+            }
+            log.write(m.world, m.explorer, m.map, m.simulator.time());
+            if (replay != nullptr)
+                replay->write(dir + "/replay.json");
+        }
+    }  // namespace
+
     EpisodeResult runEpisode(const EpisodeConfig &cfg, const ProgressCallback &onProgress)
     {
         cfg.validate();
@@ -303,7 +376,8 @@ namespace hire::episode
         MapParams mp = cfg.map;
         mp.bounds = world.bounds;
         auto map = std::make_shared<OccupancyMap>(mp);
-        auto si = std::make_shared<ompl::base::SpaceInformation>(ew.space);
+        ompl::base::SpaceInformationPtr si =
+            std::make_shared<ompl::base::SpaceInformation>(ew.space);
         validity::installOctomapValidity(si, map, cfg.robot, cfg.unknown);
         si->setup();
         exploration::Explorer explorer(map, si, makePlanner(cfg, si, map), explorerParams(cfg));
@@ -313,14 +387,7 @@ namespace hire::episode
 
         MissionLog log(cfg, onProgress, simulator.uav().position());
         if (write)
-        {
-            // Provenance first, so that a mission that fails still says what ran it.
-            std::filesystem::create_directories(cfg.outDir);
-            writeFileChecked(cfg.outDir + "/config.yaml",
-                             [&](std::ostream &out) { out << configToYaml(cfg); });
-            writeFileChecked(cfg.outDir + "/build.json", [&](std::ostream &out)
-                             { out << buildInfo().toJson().dump(2) << "\n"; });
-        }
+            writeProvenance(cfg);
         std::optional<ReplayRecorder> replay;
         if (write && cfg.replayEvery > 0)
             replay.emplace(*map, nlohmann::json{{"world", cfg.world},
@@ -329,44 +396,10 @@ namespace hire::episode
                                                 {"time_limit", cfg.timeLimit}});
         flyMission(cfg, world, truth, *map, explorer, simulator, log, replay ? &*replay : nullptr);
 
-        EpisodeResult result;
-        result.progress = log.progressSamples();
-        nlohmann::json &j = result.summary;
-        j["world"] = cfg.world;
-        j["planner"] = plannerLabel(cfg);
-        j["seed"] = cfg.seed;
-        j["completed"] = explorer.complete();
-        j["exploration_time_s"] = simulator.time();
-        summariseCoverage(result.progress.back(), truth, *map, reference,
-                          simulator.uav().flownLength(), j);
-        summariseSafety(simulator.monitor(), world, explorer, j);
-        summariseIterations(explorer.iterations(), j);
-        j["time_to_coverage_s"] = log.milestones(false);
-        j["time_to_viewable_coverage_s"] = log.milestones(true);
-        j["start"] = {world.start.x(), world.start.y(), world.start.z()};
-        j["start_note"] = world.startNote;
-        j["world_notes"] = world.notes;
-        const double wall =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-        j["wall_time_s"] = wall;
-        j["real_time_factor"] = wall > 0 ? simulator.time() / wall : 0.0;
-        j["peak_rss_mb"] = peakRssMb();
+        const Mission mission{cfg, world, truth, *map, si, explorer, simulator, log};
+        EpisodeResult result{summarise(mission, reference, wall0), log.progressSamples()};
         if (write)
-        {
-            writeFileChecked(cfg.outDir + "/summary.json",
-                             [&](std::ostream &out) { out << j.dump(2) << "\n"; });
-            map->save(cfg.outDir + "/map.bt");
-            if (cfg.roadmapGraphml)
-            {
-                ompl::base::PlannerData data(si);
-                explorer.planner()->getPlannerData(data);
-                writeFileChecked(cfg.outDir + "/roadmap.graphml",
-                                 [&](std::ostream &out) { data.printGraphML(out); });
-            }
-            log.write(world, explorer, *map, simulator.time());
-            if (replay)
-                replay->write(cfg.outDir + "/replay.json");
-        }
+            writeOutputs(mission, result.summary, replay ? &*replay : nullptr, log);
         return result;
     }
 }  // namespace hire::episode
