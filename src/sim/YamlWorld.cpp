@@ -172,6 +172,72 @@ namespace hire::sim
                     names.erase(names.find(e.target));
             }
         }
+
+        Box3 bounds(const Ctx &c, const YAML::Node &root)
+        {
+            if (!root["bounds"])
+                c.fail("bounds", "required");
+            checkKeys(c, root["bounds"], Keys{"min", "max"}, "bounds");
+            if (!root["bounds"]["min"] || !root["bounds"]["max"])
+                c.fail("bounds", "needs min and max");
+            const Box3 b(vec(c, root["bounds"]["min"], "bounds.min"),
+                         vec(c, root["bounds"]["max"], "bounds.max"));
+            if (!(b.min().array() < b.max().array()).all())
+                c.fail("bounds", "empty (min must be below max on every axis)");
+            return b;
+        }
+
+        /// The start: the bounds' centre at the take-off height unless given (a missing or
+        /// NaN z is the take-off height).
+        void start(const Ctx &c, const YAML::Node &root, const WorldOptions &opt, World &w)
+        {
+            const Vec3 centre = w.bounds.center();
+            w.start = Vec3(centre.x(), centre.y(), opt.takeoffHeight);
+            if (!root["start"])
+                return;
+            checkKeys(c, root["start"], Keys{"position", "yaw"}, "start");
+            if (!root["start"]["position"])
+                c.fail("start.position", "required");
+            w.start = vec(c, root["start"]["position"], "start.position", true);
+            if (std::isnan(w.start.z()))
+                w.start.z() = opt.takeoffHeight;
+            if (root["start"]["yaw"])
+                w.startYaw = number(c, root["start"]["yaw"], "start.yaw");
+        }
+
+        Cylinder cylinder(const Ctx &c, const YAML::Node &n, const std::string &k,
+                          std::size_t index)
+        {
+            checkKeys(c, n, Keys{"name", "center", "radius", "height"}, k);
+            if (!n["center"] || !n["radius"] || !n["height"])
+                c.fail(k, "needs center, radius and height");
+            Cylinder cyl;
+            cyl.name =
+                n["name"] ? text(c, n["name"], k + ".name") : "cylinder" + std::to_string(index);
+            cyl.center = vec(c, n["center"], k + ".center");
+            cyl.radius = positive(c, n["radius"], k + ".radius");
+            cyl.height = positive(c, n["height"], k + ".height");
+            return cyl;
+        }
+
+        Person person(const Ctx &c, const YAML::Node &n, const std::string &k, std::size_t index)
+        {
+            checkKeys(c, n, Keys{"name", "waypoints", "speed", "size"}, k);
+            Person p;
+            p.name = n["name"] ? text(c, n["name"], k + ".name") : "person" + std::to_string(index);
+            if (!n["waypoints"] || !n["waypoints"].IsSequence() || n["waypoints"].size() == 0)
+                c.fail(k + ".waypoints", "must be a non-empty sequence of [x, y, z]");
+            for (std::size_t i = 0; i < n["waypoints"].size(); ++i)
+                p.waypoints.push_back(
+                    vec(c, n["waypoints"][i], k + ".waypoints[" + std::to_string(i) + "]"));
+            if (n["speed"])
+                p.speed = number(c, n["speed"], k + ".speed");
+            if (p.speed < 0.0)
+                c.fail(k + ".speed", "must be >= 0");
+            if (n["size"])
+                p.size = positiveVec(c, n["size"], k + ".size");
+            return p;
+        }
     }  // namespace
 
     World parseYamlWorld(const std::string &source, const std::string &where,
@@ -190,34 +256,11 @@ namespace hire::sim
                 Keys{"name", "bounds", "floor", "start", "boxes", "cylinders", "people", "events"},
                 "");
             w.name = root["name"] ? text(c, root["name"], "name") : "";
-            if (!root["bounds"])
-                c.fail("bounds", "required");
-            checkKeys(c, root["bounds"], Keys{"min", "max"}, "bounds");
-            if (!root["bounds"]["min"] || !root["bounds"]["max"])
-                c.fail("bounds", "needs min and max");
-            w.bounds = Box3(vec(c, root["bounds"]["min"], "bounds.min"),
-                            vec(c, root["bounds"]["max"], "bounds.max"));
-            if (!(w.bounds.min().array() < w.bounds.max().array()).all())
-                c.fail("bounds", "empty (min must be below max on every axis)");
-            if (root["floor"])
-            {
-                if (!root["floor"].IsScalar() ||
-                    !YAML::convert<bool>::decode(root["floor"], w.floor))
-                    c.fail("floor", "must be true or false");
-            }
-            const Vec3 centre = w.bounds.center();
-            w.start = Vec3(centre.x(), centre.y(), opt.takeoffHeight);
-            if (root["start"])
-            {
-                checkKeys(c, root["start"], Keys{"position", "yaw"}, "start");
-                if (!root["start"]["position"])
-                    c.fail("start.position", "required");
-                w.start = vec(c, root["start"]["position"], "start.position", true);
-                if (std::isnan(w.start.z()))
-                    w.start.z() = opt.takeoffHeight;
-                if (root["start"]["yaw"])
-                    w.startYaw = number(c, root["start"]["yaw"], "start.yaw");
-            }
+            w.bounds = bounds(c, root);
+            if (root["floor"] &&
+                (!root["floor"].IsScalar() || !YAML::convert<bool>::decode(root["floor"], w.floor)))
+                c.fail("floor", "must be true or false");
+            start(c, root, opt, w);
             forEach(c, root, "boxes",
                     [&](const YAML::Node &n, const std::string &k)
                     {
@@ -227,39 +270,10 @@ namespace hire::sim
                     });
             forEach(c, root, "cylinders",
                     [&](const YAML::Node &n, const std::string &k)
-                    {
-                        checkKeys(c, n, Keys{"name", "center", "radius", "height"}, k);
-                        if (!n["center"] || !n["radius"] || !n["height"])
-                            c.fail(k, "needs center, radius and height");
-                        Cylinder cyl;
-                        cyl.name = n["name"] ? text(c, n["name"], k + ".name")
-                                             : "cylinder" + std::to_string(w.cylinders.size());
-                        cyl.center = vec(c, n["center"], k + ".center");
-                        cyl.radius = positive(c, n["radius"], k + ".radius");
-                        cyl.height = positive(c, n["height"], k + ".height");
-                        w.cylinders.push_back(cyl);
-                    });
+                    { w.cylinders.push_back(cylinder(c, n, k, w.cylinders.size())); });
             forEach(c, root, "people",
                     [&](const YAML::Node &n, const std::string &k)
-                    {
-                        checkKeys(c, n, Keys{"name", "waypoints", "speed", "size"}, k);
-                        Person p;
-                        p.name = n["name"] ? text(c, n["name"], k + ".name")
-                                           : "person" + std::to_string(w.people.size());
-                        if (!n["waypoints"] || !n["waypoints"].IsSequence() ||
-                            n["waypoints"].size() == 0)
-                            c.fail(k + ".waypoints", "must be a non-empty sequence of [x, y, z]");
-                        for (std::size_t i = 0; i < n["waypoints"].size(); ++i)
-                            p.waypoints.push_back(vec(c, n["waypoints"][i],
-                                                      k + ".waypoints[" + std::to_string(i) + "]"));
-                        if (n["speed"])
-                            p.speed = number(c, n["speed"], k + ".speed");
-                        if (p.speed < 0.0)
-                            c.fail(k + ".speed", "must be >= 0");
-                        if (n["size"])
-                            p.size = positiveVec(c, n["size"], k + ".size");
-                        w.people.push_back(p);
-                    });
+                    { w.people.push_back(person(c, n, k, w.people.size())); });
             forEach(c, root, "events",
                     [&](const YAML::Node &n, const std::string &k)
                     { w.events.push_back(event(c, n, k)); });
