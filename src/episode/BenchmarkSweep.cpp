@@ -303,96 +303,141 @@ namespace hire::episode
         return cmd;
     }
 
+    namespace
+    {
+        /// One sweep's episodes: those reused, then the others run params.jobs at a time as
+        /// hire_explore children, each recorded in its run.json and reported as it ends.
+        class SweepRunner
+        {
+        public:
+            SweepRunner(const SweepParams &params, const std::string &exploreBinary,
+                        const std::string &outDir, const SweepCallback &onEpisode)
+                : params_(params),
+                  binary_(exploreBinary),
+                  outDir_(outDir),
+                  onEpisode_(onEpisode),
+                  build_(exploreBuild(exploreBinary)),
+                  settings_(settingsJson(params))
+            {
+            }
+
+            SweepOutcome run(const std::vector<EpisodeSpec> &episodes)
+            {
+                const auto wall0 = std::chrono::steady_clock::now();
+                progress_.total = episodes.size();
+                for (const EpisodeSpec &e : episodes)
+                    reuseOrQueue(e);
+                // A sweep stopped by SIGINT or SIGTERM stops its episodes too (Interrupted).
+                ProcessPool pool(true);
+                while (!queue_.empty() || !running_.empty())
+                {
+                    while (!queue_.empty() && int(running_.size()) < params_.jobs)
+                        start(pool);
+                    const auto [pid, result] = pool.waitAny();
+                    finish(pid, result);
+                }
+                pool.throwIfInterrupted();
+                outcome_.wallTimeS =
+                    std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+                return outcome_;
+            }
+
+        private:
+            struct Running
+            {
+                EpisodeSpec episode;
+                std::vector<std::string> command;
+                std::time_t started;
+                double load;
+            };
+
+            fs::path folder(const EpisodeSpec &e) const
+            {
+                return fs::path(outDir_) / e.relativeDir();
+            }
+
+            void reuseOrQueue(const EpisodeSpec &e)
+            {
+                const Reuse reuse =
+                    params_.rerun ? Reuse{} : reusable(folder(e), e, settings_, build_);
+                if (!reuse.refusal.empty())
+                    outcome_.refused.push_back(e.relativeDir() + ": " + reuse.refusal);
+                if (!reuse.ok)
+                {
+                    queue_.push_back(e);
+                    return;
+                }
+                ++outcome_.reused;
+                ++progress_.reused;
+                report(e, ProcessResult{0, 0, 0.0, 0.0}, true);
+            }
+
+            void start(ProcessPool &pool)
+            {
+                const EpisodeSpec e = queue_.front();
+                queue_.pop_front();
+                const fs::path dir = folder(e);
+                fs::create_directories(dir);
+                // A stale result must never survive a failed rerun.
+                for (const char *stale : {"run.json", "summary.json", "progress.csv"})
+                    fs::remove(dir / stale);
+                const std::vector<std::string> cmd =
+                    exploreCommand(binary_, params_, e, dir.string());
+                const pid_t pid = pool.start(cmd, (dir / "hire_explore.out").string(),
+                                             (dir / "hire_explore.err").string(), params_.limits);
+                running_.emplace(pid, Running{e, cmd, std::time(nullptr), loadAverage()});
+            }
+
+            void finish(pid_t pid, const ProcessResult &result)
+            {
+                const auto it = running_.find(pid);
+                const Running done = it->second;
+                running_.erase(it);
+                writeRunJson(folder(done.episode), done.episode, params_, settings_, done.command,
+                             result, done.started, done.load);
+                ++outcome_.run;
+                wallSum_ += result.wallTimeS;
+                if (!result.ok())
+                {
+                    ++outcome_.failed;
+                    ++progress_.failed;
+                }
+                report(done.episode, result, false);
+            }
+
+            /// The progress after an episode, with the mean wall time of those run and the time
+            /// left at that rate over the lanes still busy.
+            void report(const EpisodeSpec &e, const ProcessResult &r, bool reused)
+            {
+                ++progress_.done;
+                const std::size_t remaining = progress_.total - progress_.done;
+                progress_.meanWallS = outcome_.run > 0 ? wallSum_ / double(outcome_.run) : 0.0;
+                const std::size_t lanes = std::max<std::size_t>(
+                    1, std::min<std::size_t>(std::size_t(params_.jobs), remaining));
+                progress_.etaS = progress_.meanWallS * double(remaining) / double(lanes);
+                if (onEpisode_)
+                    onEpisode_(progress_, e, r, reused);
+            }
+
+            const SweepParams &params_;
+            const std::string &binary_, &outDir_;
+            const SweepCallback &onEpisode_;
+            const nlohmann::json build_, settings_;
+            SweepOutcome outcome_;
+            SweepProgress progress_;
+            double wallSum_{0.0};
+            std::deque<EpisodeSpec> queue_;
+            std::map<pid_t, Running> running_;
+        };
+    }  // namespace
+
     SweepOutcome runSweep(const SweepParams &params, const std::string &exploreBinary,
                           const std::string &outDir, const SweepCallback &onEpisode)
     {
         const std::vector<EpisodeSpec> mine = selectedEpisodes(params);
         if (!isExecutable(exploreBinary))
             throw InvalidInput("hire_explore binary '" + exploreBinary + "' is not executable");
-        const nlohmann::json build = exploreBuild(exploreBinary);
-        const nlohmann::json settings = settingsJson(params);
-        const auto wall0 = std::chrono::steady_clock::now();
-        SweepOutcome outcome;
-        SweepProgress progress;
-        progress.total = mine.size();
-        double wallSum = 0.0;
-        auto report = [&](const EpisodeSpec &e, const ProcessResult &r, bool reused)
-        {
-            ++progress.done;
-            const std::size_t remaining = progress.total - progress.done;
-            const std::size_t ran = outcome.run;
-            progress.meanWallS = ran > 0 ? wallSum / double(ran) : 0.0;
-            const std::size_t lanes = std::max<std::size_t>(
-                1, std::min<std::size_t>(std::size_t(params.jobs), remaining));
-            progress.etaS = progress.meanWallS * double(remaining) / double(lanes);
-            if (onEpisode)
-                onEpisode(progress, e, r, reused);
-        };
-
-        std::deque<EpisodeSpec> queue;
-        for (const EpisodeSpec &e : mine)
-        {
-            const fs::path dir = fs::path(outDir) / e.relativeDir();
-            const Reuse reuse = params.rerun ? Reuse{} : reusable(dir, e, settings, build);
-            if (!reuse.refusal.empty())
-                outcome.refused.push_back(e.relativeDir() + ": " + reuse.refusal);
-            if (reuse.ok)
-            {
-                ++outcome.reused;
-                ++progress.reused;
-                report(e, ProcessResult{0, 0, 0.0, 0.0}, true);
-            }
-            else
-                queue.push_back(e);
-        }
-
-        struct Running
-        {
-            EpisodeSpec episode;
-            std::vector<std::string> command;
-            std::time_t started;
-            double load;
-        };
-        std::map<pid_t, Running> running;
-        // A sweep stopped by SIGINT or SIGTERM stops its episodes too (Interrupted).
-        ProcessPool pool(true);
-        while (!queue.empty() || !running.empty())
-        {
-            while (!queue.empty() && int(running.size()) < params.jobs)
-            {
-                const EpisodeSpec e = queue.front();
-                queue.pop_front();
-                const fs::path dir = fs::path(outDir) / e.relativeDir();
-                fs::create_directories(dir);
-                // A stale result must never survive a failed rerun.
-                for (const char *stale : {"run.json", "summary.json", "progress.csv"})
-                    fs::remove(dir / stale);
-                const std::vector<std::string> cmd =
-                    exploreCommand(exploreBinary, params, e, dir.string());
-                const pid_t pid = pool.start(cmd, (dir / "hire_explore.out").string(),
-                                             (dir / "hire_explore.err").string(), params.limits);
-                running.emplace(pid, Running{e, cmd, std::time(nullptr), loadAverage()});
-            }
-            const auto [pid, result] = pool.waitAny();
-            const auto it = running.find(pid);
-            const Running done = it->second;
-            running.erase(it);
-            const fs::path dir = fs::path(outDir) / done.episode.relativeDir();
-            writeRunJson(dir, done.episode, params, settings, done.command, result, done.started,
-                         done.load);
-            ++outcome.run;
-            wallSum += result.wallTimeS;
-            if (!result.ok())
-            {
-                ++outcome.failed;
-                ++progress.failed;
-            }
-            report(done.episode, result, false);
-        }
-        pool.throwIfInterrupted();
-        outcome.wallTimeS =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-        return outcome;
+        return SweepRunner(params, exploreBinary, outDir, onEpisode).run(mine);
     }
 
     std::string episodeDifference(const std::string &a, const std::string &b)
