@@ -336,64 +336,58 @@ namespace hire::episode
         return out;
     }
 
-    EpisodeConfig applyConfigYaml(const std::string &yaml, const EpisodeConfig &base,
-                                  const std::string &source)
+    namespace
     {
-        const std::string where = source + ": ";
-        const YAML::Node root = sim::loadYamlDocument(yaml, source);
-        EpisodeConfig cfg = base;
-        if (root.IsNull())
-            return cfg;
-        if (!root.IsMap())
-            throw InvalidInput(where + "a configuration is a map of sections");
-        std::string known = "planner";
-        for (const ConfigSection &s : configSections())
-            known += ", " + s.name;
-        YAML::Node plannerNode;
-        for (const auto &sectionKv : root)
+        const ConfigSection &findSection(const std::string &name, const std::string &where)
         {
-            const std::string name = sectionKv.first.as<std::string>();
-            const YAML::Node &node = sectionKv.second;
-            if (name == "planner")
-            {
-                plannerNode = node;
-                continue;
-            }
-            const ConfigSection *section = nullptr;
+            std::string known = "planner";
             for (const ConfigSection &s : configSections())
+            {
                 if (s.name == name)
-                    section = &s;
-            if (section == nullptr)
-                throw InvalidInput(where + "unknown section " + name + " (sections: " + known +
-                                   ")");
+                    return s;
+                known += ", " + s.name;
+            }
+            throw InvalidInput(where + "unknown section " + name + " (sections: " + known + ")");
+        }
+
+        /// One section's keys onto cfg, each checked against the section's table.
+        void applySection(const ConfigSection &section, const YAML::Node &node,
+                          const std::string &where, EpisodeConfig &cfg)
+        {
             if (node.IsNull())
-                continue;
+                return;
             if (!node.IsMap())
-                throw InvalidInput(where + "section " + name + " must be a map of keys");
+                throw InvalidInput(where + "section " + section.name + " must be a map of keys");
             for (const auto &kv : node)
             {
                 const std::string key = kv.first.as<std::string>();
-                const std::string what = where + name + "." + key;
-                const ParamEntry<C> *e = section->table.find(key);
+                const std::string what = where + section.name + "." + key;
+                const ParamEntry<C> *e = section.table.find(key);
                 if (e == nullptr)
                 {
                     std::string keys;
-                    for (const auto &k : section->table.entries())
+                    for (const auto &k : section.table.entries())
                         keys += (keys.empty() ? "" : ", ") + k.key;
-                    throw InvalidInput("unknown key " + what + " (" + name + " keys: " + keys +
-                                       ")");
+                    throw InvalidInput("unknown key " + what + " (" + section.name +
+                                       " keys: " + keys + ")");
                 }
                 e->set(cfg, nodeText(kv.second, e->kind, what, e->allowed()), what);
             }
         }
-        if (plannerNode && !plannerNode.IsNull())
+
+        /// The planner section: each key set on a probe of cfg's planner (refused ones named),
+        /// kept as an override unless it equals the planner's default.
+        void applyPlannerSection(const YAML::Node &node, const std::string &where,
+                                 EpisodeConfig &cfg)
         {
-            if (!plannerNode.IsMap())
+            if (!node || node.IsNull())
+                return;
+            if (!node.IsMap())
                 throw InvalidInput(where + "section planner must be a map of keys");
             ProbePlanner probe(cfg.planner, cfg.seed);
             for (const auto &[key, value] : cfg.plannerParams)
                 setPlannerParam(probe, key, value, where);
-            for (const auto &kv : plannerNode)
+            for (const auto &kv : node)
             {
                 const std::string key = kv.first.as<std::string>();
                 const std::string what = where + "planner." + key;
@@ -404,11 +398,33 @@ namespace hire::episode
                 pp.erase(std::remove_if(pp.begin(), pp.end(),
                                         [&](const auto &p) { return p.first == key; }),
                          pp.end());
-                // A value equal to the planner's default is no override.
                 if (probe.params().getParam(key)->getValue() != probe.defaults[key])
                     pp.emplace_back(key, text);
             }
         }
+    }  // namespace
+
+    EpisodeConfig applyConfigYaml(const std::string &yaml, const EpisodeConfig &base,
+                                  const std::string &source)
+    {
+        const std::string where = source + ": ";
+        const YAML::Node root = sim::loadYamlDocument(yaml, source);
+        EpisodeConfig cfg = base;
+        if (root.IsNull())
+            return cfg;
+        if (!root.IsMap())
+            throw InvalidInput(where + "a configuration is a map of sections");
+        // The planner section last: its keys belong to the planner the run section names.
+        YAML::Node plannerNode;
+        for (const auto &sectionKv : root)
+        {
+            const std::string name = sectionKv.first.as<std::string>();
+            if (name == "planner")
+                plannerNode = sectionKv.second;
+            else
+                applySection(findSection(name, where), sectionKv.second, where, cfg);
+        }
+        applyPlannerSection(plannerNode, where, cfg);
         try
         {
             cfg.validate();
