@@ -10,6 +10,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <optional>
 #include <sstream>
 
 #include "hire/core/FileAccess.h"
@@ -154,6 +156,65 @@ namespace hire::sim
         return w;
     }
 
+    namespace
+    {
+        /// The point of the lattice of `step` around `want`, within `radius`, nearest `want`
+        /// where free(p) holds: breadth-first over 6-connected shells; a shell at BFS depth L
+        /// is at least L / sqrt(3) steps away, so the search stops once that exceeds the best
+        /// hit. Empty when there is none; else the point and its distance (m) on the lattice.
+        std::optional<std::pair<Vec3, double>> nearestFreePoint(
+            const Vec3 &want, double step, double radius,
+            const std::function<bool(const Vec3 &)> &free)
+        {
+            const int R = int(std::ceil(radius / step));
+            const int side = 2 * R + 1;
+            std::vector<char> seen(std::size_t(side) * side * side, 0);
+            const auto key = [&](const Eigen::Vector3i &o)
+            {
+                return (std::size_t(o.z() + R) * side + std::size_t(o.y() + R)) * side +
+                       std::size_t(o.x() + R);
+            };
+            std::vector<Eigen::Vector3i> layer{Eigen::Vector3i::Zero()}, next;
+            seen[key(layer[0])] = 1;
+            double best2 = kInfinity;
+            Vec3 best = want;
+            const Eigen::Vector3i dirs[6] = {{1, 0, 0},  {-1, 0, 0}, {0, 1, 0},
+                                             {0, -1, 0}, {0, 0, 1},  {0, 0, -1}};
+            for (int depth = 0; !layer.empty(); ++depth)
+            {
+                if (double(depth) / std::sqrt(3.0) * step > std::sqrt(best2))
+                    break;
+                next.clear();
+                for (const auto &o : layer)
+                {
+                    const double d2 = o.cast<double>().squaredNorm() * step * step;
+                    const Vec3 p = want + step * o.cast<double>();
+                    if (d2 < best2 && free(p))
+                    {
+                        best2 = d2;
+                        best = p;
+                    }
+                    for (const auto &d : dirs)
+                    {
+                        const Eigen::Vector3i n = o + d;
+                        if (n.cwiseAbs().maxCoeff() > R ||
+                            double(n.squaredNorm()) * step * step > radius * radius)
+                            continue;
+                        if (!seen[key(n)])
+                        {
+                            seen[key(n)] = 1;
+                            next.push_back(n);
+                        }
+                    }
+                }
+                layer.swap(next);
+            }
+            if (!std::isfinite(best2))
+                return std::nullopt;
+            return std::make_pair(best, std::sqrt(best2));
+        }
+    }  // namespace
+
     void placeStart(World &world, const WorldOptions &opt)
     {
         opt.validate();
@@ -169,53 +230,8 @@ namespace hire::sim
             world.startNote.clear();
             return;
         }
-        // Breadth-first over 6-connected shells of the grid around `want`; a shell at BFS depth L
-        // is at least L / sqrt(3) steps away, so the search stops once that exceeds the best hit.
-        const double step = opt.startSearchStep;
-        const int R = int(std::ceil(opt.startSearchRadius / step));
-        const int side = 2 * R + 1;
-        std::vector<char> seen(std::size_t(side) * side * side, 0);
-        const auto key = [&](const Eigen::Vector3i &o)
-        {
-            return (std::size_t(o.z() + R) * side + std::size_t(o.y() + R)) * side +
-                   std::size_t(o.x() + R);
-        };
-        std::vector<Eigen::Vector3i> layer{Eigen::Vector3i::Zero()}, next;
-        seen[key(layer[0])] = 1;
-        double best2 = kInfinity;
-        Vec3 best = want;
-        const Eigen::Vector3i dirs[6] = {{1, 0, 0},  {-1, 0, 0}, {0, 1, 0},
-                                         {0, -1, 0}, {0, 0, 1},  {0, 0, -1}};
-        for (int depth = 0; !layer.empty(); ++depth)
-        {
-            if (double(depth) / std::sqrt(3.0) * step > std::sqrt(best2))
-                break;
-            next.clear();
-            for (const auto &o : layer)
-            {
-                const double d2 = o.cast<double>().squaredNorm() * step * step;
-                const Vec3 p = want + step * o.cast<double>();
-                if (d2 < best2 && freeAt(p))
-                {
-                    best2 = d2;
-                    best = p;
-                }
-                for (const auto &d : dirs)
-                {
-                    const Eigen::Vector3i n = o + d;
-                    if (n.cwiseAbs().maxCoeff() > R ||
-                        double(n.squaredNorm()) * step * step >
-                            opt.startSearchRadius * opt.startSearchRadius)
-                        continue;
-                    if (!seen[key(n)])
-                    {
-                        seen[key(n)] = 1;
-                        next.push_back(n);
-                    }
-                }
-            }
-            layer.swap(next);
-        }
+        const auto best =
+            nearestFreePoint(want, opt.startSearchStep, opt.startSearchRadius, freeAt);
         const bool collides = world.collidesStatic(want, half, 0.0);
         const bool leaves = !inner.contains(want);
         char box[64];
@@ -224,14 +240,14 @@ namespace hire::sim
         const std::string why = std::string(box) + (leaves ? "leaves the bounds" : "") +
                                 (leaves && collides ? " and " : "") +
                                 (collides ? "intersects static geometry" : "");
-        if (!std::isfinite(best2))
+        if (!best)
             throw InvalidInput("world '" + world.name + "': at start " + format(want) + " " + why +
                                ", and no free point lies within " +
                                std::to_string(opt.startSearchRadius) + " m");
         char dist[32];
-        std::snprintf(dist, sizeof dist, "%.2f", std::sqrt(best2));
-        world.startNote =
-            "at start " + format(want) + " " + why + "; moved " + dist + " m to " + format(best);
-        world.start = best;
+        std::snprintf(dist, sizeof dist, "%.2f", best->second);
+        world.startNote = "at start " + format(want) + " " + why + "; moved " + dist + " m to " +
+                          format(best->first);
+        world.start = best->first;
     }
 }  // namespace hire::sim
