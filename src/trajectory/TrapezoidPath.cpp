@@ -23,6 +23,62 @@ namespace hire::trajectory
         requireInRange(cornerDistance, 0.0, 100.0, "TrapezoidParams::cornerDistance");
     }
 
+    namespace
+    {
+        /// The waypoints without zero-length segments, and for each input waypoint its vertex.
+        std::vector<Vec3> uniqueVertices(const std::vector<Vec3> &waypoints,
+                                         std::vector<std::size_t> &vertexOf)
+        {
+            std::vector<Vec3> verts{waypoints.front()};
+            vertexOf.assign(waypoints.size(), 0);
+            for (std::size_t i = 1; i < waypoints.size(); ++i)
+            {
+                if ((waypoints[i] - verts.back()).norm() > kMinSegmentLength)
+                    verts.push_back(waypoints[i]);
+                vertexOf[i] = verts.size() - 1;
+            }
+            return verts;
+        }
+
+        /// Speed at each vertex: the corner rule's cap, the start and end speeds, then forward
+        /// and backward passes so that every segment can change speed at maxAcc.
+        std::vector<double> vertexSpeeds(const std::vector<Vec3> &verts, const TrapezoidParams &p,
+                                         double startSpeed, double endSpeed)
+        {
+            const double a = p.maxAcc, vmax = p.maxVel;
+            const std::size_t nv = verts.size();
+            std::vector<double> v(nv, vmax);
+            for (std::size_t k = 1; k + 1 < nv; ++k)
+            {
+                const Vec3 din = (verts[k] - verts[k - 1]).normalized();
+                const Vec3 dout = (verts[k + 1] - verts[k]).normalized();
+                const double theta = std::acos(std::clamp(din.dot(dout), -1.0, 1.0));
+                if (theta < kStraightAngle)
+                    continue;
+                if (p.cornerDistance <= 0.0 || theta >= kPi - kStraightAngle)
+                {
+                    v[k] = 0.0;
+                    continue;
+                }
+                const double radius = p.cornerDistance / std::tan(0.5 * theta);
+                v[k] = std::min(vmax, std::sqrt(a * radius));
+            }
+            v.front() = std::min(startSpeed, vmax);
+            v.back() = std::min(endSpeed, vmax);
+            for (std::size_t k = 0; k + 1 < nv; ++k)
+            {
+                const double len = (verts[k + 1] - verts[k]).norm();
+                v[k + 1] = std::min(v[k + 1], std::sqrt(v[k] * v[k] + 2.0 * a * len));
+            }
+            for (std::size_t k = nv - 1; k > 0; --k)
+            {
+                const double len = (verts[k] - verts[k - 1]).norm();
+                v[k - 1] = std::min(v[k - 1], std::sqrt(v[k] * v[k] + 2.0 * a * len));
+            }
+            return v;
+        }
+    }  // namespace
+
     TrapezoidPath::TrapezoidPath(const std::vector<Vec3> &waypoints, const TrapezoidParams &params,
                                  double startSpeed, double endSpeed)
         : params_(params)
@@ -36,85 +92,45 @@ namespace hire::trajectory
         if (!(startSpeed >= 0.0 && std::isfinite(startSpeed)) ||
             !(endSpeed >= 0.0 && std::isfinite(endSpeed)))
             throw InvalidInput("TrapezoidPath start/end speed must be finite and >= 0");
-
-        const double a = params.maxAcc, vmax = params.maxVel;
         first_ = waypoints.front();
         last_ = waypoints.back();
-
-        // Unique vertices (zero-length segments dropped) and the map from input index to them.
-        std::vector<Vec3> verts{waypoints.front()};
-        std::vector<std::size_t> vertexOf(waypoints.size(), 0);
-        for (std::size_t i = 1; i < waypoints.size(); ++i)
+        std::vector<std::size_t> vertexOf;
+        const std::vector<Vec3> verts = uniqueVertices(waypoints, vertexOf);
+        const std::vector<double> v = vertexSpeeds(verts, params, startSpeed, endSpeed);
+        std::vector<double> vertexTimes(verts.size(), 0.0);
+        for (std::size_t k = 0; k + 1 < verts.size(); ++k)
         {
-            if ((waypoints[i] - verts.back()).norm() > kMinSegmentLength)
-                verts.push_back(waypoints[i]);
-            vertexOf[i] = verts.size() - 1;
+            appendSegment(verts[k], verts[k + 1], v[k], v[k + 1]);
+            vertexTimes[k + 1] = duration_;
         }
-        const std::size_t nv = verts.size();
-
-        // Vertex speed caps: the corner rule, then start / end speeds.
-        std::vector<double> v(nv, vmax);
-        for (std::size_t k = 1; k + 1 < nv; ++k)
-        {
-            const Vec3 din = (verts[k] - verts[k - 1]).normalized();
-            const Vec3 dout = (verts[k + 1] - verts[k]).normalized();
-            const double theta = std::acos(std::clamp(din.dot(dout), -1.0, 1.0));
-            if (theta < kStraightAngle)
-                continue;
-            if (params.cornerDistance <= 0.0 || theta >= kPi - kStraightAngle)
-            {
-                v[k] = 0.0;
-                continue;
-            }
-            const double radius = params.cornerDistance / std::tan(0.5 * theta);
-            v[k] = std::min(vmax, std::sqrt(a * radius));
-        }
-        v.front() = std::min(startSpeed, vmax);
-        v.back() = std::min(endSpeed, vmax);
-
-        // Forward / backward passes: every segment must be able to change speed at a.
-        for (std::size_t k = 0; k + 1 < nv; ++k)
-        {
-            const double len = (verts[k + 1] - verts[k]).norm();
-            v[k + 1] = std::min(v[k + 1], std::sqrt(v[k] * v[k] + 2.0 * a * len));
-        }
-        for (std::size_t k = nv - 1; k > 0; --k)
-        {
-            const double len = (verts[k] - verts[k - 1]).norm();
-            v[k - 1] = std::min(v[k - 1], std::sqrt(v[k] * v[k] + 2.0 * a * len));
-        }
-
-        // Trapezoid per segment.
-        std::vector<double> vertexTimes(nv, 0.0);
-        double t = 0.0;
-        for (std::size_t k = 0; k + 1 < nv; ++k)
-        {
-            Segment s;
-            s.start = verts[k];
-            s.length = (verts[k + 1] - verts[k]).norm();
-            s.direction = (verts[k + 1] - verts[k]) / s.length;
-            s.startTime = t;
-            s.vStart = v[k];
-            s.vEnd = v[k + 1];
-            const double peak =
-                std::sqrt((2.0 * a * s.length + s.vStart * s.vStart + s.vEnd * s.vEnd) / 2.0);
-            s.vPeak = std::max({std::min(vmax, peak), s.vStart, s.vEnd});
-            s.tAcc = (s.vPeak - s.vStart) / a;
-            s.tDec = (s.vPeak - s.vEnd) / a;
-            const double dAcc = (s.vPeak * s.vPeak - s.vStart * s.vStart) / (2.0 * a);
-            const double dDec = (s.vPeak * s.vPeak - s.vEnd * s.vEnd) / (2.0 * a);
-            s.tCruise = std::max(0.0, s.length - dAcc - dDec) / s.vPeak;
-            t += s.tAcc + s.tCruise + s.tDec;
-            vertexTimes[k + 1] = t;
-            length_ += s.length;
-            segments_.push_back(s);
-        }
-        duration_ = t;
         for (std::size_t i = 0; i < waypoints.size(); ++i)
         {
             waypointTimes_.push_back(vertexTimes[vertexOf[i]]);
             waypointSpeeds_.push_back(v[vertexOf[i]]);
         }
+    }
+
+    void TrapezoidPath::appendSegment(const Vec3 &from, const Vec3 &to, double vStart, double vEnd)
+    {
+        const double a = params_.maxAcc, vmax = params_.maxVel;
+        Segment s;
+        s.start = from;
+        s.length = (to - from).norm();
+        s.direction = (to - from) / s.length;
+        s.startTime = duration_;
+        s.vStart = vStart;
+        s.vEnd = vEnd;
+        const double peak =
+            std::sqrt((2.0 * a * s.length + s.vStart * s.vStart + s.vEnd * s.vEnd) / 2.0);
+        s.vPeak = std::max({std::min(vmax, peak), s.vStart, s.vEnd});
+        s.tAcc = (s.vPeak - s.vStart) / a;
+        s.tDec = (s.vPeak - s.vEnd) / a;
+        const double dAcc = (s.vPeak * s.vPeak - s.vStart * s.vStart) / (2.0 * a);
+        const double dDec = (s.vPeak * s.vPeak - s.vEnd * s.vEnd) / (2.0 * a);
+        s.tCruise = std::max(0.0, s.length - dAcc - dDec) / s.vPeak;
+        duration_ += s.tAcc + s.tCruise + s.tDec;
+        length_ += s.length;
+        segments_.push_back(s);
     }
 
     std::size_t TrapezoidPath::segmentAt(double t) const

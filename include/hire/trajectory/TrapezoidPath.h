@@ -70,6 +70,9 @@ namespace hire::trajectory
         };
         std::size_t segmentAt(double t) const;
         Local localState(const Segment &seg, double tau) const;
+        /// The trapezoid (or triangle) from `from` to `to` between the two speeds, starting at
+        /// duration_, which it extends.
+        void appendSegment(const Vec3 &from, const Vec3 &to, double vStart, double vEnd);
 
         TrapezoidParams params_;
         std::vector<Segment> segments_;
