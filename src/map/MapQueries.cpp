@@ -47,6 +47,74 @@ namespace hire
                 t = (boundary - s0) / ds;
             }
         };
+
+        /// The part [pa, pb] of segment a-b inside the box [gmin, gmax] (slab clipping); false
+        /// when the segment misses it.
+        bool clipSegment(const Vec3 &a, const Vec3 &b, const Vec3 &gmin, const Vec3 &gmax, Vec3 &pa,
+                         Vec3 &pb)
+        {
+            const Vec3 d = b - a;
+            double t0 = 0.0, t1 = 1.0;
+            for (int i = 0; i < 3; ++i)
+            {
+                if (d[i] == 0.0)
+                {
+                    if (a[i] < gmin[i] || a[i] > gmax[i])
+                        return false;
+                    continue;
+                }
+                double ta = (gmin[i] - a[i]) / d[i], tb = (gmax[i] - a[i]) / d[i];
+                if (ta > tb)
+                    std::swap(ta, tb);
+                t0 = std::max(t0, ta);
+                t1 = std::min(t1, tb);
+            }
+            if (t0 > t1)
+                return false;
+            pa = a + t0 * d;
+            pb = a + t1 * d;
+            return true;
+        }
+
+        /**
+         * Sweeps the box of voxel range [lo, hi] face by face, each face from its cell to its
+         * end on its own schedule (faces[f]: the lower face of axis f for f < 3, else the upper
+         * of axis f - 3): each time a face grows the box into a new voxel layer, the slab it
+         * enters must be free (free(slabLo, slabHi)).
+         */
+        template <typename RangeFree>
+        bool sweepFree(std::array<FaceTracker, 6> &faces, Eigen::Vector3i lo, Eigen::Vector3i hi,
+                       RangeFree &&free)
+        {
+            for (;;)
+            {
+                // Earliest crossing; at equal times shrink before growing, so simultaneous
+                // crossings check exactly the union of the ranges before and after them.
+                int next = -1;
+                for (int f = 0; f < 6; ++f)
+                {
+                    const FaceTracker &ft = faces[f];
+                    if (ft.cell == ft.end)
+                        continue;
+                    if (next < 0 || ft.t < faces[next].t ||
+                        (ft.t == faces[next].t && !ft.grows && faces[next].grows))
+                        next = f;
+                }
+                if (next < 0)
+                    return true;
+                FaceTracker &ft = faces[next];
+                const int i = next % 3;
+                ft.cell += ft.step;
+                ft.schedule();
+                (next < 3 ? lo : hi)[i] = ft.cell;
+                if (!ft.grows)
+                    continue;
+                Eigen::Vector3i slabLo = lo, slabHi = hi;
+                slabLo[i] = slabHi[i] = ft.cell;
+                if (!free(slabLo, slabHi))
+                    return false;
+            }
+        }
     }  // namespace
 
     void OccupancyMap::boxRange(const Vec3 &c, const Vec3 &h, Eigen::Vector3i &lo,
@@ -116,26 +184,8 @@ namespace hire
             const Vec3 margin = h + Vec3::Constant(params_.resolution);
             const Vec3 gmin = origin_ - margin;
             const Vec3 gmax = origin_ + size_.cast<double>() * params_.resolution + margin;
-            const Vec3 d = b - a;
-            double t0 = 0.0, t1 = 1.0;
-            for (int i = 0; i < 3; ++i)
-            {
-                if (d[i] == 0.0)
-                {
-                    if (a[i] < gmin[i] || a[i] > gmax[i])
-                        return true;
-                    continue;
-                }
-                double ta = (gmin[i] - a[i]) / d[i], tb = (gmax[i] - a[i]) / d[i];
-                if (ta > tb)
-                    std::swap(ta, tb);
-                t0 = std::max(t0, ta);
-                t1 = std::min(t1, tb);
-            }
-            if (t0 > t1)
+            if (!clipSegment(a, b, gmin, gmax, pa, pb))
                 return true;
-            pa = a + t0 * d;
-            pb = a + t1 * d;
         }
 
         Eigen::Vector3i lo, hi, loEnd, hiEnd;
@@ -165,33 +215,8 @@ namespace hire
             ft.originCell = originCell_[i];
             ft.schedule();
         }
-        for (;;)
-        {
-            // Earliest crossing; at equal times shrink before growing, so simultaneous
-            // crossings check exactly the union of the ranges before and after them.
-            int next = -1;
-            for (int f = 0; f < 6; ++f)
-            {
-                const FaceTracker &ft = faces[f];
-                if (ft.cell == ft.end)
-                    continue;
-                if (next < 0 || ft.t < faces[next].t ||
-                    (ft.t == faces[next].t && !ft.grows && faces[next].grows))
-                    next = f;
-            }
-            if (next < 0)
-                return true;
-            FaceTracker &ft = faces[next];
-            const int i = next % 3;
-            ft.cell += ft.step;
-            ft.schedule();
-            (next < 3 ? lo : hi)[i] = ft.cell;
-            if (!ft.grows)
-                continue;
-            Eigen::Vector3i slabLo = lo, slabHi = hi;
-            slabLo[i] = slabHi[i] = ft.cell;
-            if (!rangeFree(slabLo, slabHi, policy))
-                return false;
-        }
+        return sweepFree(faces, lo, hi,
+                         [&](const Eigen::Vector3i &slabLo, const Eigen::Vector3i &slabHi)
+                         { return rangeFree(slabLo, slabHi, policy); });
     }
 }  // namespace hire
