@@ -175,25 +175,7 @@ namespace hire::planners
             consider(i);
         }
         if (params_.nearCandidates > 0)
-        {
-            std::vector<std::size_t> near;
-            for (std::size_t i = 0; i < roadmap.nodeCount(); ++i)
-                if (eligible(i) && !scored.count(i))
-                    near.push_back(i);
-            std::sort(near.begin(), near.end(),
-                      [&](std::size_t a, std::size_t b) {
-                          return distance[a] < distance[b] || (distance[a] == distance[b] && a < b);
-                      });
-            int taken = 0;
-            for (std::size_t k = 0; k < near.size() && taken < params_.nearCandidates; ++k)
-            {
-                const std::size_t i = near[k];
-                if (refreshStale(i) && !eligible(i))
-                    continue;
-                ++taken;
-                consider(i);
-            }
-        }
+            considerNearest(roadmap, distance, scored, eligible, refreshStale, consider);
         if (params_.tourOrder && gainMax >= 0.0)
             if (std::optional<SelectedPath> toured =
                     selectByTour(roadmap, start, startYaw, excluded, distance, predecessor,
@@ -201,6 +183,30 @@ namespace hire::planners
                 best = std::move(toured);
         bestGain_ = std::max(0.0, gainMax);
         return best;
+    }
+
+    void PathSelector::considerNearest(const Roadmap &roadmap, const std::vector<double> &distance,
+                                       const std::unordered_set<std::size_t> &scored,
+                                       const std::function<bool(std::size_t)> &eligible,
+                                       const std::function<bool(std::size_t)> &refresh,
+                                       const std::function<void(std::size_t)> &consider) const
+    {
+        std::vector<std::size_t> near;
+        for (std::size_t i = 0; i < roadmap.nodeCount(); ++i)
+            if (eligible(i) && !scored.count(i))
+                near.push_back(i);
+        std::sort(near.begin(), near.end(),
+                  [&](std::size_t a, std::size_t b)
+                  { return distance[a] < distance[b] || (distance[a] == distance[b] && a < b); });
+        int taken = 0;
+        for (std::size_t k = 0; k < near.size() && taken < params_.nearCandidates; ++k)
+        {
+            const std::size_t i = near[k];
+            if (refresh(i) && !eligible(i))
+                continue;
+            ++taken;
+            consider(i);
+        }
     }
 
     std::optional<SelectedPath> PathSelector::selectByTour(

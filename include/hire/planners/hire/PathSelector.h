@@ -119,6 +119,14 @@ namespace hire::planners
         void keepIfBetter(const Roadmap &roadmap, std::size_t start, std::size_t goal,
                           const std::vector<std::size_t> &predecessor, double startYaw,
                           const GainAt &gainAt, std::optional<SelectedPath> &best) const;
+        /// Ours (nearCandidates): the nearest eligible nodes not yet scored, by path distance
+        /// from the start (ties: the lower index), each refreshed if stale and, still eligible,
+        /// passed to consider; at most nearCandidates of them.
+        void considerNearest(const Roadmap &roadmap, const std::vector<double> &distance,
+                             const std::unordered_set<std::size_t> &scored,
+                             const std::function<bool(std::size_t)> &eligible,
+                             const std::function<bool(std::size_t)> &refresh,
+                             const std::function<void(std::size_t)> &consider) const;
         /// The tour-order choice: the best-scoring node of the first region of a tour from start
         /// through the regions of the eligible nodes; nullopt when no node is eligible.
         std::optional<SelectedPath> selectByTour(const Roadmap &roadmap, std::size_t start,
