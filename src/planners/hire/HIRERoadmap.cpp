@@ -120,6 +120,42 @@ namespace hire::planners
         }
     }
 
+    namespace
+    {
+        /// The start's component of the roadmap: membership by node, its nodes, the goal
+        /// candidates outside it, and whether it holds one.
+        struct StartComponent
+        {
+            std::vector<char> member;
+            std::vector<std::size_t> nodes, outside;
+            bool reached{false};
+        };
+
+        StartComponent startComponent(const Roadmap &roadmap, std::size_t start,
+                                      const PathSelector &goals,
+                                      const std::vector<unsigned> &goalVisits)
+        {
+            std::vector<double> distance;
+            std::vector<std::size_t> predecessor;
+            roadmap.shortestPaths(start, distance, predecessor);
+            StartComponent c;
+            c.member.assign(roadmap.nodeCount(), 0);
+            for (std::size_t i = 0; i < roadmap.nodeCount(); ++i)
+            {
+                c.member[i] = std::isfinite(distance[i]);
+                if (c.member[i])
+                    c.nodes.push_back(i);
+                if (!goals.isGoalCandidate(roadmap, i, goalVisits))
+                    continue;
+                if (c.member[i])
+                    c.reached = true;
+                else
+                    c.outside.push_back(i);
+            }
+            return c;
+        }
+    }  // namespace
+
     bool HIRE::reconnectStart(const ompl::base::PlannerTerminationCondition &ptc)
     {
         // Ours, beyond Alg. 1: the start's component can hold no goal while others do, after
@@ -131,43 +167,18 @@ namespace hire::planners
         // candidate is reachable or reconnect_failures samples have failed.
         const PathSelector goals(params_);
         goalVisits_.resize(roadmap_.nodeCount(), 0);
-        std::vector<char> member;                     // in the start's component, by node
-        std::vector<std::size_t> component, outside;  // outside: goal candidates not in it
-        bool reached = false;                         // a goal candidate in the component
-        auto findComponent = [&]
-        {
-            std::vector<double> distance;
-            std::vector<std::size_t> predecessor;
-            roadmap_.shortestPaths(startNode_, distance, predecessor);
-            member.assign(roadmap_.nodeCount(), 0);
-            component.clear();
-            outside.clear();
-            reached = false;
-            for (std::size_t i = 0; i < roadmap_.nodeCount(); ++i)
-            {
-                member[i] = std::isfinite(distance[i]);
-                if (member[i])
-                    component.push_back(i);
-                if (!goals.isGoalCandidate(roadmap_, i, goalVisits_))
-                    continue;
-                if (member[i])
-                    reached = true;
-                else
-                    outside.push_back(i);
-            }
-        };
-        findComponent();
+        StartComponent c = startComponent(roadmap_, startNode_, goals, goalVisits_);
         const std::size_t before = roadmap_.nodeCount();
         int failures = 0;
-        while (!reached && !outside.empty() && failures < params_.reconnectFailures && !ptc)
+        while (!c.reached && !c.outside.empty() && failures < params_.reconnectFailures && !ptc)
         {
             std::size_t from;
             Vec3 p;
             if (params_.reconnectGoalBias > 0.0 && rng_.uniform01() < params_.reconnectGoalBias)
-                p = stepTowardsGoal(component, outside, from);
+                p = stepTowardsGoal(c.nodes, c.outside, from);
             else
             {
-                from = component[std::size_t(rng_.uniformInt(0, int(component.size()) - 1))];
+                from = c.nodes[std::size_t(rng_.uniformInt(0, int(c.nodes.size()) - 1))];
                 const Vec3 &start = roadmap_.node(from).position;
                 p = uniformInBall(start, params_.maxEdgeLength);
                 if (rng_.uniform01() < params_.reconnectHorizontal)
@@ -178,8 +189,8 @@ namespace hire::planners
             // close to the other components' nodes, which the motions it bridges lead to.
             bool crowded = false;
             for (std::size_t n : roadmap_.kNearest(p, std::size_t(params_.neighbours)))
-                crowded = crowded || (member[n] && (roadmap_.node(n).position - p).norm() <
-                                                       params_.minNodeDistance);
+                crowded = crowded || (c.member[n] && (roadmap_.node(n).position - p).norm() <
+                                                         params_.minNodeDistance);
             if (crowded || !map_->bounds().contains(p) || !isEdgeFree(a, p))
             {
                 ++failures;
@@ -190,16 +201,16 @@ namespace hire::planners
             roadmap_.addEdge(from, i);
             connectNode(i);
             evaluateGain(i);
-            member.push_back(1);
-            component.push_back(i);
+            c.member.push_back(1);
+            c.nodes.push_back(i);
             bool joined = false;
             for (std::size_t n : roadmap_.neighbours(i))
-                joined = joined || !member[n];
+                joined = joined || !c.member[n];
             if (joined)
-                findComponent();
+                c = startComponent(roadmap_, startNode_, goals, goalVisits_);
         }
         stats_.reconnected = roadmap_.nodeCount() - before;
-        return reached;
+        return c.reached;
     }
 
     Vec3 HIRE::stepTowardsGoal(const std::vector<std::size_t> &component,
