@@ -36,61 +36,63 @@ namespace hire::planners
         params_.validate();
     }
 
+    FreeSpaceGrid::Cell FrontierExploration::clusterView(std::size_t i) const
+    {
+        const double tanV = std::tan(0.5 * gainParams_.vfovDeg * M_PI / 180.0);
+        const Vec3 &c = clusters_[i].centroid;
+        const double res = map_->resolution();
+        using Key = std::tuple<long, double, FreeSpaceGrid::Cell>;
+        std::optional<Key> bestInView, bestAny;
+        const auto search = [&](double radius)
+        {
+            for (FreeSpaceGrid::Cell cell : grid_->cellsWithin(c, radius))
+            {
+                if (!std::isfinite(search_.distance(cell)))
+                    continue;
+                const Vec3 d = c - grid_->center(cell);
+                const double deficit = clearanceParams_.clearance - grid_->clearance(cell);
+                const Key key{std::lround(deficit / res), d.norm(), cell};
+                const double horizontal = d.head<2>().norm();
+                const bool inView = horizontal >= grid_->spacing() &&
+                                    std::abs(d.z()) <= horizontal * tanV &&
+                                    d.norm() <= gainParams_.range;
+                if (!bestAny || key < *bestAny)
+                    bestAny = key;
+                if (inView && (!bestInView || key < *bestInView))
+                    bestInView = key;
+            }
+        };
+        search(params_.viewRadius);
+        // A centroid outside the valid cells' heights (a cluster on the floor under the
+        // planner's floor raised over the people) is in the camera's view only from farther
+        // out: the search then widens by the horizontal distance at which the vertical field
+        // of view reaches it from the nearest valid height (from 2.1 m, about 3.7 m for the
+        // floor; no cell within 1.5 m of a floor cluster is valid there, and such clusters had
+        // no view: completion at coverage 0.983 on floorplan2_dynamic_5).
+        const auto [zLow, zHigh] = grid_->heightLimits();
+        const double below = std::max({0.0, zLow - c.z(), c.z() - zHigh});
+        if (!bestInView && below > 0.0)
+        {
+            const std::optional<Key> nearAny = bestAny;
+            search(params_.viewRadius + below / tanV);
+            if (!bestInView)
+                bestAny = nearAny;  // no view from farther either: as before
+        }
+        if (bestInView || bestAny)
+            return std::get<2>(bestInView ? *bestInView : *bestAny);
+        return FreeSpaceGrid::kNone;
+    }
+
     std::optional<FrontierTarget> FrontierExploration::chooseTarget(
         const ompl::base::PlannerTerminationCondition &ptc)
     {
         auto t0 = SteadyClock::now();
-        // View point of each cluster: among the reachable cells from which the level camera,
-        // turned toward the centroid, has it inside its vertical field of view and range, the
-        // one with the most clearance (up to the wanted one, in whole voxels), then nearest the
-        // centroid; the same order over all reachable cells when no cell sees the centroid.
-        const double tanV = std::tan(0.5 * gainParams_.vfovDeg * M_PI / 180.0);
         views_.assign(clusters_.size(), FreeSpaceGrid::kNone);
         for (std::size_t i = 0; i < clusters_.size(); ++i)
         {
             if (ptc)
                 return std::nullopt;
-            const Vec3 &c = clusters_[i].centroid;
-            const double res = map_->resolution();
-            using Key = std::tuple<long, double, FreeSpaceGrid::Cell>;
-            std::optional<Key> bestInView, bestAny;
-            const auto search = [&](double radius)
-            {
-                for (FreeSpaceGrid::Cell cell : grid_->cellsWithin(c, radius))
-                {
-                    if (!std::isfinite(search_.distance(cell)))
-                        continue;
-                    const Vec3 d = c - grid_->center(cell);
-                    const double deficit = clearanceParams_.clearance - grid_->clearance(cell);
-                    const Key key{std::lround(deficit / res), d.norm(), cell};
-                    const double horizontal = d.head<2>().norm();
-                    const bool inView = horizontal >= grid_->spacing() &&
-                                        std::abs(d.z()) <= horizontal * tanV &&
-                                        d.norm() <= gainParams_.range;
-                    if (!bestAny || key < *bestAny)
-                        bestAny = key;
-                    if (inView && (!bestInView || key < *bestInView))
-                        bestInView = key;
-                }
-            };
-            search(params_.viewRadius);
-            // A centroid outside the valid cells' heights (a cluster on the floor under the
-            // planner's floor raised over the people) is in the camera's view only from farther
-            // out: the search then widens by the horizontal distance at which the vertical field
-            // of view reaches it from the nearest valid height (from 2.1 m, about 3.7 m for the
-            // floor; no cell within 1.5 m of a floor cluster is valid there, and such clusters had
-            // no view: completion at coverage 0.983 on floorplan2_dynamic_5).
-            const auto [zLow, zHigh] = grid_->heightLimits();
-            const double below = std::max({0.0, zLow - c.z(), c.z() - zHigh});
-            if (!bestInView && below > 0.0)
-            {
-                const std::optional<Key> nearAny = bestAny;
-                search(params_.viewRadius + below / tanV);
-                if (!bestInView)
-                    bestAny = nearAny;  // no view from farther either: as before
-            }
-            if (bestInView || bestAny)
-                views_[i] = std::get<2>(bestInView ? *bestInView : *bestAny);
+            views_[i] = clusterView(i);
         }
         times_.pruneGainMs += millisecondsSince(t0);
 

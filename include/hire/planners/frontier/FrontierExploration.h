@@ -50,6 +50,13 @@ namespace hire::planners
             const ompl::base::PlannerTerminationCondition &ptc) override;
 
     private:
+        /// The view point of cluster i: among the reachable cells from which the level camera,
+        /// turned toward the centroid, has it inside its vertical field of view and range, the
+        /// one with the most clearance (up to the wanted one, in whole voxels), then nearest the
+        /// centroid; the same order over all reachable cells when no cell sees the centroid;
+        /// FreeSpaceGrid::kNone when no reachable cell is near.
+        FreeSpaceGrid::Cell clusterView(std::size_t i) const;
+
         FrontierExplorationParams params_;
     };
 }  // namespace hire::planners
