@@ -101,8 +101,36 @@ namespace hire
         integrate(origin, hits, clears);
     }
 
+    namespace
+    {
+        /// Queues the update of key unless its voxel is already clamped in the update's
+        /// direction: OctoMap would leave it unchanged (OccupancyOcTreeBase::updateNode's early
+        /// abort).
+        inline void queueUpdate(ScanBuffers &buf, const octomap::OcTreeKey &key, bool occ,
+                                std::uint32_t *cell)
+        {
+            if ((*cell & grid::kClampMask) != (occ ? grid::kClampHigh : grid::kClampLow))
+                buf.updates.push_back({MapTree::mortonCode(key), key, occ, cell});
+        }
+    }  // namespace
+
     void OccupancyMap::integrate(const Vec3 &origin, const std::vector<Vec3> &hits,
                                  const std::vector<Vec3> &clears)
+    {
+        const std::uint32_t freeTag = beginScan();
+        // End cells first: within one scan a voxel that ends some ray is occupied even when
+        // other rays pass through it (as OccupancyOcTreeBase::computeUpdate decides).
+        markEndCells(hits, freeTag | grid::kOccupiedBit);
+        markRays(origin, hits, clears, freeTag);
+        queueOutsideUpdates();
+        // One batched tree walk in octree order.
+        ScanBuffers &buf = *scan_;
+        MapTree::sortByMorton(buf.updates, buf.sortScratch);
+        mapTree_->applySorted(buf.updates);
+        syncChanges();
+    }
+
+    std::uint32_t OccupancyMap::beginScan()
     {
         if (epoch_ >= grid::kMaxEpoch)
         {
@@ -111,24 +139,16 @@ namespace hire
             epoch_ = 0;
         }
         ++epoch_;
-        const std::uint32_t freeTag = epoch_ << grid::kEpochShift;
-        const std::uint32_t occTag = freeTag | grid::kOccupiedBit;
         ScanBuffers &buf = *scan_;
         buf.updates.clear();
         buf.outsideOcc.clear();
         buf.outsideFree.clear();
+        return epoch_ << grid::kEpochShift;
+    }
 
-        // A voxel already clamped in the update's direction is dropped: OctoMap would leave it
-        // unchanged (OccupancyOcTreeBase::updateNode's early abort).
-        auto add = [&](const octomap::OcTreeKey &key, bool occ, std::uint32_t *cell)
-        {
-            if ((*cell & grid::kClampMask) != (occ ? grid::kClampHigh : grid::kClampLow))
-                buf.updates.push_back({MapTree::mortonCode(key), key, occ, cell});
-        };
-        const grid::GridFrame frame{originKey_, size_};
-
-        // End cells first: within one scan a voxel that ends some ray is occupied even when
-        // other rays pass through it (as OccupancyOcTreeBase::computeUpdate decides).
+    void OccupancyMap::markEndCells(const std::vector<Vec3> &hits, std::uint32_t occTag)
+    {
+        ScanBuffers &buf = *scan_;
         for (const Vec3 &p : hits)
         {
             octomap::OcTreeKey key;
@@ -146,10 +166,16 @@ namespace hire
             if ((cell & ~grid::kClampMask) != occTag)
             {
                 cell = occTag | (cell & grid::kClampMask);
-                add(key, true, &cell);
+                queueUpdate(buf, key, true, &cell);
             }
         }
-        // Then every cell from the origin up to (not including) each ray's end cell is free.
+    }
+
+    /// Every cell from the origin up to (not including) each ray's end cell is free.
+    void OccupancyMap::markRays(const Vec3 &origin, const std::vector<Vec3> &hits,
+                                const std::vector<Vec3> &clears, std::uint32_t freeTag)
+    {
+        ScanBuffers &buf = *scan_;
         auto visitFree = [&](const octomap::OcTreeKey &key, std::size_t lin)
         {
             if (lin == grid::kOutsideGrid)
@@ -161,17 +187,23 @@ namespace hire
             if ((cell >> grid::kEpochShift) != epoch_)  // not yet seen in this scan
             {
                 cell = freeTag | (cell & grid::kClampMask);
-                add(key, false, &cell);
+                queueUpdate(buf, key, false, &cell);
             }
         };
+        const grid::GridFrame frame{originKey_, size_};
         const octomap::point3d o = grid::toPoint(origin);
         const bool gridOnly = !params_.mapBeyondBounds;
         for (const Vec3 &p : hits)
             grid::traceRay(*tree_, o, grid::toPoint(p), frame, visitFree, gridOnly);
         for (const Vec3 &p : clears)
             grid::traceRay(*tree_, o, grid::toPoint(p), frame, visitFree, gridOnly);
+    }
 
-        // Voxels beyond the grid have no cell words: deduplicate them by sorting.
+    /// Voxels beyond the grid have no cell words: deduplicated by sorting, an occupied one
+    /// taking precedence over a free one of the same key.
+    void OccupancyMap::queueOutsideUpdates()
+    {
+        ScanBuffers &buf = *scan_;
         auto byMorton = [](const MapTree::Update &a, const MapTree::Update &b)
         { return a.morton < b.morton; };
         auto sameKey = [](const MapTree::Update &a, const MapTree::Update &b)
@@ -185,10 +217,5 @@ namespace hire
             if (!std::binary_search(buf.outsideOcc.begin(), buf.outsideOcc.end(), u, byMorton))
                 buf.updates.push_back(u);
         buf.updates.insert(buf.updates.end(), buf.outsideOcc.begin(), buf.outsideOcc.end());
-
-        // One batched tree walk in octree order.
-        MapTree::sortByMorton(buf.updates, buf.sortScratch);
-        mapTree_->applySorted(buf.updates);
-        syncChanges();
     }
 }  // namespace hire

@@ -266,6 +266,13 @@ namespace hire
         /// mark free. Each voxel is updated once per scan, occupied taking precedence.
         void integrate(const Vec3 &origin, const std::vector<Vec3> &hits,
                        const std::vector<Vec3> &clears);
+        /// integrate()'s steps: a new scan epoch (its free tag), the end cells occupied, the
+        /// cells the rays pass free, the voxels beyond the grid deduplicated into the updates.
+        std::uint32_t beginScan();
+        void markEndCells(const std::vector<Vec3> &hits, std::uint32_t occTag);
+        void markRays(const Vec3 &origin, const std::vector<Vec3> &hits,
+                      const std::vector<Vec3> &clears, std::uint32_t freeTag);
+        void queueOutsideUpdates();
         /// Grid cell of octree key components (may lie outside the grid).
         Eigen::Vector3i keyToIndex(const Eigen::Vector3i &key) const { return key - originKey_; }
         bool inGrid(const Eigen::Vector3i &idx) const
