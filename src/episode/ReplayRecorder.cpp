@@ -2,6 +2,7 @@
 
 #include <ompl/base/PlannerData.h>
 #include <cmath>
+#include <initializer_list>
 
 #include "hire/core/FileAccess.h"
 #include "hire/planners/hire/HIRE.h"
@@ -17,9 +18,18 @@ namespace hire::episode
             return std::round(v * 1000.0) / 1000.0;
         }
 
+        /// The values as a JSON array, each to the millimetre.
+        nlohmann::json mm(std::initializer_list<double> values)
+        {
+            nlohmann::json out = nlohmann::json::array();
+            for (const double v : values)
+                out.push_back(mm(v));
+            return out;
+        }
+
         nlohmann::json point(const Vec3 &p)
         {
-            return {mm(p.x()), mm(p.y()), mm(p.z())};
+            return mm({p.x(), p.y(), p.z()});
         }
     }  // namespace
 
@@ -41,7 +51,7 @@ namespace hire::episode
         nlohmann::json f;
         f["t"] = mm(t);
         const Vec3 &p = uav.position();
-        f["pose"] = {mm(p.x()), mm(p.y()), mm(p.z()), mm(uav.yaw())};
+        f["pose"] = mm({p.x(), p.y(), p.z(), uav.yaw()});
         mapChanges(f);
         f["known"] = map_.knownVoxelCount();
         nlohmann::json path = nlohmann::json::array();
@@ -52,8 +62,7 @@ namespace hire::episode
         nlohmann::json circles = nlohmann::json::array();
         if (const auto *hire = dynamic_cast<const planners::HIRE *>(explorer.planner().get()))
             for (const auto &fr : hire->frontiers())
-                circles.push_back(
-                    {mm(fr.center.x()), mm(fr.center.y()), mm(fr.center.z()), mm(fr.radius)});
+                circles.push_back(mm({fr.center.x(), fr.center.y(), fr.center.z(), fr.radius}));
         if (circles != frontiers_)
             f["frontiers"] = frontiers_ = std::move(circles);
         roadmapChanges(explorer, f);
@@ -61,16 +70,16 @@ namespace hire::episode
         {
             nlohmann::json people = nlohmann::json::array();
             for (const DynamicObstacle &o : world.peopleAt(t))
-                people.push_back({mm(o.position.x()), mm(o.position.y()), mm(o.position.z()),
-                                  mm(o.size.x()), mm(o.size.y()), mm(o.size.z())});
+                people.push_back(mm({o.position.x(), o.position.y(), o.position.z(), o.size.x(),
+                                     o.size.y(), o.size.z()}));
             f["people"] = std::move(people);
         }
         frames_.push_back(std::move(f));
     }
 
     /// "add" / "del": grid voxels that became / stopped being occupied since the last frame.
-    /// A scan of the dense grid (4 M voxels on the office: a few ms, once a simulated second
-    /// by default) rather than OccupancyMap::takeChanges(), whose change set is the planner's.
+    /// A scan of the dense grid (1.5 M voxels on the built-in office, once a simulated second by
+    /// default) rather than OccupancyMap::takeChanges(), whose change set is the planner's.
     void ReplayRecorder::mapChanges(nlohmann::json &f)
     {
         nlohmann::json add = nlohmann::json::array(), del = nlohmann::json::array();

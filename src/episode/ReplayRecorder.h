@@ -41,9 +41,6 @@ namespace hire::episode
         void frame(double t, const sim::UavModel &uav, const sim::World &world,
                    const exploration::Explorer &explorer);
 
-        /// Occupied grid voxels at the last frame (summary.json's occupied_voxels then).
-        std::size_t occupiedVoxels() const { return occupiedCount_; }
-
         /// replay.json into path (through writeFileChecked).
         void write(const std::string &path) const;
 
@@ -56,8 +53,8 @@ namespace hire::episode
         const OccupancyMap &map_;
         nlohmann::json header_;
         nlohmann::json frames_ = nlohmann::json::array();
-        std::vector<std::uint8_t> occupied_;  ///< per grid voxel, at the last frame
-        std::size_t occupiedCount_{0};
+        std::vector<std::uint8_t> occupied_;          ///< per grid voxel, at the last frame
+        std::size_t occupiedCount_{0};                ///< replay.json's occupied_voxels
         std::map<std::array<long, 3>, int> nodeIds_;  ///< position (mm) -> node id
         std::set<Edge> edges_;                        ///< the roadmap at the last frame
         nlohmann::json path_, frontiers_;             ///< as last written
