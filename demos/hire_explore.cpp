@@ -130,8 +130,6 @@ namespace
             cfg.pictures = false;
         if (c.roadmapGraphml)
             cfg.roadmapGraphml = true;
-        if (c.replay && cfg.outDir.empty())
-            throw hire::InvalidInput("--replay writes replay.json into --out: name a folder");
         if (c.replay && cfg.replayEvery == 0)
             cfg.replayEvery = 1.0;
         if (!c.start.empty())

@@ -309,7 +309,7 @@ namespace hire::episode
             const ompl::base::SpaceInformationPtr &si;
             const exploration::Explorer &explorer;
             const sim::Simulator &simulator;
-            const MissionLog &log;
+            MissionLog &log;  ///< writes its files at the end (MissionLog::write)
         };
 
         /// The summary.json contract (README "World and output formats").
@@ -341,7 +341,7 @@ namespace hire::episode
 
         /// summary.json, map.bt, the roadmap, the mission log's files and the replay.
         void writeOutputs(const Mission &m, const nlohmann::json &summary,
-                          const ReplayRecorder *replay, MissionLog &log)
+                          const ReplayRecorder *replay)
         {
             const std::string &dir = m.cfg.outDir;
             writeFileChecked(dir + "/summary.json",
@@ -354,7 +354,7 @@ namespace hire::episode
                 writeFileChecked(dir + "/roadmap.graphml",
                                  [&](std::ostream &out) { data.printGraphML(out); });
             }
-            log.write(m.world, m.explorer, m.map, m.simulator.time());
+            m.log.write(m.world, m.explorer, m.map, m.simulator.time());
             if (replay != nullptr)
                 replay->write(dir + "/replay.json");
         }
@@ -364,6 +364,10 @@ namespace hire::episode
     {
         cfg.validate();
         const bool write = !cfg.outDir.empty();
+        if (cfg.replayEvery > 0 && !write)
+            throw InvalidInput(
+                "run.replay_every (--replay) writes replay.json into run.out "
+                "(--out): name a folder");
         if (write)
             requireWritableOutputs(cfg.outDir);
         const auto wall0 = std::chrono::steady_clock::now();
@@ -389,7 +393,7 @@ namespace hire::episode
         if (write)
             writeProvenance(cfg);
         std::optional<ReplayRecorder> replay;
-        if (write && cfg.replayEvery > 0)
+        if (cfg.replayEvery > 0)
             replay.emplace(*map, nlohmann::json{{"world", cfg.world},
                                                 {"planner", plannerLabel(cfg)},
                                                 {"seed", cfg.seed},
@@ -399,7 +403,7 @@ namespace hire::episode
         const Mission mission{cfg, world, truth, *map, si, explorer, simulator, log};
         EpisodeResult result{summarise(mission, reference, wall0), log.progressSamples()};
         if (write)
-            writeOutputs(mission, result.summary, replay ? &*replay : nullptr, log);
+            writeOutputs(mission, result.summary, replay ? &*replay : nullptr);
         return result;
     }
 }  // namespace hire::episode

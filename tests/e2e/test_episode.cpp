@@ -215,6 +215,17 @@ BOOST_AUTO_TEST_CASE(bad_configuration_is_refused)
     BOOST_CHECK_THROW(episode::runEpisode(c), InvalidInput);
 }
 
+// A replay asked for (a configuration's run.replay_every, or --replay) with nowhere to write it
+// is refused before the mission, whichever way it was asked for.
+BOOST_AUTO_TEST_CASE(a_replay_without_an_out_folder_is_refused)
+{
+    auto c = smallCorridor(1);
+    c.replayEvery = 1.0;
+    BOOST_CHECK_EXCEPTION(episode::runEpisode(c), InvalidInput,
+                          [](const InvalidInput &e)
+                          { return std::string(e.what()).find("run.out") != std::string::npos; });
+}
+
 BOOST_AUTO_TEST_CASE(planners_plan_for_the_camera_that_maps)
 {
     using namespace episode;
