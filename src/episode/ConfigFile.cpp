@@ -261,6 +261,16 @@ namespace hire::episode
                                    " (and agree with the other planner parameters), got " + text);
         }
 
+        /// A probe of cfg's planner with cfg's planner overrides applied (a refused one named
+        /// after `where`).
+        ProbePlanner probeOf(const EpisodeConfig &cfg, const std::string &where)
+        {
+            ProbePlanner probe(cfg.planner, cfg.seed);
+            for (const auto &[key, value] : cfg.plannerParams)
+                setPlannerParam(probe, key, value, where);
+            return probe;
+        }
+
         std::string plannerValueText(const ompl::base::GenericParam &p)
         {
             const std::string v = p.getValue();
@@ -320,9 +330,7 @@ namespace hire::episode
 
     std::vector<PlannerParam> plannerParams(const EpisodeConfig &cfg)
     {
-        ProbePlanner probe(cfg.planner, cfg.seed);
-        for (const auto &[key, value] : cfg.plannerParams)
-            setPlannerParam(probe, key, value, "");
+        ProbePlanner probe = probeOf(cfg, "");
         std::vector<PlannerParam> out;
         std::vector<std::string> names;
         probe.params().getParamNames(names);
@@ -384,9 +392,7 @@ namespace hire::episode
                 return;
             if (!node.IsMap())
                 throw InvalidInput(where + "section planner must be a map of keys");
-            ProbePlanner probe(cfg.planner, cfg.seed);
-            for (const auto &[key, value] : cfg.plannerParams)
-                setPlannerParam(probe, key, value, where);
+            ProbePlanner probe = probeOf(cfg, where);
             for (const auto &kv : node)
             {
                 const std::string key = kv.first.as<std::string>();
