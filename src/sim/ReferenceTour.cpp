@@ -194,10 +194,7 @@ namespace hire::sim
             }
             return dist;
         }
-    }  // namespace
 
-    namespace
-    {
         /// The ground truth as the tour sees it: one byte a voxel for the rays, and cells of
         /// cellSize with their viewable voxels (the cover's weights) and whether the box reaches
         /// into them (the tour's free space).
@@ -209,6 +206,8 @@ namespace hire::sim
             std::vector<std::uint32_t> weight;
             std::vector<char> passable;
             std::uint64_t totalWeight{0};
+            double cellEdge{0};         ///< a cell's edge (m): whole voxels nearest cellSize
+            Vec3 origin{Vec3::Zero()};  ///< the grids' min corner (m)
 
             std::size_t cellOf(const Eigen::Vector3i &v) const
             {
@@ -228,6 +227,8 @@ namespace hire::sim
             TourGrids g;
             g.fine = Grid{truth.gridSize()};
             g.cells = Grid{(truth.gridSize().array() + k - 1) / k};
+            g.cellEdge = k * res;
+            g.origin = truth.voxelCenter(Eigen::Vector3i::Zero()) - Vec3::Constant(0.5 * res);
             for (int a = 0; a < 3; ++a)
                 for (int x = 0; x < g.fine.size[a]; ++x)
                     g.cellAxis[a].push_back(x / k);
@@ -359,16 +360,16 @@ namespace hire::sim
             return chosen;
         }
 
-        /// The passable cell whose centre is nearest `start` (cells of edge m from `origin`).
-        std::size_t startCell(const TourGrids &g, const Vec3 &origin, double edge,
-                              const Vec3 &start)
+        /// The passable cell whose centre is nearest `start`.
+        std::size_t startCell(const TourGrids &g, const Vec3 &start)
         {
             std::size_t best = 0;
             double nearest = HUGE_VAL;
             for (std::size_t i = 0; i < g.cells.count(); ++i)
             {
                 const Vec3 centre =
-                    origin + (g.cells.coords(i).cast<double>().array() + 0.5).matrix() * edge;
+                    g.origin +
+                    (g.cells.coords(i).cast<double>().array() + 0.5).matrix() * g.cellEdge;
                 const double d = (centre - start).squaredNorm();
                 if (g.passable[i] && d < nearest)
                 {
@@ -380,8 +381,7 @@ namespace hire::sim
         }
 
         /// Path lengths (m) over the passable cells between every two of `nodeCells`.
-        Eigen::MatrixXd tourCosts(const TourGrids &g, const std::vector<std::size_t> &nodeCells,
-                                  double edge)
+        Eigen::MatrixXd tourCosts(const TourGrids &g, const std::vector<std::size_t> &nodeCells)
         {
             const int n = int(nodeCells.size());
             Eigen::MatrixXd cost(n, n);
@@ -389,8 +389,8 @@ namespace hire::sim
             for (int a = 0; a + 1 < n; ++a)
             {
                 const std::vector<std::size_t> later(nodeCells.begin() + a + 1, nodeCells.end());
-                const std::vector<double> dist =
-                    cellDistances(g.cells, g.passable, nodeCells[std::size_t(a)], later, edge);
+                const std::vector<double> dist = cellDistances(
+                    g.cells, g.passable, nodeCells[std::size_t(a)], later, g.cellEdge);
                 for (int b = a + 1; b < n; ++b)
                     cost(a, b) = cost(b, a) = dist[nodeCells[std::size_t(b)]];
             }
@@ -426,13 +426,10 @@ namespace hire::sim
         for (const std::size_t view : chosen)
             if (std::find(nodes.begin(), nodes.end(), view / bins + 1) == nodes.end())
                 nodes.push_back(view / bins + 1);
-        const double edge = voxels(p.cellSize, res) * res;
-        const Vec3 origin = truth.voxelCenter(Eigen::Vector3i::Zero()) - Vec3::Constant(0.5 * res);
         std::vector<std::size_t> nodeCells;
         for (const std::size_t node : nodes)
-            nodeCells.push_back(node == 0 ? startCell(g, origin, edge, start)
-                                          : g.cellOf(candidates[node - 1]));
-        const Eigen::MatrixXd cost = tourCosts(g, nodeCells, edge);
+            nodeCells.push_back(node == 0 ? startCell(g, start) : g.cellOf(candidates[node - 1]));
+        const Eigen::MatrixXd cost = tourCosts(g, nodeCells);
         const std::vector<int> order = OpenTour::solve(cost, p.maxTwoOptPasses);
         length_ = OpenTour::length(cost, order);
         for (const int o : order)
