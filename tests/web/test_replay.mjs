@@ -5,7 +5,8 @@
 //    screenshot is written;
 //  - the occupied voxels drawn at the end equal summary.json's occupied_voxels, at mid-mission
 //    equal the sum of the replay's changes up to that frame, and again at the end after seeking
-//    back to the start (undoing every frame) and forward.
+//    back to the start (undoing every frame) and forward;
+//  - Play advances the replay's clock.
 //
 //   node tests/web/test_replay.mjs EPISODE_DIR SCREENSHOT.png
 import { spawn } from 'node:child_process';
@@ -78,6 +79,13 @@ try {
   await page.evaluate(() => window.hireReplay.seek(0));
   const again = await atEnd();
   check(again === end, `end after seeking back to 0 and forward: ${again}`);
+  // Playback: Play from the start advances the clock (and, with the check below, logs no error).
+  await page.evaluate(() => window.hireReplay.seek(0));
+  await page.click('#play');
+  await page.waitForTimeout(1500);
+  await page.click('#play');
+  const played = await page.evaluate(() => Number(document.getElementById('time').value));
+  check(played > 0, `Play advances the replay: ${played.toFixed(1)} s after 1.5 s`);
   check(errors.length === 0, `no page errors${errors.length ? ': ' + errors.join(' | ') : ''}`);
 } finally {
   await browser.close();

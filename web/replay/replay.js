@@ -19,7 +19,7 @@ function decode(replay) {
   if (replay.format !== 'hire-replay' || !Array.isArray(frames) || frames.length === 0)
     throw new Error('not a HIRE replay (format hire-replay with frames)');
   const nodes = new Map();
-  let pathFrom = -1, frontierFrom = -1, occupied = 0, maxOccupied = 0, maxEdges = 0, edges = 0;
+  let pathFrom = -1, frontierFrom = -1, occupied = 0, maxOccupied = 0;
   const lastPath = [], lastFrontiers = [];
   frames.forEach((f, k) => {
     for (const [id, x, y, z] of f.nodes ?? []) nodes.set(id, [x, y, z]);
@@ -29,10 +29,8 @@ function decode(replay) {
     lastFrontiers.push(frontierFrom);
     occupied += f.add.length - f.del.length;
     maxOccupied = Math.max(maxOccupied, occupied);
-    edges += (f.roadmap_add?.length ?? 0) - (f.roadmap_del?.length ?? 0);
-    maxEdges = Math.max(maxEdges, edges);
   });
-  return { header: replay, frames, nodes, lastPath, lastFrontiers, maxOccupied, maxEdges,
+  return { header: replay, frames, nodes, lastPath, lastFrontiers, maxOccupied,
            duration: frames[frames.length - 1].t };
 }
 
@@ -105,9 +103,12 @@ function lineObject(color, segments) {
   return segments ? new THREE.LineSegments(geometry, material) : new THREE.Line(geometry, material);
 }
 
+/// Replaces the object's points; the old geometry's buffers are freed on the GPU.
 function setPoints(object, flat) {
-  object.geometry.setAttribute('position', new THREE.Float32BufferAttribute(flat, 3));
-  object.geometry.computeBoundingSphere();
+  const geometry = new THREE.BufferGeometry();
+  geometry.setAttribute('position', new THREE.Float32BufferAttribute(flat, 3));
+  object.geometry.dispose();
+  object.geometry = geometry;
 }
 
 class Replay {
@@ -137,8 +138,26 @@ class Replay {
     this.layers.roadmap.add(this.roadmapLines, this.roadmapNodes);
     for (const [name, layer] of Object.entries(this.layers))
       this.scene.add(name === 'map' ? layer.mesh : layer);
-    this.flownPoints = data.frames.flatMap((f) => f.pose.slice(0, 3));
+    this.setupFlown();
+    this.drawnPath = this.drawnFrontiers = -1;  // the frames whose path / circles are drawn
+    this.ringMaterial = new THREE.MeshBasicMaterial({ color: COLORS.frontier, side: THREE.DoubleSide,
+                                                      transparent: true, opacity: 0.55 });
+    this.personBox = new THREE.BoxGeometry(1, 1, 1);  // scaled to each person's size
+    this.personMaterial = new THREE.MeshLambertMaterial({ color: COLORS.person });
     this.setupView(container);
+  }
+
+  /// The flown path: every frame's position, then the UAV's between frames, drawn up to it.
+  setupFlown() {
+    const frames = this.data.frames;
+    this.flown = new Float32Array(3 * (frames.length + 1));
+    frames.forEach((f, k) => this.flown.set(f.pose.slice(0, 3), 3 * k));
+    const geometry = new THREE.BufferGeometry();
+    geometry.setAttribute('position', new THREE.BufferAttribute(this.flown, 3));
+    this.layers.flown.geometry.dispose();
+    this.layers.flown.geometry = geometry;
+    this.layers.flown.frustumCulled = false;
+    this.betweenSlot = -1;  // the slot holding the UAV's position, not its frame's
   }
 
   makeUav() {
@@ -194,6 +213,7 @@ class Replay {
   seekFrame(k) {
     const frames = this.data.frames;
     k = Math.max(0, Math.min(frames.length - 1, k));
+    if (k === this.frame) return;
     while (this.frame < k) this.apply(frames[++this.frame], true);
     while (this.frame > k) this.apply(frames[this.frame--], false);
     this.layers.map.changed();
@@ -214,27 +234,38 @@ class Replay {
     setPoints(this.roadmapNodes, nodes);
   }
 
+  /// The path and the frontier circles as last written by frame k (rebuilt when that changes),
+  /// and the people of frame k.
   updateDrawn(k) {
     const frames = this.data.frames;
     const pathFrame = this.data.lastPath[k];
-    setPoints(this.layers.path, pathFrame < 0 ? [] : frames[pathFrame].path.flat());
-    const circles = this.layers.frontiers;
-    circles.clear();
+    if (pathFrame !== this.drawnPath) {
+      this.drawnPath = pathFrame;
+      setPoints(this.layers.path, pathFrame < 0 ? [] : frames[pathFrame].path.flat());
+    }
     const frontierFrame = this.data.lastFrontiers[k];
-    for (const [x, y, z, r] of frontierFrame < 0 ? [] : frames[frontierFrame].frontiers) {
-      const ring = new THREE.Mesh(new THREE.RingGeometry(Math.max(0.02, r - 0.06), r + 0.06, 32),
-                                  new THREE.MeshBasicMaterial({ color: COLORS.frontier, side: THREE.DoubleSide, transparent: true, opacity: 0.55 }));
-      ring.position.set(x, y, z);
-      circles.add(ring);
+    if (frontierFrame !== this.drawnFrontiers) {
+      this.drawnFrontiers = frontierFrame;
+      const circles = this.layers.frontiers;
+      for (const ring of circles.children) ring.geometry.dispose();
+      circles.clear();
+      for (const [x, y, z, r] of frontierFrame < 0 ? [] : frames[frontierFrame].frontiers) {
+        const ring = new THREE.Mesh(new THREE.RingGeometry(Math.max(0.02, r - 0.06), r + 0.06, 32),
+                                    this.ringMaterial);
+        ring.position.set(x, y, z);
+        circles.add(ring);
+      }
     }
-    const people = this.layers.people;
-    people.clear();
-    for (const [x, y, z, sx, sy, sz] of frames[k].people ?? []) {
-      const body = new THREE.Mesh(new THREE.BoxGeometry(sx, sy, sz),
-                                  new THREE.MeshLambertMaterial({ color: COLORS.person }));
+    const people = this.layers.people, now = frames[k].people ?? [];
+    while (people.children.length < now.length)
+      people.add(new THREE.Mesh(this.personBox, this.personMaterial));
+    people.children.forEach((body, i) => {
+      body.visible = i < now.length;
+      if (!body.visible) return;
+      const [x, y, z, sx, sy, sz] = now[i];
       body.position.set(x, y, z);
-      people.add(body);
-    }
+      body.scale.set(sx, sy, sz);
+    });
   }
 
   /// The UAV and the flown path at time t, between the poses of the frames around it.
@@ -248,7 +279,13 @@ class Replay {
     dyaw = Math.atan2(Math.sin(dyaw), Math.cos(dyaw));
     this.layers.uav.position.set(p[0], p[1], p[2]);
     this.layers.uav.rotation.set(0, 0, a.pose[3] + s * dyaw);
-    setPoints(this.layers.flown, [...this.flownPoints.slice(0, 3 * (k + 1)), p[0], p[1], p[2]]);
+    if (this.betweenSlot >= 0 && this.betweenSlot < frames.length)  // its frame's again
+      this.flown.set(frames[this.betweenSlot].pose.slice(0, 3), 3 * this.betweenSlot);
+    this.betweenSlot = k + 1;
+    this.flown.set(p.slice(0, 3), 3 * (k + 1));
+    const geometry = this.layers.flown.geometry;
+    geometry.attributes.position.needsUpdate = true;
+    geometry.setDrawRange(0, k + 2);
   }
 
   /// Frame of time t: the last frame at or before it.
