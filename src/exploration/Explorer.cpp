@@ -144,8 +144,8 @@ namespace hire::exploration
 
     const char *toString(LoopAction action)
     {
-        static const char *const names[] = {"planned", "spin", "recovery", "completion check",
-                                            "climb"};
+        static const char *const names[] = {"planned",          "spin",  "recovery",
+                                            "completion check", "climb", "descent"};
         return names[int(action)];
     }
 
@@ -306,7 +306,10 @@ namespace hire::exploration
                 records_.push_back(rec);
                 return;
             }
-            complete_ = true;
+            if (releaseOverflight(t))
+                emptyIterations_ = 0;  // the planner starts again with the whole height
+            else
+                complete_ = true;
         }
         const auto t1 = SteadyClock::now();
         flyToGoal(t, position, velocity, yaw, solved, rec);
@@ -322,7 +325,7 @@ namespace hire::exploration
         // for the rest of the mission): the moves to the altitude reach farther.
         if (status == ompl::base::PlannerStatus::INVALID_START &&
             (recover(t, position, velocity, yaw) ||
-             (overflying_ && moveToAltitude(t, position, velocity, yaw))))
+             (overflight_ == Overflight::Over && moveToAltitude(t, position, velocity, yaw))))
             rec.action = LoopAction::Recovery;
         records_.push_back(rec);
     }

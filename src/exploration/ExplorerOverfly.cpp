@@ -1,7 +1,10 @@
 // Altitude separation from the people (ExplorerParams::overflyClearance; ours, beyond the paper's
 // IV-D): a person walks on the floor and cannot walk into a robot above its head, so once people
 // are seen and the bounds leave room, the robot climbs over the tallest of them and the planner
-// plans only there.
+// plans only there. When the planner finds nothing more up there, it gets its bounds back: a
+// level camera above the people's heads misses the rooms' low parts (the soak's false
+// completions in offices with walkers), which the loop then explores as without the overflight,
+// with the side-steps and the trajectories' people check.
 #include <cmath>
 
 #include "hire/exploration/Explorer.h"
@@ -20,7 +23,8 @@ namespace hire::exploration
 
     void Explorer::noteOverflyAltitude()
     {
-        if (params_.overflyClearance <= 0.0 || !peopleSeen() || !robotHalf_)
+        if (params_.overflyClearance <= 0.0 || !peopleSeen() || !robotHalf_ ||
+            overflight_ == Overflight::Released)
             return;
         // The planner's box (robot + planning margin) overflyClearance above the tallest person,
         // below the top of the bounds by a voxel at least (room to plan in).
@@ -28,28 +32,56 @@ namespace hire::exploration
         const double top =
             std::min(planningBounds().max().z(), map_->bounds().max().z() - plannerHalf_.z()) -
             map_->resolution();
-        if (altitude > top || (overflyAltitude_ && altitude <= *overflyAltitude_))
+        if (altitude > top || (overflight_ != Overflight::None && altitude <= overflyAltitude_))
             return;
+        if (overflight_ == Overflight::None)
+            boundBelowOverflight_ = planningBounds().min().z();
+        // Over a lower altitude, the bounds stay raised to it until the robot is at this one.
         overflyAltitude_ = altitude;
-        overflying_ = false;
+        overflight_ = Overflight::Below;
+    }
+
+    void Explorer::setLowerBound(double z)
+    {
+        auto *space = si_->getStateSpace()->as<PositionYawStateSpace>();
+        Box3 bounds = space->bounds();
+        bounds.min().z() = z;
+        space->setBounds(bounds);
+        planner_->clear();  // its roadmap or tree may hold states outside the new bounds
+    }
+
+    void Explorer::recordOverflight(double t, LoopAction action)
+    {
+        IterationRecord rec;
+        rec.time = t;
+        rec.reason = ReplanReason::Overfly;
+        rec.action = action;
+        records_.push_back(rec);
+    }
+
+    bool Explorer::releaseOverflight(double t)
+    {
+        if (!overflightPending())
+            return false;
+        if (planningBounds().min().z() != boundBelowOverflight_)
+            setLowerBound(boundBelowOverflight_);
+        overflight_ = Overflight::Released;
+        recordOverflight(t, LoopAction::Descent);
+        return true;
     }
 
     bool Explorer::overfly(double t, const Vec3 &position, const Vec3 &velocity, double yaw)
     {
-        if (!overflyAltitude_ || !robotHalf_)
+        if (!overflightPending() || !robotHalf_)
             return false;
-        const double altitude = *overflyAltitude_;
+        const double altitude = overflyAltitude_;
         // Half a voxel of tracking error below the altitude still counts as at it (the planner's
         // start moves onto the bound, Explorer::plannerStart; the climb ends half a voxel above).
         const double tolerance = 0.5 * map_->resolution();
-        if (!overflying_ && position.z() >= altitude - tolerance)
+        if (overflight_ == Overflight::Below && position.z() >= altitude - tolerance)
         {
-            auto *space = si_->getStateSpace()->as<PositionYawStateSpace>();
-            Box3 bounds = space->bounds();
-            bounds.min().z() = std::max(bounds.min().z(), altitude);
-            space->setBounds(bounds);
-            planner_->clear();  // its roadmap or tree holds states below the new bound
-            overflying_ = true;
+            setLowerBound(std::max(planningBounds().min().z(), altitude));
+            overflight_ = Overflight::Over;
         }
         // Not while the take-off turn, a side-step or a climb is under way.
         if (position.z() >= altitude - tolerance || (trajectory_ && path_.empty()) ||
@@ -59,20 +91,16 @@ namespace hire::exploration
         if (!moveToAltitude(t, position, velocity, yaw))
             return false;
         ++overflyClimbs_;
-        IterationRecord rec;
-        rec.time = t;
-        rec.reason = ReplanReason::Overfly;
-        rec.action = LoopAction::Climb;
-        records_.push_back(rec);
+        recordOverflight(t, LoopAction::Climb);
         return true;
     }
 
     bool Explorer::moveToAltitude(double t, const Vec3 &position, const Vec3 &velocity, double yaw)
     {
-        if (!overflyAltitude_ || !robotHalf_)
+        if (!overflightPending() || !robotHalf_)
             return false;
         const Vec3 stop = stoppingPoint(position, velocity);
-        const double rise = *overflyAltitude_ + 0.5 * map_->resolution() - stop.z();
+        const double rise = overflyAltitude_ + 0.5 * map_->resolution() - stop.z();
         // The shortest move that passes the loop's people check (it is checked, like a side-step,
         // against everyone's prediction): ring by ring outwards, so that the checks stop at the
         // first ring with one (the loop tries every check period while the robot is below).

@@ -106,7 +106,7 @@ namespace hire::exploration
         // up there: 429 s and 340 s; without it 404 s and 324 s, no contact either way).
         auto lookAlong = [&](trajectory::Trajectory &traj)
         {
-            if (peopleSeen() && !overflying_)
+            if (peopleSeen() && overflight_ != Overflight::Over)
                 traj.keepMotionInView(params_.lookOffset, params_.lookSpeed, params_.checkPeriod,
                                       yawParams);
         };

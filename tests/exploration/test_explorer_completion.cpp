@@ -732,4 +732,5 @@ BOOST_AUTO_TEST_CASE(replan_reasons_and_loop_actions_keep_their_csv_names)
     BOOST_TEST(r.status() == "completion check");
     BOOST_TEST(std::string(toString(LoopAction::Spin)) == "spin");
     BOOST_TEST(std::string(toString(LoopAction::Climb)) == "climb");
+    BOOST_TEST(std::string(toString(LoopAction::Descent)) == "descent");
 }

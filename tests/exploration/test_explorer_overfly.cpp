@@ -1,6 +1,7 @@
 // Altitude separation from the people (ExplorerParams::overflyClearance): once a person is
 // detected and the bounds leave room, the robot climbs over the tallest person and the planner
-// plans only there; without room, or with it off, nothing changes.
+// plans only there, until it finds nothing more up there; without room, or with it off, nothing
+// changes.
 #define BOOST_TEST_MODULE ExplorerOverfly
 #include <algorithm>
 #include <boost/test/unit_test.hpp>
@@ -13,15 +14,36 @@ using namespace hire::test;
 
 namespace
 {
-    /// An 8 x 3 m corridor of the given height with a 1.8 m walker pacing across it at x = 4,
-    /// the robot taking off at 1 m facing it.
-    Rig corridorWithWalker(double height, const ExplorerParams &params)
+    const Box3 kUnderTable(Vec3(10.0, 1.4, 0.1), Vec3(11.45, 2.65, 0.6));
+
+    /// A corridor 3 m wide of the given height and length with a 1.8 m walker pacing across it
+    /// at x = 4, the robot taking off at 1 m facing it.
+    Rig corridorWithWalker(double height, const ExplorerParams &params, double length = 8.0)
     {
-        sim::World w = walledWorld("corridor", Vec3(8, 3, height));
+        sim::World w = walledWorld("corridor", Vec3(length, 3, height));
         w.start = Vec3(1.5, 1.5, 1.0);
         w.startYaw = 0.0;
         w.people.push_back(walking("walker", Vec3(4.0, 0.5, 0.0), Vec3(4.0, 2.5, 0.0), 0.5));
         return Rig(w, params);
+    }
+
+    /// A 12 x 3 m corridor known but for the space under a table at its east end (a 0.05 m
+    /// plate at 0.75 m against the north wall), out of the camera's range at take-off; the walker
+    /// paces across it at x = 4. From above the walker's head the level camera sees under the
+    /// plate only at grazing angles, from afar.
+    Rig corridorWithTable(const ExplorerParams &params)
+    {
+        sim::World w = walledWorld("corridor_table", Vec3(12, 3, 2.5));
+        w.boxes.push_back(solid("table", Vec3(10.0, 1.4, 0.75), Vec3(11.45, 2.65, 0.8)));
+        w.start = Vec3(1.5, 1.5, 1.0);
+        w.startYaw = 0.0;
+        w.people.push_back(walking("walker", Vec3(4.0, 0.5, 0.0), Vec3(4.0, 2.5, 0.0), 0.5));
+        return Rig(w, params,
+                   [](OccupancyMap &map, const sim::World &world)
+                   {
+                       markKnown(map, world, world.bounds);
+                       map.setBox(kUnderTable, VoxelState::Unknown);
+                   });
     }
 
     double lowerBound(const Rig &rig)
@@ -50,16 +72,24 @@ BOOST_AUTO_TEST_CASE(a_robot_that_has_seen_people_climbs_over_them_and_plans_abo
 {
     ExplorerParams ep;
     ep.initialSpin = false;  // the walker is in view from the first frame
-    Rig rig = corridorWithWalker(2.5, ep);
+    // 16 m long: the robot flies up there for a while before it finds nothing more.
+    Rig rig = corridorWithWalker(2.5, ep, 16.0);
     const double tolerance = 0.5 * rig.map->resolution();
-    double climbedAt = -1.0;  // first time at the altitude
+    double climbedAt = -1.0;        // first time at the altitude
+    double releasedAt = kInfinity;  // the planner found nothing more up there
+    double boundOver = -kInfinity;  // the planner's lower bound while over the people
     double lowestAfter = kInfinity, highest = -kInfinity;
     double worstLook = 0.0;  // flight direction off the camera axis once up, moving > 0.4 m/s
-    rig.run(90.0,
+    rig.run(120.0,
             [&](double t, const ReferenceState &r)
             {
                 const Vec3 &v = r.velocity;
-                if (climbedAt >= 0.0 && v.head<2>().norm() > 0.4)
+                const bool over = rig.explorer->overflight() == exploration::Overflight::Over;
+                if (over)
+                    boundOver = lowerBound(rig);
+                else if (climbedAt >= 0.0 && !std::isfinite(releasedAt))
+                    releasedAt = t;
+                if (over && v.head<2>().norm() > 0.4)
                     worstLook = std::max(
                         worstLook,
                         std::abs(std::remainder(r.yaw - std::atan2(v.y(), v.x()), 2.0 * M_PI)));
@@ -68,7 +98,7 @@ BOOST_AUTO_TEST_CASE(a_robot_that_has_seen_people_climbs_over_them_and_plans_abo
                 highest = std::max(highest, z);
                 if (altitude && climbedAt < 0.0 && z >= *altitude - tolerance)
                     climbedAt = t;
-                if (climbedAt >= 0.0)
+                if (over)
                     lowestAfter = std::min(lowestAfter, z);
             });
     BOOST_TEST_REQUIRE(rig.sawPeople);
@@ -81,21 +111,24 @@ BOOST_AUTO_TEST_CASE(a_robot_that_has_seen_people_climbs_over_them_and_plans_abo
     // escape from the walker that ended above its head (with the tour order over goal regions,
     // escapes at 31 and 33 s); the bound is raised once it is at the altitude, whichever it was.
     BOOST_TEST_MESSAGE("climbs " << rig.explorer->overflyClimbs());
-    BOOST_TEST_MESSAGE("at the altitude from " << climbedAt << " s; lowest after " << lowestAfter
-                                               << " m, highest " << highest
-                                               << " m; worst look offset " << worstLook);
+    BOOST_TEST_MESSAGE("at the altitude from "
+                       << climbedAt << " s to " << releasedAt << " s; lowest between "
+                       << lowestAfter << " m, highest " << highest << " m; worst look offset "
+                       << worstLook);
     // Up within the run: a climb needs known free space above, which a level camera sees from
     // metres away only, and here all such space lies across the walker's line: the climbs that
-    // would meet it, had it turned, are not flown (up after 35 s; before the turnable check the
+    // would meet it, had it turned, are not flown (up at 32 s of the 16 m corridor, 37 s of the 8 m
+    // one; before the turnable check the
     // first ones were broken off by escapes, and one met the walker at 44 s).
     BOOST_TEST_REQUIRE(climbedAt >= 0.0);
-    BOOST_TEST(lowerBound(rig) == altitude);  // the planner plans above the people only
-    // Once up, the robot stays over the walker's head (tracking error aside) and in the map.
+    BOOST_TEST(boundOver == altitude);  // the planner plans above the people only
+    // Once up, the robot stays over the walker's head (tracking error aside) until the planner
+    // finds nothing more up there, and in the map.
     BOOST_TEST(lowestAfter >= altitude - 2.0 * tolerance);
     BOOST_TEST(highest + validity::CollisionBox().halfExtents().z() <= 2.5);
     bool goalAfter = false;
     for (const auto &r : rig.explorer->iterations())
-        if (r.time > climbedAt && std::isfinite(r.goal.z()))
+        if (r.time > climbedAt && r.time < releasedAt && std::isfinite(r.goal.z()))
         {
             goalAfter = true;
             BOOST_TEST(r.goal.z() >= altitude);
@@ -104,6 +137,68 @@ BOOST_AUTO_TEST_CASE(a_robot_that_has_seen_people_climbs_over_them_and_plans_abo
     // Up there nobody can walk into it: the planned yaw is flown, not the look-where-you-fly cone
     // (which holds at the people's height: test_explorer_people).
     BOOST_TEST(worstLook > ep.lookOffset + 0.15);
+    BOOST_TEST(rig.sim->monitor().dynamicCollisions() == 0);
+    BOOST_TEST(rig.sim->monitor().staticCollisions() == 0);
+}
+
+namespace
+{
+    /// Runs the rig until the explorer completes or until `limit` (s).
+    void runToCompletion(Rig &rig, double limit)
+    {
+        while (!rig.explorer->complete() && rig.sim->time() < limit)
+            rig.run(rig.sim->time() + 5.0);
+    }
+
+    /// Share of the voxels under the table (0.1-0.7 m above the floor, 0.1 m in from its
+    /// edges) that the map knows.
+    double underTableKnown(const Rig &rig)
+    {
+        const double r = rig.map->resolution();
+        const Vec3 &lo = kUnderTable.min(), &hi = kUnderTable.max();
+        int known = 0, all = 0;
+        for (double x = lo.x() + 0.5 * r; x < hi.x(); x += r)
+            for (double y = lo.y() + 0.5 * r; y < hi.y(); y += r)
+                for (double z = lo.z() + 0.5 * r; z < hi.z(); z += r)
+                {
+                    ++all;
+                    known += rig.map->state(Vec3(x, y, z)) != VoxelState::Unknown;
+                }
+        return double(known) / all;
+    }
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(the_planner_gets_the_low_space_back_when_it_finds_nothing_more_above)
+{
+    ExplorerParams ep;
+    ep.initialSpin = false;
+    Rig rig = corridorWithTable(ep);
+    const double before = lowerBound(rig);
+    runToCompletion(rig, 600.0);
+    ExplorerParams off = ep;
+    off.overflyClearance = 0.0;
+    Rig control = corridorWithTable(off);
+    runToCompletion(control, 600.0);
+    BOOST_TEST_MESSAGE("under the table known " << underTableKnown(rig) << " at " << rig.sim->time()
+                                                << " s; overflight off " << underTableKnown(control)
+                                                << " at " << control.sim->time() << " s");
+    BOOST_TEST_REQUIRE(rig.explorer->complete());
+    BOOST_TEST_REQUIRE(control.explorer->complete());
+    BOOST_TEST((rig.explorer->overflight() == exploration::Overflight::Released));
+    BOOST_TEST(lowerBound(rig) == before);
+    // Kept up there, it declared completion at 5.5 s with nothing under the table seen; given
+    // the low space back, it sees there what the robot that never climbed sees (0.72 of it
+    // both: the rest lies below what the robot's floor clearance lets the camera look into).
+    BOOST_TEST(underTableKnown(control) > 0.5);
+    BOOST_TEST(underTableKnown(rig) >= underTableKnown(control) - 0.02);
+    bool descent = false, lowGoal = false;
+    for (const auto &r : rig.explorer->iterations())
+    {
+        descent = descent || r.action == exploration::LoopAction::Descent;
+        lowGoal = lowGoal || (descent && r.goal.z() < *rig.explorer->overflyAltitude());
+    }
+    BOOST_TEST(descent);
+    BOOST_TEST(lowGoal);  // it flew below the people's heads again
     BOOST_TEST(rig.sim->monitor().dynamicCollisions() == 0);
     BOOST_TEST(rig.sim->monitor().staticCollisions() == 0);
 }

@@ -112,8 +112,11 @@ namespace hire::exploration
         /// side-steps, the re-selection and the trajectory's people check remain for the climb,
         /// for people taller than the room allows, and with it off. The default keeps the bare
         /// box 0.15 m above the people (0.1 + the 0.05 m planning margin), beyond the people
-        /// check's 0.1 m margin. The altitude stays the planner's floor: space reachable only
-        /// below it (a low door) is not explored once the robot is up; set 0 for such buildings.
+        /// check's 0.1 m margin. The altitude is the planner's floor until the planner finds
+        /// nothing more up there; then the bound it had before is given back, for good
+        /// (Overflight::Released), and the low parts of the rooms (which a level camera above
+        /// the people's heads does not see) and what lies behind a low door are explored as with
+        /// the overflight off.
         double overflyClearance{0.1};
         double overflyReach{3.0};
         /// After recoverAfter, [1, 1000], consecutive "path blocked" replans without reaching a
@@ -225,6 +228,15 @@ namespace hire::exploration
     /// The reason as the CSV and the summary write it ("goal reached", ...).
     const char *toString(ReplanReason reason);
 
+    /// Where the loop is in the overflight (ExplorerParams::overflyClearance).
+    enum class Overflight
+    {
+        None,     ///< no altitude: no person seen, the bounds leave no room, or it is off
+        Below,    ///< an altitude, the robot below it (climbing when a climb is free)
+        Over,     ///< at it: the planner's lower bound is raised to it
+        Released  ///< the planner found nothing more: the bound is back, for good
+    };
+
     /// What the loop did in an iteration besides asking the planner.
     enum class LoopAction
     {
@@ -232,7 +244,8 @@ namespace hire::exploration
         Spin,             ///< the take-off turn, no planner call
         Recovery,         ///< a move off the obstacles that block every path (Explorer::recover)
         CompletionCheck,  ///< a flight to a view the planner missed (completionCheck)
-        Climb             ///< the climb to the overflight altitude
+        Climb,            ///< the climb to the overflight altitude
+        Descent           ///< the planner's bounds lowered again (Overflight::Released)
     };
     /// The action as the CSV and the summary write it ("spin", ...).
     const char *toString(LoopAction action);
@@ -307,8 +320,14 @@ namespace hire::exploration
         int refuges() const { return refuges_; }
         /// Climbs to the overflight altitude (ExplorerParams::overflyClearance).
         int overflyClimbs() const { return overflyClimbs_; }
-        /// The lowest z the planner plans at above the people, once there is one.
-        std::optional<double> overflyAltitude() const { return overflyAltitude_; }
+        /// The lowest z the planner plans at above the people, once there is one (kept after
+        /// the release).
+        std::optional<double> overflyAltitude() const
+        {
+            return overflight_ == Overflight::None ? std::nullopt
+                                                   : std::optional<double>(overflyAltitude_);
+        }
+        Overflight overflight() const { return overflight_; }
         /// Goals put on cool-down because people kept cutting off their trajectories
         /// (ExplorerParams::conflictCooldown).
         int goalCooldowns() const { return goalCooldowns_; }
@@ -405,6 +424,20 @@ namespace hire::exploration
         /// Below the overflight altitude, starts the climb to it when one is free (true); at it,
         /// raises the planner's bounds to it and clears the planner (once per altitude).
         bool overfly(double t, const Vec3 &position, const Vec3 &velocity, double yaw);
+        /// When the planner finds nothing more (above the people, or below them, not yet up),
+        /// gives it back the lower bound it had before and clears it (true): a level camera up
+        /// there misses the rooms' low parts. False when there is no overflight to release.
+        bool releaseOverflight(double t);
+        /// An altitude noted and not released (Overflight::Below or Over).
+        bool overflightPending() const
+        {
+            return overflight_ == Overflight::Below || overflight_ == Overflight::Over;
+        }
+        /// Adds the loop's record of a climb or a descent at time t.
+        void recordOverflight(double t, LoopAction action);
+        /// Sets the planner's lower z bound and clears the planner (its roadmap or tree may
+        /// hold states outside the new bounds).
+        void setLowerBound(double z);
         /// Starts the shortest straight move from the stopping point to a point half a voxel above
         /// the overflight altitude, at most overflyReach away horizontally, whose end keeps the
         /// robot box escapeMargin from mapped and unknown space, through known free space and
@@ -528,8 +561,9 @@ namespace hire::exploration
             lastEscapeCheck_{-1e9};
         int escapes_{0};
         int refuges_{0};
-        std::optional<double> overflyAltitude_;  ///< see overflyAltitude()
-        bool overflying_{false};                 ///< the planner's bounds are raised to it
+        Overflight overflight_{Overflight::None};
+        double overflyAltitude_{0};       ///< see overflyAltitude()
+        double boundBelowOverflight_{0};  ///< the planner's lower bound before it was raised
         double lastClimbTry_{-1e9};
         int overflyClimbs_{0};
         int blockedInARow_{0};             ///< consecutive "path blocked" replans
