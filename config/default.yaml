@@ -135,6 +135,8 @@ explorer:  # the exploration loop
   refuge_clearance: 0  # [0, 2]; a hovering robot may escape a person by climbing until its box is this far above the tallest person seen (m); 0 = off
   overfly_clearance: 0.1  # [0, 2]; once people are seen, plan with the robot box this far above the tallest person, where the bounds leave room (m); 0 = off
   overfly_reach: 3  # [0, 10]; farthest horizontal move of the climb to that altitude (m)
+  overfly_release: true  # true or false; when the planner finds nothing more above the people, explore on below their heads, away from where people were seen
+  people_zone_radius: 2  # [0, 20]; with overfly_release: below the people's heads, keep this far from where any person was detected (m); 0 = no zone
   recover_after: 3  # an integer in [1, 1000]; consecutive 'path blocked' replans before moving away from a contact
   hover_scan_rate: 0.4  # [0, 20]; yaw rate of a hovering robot looking for people, none tracked (rad/s)
   informative_check_period: 1  # [0.05, 60]; period of goal-still-informative checks (s)

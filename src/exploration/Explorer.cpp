@@ -50,11 +50,14 @@ namespace hire::exploration
             { return ep->viewGain(PositionYawStateSpace::position(s)); },
             exploration_->minInformationGain()));
         planner_->setProblemDefinition(pdef_);
-        if (const auto *checker = dynamic_cast<const validity::OctomapValidityChecker *>(
-                si_->getStateValidityChecker().get()))
+        checker_ = std::dynamic_pointer_cast<validity::OctomapValidityChecker>(
+            si_->getStateValidityChecker());
+        if (checker_)
         {
-            robotHalf_ = checker->box().halfExtents();
-            plannerHalf_ = checker->checkedHalfExtents();
+            robotHalf_ = checker_->box().halfExtents();
+            plannerHalf_ = checker_->checkedHalfExtents();
+            peopleZone_ = std::make_shared<PeopleZone>(map_->bounds(), 2.0 * map_->resolution(),
+                                                       params_.peopleZoneRadius);
         }
         if (!planner_->isSetup())
             planner_->setup();
@@ -114,7 +117,11 @@ namespace hire::exploration
     {
         tracker_.update(people, now);
         for (const DynamicObstacle &o : people)
+        {
             peopleTop_ = std::max(peopleTop_, o.position.z() + 0.5 * o.size.z());
+            if (peopleZone_)
+                peopleZone_->mark(o.position, 0.5 * std::max(o.size.x(), o.size.y()));
+        }
         noteOverflyAltitude();
     }
 
@@ -325,7 +332,8 @@ namespace hire::exploration
         // for the rest of the mission): the moves to the altitude reach farther.
         if (status == ompl::base::PlannerStatus::INVALID_START &&
             (recover(t, position, velocity, yaw) ||
-             (overflight_ == Overflight::Over && moveToAltitude(t, position, velocity, yaw))))
+             ((overflight_ == Overflight::Over || overflight_ == Overflight::Released) &&
+              moveToAltitude(t, position, velocity, yaw))))
             rec.action = LoopAction::Recovery;
         records_.push_back(rec);
     }

@@ -45,9 +45,11 @@ namespace hire::exploration
     {
         auto *space = si_->getStateSpace()->as<PositionYawStateSpace>();
         Box3 bounds = space->bounds();
+        const bool raised = z > bounds.min().z();
         bounds.min().z() = z;
         space->setBounds(bounds);
-        planner_->clear();  // its roadmap or tree may hold states outside the new bounds
+        if (raised)
+            planner_->clear();  // its roadmap or tree holds states below the new bound
     }
 
     void Explorer::recordOverflight(double t, LoopAction action)
@@ -61,30 +63,44 @@ namespace hire::exploration
 
     bool Explorer::releaseOverflight(double t)
     {
-        if (!overflightPending())
+        if (!params_.overflyRelease || !overflightPending())
             return false;
         if (planningBounds().min().z() != boundBelowOverflight_)
             setLowerBound(boundBelowOverflight_);
         overflight_ = Overflight::Released;
+        if (peopleZone_ && params_.peopleZoneRadius > 0.0)
+        {
+            peopleZone_->setCeiling(overflyAltitude_);
+            checker_->setExclusion(peopleZone_);
+        }
         recordOverflight(t, LoopAction::Descent);
         return true;
     }
 
     bool Explorer::overfly(double t, const Vec3 &position, const Vec3 &velocity, double yaw)
     {
+        // Released: a robot hovering in the people's height band is met by a walker coming from
+        // behind (the camera sees 86 degrees ahead); it waits for its next flight above them.
+        if (overflight_ == Overflight::Released)
+            return climbWhenDue(t, position, velocity, yaw, trajectory_ != nullptr);
         if (!overflightPending() || !robotHalf_)
             return false;
-        const double altitude = overflyAltitude_;
         // Half a voxel of tracking error below the altitude still counts as at it (the planner's
         // start moves onto the bound, Explorer::plannerStart; the climb ends half a voxel above).
-        const double tolerance = 0.5 * map_->resolution();
-        if (overflight_ == Overflight::Below && position.z() >= altitude - tolerance)
+        if (overflight_ == Overflight::Below &&
+            position.z() >= overflyAltitude_ - 0.5 * map_->resolution())
         {
-            setLowerBound(std::max(planningBounds().min().z(), altitude));
+            setLowerBound(std::max(planningBounds().min().z(), overflyAltitude_));
             overflight_ = Overflight::Over;
         }
         // Not while the take-off turn, a side-step or a climb is under way.
-        if (position.z() >= altitude - tolerance || (trajectory_ && path_.empty()) ||
+        return climbWhenDue(t, position, velocity, yaw, trajectory_ && path_.empty());
+    }
+
+    bool Explorer::climbWhenDue(double t, const Vec3 &position, const Vec3 &velocity, double yaw,
+                                bool busy)
+    {
+        if (busy || position.z() >= overflyAltitude_ - 0.5 * map_->resolution() ||
             t - lastClimbTry_ < params_.checkPeriod)
             return false;
         lastClimbTry_ = t;
@@ -97,7 +113,7 @@ namespace hire::exploration
 
     bool Explorer::moveToAltitude(double t, const Vec3 &position, const Vec3 &velocity, double yaw)
     {
-        if (!overflightPending() || !robotHalf_)
+        if (overflight_ == Overflight::None || !robotHalf_)
             return false;
         const Vec3 stop = stoppingPoint(position, velocity);
         const double rise = overflyAltitude_ + 0.5 * map_->resolution() - stop.z();

@@ -79,6 +79,13 @@ namespace hire::exploration
                 .real("overfly_reach", &E::overflyReach, R::closed(0, 10),
                       "ExplorerParams::overflyReach",
                       "farthest horizontal move of the climb to that altitude (m)")
+                .flag("overfly_release", &E::overflyRelease, "ExplorerParams::overflyRelease",
+                      "when the planner finds nothing more above the people, explore on below "
+                      "their heads, away from where people were seen")
+                .real("people_zone_radius", &E::peopleZoneRadius, R::closed(0, 20),
+                      "ExplorerParams::peopleZoneRadius",
+                      "with overfly_release: below the people's heads, keep this far from where "
+                      "any person was detected (m); 0 = no zone")
                 .integer("recover_after", &E::recoverAfter, R::closed(1, 1000),
                          "ExplorerParams::recoverAfter",
                          "consecutive 'path blocked' replans before moving away from a contact")

@@ -26,9 +26,11 @@ namespace hire::validity
             ++invalid_;
             return false;
         }
-        const bool ok = checker_->map().isSegmentFree(
-            PositionYawStateSpace::position(s1), PositionYawStateSpace::position(s2),
-            checker_->checkedHalfExtents(), checker_->unknownPolicy());
+        const Vec3 a = PositionYawStateSpace::position(s1);
+        const Vec3 b = PositionYawStateSpace::position(s2);
+        const bool ok = !checker_->excludes(a, b) &&
+                        checker_->map().isSegmentFree(a, b, checker_->checkedHalfExtents(),
+                                                      checker_->unknownPolicy());
         ok ? ++valid_ : ++invalid_;
         return ok;
     }

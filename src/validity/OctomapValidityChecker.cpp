@@ -46,7 +46,8 @@ namespace hire::validity
     bool OctomapValidityChecker::isValid(const ompl::base::State *state) const
     {
         const Vec3 p = spaces::PositionYawStateSpace::position(state);
-        if (!p.allFinite() || !si_->satisfiesBounds(state))
+        if (!p.allFinite() || !si_->satisfiesBounds(state) ||
+            (exclusion_ && exclusion_->contains(p)))
             return false;
         return map_->isBoxFree(p, half_, unknown_);
     }

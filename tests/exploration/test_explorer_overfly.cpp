@@ -1,7 +1,7 @@
 // Altitude separation from the people (ExplorerParams::overflyClearance): once a person is
 // detected and the bounds leave room, the robot climbs over the tallest person and the planner
-// plans only there, until it finds nothing more up there; without room, or with it off, nothing
-// changes.
+// plans only there (with overflyRelease, until it finds nothing more up there); without room, or
+// with it off, nothing changes.
 #define BOOST_TEST_MODULE ExplorerOverfly
 #include <algorithm>
 #include <boost/test/unit_test.hpp>
@@ -168,34 +168,51 @@ namespace
     }
 }  // namespace
 
-BOOST_AUTO_TEST_CASE(the_planner_gets_the_low_space_back_when_it_finds_nothing_more_above)
+BOOST_AUTO_TEST_CASE(released_the_planner_gets_the_low_space_back_when_done_above)
 {
     ExplorerParams ep;
     ep.initialSpin = false;
+    ep.overflyRelease = false;  // the altitude stays the planner's floor
+    Rig kept = corridorWithTable(ep);
+    const double before = lowerBound(kept);
+    runToCompletion(kept, 600.0);
+    ep.overflyRelease = true;
     Rig rig = corridorWithTable(ep);
-    const double before = lowerBound(rig);
     runToCompletion(rig, 600.0);
     ExplorerParams off = ep;
     off.overflyClearance = 0.0;
     Rig control = corridorWithTable(off);
     runToCompletion(control, 600.0);
-    BOOST_TEST_MESSAGE("under the table known " << underTableKnown(rig) << " at " << rig.sim->time()
-                                                << " s; overflight off " << underTableKnown(control)
-                                                << " at " << control.sim->time() << " s");
+    BOOST_TEST_MESSAGE("under the table known: kept "
+                       << underTableKnown(kept) << " at " << kept.sim->time() << " s, released "
+                       << underTableKnown(rig) << " at " << rig.sim->time() << " s, overflight off "
+                       << underTableKnown(control) << " at " << control.sim->time() << " s");
+    BOOST_TEST_REQUIRE(kept.explorer->complete());
     BOOST_TEST_REQUIRE(rig.explorer->complete());
     BOOST_TEST_REQUIRE(control.explorer->complete());
+    // Kept up there, it declares completion at 5.5 s with nothing under the table seen.
+    BOOST_TEST((kept.explorer->overflight() == exploration::Overflight::Over));
+    BOOST_TEST(underTableKnown(kept) < 0.05);
+    // Given the low space back, it sees there what the robot that never climbed sees (0.72 of
+    // it both: the rest lies below what the robot's floor clearance lets the camera look into).
     BOOST_TEST((rig.explorer->overflight() == exploration::Overflight::Released));
     BOOST_TEST(lowerBound(rig) == before);
-    // Kept up there, it declared completion at 5.5 s with nothing under the table seen; given
-    // the low space back, it sees there what the robot that never climbed sees (0.72 of it
-    // both: the rest lies below what the robot's floor clearance lets the camera look into).
     BOOST_TEST(underTableKnown(control) > 0.5);
     BOOST_TEST(underTableKnown(rig) >= underTableKnown(control) - 0.02);
+    // Below their heads only away from where the walker was seen: its line at x = 4 and the
+    // columns within people_zone_radius (2 m) of it are the zone.
+    const exploration::PeopleZone *zone = rig.explorer->peopleZone();
+    BOOST_TEST_REQUIRE(zone != nullptr);
+    BOOST_TEST(zone->contains(Vec3(4.0, 1.5, 1.0)));
+    BOOST_TEST(!zone->contains(Vec3(10.5, 2.0, 0.5)));  // the table
     bool descent = false, lowGoal = false;
     for (const auto &r : rig.explorer->iterations())
     {
         descent = descent || r.action == exploration::LoopAction::Descent;
-        lowGoal = lowGoal || (descent && r.goal.z() < *rig.explorer->overflyAltitude());
+        if (!descent || !(r.goal.z() < *rig.explorer->overflyAltitude()))
+            continue;
+        lowGoal = true;
+        BOOST_TEST(!zone->contains(r.goal));
     }
     BOOST_TEST(descent);
     BOOST_TEST(lowGoal);  // it flew below the people's heads again

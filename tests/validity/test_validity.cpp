@@ -118,6 +118,50 @@ BOOST_FIXTURE_TEST_CASE(clearance_is_distance_minus_half_diagonal, Fixture)
     BOOST_TEST(checker->clearance(state(Vec3(4.1, 3, 1)).get()) == 0.0);
 }
 
+namespace
+{
+    /// The column over x in [1, 2] below z = 1.5.
+    class Column : public validity::ExclusionRegion
+    {
+    public:
+        bool contains(const Vec3 &p) const override
+        {
+            return p.x() >= 1.0 && p.x() <= 2.0 && p.z() < 1.5;
+        }
+        bool crosses(const Vec3 &a, const Vec3 &b) const override
+        {
+            for (int k = 0; k <= 100; ++k)
+                if (contains(a + (b - a) * (k / 100.0)))
+                    return true;
+            return false;
+        }
+    };
+}  // namespace
+
+BOOST_FIXTURE_TEST_CASE(an_exclusion_region_refuses_its_states_and_the_moves_through_it, Fixture)
+{
+    const auto low = state(Vec3(1.5, 3, 1)), high = state(Vec3(1.5, 3, 2));
+    const auto left = state(Vec3(0.5, 3, 1)), right = state(Vec3(2.5, 3, 1));
+    const auto rightHigh = state(Vec3(2.5, 3, 2));
+    BOOST_TEST(si->isValid(low.get()));  // free space: valid without a region
+    BOOST_TEST(si->checkMotion(left.get(), right.get()));
+    checker->setExclusion(std::make_shared<Column>());
+    BOOST_TEST(!si->isValid(low.get()));
+    BOOST_TEST(si->isValid(high.get()));  // above the region
+    BOOST_TEST(si->isValid(left.get()));
+    BOOST_TEST(si->isValid(right.get()));
+    BOOST_TEST(!si->checkMotion(left.get(), right.get()));  // both ends valid, the middle not
+    BOOST_TEST(si->checkMotion(high.get(), rightHigh.get()));
+    std::pair<ompl::base::State *, double> last(si->allocState(), 0.0);
+    BOOST_TEST(!si->checkMotion(left.get(), right.get(), last));
+    // The last valid state lies before x = 1 (the walk steps at the 0.1 m resolution).
+    BOOST_TEST(PositionYawStateSpace::position(last.first).x() < 1.0);
+    BOOST_TEST(last.second < 0.25);
+    si->freeState(last.first);
+    checker->setExclusion(nullptr);
+    BOOST_TEST(si->isValid(low.get()));
+}
+
 BOOST_AUTO_TEST_CASE(bad_collision_boxes_and_missing_maps_are_refused)
 {
     auto space = std::make_shared<PositionYawStateSpace>(Box3(Vec3(0, 0, 0), Vec3(1, 1, 1)));

@@ -14,6 +14,7 @@
 #include "hire/core/ReferenceState.h"
 #include "hire/exploration/EnclosedUnknownFilter.h"
 #include "hire/exploration/PeopleTracker.h"
+#include "hire/exploration/PeopleZone.h"
 #include "hire/map/OccupancyMap.h"
 #include "hire/planners/ExplorationPlanner.h"
 #include "hire/trajectory/PeopleCheck.h"
@@ -112,13 +113,23 @@ namespace hire::exploration
         /// side-steps, the re-selection and the trajectory's people check remain for the climb,
         /// for people taller than the room allows, and with it off. The default keeps the bare
         /// box 0.15 m above the people (0.1 + the 0.05 m planning margin), beyond the people
-        /// check's 0.1 m margin. The altitude is the planner's floor until the planner finds
-        /// nothing more up there; then the bound it had before is given back, for good
-        /// (Overflight::Released), and the low parts of the rooms (which a level camera above
-        /// the people's heads does not see) and what lies behind a low door are explored as with
-        /// the overflight off.
+        /// check's 0.1 m margin. The altitude is the planner's floor for the rest of the
+        /// mission, unless overflyRelease.
         double overflyClearance{0.1};
         double overflyReach{3.0};
+        /// When the planner finds nothing more above the people (its completion verdict, after
+        /// the completion check), give it back the lower bound it had and explore on below their
+        /// heads, for good (Overflight::Released), where nobody was seen walking
+        /// (peopleZoneRadius): the feet of the rooms' walls, under the furniture and behind doors
+        /// lower than the altitude, which a level camera up there does not see. Hovering below
+        /// the altitude then climbs back to it: a walker the camera has not seen reaches a robot
+        /// that waits in its height band.
+        bool overflyRelease{true};
+        /// Released, below the altitude the planners keep out of the columns within
+        /// peopleZoneRadius (m), [0, 20], of any person detected in the mission (PeopleZone, the
+        /// validity checker's exclusion): they explore low where nobody has been seen walking.
+        /// 0: no zone.
+        double peopleZoneRadius{2.0};
         /// After recoverAfter, [1, 1000], consecutive "path blocked" replans without reaching a
         /// goal the robot first moves away from what it touches (Explorer::recover).
         int recoverAfter{3};
@@ -328,6 +339,9 @@ namespace hire::exploration
                                                    : std::optional<double>(overflyAltitude_);
         }
         Overflight overflight() const { return overflight_; }
+        /// Where people were detected (ExplorerParams::peopleZoneRadius); nullptr without an
+        /// OctoMap validity checker.
+        const PeopleZone *peopleZone() const { return peopleZone_.get(); }
         /// Goals put on cool-down because people kept cutting off their trajectories
         /// (ExplorerParams::conflictCooldown).
         int goalCooldowns() const { return goalCooldowns_; }
@@ -435,9 +449,13 @@ namespace hire::exploration
         }
         /// Adds the loop's record of a climb or a descent at time t.
         void recordOverflight(double t, LoopAction action);
-        /// Sets the planner's lower z bound and clears the planner (its roadmap or tree may
-        /// hold states outside the new bounds).
+        /// Sets the planner's lower z bound; a raised one clears the planner (its roadmap or
+        /// tree holds states below it), a lowered one keeps them (they are inside).
         void setLowerBound(double z);
+        /// Below the altitude, not busy and a checkPeriod after the last try: starts the climb to
+        /// it (true when one was free).
+        bool climbWhenDue(double t, const Vec3 &position, const Vec3 &velocity, double yaw,
+                          bool busy);
         /// Starts the shortest straight move from the stopping point to a point half a voxel above
         /// the overflight altitude, at most overflyReach away horizontally, whose end keeps the
         /// robot box escapeMargin from mapped and unknown space, through known free space and
@@ -564,6 +582,9 @@ namespace hire::exploration
         Overflight overflight_{Overflight::None};
         double overflyAltitude_{0};       ///< see overflyAltitude()
         double boundBelowOverflight_{0};  ///< the planner's lower bound before it was raised
+        std::shared_ptr<PeopleZone> peopleZone_;
+        /// The OctoMap validity checker (if any): the people zone becomes its exclusion.
+        std::shared_ptr<validity::OctomapValidityChecker> checker_;
         double lastClimbTry_{-1e9};
         int overflyClimbs_{0};
         int blockedInARow_{0};             ///< consecutive "path blocked" replans

@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "hire/map/OccupancyMap.h"
+#include "hire/validity/ExclusionRegion.h"
 
 namespace hire::validity
 {
@@ -59,12 +60,24 @@ namespace hire::validity
         const Vec3 &checkedHalfExtents() const { return half_; }
         UnknownPolicy unknownPolicy() const { return unknown_; }
         void setUnknownPolicy(UnknownPolicy p) { unknown_ = p; }
+        /// A region states must also stay out of (nullptr: none, the default); the owner sets it
+        /// between planner calls.
+        void setExclusion(std::shared_ptr<const ExclusionRegion> region)
+        {
+            exclusion_ = std::move(region);
+        }
+        /// True when a region is set and the move from a to b crosses it.
+        bool excludes(const Vec3 &a, const Vec3 &b) const
+        {
+            return exclusion_ && exclusion_->crosses(a, b);
+        }
 
     private:
         std::shared_ptr<const OccupancyMap> map_;
         CollisionBox box_;
         Vec3 half_;
         UnknownPolicy unknown_;
+        std::shared_ptr<const ExclusionRegion> exclusion_;
     };
 }  // namespace hire::validity
 
