@@ -67,11 +67,16 @@ namespace hire::exploration
             return false;
         if (planningBounds().min().z() != boundBelowOverflight_)
             setLowerBound(boundBelowOverflight_);
+        const bool wasOver = overflight_ == Overflight::Over;
         overflight_ = Overflight::Released;
         if (peopleZone_ && params_.peopleZoneRadius > 0.0)
         {
             peopleZone_->setCeiling(overflyAltitude_);
             checker_->setExclusion(peopleZone_);
+            // Planned below the altitude (never up there, or up at a lower one), the roadmap or
+            // tree may hold states in the zone now: they are dropped. Over it, none are below.
+            if (!wasOver)
+                planner_->clear();
         }
         recordOverflight(t, LoopAction::Descent);
         return true;
