@@ -139,28 +139,6 @@ namespace hire::exploration
         return r;
     }
 
-    const char *toString(ReplanReason reason)
-    {
-        // In the enum's order.
-        static const char *const names[] = {"take-off",     "no trajectory",
-                                            "goal reached", "person conflict",
-                                            "path blocked", "goal no longer informative",
-                                            "overfly"};
-        return names[int(reason)];
-    }
-
-    const char *toString(LoopAction action)
-    {
-        static const char *const names[] = {"planned",          "spin",  "recovery",
-                                            "completion check", "climb", "descent"};
-        return names[int(action)];
-    }
-
-    std::string IterationRecord::status() const
-    {
-        return action == LoopAction::Planned ? plannerStatus : toString(action);
-    }
-
     void Explorer::takeOff(double t, const Vec3 &position, double yaw)
     {
         // M_init: the space the robot occupies at take-off is free (it stands there), at least

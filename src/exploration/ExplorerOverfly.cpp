@@ -1,10 +1,9 @@
 // Altitude separation from the people (ExplorerParams::overflyClearance; ours, beyond the paper's
 // IV-D): a person walks on the floor and cannot walk into a robot above its head, so once people
 // are seen and the bounds leave room, the robot climbs over the tallest of them and the planner
-// plans only there. When the planner finds nothing more up there, it gets its bounds back: a
-// level camera above the people's heads misses the rooms' low parts (the soak's false
-// completions in offices with walkers), which the loop then explores as without the overflight,
-// with the side-steps and the trajectories' people check.
+// plans only there. When the planner finds nothing more up there (overflyRelease), it gets its
+// bounds back, away from where people were seen (PeopleZone): a level camera above the people's
+// heads misses the rooms' low parts (the soak's false completions in offices with walkers).
 #include <cmath>
 
 #include "hire/exploration/Explorer.h"
@@ -65,8 +64,7 @@ namespace hire::exploration
     {
         if (!params_.overflyRelease || !overflightPending())
             return false;
-        if (planningBounds().min().z() != boundBelowOverflight_)
-            setLowerBound(boundBelowOverflight_);
+        setLowerBound(boundBelowOverflight_);  // never above the current bound
         const bool wasOver = overflight_ == Overflight::Over;
         overflight_ = Overflight::Released;
         if (peopleZone_ && params_.peopleZoneRadius > 0.0)
