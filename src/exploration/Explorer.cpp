@@ -197,6 +197,13 @@ namespace hire::exploration
             if (exploration_->viewGain(path_.back()) < exploration_->minInformationGain())
                 return ReplanReason::GoalNotInformative;
         }
+        if (params_.replanAhead > 0.0 && !askedAhead_ && !escaping_ && !path_.empty() &&
+            goalSource_ == GoalSource::Planner &&
+            t >= trajectory_->curveEndTime() - params_.replanAhead)
+        {
+            askedAhead_ = true;
+            return ReplanReason::Arriving;
+        }
         return std::nullopt;
     }
 
@@ -233,6 +240,8 @@ namespace hire::exploration
             rec.action = LoopAction::Recovery;
             records_.push_back(rec);
         }
+        else if (reason == ReplanReason::Arriving)
+            replanAhead(t, position, velocity, yaw);
         else if (reason)
             replan(t, position, velocity, yaw, *reason);
         return guardedReference(t, position, velocity, yaw);
@@ -316,6 +325,51 @@ namespace hire::exploration
         records_.push_back(rec);
     }
 
+    void Explorer::replanAhead(double t, const Vec3 &position, const Vec3 &velocity, double yaw)
+    {
+        IterationRecord rec;
+        lastPlan_ = t;
+        rec.time = t;
+        rec.reason = ReplanReason::Arriving;
+        noteOutcome(t, position, yaw, rec.reason);
+        const std::size_t flightStart = knownAtGoalFlight_;
+        const ompl::base::PlannerStatus status = plan(position, yaw, rec);
+        std::unique_ptr<trajectory::Trajectory> flying = std::move(trajectory_);
+        const std::vector<Vec3> flyingPath = path_;
+        const double flyingGain = goalGain_;
+        const bool flyingUnfrozen = unfrozen_;
+        const std::optional<Vec3> next = solutionGoal(status);
+        if (next && !sameGoal(*next, flyingPath.back()))
+        {
+            const auto t1 = SteadyClock::now();
+            flyToGoal(t, position, velocity, yaw, true, rec);
+            rec.trajectoryMs = millisecondsSince(t1);
+        }
+        if (!trajectory_)
+        {
+            // The same goal, none, or nothing safe from the people: the flight goes on, and its
+            // arrival is judged on all it saw since it began.
+            trajectory_ = std::move(flying);
+            path_ = flyingPath;
+            goalGain_ = flyingGain;
+            unfrozen_ = flyingUnfrozen;
+            knownAtGoalFlight_ = flightStart;
+            askedAhead_ = true;
+            rec.action = LoopAction::FlewOn;
+        }
+        records_.push_back(rec);
+    }
+
+    std::optional<Vec3> Explorer::solutionGoal(ompl::base::PlannerStatus status) const
+    {
+        if (status != ompl::base::PlannerStatus::EXACT_SOLUTION || !pdef_->getSolutionPath())
+            return std::nullopt;
+        const auto &path = *pdef_->getSolutionPath()->as<ompl::geometric::PathGeometric>();
+        if (path.getStateCount() == 0)
+            return std::nullopt;
+        return PositionYawStateSpace::position(path.getState(path.getStateCount() - 1));
+    }
+
     void Explorer::noteOutcome(double t, const Vec3 &position, double yaw, ReplanReason reason)
     {
         // A goal reached whose view added almost nothing (e.g. its predicted unknown voxels lie
@@ -324,13 +378,17 @@ namespace hire::exploration
         // nothing informative (replan), not after a count of such goals, which cut missions short
         // where predicted gains overrate what a view sees (the maze's thin unseen walls).
         const bool arrived = reason == ReplanReason::GoalReached && !path_.empty();
-        // What the map gained since the last iteration (m^3): the arrival's stall test, and the
-        // previous record's outcome (expected against obtained).
-        const double gained = (double(map_->knownVoxelCount()) - double(knownAtTrajectoryStart_)) *
-                              std::pow(map_->resolution(), 3);
+        // What the map gained since the last iteration (m^3): the previous record's outcome
+        // (expected against obtained).
+        const double voxel = std::pow(map_->resolution(), 3);
+        const double sinceIteration =
+            (double(map_->knownVoxelCount()) - double(knownAtGoalFlight_)) * voxel;
+        // What the flight to the goal gained: the same but after a replanAhead that flew on.
+        const double gained =
+            (double(map_->knownVoxelCount()) - double(knownAtGoalFlight_)) * voxel;
         if (!records_.empty())
         {
-            records_.back().gainedVolume = gained;
+            records_.back().gainedVolume = sinceIteration;
             records_.back().flownLength = polylineLength(flown_);
             records_.back().backtrackLength = backtrack_.total() - backtrackAtIteration_;
         }
@@ -374,6 +432,7 @@ namespace hire::exploration
             enclosed_.apply(*map_);
         }
         knownAtTrajectoryStart_ = map_->knownVoxelCount();
+        knownAtGoalFlight_ = knownAtTrajectoryStart_;
         exploration_->notifyMapChanges(map_->takeChanges());
         exploration_->notifyFlownPath(flown_);
         flown_.clear();

@@ -32,11 +32,21 @@ namespace hire::exploration
                 .real("check_period", &E::checkPeriod, R::closed(0.01, 10),
                       "ExplorerParams::checkPeriod",
                       "period of trajectory-vs-map/people checks (s)")
+                .real("replan_ahead", &E::replanAhead, R::closed(0, 10),
+                      "ExplorerParams::replanAhead",
+                      "a goal flight asks the planner again this long before it arrives, flying "
+                      "on to a new goal without stopping (s; 0: at the arrival)")
                 .real("blind_turn", &E::blindTurn, R::closed(0, 3.2), "ExplorerParams::blindTurn",
                       "turn on the spot first when the first heading is farther off (rad)")
                 .real("lead_in_max_speed", &E::leadInMaxSpeed, R::closed(0, 20),
                       "ExplorerParams::leadInMaxSpeed",
                       "turning on the spot first only below this speed (m/s)")
+                .choice("blind_turn_when", &E::blindTurnWhen,
+                        {{"always", E::BlindTurnWhen::Always},
+                         {"near_people", E::BlindTurnWhen::NearPeople}},
+                        "ExplorerParams::blindTurnWhen",
+                        "that turn before every trajectory (always) or once people are seen, "
+                        "unless flying over them (near_people)")
                 .real("look_offset", &E::lookOffset, R::closed(0, 3.2),
                       "ExplorerParams::lookOffset",
                       "once people are seen, the flight direction stays this close to the camera "

@@ -84,7 +84,9 @@ namespace hire::exploration
                 continue;
             const double turn =
                 std::abs(trajectory::wrapAngle(std::atan2(d.y(), d.x()) - startYaw));
-            if (turn <= params_.blindTurn || startVelocity.norm() >= params_.leadInMaxSpeed)
+            if (turn <= params_.blindTurn || startVelocity.norm() >= params_.leadInMaxSpeed ||
+                (params_.blindTurnWhen == ExplorerParams::BlindTurnWhen::NearPeople &&
+                 !peopleMayMeet()))
                 return 0.0;
             return turn / params_.maxYawRate;
         }
@@ -100,13 +102,14 @@ namespace hire::exploration
         yawParams.maxYawRate = params_.maxYawRate;
         const double length = polylineLength(points);
         escaping_ = false;
+        askedAhead_ = false;
         // Where people have been seen, the camera looks along the flight (keepMotionInView).
         // Over the people (overflyClearance) nobody can walk into the robot: the planned yaw is
         // flown, as in a static world (HIRE seeds 1-10 of both people worlds with the rule kept
         // up there: 429 s and 340 s; without it 404 s and 324 s, no contact either way).
         auto lookAlong = [&](trajectory::Trajectory &traj)
         {
-            if (peopleSeen() && overflight_ != Overflight::Over)
+            if (peopleMayMeet())
                 traj.keepMotionInView(params_.lookOffset, params_.lookSpeed, params_.checkPeriod,
                                       yawParams);
         };

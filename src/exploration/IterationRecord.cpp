@@ -8,14 +8,14 @@ namespace hire::exploration
         static const char *const names[] = {"take-off",     "no trajectory",
                                             "goal reached", "person conflict",
                                             "path blocked", "goal no longer informative",
-                                            "overfly"};
+                                            "overfly",      "arriving"};
         return names[int(reason)];
     }
 
     const char *toString(LoopAction action)
     {
-        static const char *const names[] = {"planned",          "spin",  "recovery",
-                                            "completion check", "climb", "descent"};
+        static const char *const names[] = {"planned", "spin",    "recovery", "completion check",
+                                            "climb",   "descent", "flew on"};
         return names[int(action)];
     }
 

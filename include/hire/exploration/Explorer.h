@@ -104,6 +104,11 @@ namespace hire::exploration
         /// to the goal found, or a recovery when the planner refuses the start.
         void replan(double t, const Vec3 &position, const Vec3 &velocity, double yaw,
                     ReplanReason reason);
+        /// The iteration of ExplorerParams::replanAhead: the planner asked before the arrival;
+        /// its path replaces the flight when it leads to another goal, else the flight goes on.
+        void replanAhead(double t, const Vec3 &position, const Vec3 &velocity, double yaw);
+        /// The last waypoint of the planner's exact solution, if it found one.
+        std::optional<Vec3> solutionGoal(ompl::base::PlannerStatus status) const;
         /// What the last goal came to (the previous record's gain and flight, views retired,
         /// conflicts counted), before the planner is asked again.
         void noteOutcome(double t, const Vec3 &position, double yaw, ReplanReason reason);
@@ -346,6 +351,8 @@ namespace hire::exploration
         double peopleTop_{-kInfinity};
         /// A person has been detected (the world is dynamic).
         bool peopleSeen() const { return peopleTop_ > -kInfinity; }
+        /// People have been seen and the robot is not over them: someone may walk into it.
+        bool peopleMayMeet() const { return peopleSeen() && overflight_ != Overflight::Over; }
         bool complete_{false};
         int emptyIterations_{0};
         /// Where the loop retired views (retireViewsNear), what the goal there was predicted to
@@ -357,7 +364,9 @@ namespace hire::exploration
             double gained;
         };
         std::vector<RetiredView> retiredViews_;
-        std::size_t knownAtTrajectoryStart_{0};
+        std::size_t knownAtTrajectoryStart_{0};  ///< known voxels at the last planner call
+        std::size_t knownAtGoalFlight_{0};       ///< ... when the flight to the goal began
+        bool askedAhead_{false};                 ///< replanAhead asked during this flight
         double goalGain_{0.0};  ///< predicted gain (m^3) of the goal being flown to
         /// Who chose the goal being flown to.
         enum class GoalSource

@@ -44,9 +44,18 @@ namespace hire::exploration
 
         /// Look before flying (IV-D, camera-only people detection): when the first segment's
         /// heading is more than blindTurn (rad), [0, 3.2], off the current yaw and the robot is
-        /// slower than leadInMaxSpeed (m/s), [0, 20], it turns on the spot before it moves.
+        /// slower than leadInMaxSpeed (m/s), [0, 20], it turns on the spot before it moves, in
+        /// the situations blindTurnWhen names.
         double blindTurn{0.6};
         double leadInMaxSpeed{0.3};
+        enum class BlindTurnWhen
+        {
+            Always,     ///< before every such trajectory
+            NearPeople  ///< once people have been detected, unless flying over them
+        };
+        /// Where nobody has been seen the map's known-free space is all the robot flies through:
+        /// turning first only costs time (docs/benchmarks.md).
+        BlindTurnWhen blindTurnWhen{BlindTurnWhen::NearPeople};
         /// Look where it flies (IV-D, camera-only people detection): once people have been
         /// detected, a trajectory's yaw keeps the direction of flight within lookOffset (rad),
         /// [0, 3.2], of the camera axis while the robot moves faster than lookSpeed (m/s),
@@ -124,6 +133,11 @@ namespace hire::exploration
         /// hoverScanRate (rad/s), [0, 20], to look for people around it (0 keeps its yaw).
         double hoverScanRate{0.4};
         double checkPeriod{0.1};  ///< period of trajectory-vs-map/people checks (s), [0.01, 10]
+        /// A flight to a planner's goal asks the planner again this long (s), [0, 10], before
+        /// the curve arrives, from the moving robot: a new goal is flown to without the stop at
+        /// the old one (the robot's acceleration limit makes every stop cost ~2 v/a). 0: the
+        /// loop replans at the arrival only.
+        double replanAhead{0.0};
         double informativeCheckPeriod{
             1.0};                ///< period of "goal still informative" checks (s), [0.05, 60]
         int maxReselections{5};  ///< path re-selections when people block the trajectory, [0, 100]

@@ -18,7 +18,8 @@ namespace hire::exploration
         PersonConflict,      ///< a person's prediction meets the trajectory
         PathBlocked,         ///< the map now has an obstacle on the rest of the trajectory
         GoalNotInformative,  ///< the goal's view gain fell below the planner's minimum
-        Overfly              ///< the climb to the altitude above the people
+        Overfly,             ///< the climb to the altitude above the people
+        Arriving             ///< ExplorerParams::replanAhead before a goal flight's arrival
     };
     /// The reason as the CSV and the summary write it ("goal reached", ...).
     const char *toString(ReplanReason reason);
@@ -40,7 +41,8 @@ namespace hire::exploration
         Recovery,         ///< a move off the obstacles that block every path (Explorer::recover)
         CompletionCheck,  ///< a flight to a view the planner missed (completionCheck)
         Climb,            ///< the climb to the overflight altitude
-        Descent           ///< the planner's bounds lowered again (Overflight::Released)
+        Descent,          ///< the planner's bounds lowered again (Overflight::Released)
+        FlewOn            ///< asked while Arriving: the same goal or none, the flight goes on
     };
     /// The action as the CSV and the summary write it ("spin", ...).
     const char *toString(LoopAction action);

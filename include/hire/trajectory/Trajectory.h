@@ -76,6 +76,8 @@ namespace hire::trajectory
         /// Length (s): the longer of the position curve and the yaw profile.
         double duration() const;
         double endTime() const { return startTime_ + duration(); }
+        /// Absolute time at which the position curve arrives (the yaw may turn on after it).
+        double curveEndTime() const { return curveStartTime() + curveDuration(); }
 
         /// Reference at local time t in [0, duration()] (clamped) since the start;
         /// ReferenceState::time = startTime() + t. Throws InvalidInput for NaN t or when empty.

@@ -1,0 +1,125 @@
+// How the loop moves the robot between goals: where it turns on the spot before it flies
+// (ExplorerParams::blindTurnWhen), and the replan before the arrival that flies on to the next
+// goal without stopping (ExplorerParams::replanAhead).
+#define BOOST_TEST_MODULE ExplorerMotion
+#include <boost/test/unit_test.hpp>
+#include <cmath>
+#include <vector>
+
+#include "ScriptedViews.h"
+#include "hire/exploration/Explorer.h"
+
+using namespace hire;
+using exploration::ExplorerParams;
+using exploration::LoopAction;
+using exploration::ReplanReason;
+using test::quietLoop;
+using test::Rig;
+
+namespace
+{
+    /// The robot at (5, 2, 1) facing +x; the one goal behind it, at (3, 2, 1): a half turn.
+    Vec3 afterOneSecondFlyingBack(ExplorerParams::BlindTurnWhen when)
+    {
+        ExplorerParams ep = quietLoop();
+        ep.blindTurnWhen = when;
+        Rig rig({Vec3(3, 2, 1)}, ep);
+        rig.ref.position = Vec3(5, 2, 1);
+        rig.run(1.0);
+        return rig.ref.position;
+    }
+
+    const std::vector<Vec3> kLine = {Vec3(3, 2, 1), Vec3(5, 2, 1), Vec3(7, 2, 1), Vec3(9, 2, 1)};
+
+    /// The mission over kLine: the time the last goal is reached and the lowest speed between
+    /// the first departure and that arrival.
+    struct LineFlight
+    {
+        double arrival{0};
+        double slowest{1e9};
+        std::vector<exploration::IterationRecord> iterations;
+    };
+    LineFlight flyTheLine(double replanAhead)
+    {
+        ExplorerParams ep = quietLoop();
+        ep.replanAhead = replanAhead;
+        ep.completionCheck = false;
+        Rig rig(kLine, ep);
+        LineFlight f;
+        bool departed = false;
+        for (double t = 0.0; t < 60.0 && !rig.explorer->complete(); t += 0.05)
+        {
+            rig.ref = rig.explorer->update(t, rig.ref.position, rig.ref.velocity, rig.ref.yaw);
+            const double speed = rig.ref.velocity.norm();
+            departed = departed || speed > 0.5;
+            if (f.arrival == 0.0 && (rig.ref.position - kLine.back()).norm() < 0.05)
+                f.arrival = t;
+            if (departed && f.arrival == 0.0)
+                f.slowest = std::min(f.slowest, speed);
+        }
+        f.iterations = rig.explorer->iterations();
+        return f;
+    }
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(where_nobody_was_seen_the_robot_flies_off_without_turning_first)
+{
+    // Always: the half turn at 0.8 rad/s takes 3.9 s before the robot moves; near people only
+    // (the default), with no person seen, it sets off at once and turns on the way.
+    const Vec3 start(5, 2, 1);
+    BOOST_TEST((afterOneSecondFlyingBack(ExplorerParams::BlindTurnWhen::Always) - start).norm() <
+               1e-6);
+    BOOST_TEST(
+        (afterOneSecondFlyingBack(ExplorerParams::BlindTurnWhen::NearPeople) - start).norm() >
+        0.1);
+}
+
+BOOST_AUTO_TEST_CASE(replanning_ahead_flies_through_the_goals_without_stopping)
+{
+    // Four goals 2 m apart in a line. Replanning at the arrival, the robot stops at each (from
+    // rest to rest, 2 m at 1 m/s^2 take at least 2 * sqrt(2) = 2.8 s); replanning 1 s ahead it
+    // flies on: it never slows below 0.2 m/s before the last goal and gets there sooner.
+    const LineFlight stops = flyTheLine(0.0);
+    const LineFlight flows = flyTheLine(1.0);
+    BOOST_TEST(stops.slowest < 0.05);
+    BOOST_TEST(flows.slowest > 0.2);
+    BOOST_REQUIRE(stops.arrival > 0.0);
+    BOOST_REQUIRE(flows.arrival > 0.0);
+    BOOST_TEST(flows.arrival < stops.arrival - 2.0);
+    int arriving = 0;
+    for (const auto &r : flows.iterations)
+        arriving += r.reason == ReplanReason::Arriving ? 1 : 0;
+    BOOST_TEST(arriving >= 3);
+    for (const auto &r : stops.iterations)
+        BOOST_TEST((r.reason != ReplanReason::Arriving));
+}
+
+BOOST_AUTO_TEST_CASE(the_same_goal_found_ahead_is_flown_on_to_and_judged_on_its_whole_flight)
+{
+    // The planner answers the early call with the goal being flown to: the flight goes on
+    // (FlewOn). Its arrival's stall test counts what the flight saw since it began: 9 m^3 of
+    // the unknown shell mapped in its first second keep the goal's views; without them (the
+    // control) the goal, reached with nothing gained, retires its views.
+    const Vec3 goal(5, 2, 1);
+    for (const bool seen : {true, false})
+    {
+        ExplorerParams ep = quietLoop();
+        ep.replanAhead = 1.0;
+        ep.completionCheck = false;
+        Rig rig({goal, goal, Vec3(7, 2, 1)}, ep);
+        rig.run(60.0,
+                [&](double t)
+                {
+                    if (seen && std::abs(t - 1.0) < 1e-6)
+                        rig.map->setBox(Box3(Vec3(0, 0, 0), Vec3(10, 0.3, 3)), VoxelState::Free);
+                });
+        int flewOn = 0;
+        for (const auto &r : rig.explorer->iterations())
+            flewOn += r.action == LoopAction::FlewOn ? 1 : 0;
+        BOOST_TEST(flewOn >= 1);
+        bool retired = false;
+        for (const Vec3 &p : rig.planner->retired)
+            retired = retired || (p - goal).norm() < 1e-6;
+        BOOST_TEST(retired == !seen, (seen ? "seen" : "control"));
+    }
+}
