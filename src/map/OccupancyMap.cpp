@@ -260,6 +260,14 @@ namespace hire
         return ((originCell_ + idx).cast<double>().array() + 0.5).matrix() * params_.resolution;
     }
 
+    const std::uint8_t *OccupancyMap::gridLayer(int z) const
+    {
+        if (z < 0 || z >= size_.z())
+            throw InvalidInput("gridLayer z " + std::to_string(z) + " is outside the grid's " +
+                               std::to_string(size_.z()) + " layers");
+        return &grid_[linear(Eigen::Vector3i(0, 0, z))];
+    }
+
     VoxelState OccupancyMap::state(const Vec3 &p) const
     {
         requireFinite(p, "state query point");

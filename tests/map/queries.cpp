@@ -198,3 +198,27 @@ BOOST_AUTO_TEST_CASE(state_queries_and_bad_query_inputs)
         map.isSegmentFree(Vec3::Zero(), Vec3(0, 0, nan), Vec3::Ones(), UnknownPolicy::Free),
         InvalidInput, MessageHas{"end"});
 }
+
+BOOST_AUTO_TEST_CASE(grid_layers_hold_the_cell_states)
+{
+    OccupancyMap map(queryParams());
+    map.setBox(Box3(Vec3(-1, -2, 0.5), Vec3(0.5, 1, 1.2)), VoxelState::Free);
+    map.setBox(Box3(Vec3(0, 0, 0.8), Vec3(0.3, 0.6, 0.9)), VoxelState::Occupied);
+    const Eigen::Vector3i n = map.gridSize();
+    std::size_t differ = 0, occupied = 0;
+    for (int z = 0; z < n.z(); ++z)
+    {
+        const std::uint8_t *layer = map.gridLayer(z);
+        for (int y = 0; y < n.y(); ++y)
+            for (int x = 0; x < n.x(); ++x)
+            {
+                const VoxelState s = VoxelState(layer[std::size_t(y) * n.x() + x]);
+                differ += s != map.stateAt({x, y, z});
+                occupied += s == VoxelState::Occupied;
+            }
+    }
+    BOOST_TEST(differ == 0u);
+    BOOST_TEST(occupied > 0u);
+    BOOST_CHECK_EXCEPTION(map.gridLayer(-1), InvalidInput, MessageHas{"gridLayer"});
+    BOOST_CHECK_EXCEPTION(map.gridLayer(n.z()), InvalidInput, MessageHas{"gridLayer"});
+}

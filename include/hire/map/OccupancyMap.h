@@ -238,6 +238,11 @@ namespace hire
         {
             return VoxelState(grid_[linear(idx)]);
         }
+        /// Grid layer z in place, for scans of whole layers (frontier slice images): byte
+        /// y * gridSize().x() + x is the VoxelState value of cell (x, y, z). Read-only; the
+        /// pointer and the bytes stay valid until the next mutating call. Throws InvalidInput
+        /// unless 0 <= z < gridSize().z().
+        const std::uint8_t *gridLayer(int z) const;
 
     private:
         /// distance() of grid cell idx, inside the grid, with the field up to date.

@@ -1,10 +1,11 @@
 #include "hire/planners/hire/FrontierDetector.h"
 
 #include <algorithm>
-#include <array>
 #include <cfloat>
+#include <climits>
 #include <cmath>
-#include <opencv2/features2d.hpp>
+#include <cstdint>
+#include <cstdlib>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -17,7 +18,82 @@ namespace hire::planners
         /// The image holds dark (<= 126) and bright (255) pixels only: one binarisation at this
         /// threshold (pixels above it become the blob colour) sees every bright region.
         constexpr float kBinarizeThreshold = 127.0f;
+
+        /// Twice the signed area of the closed polygon through the points (shoelace formula),
+        /// exact in integers.
+        std::int64_t twiceSignedArea(const std::vector<cv::Point> &polygon)
+        {
+            std::int64_t a = 0;
+            cv::Point prev = polygon.empty() ? cv::Point() : polygon.back();
+            for (const cv::Point &p : polygon)
+            {
+                a += std::int64_t(prev.x) * p.y - std::int64_t(prev.y) * p.x;
+                prev = p;
+            }
+            return a;
+        }
+
+        /// z-component of (a - o) x (b - o): > 0 when o, a, b turn counter-clockwise (y up).
+        std::int64_t cross(const cv::Point &o, const cv::Point &a, const cv::Point &b)
+        {
+            return std::int64_t(a.x - o.x) * (b.y - o.y) - std::int64_t(a.y - o.y) * (b.x - o.x);
+        }
     }  // namespace
+
+    double FrontierDetector::convexHullArea(const std::vector<cv::Point> &contour,
+                                            BlobScratch &scratch)
+    {
+        // The hull of the contour is the hull of each row's leftmost and rightmost point, and
+        // those come out sorted by (y, x) from a pass over rows (a contour is 8-connected, so it
+        // meets every row between its lowest and highest): a monotone chain on them needs no
+        // sort, where cv::convexHull sorts all points. Integer vertices make the shoelace sum
+        // exact for any vertex order and collinear points, so the value equals
+        // contourArea(convexHull(contour)) bit for bit.
+        int yMin = contour.front().y, yMax = yMin;
+        for (const cv::Point &p : contour)
+        {
+            yMin = std::min(yMin, p.y);
+            yMax = std::max(yMax, p.y);
+        }
+        const std::size_t rows = std::size_t(yMax - yMin + 1);
+        scratch.rowMin.assign(rows, INT_MAX);
+        scratch.rowMax.assign(rows, INT_MIN);
+        for (const cv::Point &p : contour)
+        {
+            const std::size_t r = std::size_t(p.y - yMin);
+            scratch.rowMin[r] = std::min(scratch.rowMin[r], p.x);
+            scratch.rowMax[r] = std::max(scratch.rowMax[r], p.x);
+        }
+        std::vector<cv::Point> &sorted = scratch.points;
+        sorted.clear();
+        for (std::size_t r = 0; r < rows; ++r)
+        {
+            if (scratch.rowMin[r] == INT_MAX)
+                continue;  // not for contours, which are connected; for any point set
+            sorted.emplace_back(scratch.rowMin[r], yMin + int(r));
+            if (scratch.rowMax[r] != scratch.rowMin[r])
+                sorted.emplace_back(scratch.rowMax[r], yMin + int(r));
+        }
+        // Andrew's monotone chain: one side going up the rows, the other coming back down.
+        std::vector<cv::Point> &hull = scratch.hull;
+        hull.clear();
+        for (const cv::Point &p : sorted)
+        {
+            while (hull.size() >= 2 && cross(hull[hull.size() - 2], hull.back(), p) <= 0)
+                hull.pop_back();
+            hull.push_back(p);
+        }
+        const std::size_t firstSide = hull.size() + 1;
+        for (std::size_t i = sorted.size() - 1; i-- > 0;)
+        {
+            while (hull.size() >= firstSide &&
+                   cross(hull[hull.size() - 2], hull.back(), sorted[i]) <= 0)
+                hull.pop_back();
+            hull.push_back(sorted[i]);
+        }
+        hull.pop_back();  // the first point again
+        return 0.5 * double(std::llabs(twiceSignedArea(hull)));
+    }
 
     void FrontierDetectorParams::validate() const
     {
@@ -88,6 +164,14 @@ namespace hire::planners
 
     cv::Mat FrontierDetector::sliceImage(const OccupancyMap &map, double z) const
     {
+        cv::Mat image;
+        fillSlice(map, z, (unsigned char)params_.occupiedGrey, image);
+        return image;
+    }
+
+    void FrontierDetector::fillSlice(const OccupancyMap &map, double z, unsigned char occupied,
+                                     cv::Mat &image) const
+    {
         if (!std::isfinite(z))
             throw InvalidInput("FrontierDetector slice height must be finite");
         Eigen::Vector3i probe;
@@ -96,86 +180,150 @@ namespace hire::planners
         if (!map.toIndex(p, probe))
             throw InvalidInput("FrontierDetector slice height " + std::to_string(z) +
                                " is outside the map grid");
-        const int iz = probe.z();
+        const std::uint8_t *layer = map.gridLayer(probe.z());
         const SliceGeometry g = geometry(map);
         const Eigen::Vector3i n = map.gridSize();
         const int f = params_.downsample;
-        unsigned char lut[3];
-        lut[int(VoxelState::Unknown)] = kUnknown;
-        lut[int(VoxelState::Free)] = kFree;
-        lut[int(VoxelState::Occupied)] = (unsigned char)params_.occupiedGrey;
-        cv::Mat image(g.rows, g.cols, CV_8UC1);
-        // Per pixel column of the current image row: voxel counts by state (downsample > 1).
-        std::vector<std::array<int, 3>> counts(f > 1 ? std::size_t(g.cols) : 0);
+        const int b = params_.borderPixels;
+        constexpr std::uint8_t unknownState = std::uint8_t(VoxelState::Unknown);
+        constexpr std::uint8_t occupiedState = std::uint8_t(VoxelState::Occupied);
+        image.create(g.rows, g.cols, CV_8UC1);
+        // Per grid column x, over the f grid rows of the current image row: unknown and
+        // occupied voxels (downsample > 1; at most 16 each). Counting per grid column first
+        // keeps the inner loop a vectorisable pass over contiguous states.
+        std::vector<std::uint8_t> unknownAt(f > 1 ? std::size_t(n.x()) : 0);
+        std::vector<std::uint8_t> occupiedAt(unknownAt.size());
         for (int r = 0; r < g.rows; ++r)
         {
             unsigned char *row = image.ptr<unsigned char>(r);
+            if (r < b || r >= g.rows - b)
+            {
+                std::fill(row, row + g.cols, kFree);  // the dark frame's top and bottom
+                continue;
+            }
             const int by = g.rows - 1 - r;  // image row 0 is the highest y
             if (f == 1)
             {
+                // One compare per pixel on a contiguous grid row: the compiler vectorises it.
+                const std::uint8_t *states = layer + std::size_t(by) * std::size_t(n.x());
                 for (int x = 0; x < n.x(); ++x)
-                    row[x] = lut[int(map.stateAt(Eigen::Vector3i(x, by, iz)))];
-                continue;
+                    row[x] = states[x] == unknownState    ? kUnknown
+                             : states[x] == occupiedState ? occupied
+                                                          : kFree;
             }
-            std::fill(counts.begin(), counts.end(), std::array<int, 3>{0, 0, 0});
-            for (int y = by * f; y < std::min(n.y(), by * f + f); ++y)
-                for (int c = 0; c < g.cols; ++c)
-                    for (int x = c * f; x < std::min(n.x(), c * f + f); ++x)
-                        ++counts[std::size_t(c)][int(map.stateAt(Eigen::Vector3i(x, y, iz)))];
-            for (int c = 0; c < g.cols; ++c)
+            else
             {
-                const std::array<int, 3> &k = counts[std::size_t(c)];
-                const int unknown = k[int(VoxelState::Unknown)];
-                row[c] = 2 * unknown > k[0] + k[1] + k[2]   ? kUnknown
-                         : k[int(VoxelState::Occupied)] > 0 ? lut[int(VoxelState::Occupied)]
-                                                            : kFree;
+                std::fill(unknownAt.begin(), unknownAt.end(), 0);
+                std::fill(occupiedAt.begin(), occupiedAt.end(), 0);
+                const int y0 = by * f, y1 = std::min(n.y(), y0 + f);
+                for (int y = y0; y < y1; ++y)
+                {
+                    const std::uint8_t *states = layer + std::size_t(y) * std::size_t(n.x());
+                    for (int x = 0; x < n.x(); ++x)
+                    {
+                        unknownAt[std::size_t(x)] += states[x] == unknownState;
+                        occupiedAt[std::size_t(x)] += states[x] == occupiedState;
+                    }
+                }
+                for (int c = 0; c < g.cols; ++c)
+                {
+                    const int x0 = c * f, x1 = std::min(n.x(), x0 + f);
+                    int unknown = 0, occupiedCount = 0;
+                    for (int x = x0; x < x1; ++x)
+                    {
+                        unknown += unknownAt[std::size_t(x)];
+                        occupiedCount += occupiedAt[std::size_t(x)];
+                    }
+                    // Unknown when more than half of the covered voxels are.
+                    row[c] = 2 * unknown > (x1 - x0) * (y1 - y0) ? kUnknown
+                             : occupiedCount > 0                 ? occupied
+                                                                 : kFree;
+                }
             }
+            // The dark frame's left and right sides.
+            std::fill(row, row + std::min(b, g.cols), kFree);
+            std::fill(row + std::max(0, g.cols - b), row + g.cols, kFree);
         }
-        const int b = params_.borderPixels;
-        if (b > 0)
-        {
-            image.rowRange(0, std::min(b, g.rows)).setTo(0);
-            image.rowRange(std::max(0, g.rows - b), g.rows).setTo(0);
-            image.colRange(0, std::min(b, g.cols)).setTo(0);
-            image.colRange(std::max(0, g.cols - b), g.cols).setTo(0);
-        }
-        return image;
     }
 
-    cv::Ptr<cv::SimpleBlobDetector> FrontierDetector::makeBlobDetector(double pixelSize) const
-    {
-        cv::SimpleBlobDetector::Params p;
-        p.minThreshold = kBinarizeThreshold;
-        p.maxThreshold = kBinarizeThreshold + 1.0f;  // one threshold: the image is binary
-        p.thresholdStep = 1.0f;
-        p.minRepeatability = 1;
-        p.filterByColor = true;
-        p.blobColor = kUnknown;
-        p.filterByArea = true;
-        p.minArea = float(params_.minBlobArea / (pixelSize * pixelSize));
-        p.maxArea = FLT_MAX;
-        p.filterByCircularity = false;
-        p.filterByInertia = params_.filterByInertia;
-        p.minInertiaRatio = float(params_.minInertiaRatio);
-        p.maxInertiaRatio = FLT_MAX;
-        p.filterByConvexity = true;
-        p.minConvexity = float(params_.minConvexity);
-        p.maxConvexity = FLT_MAX;
-        return cv::SimpleBlobDetector::create(p);
-    }
-
-    std::vector<FrontierRegion> FrontierDetector::blobs(const cv::Mat &image,
+    std::vector<FrontierRegion> FrontierDetector::blobs(const cv::Mat &binary,
                                                         const SliceGeometry &g, double z,
-                                                        cv::SimpleBlobDetector &detector) const
+                                                        BlobScratch &scratch) const
     {
-        std::vector<cv::KeyPoint> keypoints;
-        detector.detect(image, keypoints);
+        // SimpleBlobDetector's findBlobs() and keypoint step for one binary image (the
+        // threshold pass at 127 and the grouping across thresholds are identities here: the
+        // image is binary already and there is one threshold), with its filters in its order
+        // and its float parameters: minArea, minInertiaRatio and minConvexity are floats there,
+        // and the maximum of each is FLT_MAX.
+        const float minArea = float(params_.minBlobArea / (g.pixelSize * g.pixelSize));
+        const float minInertiaRatio = float(params_.minInertiaRatio);
+        const float minConvexity = float(params_.minConvexity);
+        cv::findContours(binary, scratch.contours, cv::RETR_LIST, cv::CHAIN_APPROX_NONE);
         std::vector<FrontierRegion> regions;
-        regions.reserve(keypoints.size());
-        for (const cv::KeyPoint &k : keypoints)
+        for (const std::vector<cv::Point> &contour : scratch.contours)
         {
-            const double radius = 0.5 * double(k.size) * g.pixelSize;  // size is a diameter
-            regions.push_back({g.toWorld(k.pt.x, k.pt.y, z), radius, 4.0 * radius * radius});
+            // Most contours are specks and holes the area filter drops: their area (exactly the
+            // moments' m00) is one integer pass, so their full moments are never computed.
+            const double area = 0.5 * double(std::llabs(twiceSignedArea(contour)));
+            if (area < minArea || area >= FLT_MAX)
+                continue;
+            const cv::Moments m = cv::moments(contour);
+            double confidence = 1.0;
+            if (params_.filterByInertia)
+            {
+                const double denominator =
+                    std::sqrt(std::pow(2 * m.mu11, 2) + std::pow(m.mu20 - m.mu02, 2));
+                double ratio = 1.0;
+                if (denominator > 1e-2)
+                {
+                    const double cosmin = (m.mu20 - m.mu02) / denominator;
+                    const double sinmin = 2 * m.mu11 / denominator;
+                    const double cosmax = -cosmin;
+                    const double sinmax = -sinmin;
+                    const double imin = 0.5 * (m.mu20 + m.mu02) - 0.5 * (m.mu20 - m.mu02) * cosmin -
+                                        m.mu11 * sinmin;
+                    const double imax = 0.5 * (m.mu20 + m.mu02) - 0.5 * (m.mu20 - m.mu02) * cosmax -
+                                        m.mu11 * sinmax;
+                    ratio = imin / imax;
+                }
+                if (ratio < minInertiaRatio || ratio >= FLT_MAX)
+                    continue;
+                confidence = ratio * ratio;
+            }
+            const double hull = convexHullArea(contour, scratch);
+            if (std::fabs(hull) < DBL_EPSILON)
+                continue;
+            const double convexity = m.m00 / hull;
+            if (convexity < minConvexity || convexity >= FLT_MAX)
+                continue;
+            if (m.m00 == 0.0)
+                continue;
+            const cv::Point2d location(m.m10 / m.m00, m.m01 / m.m00);
+            if (binary.at<unsigned char>(cvRound(location.y), cvRound(location.x)) != kUnknown)
+                continue;
+            // Radius: the median distance from the centre to the contour points (the mean of
+            // the two middle ones for an even count); selection finds the same order statistics
+            // as a full sort.
+            std::vector<double> &d = scratch.distances;
+            d.resize(contour.size());
+            for (std::size_t i = 0; i < contour.size(); ++i)
+                d[i] = cv::norm(location - cv::Point2d(contour[i]));
+            const std::size_t upper = d.size() / 2, lower = (d.size() - 1) / 2;
+            std::nth_element(d.begin(), d.begin() + std::ptrdiff_t(upper), d.end());
+            const double dUpper = d[upper];
+            const double dLower =
+                lower == upper ? dUpper
+                               : *std::max_element(d.begin(), d.begin() + std::ptrdiff_t(upper));
+            const double blobRadius = (dLower + dUpper) / 2.;
+            // The keypoint: the confidence-weighted mean of the one centre, in float, with
+            // size (a diameter) 2 * radius in float.
+            cv::Point2d sum(0, 0);
+            sum += confidence * location;
+            sum *= (1. / confidence);
+            const cv::Point2f pt = sum;
+            const float size = float(blobRadius) * 2.0f;
+            const double radius = 0.5 * double(size) * g.pixelSize;
+            regions.push_back({g.toWorld(pt.x, pt.y, z), radius, 4.0 * radius * radius});
         }
         return regions;
     }
@@ -183,22 +331,26 @@ namespace hire::planners
     std::vector<FrontierRegion> FrontierDetector::detectSlice(const OccupancyMap &map,
                                                               double z) const
     {
-        const SliceGeometry g = geometry(map);
-        return blobs(sliceImage(map, z), g, z, *makeBlobDetector(g.pixelSize));
+        cv::Mat binary;
+        fillSlice(map, z, kFree, binary);
+        BlobScratch scratch;
+        return blobs(binary, geometry(map), z, scratch);
     }
 
     std::vector<FrontierRegion> FrontierDetector::detect(const OccupancyMap &map) const
     {
         const SliceGeometry g = geometry(map);
         const std::vector<double> heights = sliceHeights(map);
-        const cv::Ptr<cv::SimpleBlobDetector> detector = makeBlobDetector(g.pixelSize);
+        cv::Mat binary;
+        BlobScratch scratch;
         std::vector<FrontierRegion> all;
         for (std::size_t k = 0; k < heights.size(); ++k)
         {
-            const cv::Mat image = sliceImage(map, heights[k]);
-            std::vector<FrontierRegion> regions = blobs(image, g, heights[k], *detector);
+            // Occupied pixels drawn dark like free ones: the image the detector binarises.
+            fillSlice(map, heights[k], kFree, binary);
+            std::vector<FrontierRegion> regions = blobs(binary, g, heights[k], scratch);
             if (!params_.debugDirectory.empty())
-                writeDebugImage(image, regions, g, k);
+                writeDebugImage(sliceImage(map, heights[k]), regions, g, k);
             all.insert(all.end(), regions.begin(), regions.end());
         }
         return all;
