@@ -170,6 +170,9 @@ namespace hire::test
         // The people here test the module at their height (cool-down, freeze, re-selection); the
         // 3 m box would leave room to fly over them (test_explorer_overfly).
         ep.overflyClearance = 0.0;
+        // Each goal is flown to its arrival, whose outcome the completion cases judge; the
+        // replan before the arrival has its own cases (test_explorer_motion).
+        ep.replanAhead = 0.0;
         return ep;
     }
 }  // namespace hire::test

@@ -70,8 +70,7 @@ BOOST_AUTO_TEST_CASE(where_nobody_was_seen_the_robot_flies_off_without_turning_f
     BOOST_TEST((afterOneSecondFlyingBack(ExplorerParams::BlindTurnWhen::Always) - start).norm() <
                1e-6);
     BOOST_TEST(
-        (afterOneSecondFlyingBack(ExplorerParams::BlindTurnWhen::NearPeople) - start).norm() >
-        0.1);
+        (afterOneSecondFlyingBack(ExplorerParams::BlindTurnWhen::NearPeople) - start).norm() > 0.1);
 }
 
 BOOST_AUTO_TEST_CASE(replanning_ahead_flies_through_the_goals_without_stopping)

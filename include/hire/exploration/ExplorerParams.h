@@ -137,7 +137,7 @@ namespace hire::exploration
         /// the curve arrives, from the moving robot: a new goal is flown to without the stop at
         /// the old one (the robot's acceleration limit makes every stop cost ~2 v/a). 0: the
         /// loop replans at the arrival only.
-        double replanAhead{0.0};
+        double replanAhead{1.0};
         double informativeCheckPeriod{
             1.0};                ///< period of "goal still informative" checks (s), [0.05, 60]
         int maxReselections{5};  ///< path re-selections when people block the trajectory, [0, 100]
