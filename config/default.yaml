@@ -121,7 +121,7 @@ explorer:  # the exploration loop
   initial_spin: true  # true or false; turn a full circle at take-off
   optimize_trajectory: true  # true or false; optimise a B-spline (else fly the polyline)
   check_period: 0.1  # [0.01, 10]; period of trajectory-vs-map/people checks (s)
-  replan_ahead: 1  # [0, 10]; a goal flight asks the planner again this long before it arrives, flying on to a new goal without stopping (s; 0: at the arrival)
+  replan_ahead: 1  # [0, 10]; a goal flight asks the planner again this long before it arrives, flying on to a new goal without stopping (s; HIRE's planners; 0: at the arrival)
   blind_turn: 0.6  # [0, 3.2]; turn on the spot first when the first heading is farther off (rad)
   lead_in_max_speed: 0.3  # [0, 20]; turning on the spot first only below this speed (m/s)
   blind_turn_when: near_people  # always or near_people; that turn before every trajectory (always) or once people are seen, unless flying over them (near_people)

@@ -197,8 +197,8 @@ namespace hire::exploration
             if (exploration_->viewGain(path_.back()) < exploration_->minInformationGain())
                 return ReplanReason::GoalNotInformative;
         }
-        if (params_.replanAhead > 0.0 && !askedAhead_ && !escaping_ && !path_.empty() &&
-            goalSource_ == GoalSource::Planner &&
+        if (params_.replanAhead > 0.0 && exploration_->replansOnTheWay() && !askedAhead_ &&
+            !escaping_ && !path_.empty() && goalSource_ == GoalSource::Planner &&
             t >= trajectory_->curveEndTime() - params_.replanAhead)
         {
             askedAhead_ = true;

@@ -35,7 +35,7 @@ namespace hire::exploration
                 .real("replan_ahead", &E::replanAhead, R::closed(0, 10),
                       "ExplorerParams::replanAhead",
                       "a goal flight asks the planner again this long before it arrives, flying "
-                      "on to a new goal without stopping (s; 0: at the arrival)")
+                      "on to a new goal without stopping (s; HIRE's planners; 0: at the arrival)")
                 .real("blind_turn", &E::blindTurn, R::closed(0, 3.2), "ExplorerParams::blindTurn",
                       "turn on the spot first when the first heading is farther off (rad)")
                 .real("lead_in_max_speed", &E::leadInMaxSpeed, R::closed(0, 20),

@@ -84,10 +84,12 @@ namespace hire::test
             return uninformative && (p - *uninformative).norm() < 1e-6 ? 10.0 : 1000.0;
         }
         double minInformationGain() const override { return 50.0; }
+        bool replansOnTheWay() const override { return onTheWay; }
         void retireViewsNear(const Vec3 &p, double /*radius*/) override { retired.push_back(p); }
 
         std::size_t flownTo() const { return next_; }
         std::vector<Vec3> starts;           ///< every solve() call's start position
+        bool onTheWay{true};                ///< what replansOnTheWay() answers
         std::vector<Vec3> retired;          ///< every retireViewsNear() call's point
         std::vector<Vec3> blockedSeen;      ///< every point reselect() was told to avoid
         std::optional<Vec3> uninformative;  ///< a view whose gain is below the threshold

@@ -39,12 +39,13 @@ namespace
         double slowest{1e9};
         std::vector<exploration::IterationRecord> iterations;
     };
-    LineFlight flyTheLine(double replanAhead)
+    LineFlight flyTheLine(double replanAhead, bool onTheWay = true)
     {
         ExplorerParams ep = quietLoop();
         ep.replanAhead = replanAhead;
         ep.completionCheck = false;
         Rig rig(kLine, ep);
+        rig.planner->onTheWay = onTheWay;
         LineFlight f;
         bool departed = false;
         for (double t = 0.0; t < 60.0 && !rig.explorer->complete(); t += 0.05)
@@ -121,4 +122,14 @@ BOOST_AUTO_TEST_CASE(the_same_goal_found_ahead_is_flown_on_to_and_judged_on_its_
             retired = retired || (p - goal).norm() < 1e-6;
         BOOST_TEST(retired == !seen, (seen ? "seen" : "control"));
     }
+}
+
+BOOST_AUTO_TEST_CASE(a_planner_that_does_not_replan_on_the_way_is_asked_at_the_arrival_only)
+{
+    // ExplorationPlanner::replansOnTheWay false (the frontier and tour baselines): replanAhead
+    // has no effect, the robot stops at every goal.
+    const LineFlight f = flyTheLine(1.0, false);
+    BOOST_TEST(f.slowest < 0.05);
+    for (const auto &r : f.iterations)
+        BOOST_TEST((r.reason != ReplanReason::Arriving));
 }

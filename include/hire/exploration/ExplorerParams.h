@@ -135,8 +135,9 @@ namespace hire::exploration
         double checkPeriod{0.1};  ///< period of trajectory-vs-map/people checks (s), [0.01, 10]
         /// A flight to a planner's goal asks the planner again this long (s), [0, 10], before
         /// the curve arrives, from the moving robot: a new goal is flown to without the stop at
-        /// the old one (the robot's acceleration limit makes every stop cost ~2 v/a). 0: the
-        /// loop replans at the arrival only.
+        /// the old one (the robot's acceleration limit makes every stop cost ~2 v/a). Only for
+        /// planners that replan on the way (ExplorationPlanner::replansOnTheWay: HIRE's
+        /// variants). 0: the loop replans at the arrival only.
         double replanAhead{1.0};
         double informativeCheckPeriod{
             1.0};                ///< period of "goal still informative" checks (s), [0.05, 60]

@@ -68,6 +68,12 @@ namespace hire::planners
         }
         /// The gain threshold below which a view is uninformative.
         virtual double minInformationGain() const = 0;
+        /// True when the planner may be asked again before the robot reaches its goal and its
+        /// new path flown at once (exploration::ExplorerParams::replanAhead). A planner whose
+        /// goals are single poses that must be reached to count (a view of one frontier
+        /// cluster) answers false: asked on the way it gives up goals whose view is half seen.
+        /// Default: false.
+        virtual bool replansOnTheWay() const { return false; }
         /// Views near p proved unproductive (the robot reached a goal there and the map hardly
         /// grew, e.g. the predicted unknown voxels lie inside an obstacle whose surface the map has
         /// not closed): the planner should not choose goals within radius of p again. This is all

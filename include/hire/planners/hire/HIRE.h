@@ -116,6 +116,9 @@ namespace hire::planners
         double viewGain(const Vec3 &p) const override;
         double viewYaw(const Vec3 &p) const override;
         double minInformationGain() const override { return params_.minInformationGain; }
+        /// Every roadmap node carries a gain the next iteration re-evaluates: a goal left on
+        /// the way keeps what its view still offers.
+        bool replansOnTheWay() const override { return true; }
         /// Retires the nodes within radius of p as goals (as if visited max_goal_visits times),
         /// and every node added there later: the region stays retired until clear().
         void retireViewsNear(const Vec3 &p, double radius) override;
