@@ -269,15 +269,21 @@ namespace hire::exploration
         return trajectory_->sample(t - trajectory_->startTime());
     }
 
-    void Explorer::replan(double t, const Vec3 &position, const Vec3 &velocity, double yaw,
-                          ReplanReason reason)
+    ompl::base::PlannerStatus Explorer::startIteration(double t, const Vec3 &position, double yaw,
+                                                       ReplanReason reason, IterationRecord &rec)
     {
-        IterationRecord rec;
         lastPlan_ = t;
         rec.time = t;
         rec.reason = reason;
         noteOutcome(t, position, yaw, reason);
-        const ompl::base::PlannerStatus status = plan(position, yaw, rec);
+        return plan(position, yaw, rec);
+    }
+
+    void Explorer::replan(double t, const Vec3 &position, const Vec3 &velocity, double yaw,
+                          ReplanReason reason)
+    {
+        IterationRecord rec;
+        const ompl::base::PlannerStatus status = startIteration(t, position, yaw, reason, rec);
 
         hoverPosition_ = position;
         hoverYaw_ = yaw;
@@ -328,18 +334,14 @@ namespace hire::exploration
     void Explorer::replanAhead(double t, const Vec3 &position, const Vec3 &velocity, double yaw)
     {
         IterationRecord rec;
-        lastPlan_ = t;
-        rec.time = t;
-        rec.reason = ReplanReason::Arriving;
-        noteOutcome(t, position, yaw, rec.reason);
-        const std::size_t flightStart = knownAtGoalFlight_;
-        const ompl::base::PlannerStatus status = plan(position, yaw, rec);
+        const ompl::base::PlannerStatus status =
+            startIteration(t, position, yaw, ReplanReason::Arriving, rec);
+        // flyToGoal replaces the trajectory even when it fails; the goal (path_, goalGain_,
+        // knownAtGoalFlight_) only when a new flight begins (beginGoalFlight).
         std::unique_ptr<trajectory::Trajectory> flying = std::move(trajectory_);
-        const std::vector<Vec3> flyingPath = path_;
-        const double flyingGain = goalGain_;
         const bool flyingUnfrozen = unfrozen_;
         const std::optional<Vec3> next = solutionGoal(status);
-        if (next && !sameGoal(*next, flyingPath.back()))
+        if (next && !sameGoal(*next, path_.back()))
         {
             const auto t1 = SteadyClock::now();
             flyToGoal(t, position, velocity, yaw, true, rec);
@@ -350,14 +352,23 @@ namespace hire::exploration
             // The same goal, none, or nothing safe from the people: the flight goes on, and its
             // arrival is judged on all it saw since it began.
             trajectory_ = std::move(flying);
-            path_ = flyingPath;
-            goalGain_ = flyingGain;
             unfrozen_ = flyingUnfrozen;
-            knownAtGoalFlight_ = flightStart;
             askedAhead_ = true;
             rec.action = LoopAction::FlewOn;
         }
         records_.push_back(rec);
+    }
+
+    void Explorer::beginGoalFlight(double t, const std::vector<Vec3> &pts, double gainVolume,
+                                   TrajectoryKind kind, IterationRecord &rec)
+    {
+        rec.spline = kind == TrajectoryKind::Spline;
+        path_ = pts;
+        goalGain_ = gainVolume;
+        rec.goal = pts.back();
+        rec.goalGain = gainVolume;
+        lastInformativeCheck_ = t;
+        knownAtGoalFlight_ = map_->knownVoxelCount();
     }
 
     std::optional<Vec3> Explorer::solutionGoal(ompl::base::PlannerStatus status) const
@@ -382,7 +393,7 @@ namespace hire::exploration
         // (expected against obtained).
         const double voxel = std::pow(map_->resolution(), 3);
         const double sinceIteration =
-            (double(map_->knownVoxelCount()) - double(knownAtGoalFlight_)) * voxel;
+            (double(map_->knownVoxelCount()) - double(knownAtIteration_)) * voxel;
         // What the flight to the goal gained: the same but after a replanAhead that flew on.
         const double gained =
             (double(map_->knownVoxelCount()) - double(knownAtGoalFlight_)) * voxel;
@@ -431,8 +442,7 @@ namespace hire::exploration
             lastEnclosed_ = rec.time;
             enclosed_.apply(*map_);
         }
-        knownAtTrajectoryStart_ = map_->knownVoxelCount();
-        knownAtGoalFlight_ = knownAtTrajectoryStart_;
+        knownAtIteration_ = map_->knownVoxelCount();
         exploration_->notifyMapChanges(map_->takeChanges());
         exploration_->notifyFlownPath(flown_);
         flown_.clear();
@@ -485,12 +495,9 @@ namespace hire::exploration
             }
             if (kind != TrajectoryKind::Failed)
             {
-                rec.spline = kind == TrajectoryKind::Spline;
-                path_ = pts;
-                goalGain_ = exploration_->viewGain(path_.back()) * std::pow(map_->resolution(), 3);
-                rec.goal = path_.back();
-                rec.goalGain = goalGain_;
-                lastInformativeCheck_ = t;
+                beginGoalFlight(
+                    t, pts, exploration_->viewGain(pts.back()) * std::pow(map_->resolution(), 3),
+                    kind, rec);
                 unfreezes_ += unfrozen_ ? 1 : 0;
                 return;
             }

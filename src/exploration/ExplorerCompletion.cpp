@@ -91,13 +91,8 @@ namespace hire::exploration
         const TrajectoryKind kind = startTrajectory(t, pts, yaws, yaw, velocity, rec);
         if (kind == TrajectoryKind::Failed)
             return false;
-        rec.spline = kind == TrajectoryKind::Spline;
+        beginGoalFlight(t, pts, gainVolume, kind, rec);
         rec.action = LoopAction::CompletionCheck;
-        path_ = pts;
-        goalGain_ = gainVolume;
-        rec.goal = goal;
-        rec.goalGain = goalGain_;
-        lastInformativeCheck_ = t;
         return true;
     }
 

@@ -121,6 +121,12 @@ BOOST_AUTO_TEST_CASE(the_same_goal_found_ahead_is_flown_on_to_and_judged_on_its_
         for (const Vec3 &p : rig.planner->retired)
             retired = retired || (p - goal).norm() < 1e-6;
         BOOST_TEST(retired == !seen, (seen ? "seen" : "control"));
+        // iterations.csv's gained_m3 counts each voxel once over the rows: the 9 m^3 in the
+        // row the flight began with, none again in its 'flew on' row.
+        double recorded = 0.0;
+        for (const auto &r : rig.explorer->iterations())
+            recorded += std::isfinite(r.gainedVolume) ? r.gainedVolume : 0.0;
+        BOOST_TEST(std::abs(recorded - (seen ? 9.0 : 0.0)) < 1e-6, "recorded " << recorded);
     }
 }
 

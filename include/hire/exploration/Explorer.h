@@ -100,6 +100,9 @@ namespace hire::exploration
         /// Why the loop replans now, if it does (an escape under way may side-step again here).
         std::optional<ReplanReason> replanReason(double t, const Vec3 &position,
                                                  const Vec3 &velocity, double yaw);
+        /// An iteration's common start: its record, the last goal's outcome, the planner's call.
+        ompl::base::PlannerStatus startIteration(double t, const Vec3 &position, double yaw,
+                                                 ReplanReason reason, IterationRecord &rec);
         /// One iteration: the last goal's outcome, the planner's call, completion, the trajectory
         /// to the goal found, or a recovery when the planner refuses the start.
         void replan(double t, const Vec3 &position, const Vec3 &velocity, double yaw,
@@ -132,6 +135,11 @@ namespace hire::exploration
         TrajectoryKind startTrajectory(double t, const std::vector<Vec3> &points,
                                        const std::vector<double> &yaws, double startYaw,
                                        const Vec3 &startVelocity, IterationRecord &rec);
+        /// A trajectory of the given kind flies to the goal pts.back(), predicted to gain
+        /// gainVolume (m^3): the goal's state (path_, goalGain_, what its arrival is judged on)
+        /// and its record.
+        void beginGoalFlight(double t, const std::vector<Vec3> &pts, double gainVolume,
+                             TrajectoryKind kind, IterationRecord &rec);
         /// Puts the braking from velocity before the polyline points (points.front() being the
         /// robot): its stopping point, and the robot's position again when the straight way on
         /// from there is not clear. Returns the speed the polyline starts at (0 when the braking
@@ -364,10 +372,10 @@ namespace hire::exploration
             double gained;
         };
         std::vector<RetiredView> retiredViews_;
-        std::size_t knownAtTrajectoryStart_{0};  ///< known voxels at the last planner call
-        std::size_t knownAtGoalFlight_{0};       ///< ... when the flight to the goal began
-        bool askedAhead_{false};                 ///< replanAhead asked during this flight
-        double goalGain_{0.0};  ///< predicted gain (m^3) of the goal being flown to
+        std::size_t knownAtIteration_{0};   ///< known voxels at the last planner call
+        std::size_t knownAtGoalFlight_{0};  ///< ... when the flight to the goal began
+        bool askedAhead_{false};            ///< replanAhead asked during this flight
+        double goalGain_{0.0};              ///< predicted gain (m^3) of the goal being flown to
         /// Who chose the goal being flown to.
         enum class GoalSource
         {
