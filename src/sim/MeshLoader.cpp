@@ -2,12 +2,15 @@
 
 #include "hire/sim/MeshLoader.h"
 
+#include "hire/core/ChildProcess.h"
+
 #include <assimp/config.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
 #include <assimp/Importer.hpp>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <sstream>
 
@@ -64,6 +67,51 @@ namespace hire::sim
             for (unsigned c = 0; c < node.mNumChildren; ++c)
                 addNode(scene, *node.mChildren[c], T, out);
         }
+
+        std::vector<Triangle> importTriangles(const std::string &path)
+        {
+            Assimp::Importer importer;
+            // Gazebo ignores COLLADA's up axis (Assimp would turn a Z_UP file to Y_UP).
+            importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
+            importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,
+                                        aiPrimitiveType_POINT | aiPrimitiveType_LINE);
+            const aiScene *scene =
+                importer.ReadFile(path, aiProcess_Triangulate | aiProcess_SortByPType);
+            if (!scene || !scene->mRootNode || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE))
+                throw InvalidInput("mesh file '" + path +
+                                   "' cannot be read: " + importer.GetErrorString());
+            std::vector<Triangle> out;
+            addNode(*scene, *scene->mRootNode, aiMatrix4x4(), out);
+            if (out.empty())
+                throw InvalidInput("mesh file '" + path + "' holds no triangle");
+            for (const Triangle &t : out)
+                if (!t.a.allFinite() || !t.b.allFinite() || !t.c.allFinite())
+                    throw InvalidInput("mesh file '" + path + "' has a non-finite vertex");
+            return out;
+        }
+
+        /// Triangles as their nine coordinates each, in the order a, b, c.
+        std::string packTriangles(const std::vector<Triangle> &tris)
+        {
+            std::string out(tris.size() * 9 * sizeof(double), '\0');
+            char *p = out.data();
+            for (const Triangle &t : tris)
+                for (const Vec3 *v : {&t.a, &t.b, &t.c})
+                    for (int k = 0; k < 3; ++k, p += sizeof(double))
+                        std::memcpy(p, &(*v)[k], sizeof(double));
+            return out;
+        }
+
+        std::vector<Triangle> unpackTriangles(const std::string &bytes)
+        {
+            std::vector<Triangle> out(bytes.size() / (9 * sizeof(double)));
+            const char *p = bytes.data();
+            for (Triangle &t : out)
+                for (Vec3 *v : {&t.a, &t.b, &t.c})
+                    for (int k = 0; k < 3; ++k, p += sizeof(double))
+                        std::memcpy(&(*v)[k], p, sizeof(double));
+            return out;
+        }
     }  // namespace
 
     std::vector<std::string> modelSearchPath(const std::vector<std::string> &extra,
@@ -115,23 +163,31 @@ namespace hire::sim
 
     std::vector<Triangle> readMeshFile(const std::string &path)
     {
-        Assimp::Importer importer;
-        // Gazebo ignores COLLADA's up axis (Assimp would turn a Z_UP file to Y_UP).
-        importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
-        importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,
-                                    aiPrimitiveType_POINT | aiPrimitiveType_LINE);
-        const aiScene *scene =
-            importer.ReadFile(path, aiProcess_Triangulate | aiProcess_SortByPType);
-        if (!scene || !scene->mRootNode || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE))
-            throw InvalidInput("mesh file '" + path +
-                               "' cannot be read: " + importer.GetErrorString());
-        std::vector<Triangle> out;
-        addNode(*scene, *scene->mRootNode, aiMatrix4x4(), out);
-        if (out.empty())
-            throw InvalidInput("mesh file '" + path + "' holds no triangle");
-        for (const Triangle &t : out)
-            if (!t.a.allFinite() || !t.b.allFinite() || !t.c.allFinite())
-                throw InvalidInput("mesh file '" + path + "' has a non-finite vertex");
-        return out;
+        // Assimp runs in a child process: its importers crash on some malformed files (a
+        // COLLADA <float_array> without count), and a crash must be a refused file, not ours.
+        const ChildResult r = runInChildProcess(
+            [&]
+            {
+                try
+                {
+                    return packTriangles(importTriangles(path));
+                }
+                catch (const std::bad_alloc &)
+                {
+                    throw InvalidInput("mesh file '" + path + "' cannot be read: out of memory");
+                }
+            });
+        switch (r.outcome)
+        {
+            case ChildOutcome::Returned:
+                return unpackTriangles(r.bytes);
+            case ChildOutcome::Threw:
+                throw InvalidInput(r.bytes);
+            case ChildOutcome::Crashed:
+                break;
+        }
+        throw InvalidInput("mesh file '" + path + "' cannot be read: the importer (Assimp) " +
+                           (r.signal ? "crashed on it (signal " + std::to_string(r.signal) + ")"
+                                     : std::string("ended without an answer")));
     }
 }  // namespace hire::sim

@@ -258,6 +258,43 @@ BOOST_AUTO_TEST_CASE(an_ascii_stl_loads)
     BOOST_TEST(near(b.max(), Vec3(1, 1, 0)));
 }
 
+// Assimp 5.2 dereferences null on a COLLADA <float_array> without its count attribute (found by
+// the mesh_file fuzz target): the import runs in a child process, so the file is refused by
+// name and this process goes on. The same file with count loads its one triangle.
+BOOST_AUTO_TEST_CASE(a_file_the_importer_crashes_on_is_refused)
+{
+    const auto dae = [](const std::string &countAttribute)
+    {
+        return "<?xml version=\"1.0\" encoding=\"utf-8\"?>\n"
+               "<COLLADA xmlns=\"http://www.collada.org/2005/11/COLLADASchema\" "
+               "version=\"1.4.1\">\n"
+               "<library_geometries><geometry id=\"g\"><mesh>\n"
+               "<source id=\"p\"><float_array id=\"pa\" " +
+               countAttribute +
+               ">0 0 0 1 0 0 0 1 0</float_array>\n"
+               "<technique_common><accessor source=\"#pa\" count=\"3\" stride=\"3\">\n"
+               "<param name=\"X\" type=\"float\"/><param name=\"Y\" type=\"float\"/>"
+               "<param name=\"Z\" type=\"float\"/>\n"
+               "</accessor></technique_common></source>\n"
+               "<vertices id=\"v\"><input semantic=\"POSITION\" source=\"#p\"/></vertices>\n"
+               "<triangles count=\"1\"><input semantic=\"VERTEX\" source=\"#v\" offset=\"0\"/>"
+               "<p>0 1 2</p></triangles>\n"
+               "</mesh></geometry></library_geometries>\n"
+               "<library_visual_scenes><visual_scene id=\"s\"><node id=\"n\">"
+               "<instance_geometry url=\"#g\"/></node></visual_scene></library_visual_scenes>\n"
+               "<scene><instance_visual_scene url=\"#s\"/></scene>\n</COLLADA>\n";
+    };
+    const fs::path root = kDir / "crash";
+    writeFile(root / "good.dae", dae("count=\"9\""));
+    BOOST_TEST(hire::sim::readMeshFile((root / "good.dae").string()).size() == 1u);
+
+    writeFile(root / "nocount.dae", dae(""));
+    const std::string e =
+        errorOf([&] { hire::sim::readMeshFile((root / "nocount.dae").string()); });
+    BOOST_TEST(e.find((root / "nocount.dae").string()) != std::string::npos, e);
+    BOOST_TEST(e.find("crashed") != std::string::npos, e);
+}
+
 // The paper authors' tunnel (COLLADA, Z_UP, metres; its node matrix scales millimetres): the
 // floor lies at z = 0 and the tube runs 50 m along x, 8 m wide and 8 m tall.
 BOOST_AUTO_TEST_CASE(shared_tunnel_loads)

@@ -35,8 +35,8 @@ namespace hire::sim
      * STL, OBJ and the other formats Assimp reads. Node transforms are applied and so is
      * COLLADA's `<unit meter>`; COLLADA's `<up_axis>` is ignored, as Gazebo ignores it (a Y_UP
      * model needs a rotation in its SDF pose there too). Points and lines are dropped, polygons
-     * triangulated. Throws InvalidInput naming the file when Assimp cannot read it or it holds
-     * no triangle.
+     * triangulated. Throws InvalidInput naming the file when Assimp cannot read it, crashes on
+     * it (the import runs in a child process, runInChildProcess) or it holds no triangle.
      */
     std::vector<Triangle> readMeshFile(const std::string &path);
 }  // namespace hire::sim
