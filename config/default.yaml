@@ -40,10 +40,12 @@ planner:  # OMPL parameters of run.planner (hire); its seed is run.seed
   min_path_time: 0.1  # [0.001, 10]; lower bound of t_est (s)
   near_candidates: 10  # an integer in [0, 1000]; goals nearest by roadmap distance also scored; 0 = Alg. 2 (ours)
   neighbours: 15  # an integer in [1, 100]; k nearest nodes for extension and connection
+  path_shortcut: true  # true or false; fly straight shortcuts between the path's nodes (ours; false: node to node)
   ray_jitter: 0.5  # [0, 0.5]; jitter of the occlusion rays against aliasing (cell widths)
   reconnect_failures: 500  # an integer in [0, 100000]; failed samples of the start-component expansion; 0 = off (ours)
   reconnect_goal_bias: 0  # [0, 1]; share of those samples stepping towards a goal outside the component
   reconnect_horizontal: 0.5  # [0, 1]; share of those samples moved to the height of their node
+  shortcut_clearance: 0.5  # [0, 5]; clearance a shortcut keeps, at most the replaced nodes' own (m)
   surface_gap_depth: 2  # an integer in [0, 126]; unknown voxels a ray counts past a hole in a mapped surface; 0 = eq. 2 (ours)
   tour_local_radius: 3  # [0, 50]; goals this close along the roadmap come before the tour (m; 0: off)
   tour_max_regions: 40  # an integer in [2, 500]; regions in that tour at most

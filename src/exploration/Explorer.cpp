@@ -312,7 +312,7 @@ namespace hire::exploration
                 complete_ = true;
         }
         const auto t1 = SteadyClock::now();
-        flyToGoal(t, position, velocity, yaw, solved, rec);
+        flyToGoal(t, position, velocity, yaw, solved, FlightStart::Here, rec);
         if (!trajectory_)
             unfrozen_ = false;  // side-steps are checked against everyone's prediction
         rec.trajectoryMs = millisecondsSince(t1);
@@ -344,7 +344,7 @@ namespace hire::exploration
         if (next && !sameGoal(*next, path_.back()))
         {
             const auto t1 = SteadyClock::now();
-            flyToGoal(t, position, velocity, yaw, true, rec);
+            flyToGoal(t, position, velocity, yaw, true, FlightStart::OnTheWay, rec);
             rec.trajectoryMs = millisecondsSince(t1);
         }
         if (!trajectory_)
@@ -468,7 +468,7 @@ namespace hire::exploration
     }
 
     void Explorer::flyToGoal(double t, const Vec3 &position, const Vec3 &velocity, double yaw,
-                             bool solved, IterationRecord &rec)
+                             bool solved, FlightStart start, IterationRecord &rec)
     {
         // IV-D: when people block the trajectory, re-select another roadmap path (no collision
         // checks needed) rather than stopping; hover when nothing is feasible.
@@ -492,6 +492,12 @@ namespace hire::exploration
                 trajectory_.reset();
                 kind = TrajectoryKind::Failed;
                 refusedGoals.push_back(pts.back());
+            }
+            if (kind != TrajectoryKind::Failed && start == FlightStart::OnTheWay &&
+                leadInLeavesPlannerSpace(t, velocity))
+            {
+                trajectory_.reset();  // the flight it would replace goes on (replanAhead)
+                return;
             }
             if (kind != TrajectoryKind::Failed)
             {

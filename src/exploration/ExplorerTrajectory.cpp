@@ -208,4 +208,17 @@ namespace hire::exploration
                                            2.0 * map_->resolution())
             .has_value();
     }
+
+    bool Explorer::leadInLeavesPlannerSpace(double t, const Vec3 &velocity) const
+    {
+        const double local = t - trajectory_->startTime();
+        const double step = map_->resolution() / params_.maxVelocity;
+        const double until = std::min(trajectory_->duration(),
+                                      local + velocity.norm() / params_.maxAcceleration + step);
+        for (double tau = std::max(0.0, local); tau <= until; tau += step)
+            if (!map_->isBoxFree(trajectory_->sample(tau).position, plannerHalf_,
+                                 UnknownPolicy::Occupied))
+                return true;
+        return false;
+    }
 }  // namespace hire::exploration

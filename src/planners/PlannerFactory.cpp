@@ -62,14 +62,15 @@ namespace hire::planners
                 // Alg. 1, Alg. 2 and eq. 2 as the paper writes them: none of our additions
                 // (goals nearest along the roadmap, the start component's expansion, forgetting
                 // voxels a reached view did not see, the tour order over goal regions and its
-                // local goals first, rays stopped at surface gaps). The defect fixes stay
-                // (docs/design.md).
+                // local goals first, rays stopped at surface gaps, shortcuts between the path's
+                // nodes). The defect fixes stay (docs/design.md).
                 p->setName("HIRE-paper");
                 p->hireParams().nearCandidates = 0;
                 p->hireParams().reconnectFailures = 0;
                 p->hireParams().forgetUnseen = false;
                 p->hireParams().tourOrder = false;
                 p->hireParams().tourLocalRadius = 0.0;
+                p->hireParams().pathShortcut = false;
                 p->gainParams().surfaceGapDepth = 0;
             }
             return p;

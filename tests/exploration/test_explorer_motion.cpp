@@ -2,8 +2,11 @@
 // (ExplorerParams::blindTurnWhen), and the replan before the arrival that flies on to the next
 // goal without stopping (ExplorerParams::replanAhead).
 #define BOOST_TEST_MODULE ExplorerMotion
+#include <algorithm>
 #include <boost/test/unit_test.hpp>
 #include <cmath>
+#include <optional>
+#include <utility>
 #include <vector>
 
 #include "ScriptedViews.h"
@@ -138,4 +141,45 @@ BOOST_AUTO_TEST_CASE(a_planner_that_does_not_replan_on_the_way_is_asked_at_the_a
     BOOST_TEST(f.slowest < 0.05);
     for (const auto &r : f.iterations)
         BOOST_TEST((r.reason != ReplanReason::Arriving));
+}
+
+namespace
+{
+    /// The goal at x, then one back at (5, 2, 1), replanning 1 s ahead: the rows of the mission
+    /// and the largest x the planner's box (0.3 m half extent in x) reached.
+    std::pair<std::vector<exploration::IterationRecord>, double> reverseAfter(double x)
+    {
+        ExplorerParams ep = quietLoop();
+        ep.replanAhead = 1.0;
+        ep.completionCheck = false;
+        Rig rig({Vec3(x, 2, 1), Vec3(5, 2, 1)}, ep);
+        double reach = 0.0;
+        rig.run(40.0, [&](double) { reach = std::max(reach, rig.ref.position.x() + 0.3); });
+        return {rig.explorer->iterations(), reach};
+    }
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(a_flight_on_that_momentum_would_carry_out_of_known_space_is_not_taken)
+{
+    // Known free up to x = 9.7. The first goal's planner box reaches 9.65; 1 s before its
+    // arrival the robot still flies at speed, and a turn back to (5, 2, 1) from there would
+    // carry the box past 9.7 before it turns: the flight to the first goal goes on (FlewOn),
+    // it brakes there, and turns back at the arrival. The control, 2 m short of the edge, flies
+    // on to the new goal at speed.
+    const auto [edge, edgeReach] = reverseAfter(9.35);
+    const auto [open, openReach] = reverseAfter(7.35);
+    // The first call ahead of an arrival (at the first goal): what came of it.
+    auto firstAhead = [](const std::vector<exploration::IterationRecord> &rows)
+    {
+        for (const auto &r : rows)
+            if (r.reason == ReplanReason::Arriving)
+                return std::optional<LoopAction>(r.action);
+        return std::optional<LoopAction>();
+    };
+    BOOST_REQUIRE(firstAhead(edge).has_value());
+    BOOST_REQUIRE(firstAhead(open).has_value());
+    BOOST_TEST((*firstAhead(edge) == LoopAction::FlewOn));
+    BOOST_TEST((*firstAhead(open) != LoopAction::FlewOn));
+    BOOST_TEST(edgeReach <= 9.7 + 1e-9, "reach " << edgeReach);
+    BOOST_TEST(openReach > 7.35 + 0.3 + 0.05, "reach " << openReach);  // momentum: past the goal
 }

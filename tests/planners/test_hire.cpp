@@ -288,6 +288,7 @@ BOOST_AUTO_TEST_CASE(hire_paper_is_the_paper_s_algorithm)
     BOOST_TEST(paper->hireParams().reconnectFailures == 0);
     BOOST_TEST(!paper->hireParams().forgetUnseen);
     BOOST_TEST(!paper->hireParams().tourOrder);
+    BOOST_TEST(!paper->hireParams().pathShortcut);
     BOOST_TEST(paper->gainParams().surfaceGapDepth == 0);  // eq. 2 as written
     BOOST_TEST(paper->hireParams().heuristicSampling);
     BOOST_TEST(paper->hireParams().seed == 3);
@@ -295,6 +296,7 @@ BOOST_AUTO_TEST_CASE(hire_paper_is_the_paper_s_algorithm)
         std::dynamic_pointer_cast<HIRE>(planners::makeExplorationPlanner("hire", w.si, w.map, 3));
     BOOST_TEST(ours->hireParams().nearCandidates == 10);
     BOOST_TEST(ours->hireParams().forgetUnseen);
+    BOOST_TEST(ours->hireParams().pathShortcut);
     // Ours: rays stop two voxels past a surface gap (docs/design.md); the parameter's value.
     BOOST_TEST(ours->gainParams().surfaceGapDepth == 2);
     BOOST_TEST(ours->params()["surface_gap_depth"].getValue() == "2");

@@ -118,11 +118,24 @@ namespace hire::exploration
         /// Hands the map's changes and the flown path to the planner and runs it from position
         /// (timings and status into rec).
         ompl::base::PlannerStatus plan(const Vec3 &position, double yaw, IterationRecord &rec);
+        /// Where a goal flight begins.
+        enum class FlightStart
+        {
+            Here,      ///< where the robot is, flying or not: it must go somewhere
+            OnTheWay,  ///< on the way to the current goal (replanAhead), which it may keep
+        };
         /// Flies the planner's path (solved) or, when people refuse it, a re-selected one (IV-D);
-        /// no trajectory when none is feasible.
+        /// no trajectory when none is feasible. OnTheWay, a trajectory whose lead-in leaves the
+        /// planner's space (leadInLeavesPlannerSpace) is dropped too, without a re-selection.
         void flyToGoal(double t, const Vec3 &position, const Vec3 &velocity, double yaw,
-                       bool solved, IterationRecord &rec);
+                       bool solved, FlightStart start, IterationRecord &rec);
         bool pathBlocked(double t) const;
+        /// True when the new trajectory, while the robot could still be braking from its start
+        /// speed (speed / max acceleration, and the map resolution's flight), puts the planner's
+        /// box (robot box + margin) on a voxel not known free. A flight on at speed curves
+        /// through where momentum takes it, past the goal it was braking to; the planner's own
+        /// states keep that margin because a wall's face may lie inside a voxel mapped free.
+        bool leadInLeavesPlannerSpace(double t, const Vec3 &velocity) const;
         enum class TrajectoryKind
         {
             Spline,    ///< the optimised B-spline

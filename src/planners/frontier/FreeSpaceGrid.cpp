@@ -1,5 +1,7 @@
 #include "hire/planners/frontier/FreeSpaceGrid.h"
+
 #include "hire/planners/HeightBand.h"
+#include "hire/planners/PathShortcut.h"
 
 #include <algorithm>
 #include <cmath>
@@ -262,15 +264,16 @@ namespace hire::planners
         std::vector<double> clear(points.size());
         for (std::size_t k = 0; k < points.size(); ++k)
             clear[k] = clearanceAt(points[k]);
-        // A shortcut a-b replacing points i..j must keep their smallest clearance (the map's
-        // distance is quantised to voxels: half a voxel of slack).
-        auto keepsClearance = [&](const Vec3 &a, const Vec3 &b, double wanted)
+        auto clearance = [this](const Vec3 &p) { return clearanceAt(p); };
+        // A shortcut a-b replacing points i..k must keep their smallest clearance and stay out
+        // of the blocked spheres.
+        auto segmentOk = [&](std::size_t i, std::size_t k)
         {
-            const double step = map_->resolution();
-            const int n = std::max(1, int(std::ceil((b - a).norm() / step)));
-            for (int s = 0; s <= n; ++s)
-                if (clearanceAt(a + (b - a) * (double(s) / n)) < wanted - 0.5 * step)
-                    return false;
+            const Vec3 &a = points[i], &b = points[k];
+            const double wanted =
+                *std::min_element(clear.begin() + long(i), clear.begin() + long(k) + 1);
+            if (!keepsClearance(a, b, wanted, map_->resolution(), clearance))
+                return false;
             for (const auto &[q, r] : blocked_)
             {
                 const Vec3 d = b - a;
@@ -280,36 +283,11 @@ namespace hire::planners
                 if ((a + t * d - q).norm() <= r)
                     return false;
             }
-            return true;
+            return checkMotion(a, b);
         };
-        kept.push_back(points.front());
-        std::size_t i = 0;
-        while (i + 1 < points.size())
-        {
-            // Extend the segment from point i while it stays collision-free and clear.
-            std::size_t j = i + 1;
-            double wanted = std::min(clear[i], clear[j]);
-            while (j + 1 < points.size())
-            {
-                const double w = std::min(wanted, clear[j + 1]);
-                if (!keepsClearance(points[i], points[j + 1], w) ||
-                    !checkMotion(points[i], points[j + 1]))
-                    break;
-                wanted = w;
-                ++j;
-            }
-            kept.push_back(points[j]);
-            i = j;
-        }
-        std::vector<Vec3> out{kept.front()};
-        for (std::size_t k = 1; k < kept.size(); ++k)
-        {
-            const Vec3 d = kept[k] - kept[k - 1];
-            const int pieces = std::max(1, int(std::ceil(d.norm() / maxSegment - 1e-9)));
-            for (int s = 1; s <= pieces; ++s)
-                out.push_back(kept[k - 1] + d * (double(s) / pieces));
-        }
-        return out;
+        for (std::size_t k : shortcutPath(points.size(), segmentOk))
+            kept.push_back(points[k]);
+        return splitLongSegments(kept, maxSegment);
     }
 
     bool GridSearch::run(const FreeSpaceGrid &grid, FreeSpaceGrid::Cell source,

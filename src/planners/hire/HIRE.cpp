@@ -68,6 +68,11 @@ namespace hire::planners
                 .flag("forget_unseen", &P::forgetUnseen, "HIREParams::forgetUnseen",
                       "unknown voxels still unseen after a look from a goal no longer count "
                       "(ours; false: eq. 2)")
+                .flag("path_shortcut", &P::pathShortcut, "HIREParams::pathShortcut",
+                      "fly straight shortcuts between the path's nodes (ours; false: node to node)")
+                .real("shortcut_clearance", &P::shortcutClearance, R::closed(0, 5),
+                      "HIREParams::shortcutClearance",
+                      "clearance a shortcut keeps, at most the replaced nodes' own (m)")
                 .integer("seed", &P::seed, R::closed(0, 2147483647.0), "HIREParams::seed",
                          "planner random seed")
                 .inherit(PathSelectionParams::table());

@@ -1,7 +1,9 @@
 // Paper Sec. IV-D, Alg. 2: path selection by information-gain rate; and point-to-point queries.
 #include <ompl/base/goals/GoalSampleableRegion.h>
+#include <algorithm>
 #include <cmath>
 
+#include "hire/planners/PathShortcut.h"
 #include "hire/planners/hire/HIRE.h"
 #include "hire/planners/hire/PathSelector.h"
 #include "hire/spaces/PositionYawStateSpace.h"
@@ -43,16 +45,64 @@ namespace hire::planners
     void HIRE::publishPath(const std::vector<std::size_t> &path, const std::vector<double> &yaws)
     {
         lastPath_ = path;
+        std::vector<Vec3> points;
+        for (std::size_t n : path)
+            points.push_back(roadmap_.node(n).position);
+        std::vector<double> headings = yaws;
+        if (params_.pathShortcut && points.size() > 2)
+        {
+            points = shortcutPoints(points);
+            // As PathSelector::score: look along each segment, the goal at its own yaw.
+            headings.assign(points.size(), yaws.back());
+            for (std::size_t k = 0; k + 1 < points.size(); ++k)
+            {
+                const Vec3 d = points[k + 1] - points[k];
+                headings[k] = std::atan2(d.y(), d.x());
+            }
+        }
         auto out = std::make_shared<ompl::geometric::PathGeometric>(si_);
-        for (std::size_t k = 0; k < path.size(); ++k)
+        for (std::size_t k = 0; k < points.size(); ++k)
         {
             ompl::base::State *s = si_->allocState();
-            PositionYawStateSpace::set(s, roadmap_.node(path[k]).position, yaws[k]);
+            PositionYawStateSpace::set(s, points[k], headings[k]);
             out->append(s);
             si_->freeState(s);
         }
         pdef_->clearSolutionPaths();
         pdef_->addSolutionPath(out, false, 0.0, getName());
+    }
+
+    std::vector<Vec3> HIRE::shortcutPoints(const std::vector<Vec3> &points) const
+    {
+        // The map's bounds count as obstacles (beyond them the checker calls space unknown).
+        const Box3 &bounds = map_->bounds();
+        auto clearanceAt = [&](const Vec3 &p)
+        {
+            const double toBounds = std::max(
+                0.0, std::min((p - bounds.min()).minCoeff(), (bounds.max() - p).minCoeff()));
+            return std::min({map_->distance(p), toBounds, params_.shortcutClearance});
+        };
+        std::vector<double> clear(points.size());
+        for (std::size_t k = 0; k < points.size(); ++k)
+            clear[k] = clearanceAt(points[k]);
+        ompl::base::State *a = si_->allocState();
+        ompl::base::State *b = si_->allocState();
+        auto segmentOk = [&](std::size_t i, std::size_t k)
+        {
+            const double wanted =
+                *std::min_element(clear.begin() + long(i), clear.begin() + long(k) + 1);
+            if (!keepsClearance(points[i], points[k], wanted, map_->resolution(), clearanceAt))
+                return false;
+            PositionYawStateSpace::set(a, points[i], 0.0);
+            PositionYawStateSpace::set(b, points[k], 0.0);
+            return si_->checkMotion(a, b);
+        };
+        std::vector<Vec3> kept;
+        for (std::size_t k : shortcutPath(points.size(), segmentOk))
+            kept.push_back(points[k]);
+        si_->freeState(a);
+        si_->freeState(b);
+        return splitLongSegments(kept, params_.maxEdgeLength);
     }
 
     void HIRE::retireViewsNear(const Vec3 &p, double radius)

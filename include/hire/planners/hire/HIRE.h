@@ -54,7 +54,12 @@ namespace hire::planners
         /// from, and which stayed unknown (notifyViewTaken), no longer count in any node's
         /// information gain. false = eq. 2 counts every unknown voxel in view.
         bool forgetUnseen{true};
-        int seed{1};  ///< planner random seed, [0, 2^31)
+        /// Ours: the selected path is flown along straight shortcuts between its nodes where the
+        /// validity checker passes them and they keep the smaller of the replaced nodes'
+        /// clearance and shortcutClearance (PathShortcut.h); false = node to node (Alg. 2).
+        bool pathShortcut{true};
+        double shortcutClearance{0.5};  ///< (m), [0, 5]
+        int seed{1};                    ///< planner random seed, [0, 2^31)
         /// Throws InvalidInput naming the first field out of range (or min > max edge).
         void validate() const;
         /// Keys, ranges and meanings (the OMPL parameters), PathSelectionParams' included.
@@ -165,6 +170,9 @@ namespace hire::planners
         /// Nodes added since the last call that lie in a retired region are retired as goals.
         void retireNewNodes();
         void publishPath(const std::vector<std::size_t> &path, const std::vector<double> &yaws);
+        /// The path's positions with straight shortcuts (HIREParams::pathShortcut), long
+        /// segments split at maxEdgeLength.
+        std::vector<Vec3> shortcutPoints(const std::vector<Vec3> &points) const;
         ompl::base::PlannerStatus solvePointToPoint(
             const ompl::base::PlannerTerminationCondition &ptc);
 
