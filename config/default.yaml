@@ -23,6 +23,8 @@ planner:  # OMPL parameters of run.planner (hire); its seed is run.seed
   extension_distance: 1  # [0.05, 20]; delta: a sample farther from its nearest node is moved this close (m; ours)
   forget_unseen: true  # true or false; unknown voxels still unseen after a look from a goal no longer count (ours; false: eq. 2)
   frontier_failures: 100  # an integer in [1, 100000]; N_max of the frontier sampling stage
+  gain_calibration_floor: 0.2  # (0, 1]; least share of that calibration (the threshold grows at most 1/floor)
+  gain_calibration_window: 10  # an integer in [0, 1000]; goals whose gain got over gain predicted scales the candidate threshold (ours; 0: off)
   gain_update_radius: 1  # [0, 50]; nodes this close to the flown path get their gain re-evaluated (m)
   global_failures: 100  # an integer in [1, 100000]; N_max of the global sampling stage
   heuristic_sampling: true  # true or false; frontier sampling stage on (false: the hire-uniform ablation)

@@ -63,7 +63,8 @@ namespace hire::planners
                 // (goals nearest along the roadmap, the start component's expansion, forgetting
                 // voxels a reached view did not see, the tour order over goal regions and its
                 // local goals first, rays stopped at surface gaps, shortcuts between the path's
-                // nodes). The defect fixes stay (docs/design.md).
+                // nodes, the threshold calibrated by the goals' outcomes). The defect fixes stay
+                // (docs/design.md).
                 p->setName("HIRE-paper");
                 p->hireParams().nearCandidates = 0;
                 p->hireParams().reconnectFailures = 0;
@@ -71,6 +72,7 @@ namespace hire::planners
                 p->hireParams().tourOrder = false;
                 p->hireParams().tourLocalRadius = 0.0;
                 p->hireParams().pathShortcut = false;
+                p->hireParams().gainCalibrationWindow = 0;
                 p->gainParams().surfaceGapDepth = 0;
             }
             return p;

@@ -289,6 +289,7 @@ BOOST_AUTO_TEST_CASE(hire_paper_is_the_paper_s_algorithm)
     BOOST_TEST(!paper->hireParams().forgetUnseen);
     BOOST_TEST(!paper->hireParams().tourOrder);
     BOOST_TEST(!paper->hireParams().pathShortcut);
+    BOOST_TEST(paper->hireParams().gainCalibrationWindow == 0);
     BOOST_TEST(paper->gainParams().surfaceGapDepth == 0);  // eq. 2 as written
     BOOST_TEST(paper->hireParams().heuristicSampling);
     BOOST_TEST(paper->hireParams().seed == 3);
@@ -297,6 +298,7 @@ BOOST_AUTO_TEST_CASE(hire_paper_is_the_paper_s_algorithm)
     BOOST_TEST(ours->hireParams().nearCandidates == 10);
     BOOST_TEST(ours->hireParams().forgetUnseen);
     BOOST_TEST(ours->hireParams().pathShortcut);
+    BOOST_TEST(ours->hireParams().gainCalibrationWindow == 10);
     // Ours: rays stop two voxels past a surface gap (docs/design.md); the parameter's value.
     BOOST_TEST(ours->gainParams().surfaceGapDepth == 2);
     BOOST_TEST(ours->params()["surface_gap_depth"].getValue() == "2");
@@ -305,4 +307,28 @@ BOOST_AUTO_TEST_CASE(hire_paper_is_the_paper_s_algorithm)
     BOOST_TEST(ours->gainParams().surfaceGapDepth == 0);
     BOOST_TEST(!ours->params().setParam("surface_gap_depth", "-1"));
     BOOST_TEST(ours->gainParams().surfaceGapDepth == 0);
+}
+
+BOOST_AUTO_TEST_CASE(goals_that_see_nothing_raise_the_candidate_threshold)
+{
+    // No sensor here: every goal selected turns nothing known. With a window of 2, the third
+    // solve has two outcomes of 0 over their predictions: the share is clamped to the floor,
+    // 0.25, and the threshold is 4 x min_information_gain (a 2 m^3 view counts as 0.5 m^3).
+    World w;
+    w.planner->hireParams().gainCalibrationWindow = 2;
+    w.planner->hireParams().gainCalibrationFloor = 0.25;
+    w.planner->setup();  // setup() makes the calibration from the parameters
+    const double base = w.planner->hireParams().minInformationGain;
+    for (int i = 0; i < 2; ++i)
+    {
+        BOOST_TEST(w.planner->solve(test::kIterationBudget) == ob::PlannerStatus::EXACT_SOLUTION);
+        BOOST_TEST(w.planner->minInformationGain() == base);
+    }
+    w.planner->solve(test::kIterationBudget);
+    BOOST_TEST(w.planner->minInformationGain() == 4.0 * base);
+    // The unknown half turned known since the last selection (144,000 voxels, more than the
+    // two predictions in the window) brings it back.
+    w.map->setBox(Box3(Vec3(6, 0, 0), Vec3(14, 6, 3)), VoxelState::Free);
+    w.planner->solve(test::kIterationBudget);
+    BOOST_TEST(w.planner->minInformationGain() == base);
 }

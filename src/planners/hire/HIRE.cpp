@@ -73,6 +73,13 @@ namespace hire::planners
                 .real("shortcut_clearance", &P::shortcutClearance, R::closed(0, 5),
                       "HIREParams::shortcutClearance",
                       "clearance a shortcut keeps, at most the replaced nodes' own (m)")
+                .integer("gain_calibration_window", &P::gainCalibrationWindow, R::closed(0, 1000),
+                         "HIREParams::gainCalibrationWindow",
+                         "goals whose gain got over gain predicted scales the candidate threshold "
+                         "(ours; 0: off)")
+                .real("gain_calibration_floor", &P::gainCalibrationFloor, R::openClosed(0, 1),
+                      "HIREParams::gainCalibrationFloor",
+                      "least share of that calibration (the threshold grows at most 1/floor)")
                 .integer("seed", &P::seed, R::closed(0, 2147483647.0), "HIREParams::seed",
                          "planner random seed")
                 .inherit(PathSelectionParams::table());
@@ -127,6 +134,8 @@ namespace hire::planners
         detector_ = std::make_unique<FrontierDetector>(frontierParams_);
         gain_ = std::make_unique<InformationGain>(gainParams_);
         rng_ = ompl::RNG(std::uint_fast32_t(params_.seed));
+        calibration_ = GainCalibration(params_.gainCalibrationWindow, params_.gainCalibrationFloor);
+        lastSelection_.reset();
         // Pruning needs the robot's size; with a checker other than ours, assume a point robot
         // inflated by one voxel.
         const auto *checker = dynamic_cast<const validity::OctomapValidityChecker *>(
@@ -148,6 +157,8 @@ namespace hire::planners
         goalVisits_.clear();
         retiredRegions_.clear();
         unseen_.clear();
+        calibration_.clear();
+        lastSelection_.reset();
         retiredChecked_ = 0;
         lastPath_.clear();
         startNode_ = Roadmap::kNone;
@@ -197,6 +208,10 @@ namespace hire::planners
         stats_.pruneGainMs = millisecondsSince(t0);
 
         t0 = SteadyClock::now();
+        if (lastSelection_)
+            calibration_.record(lastSelection_->first,
+                                double(map_->knownVoxelCount()) - double(lastSelection_->second));
+        lastSelection_.reset();
         bool found = selectPath(startNode_, startYaw_, {});
         if (!found && !ptc && reconnectStart(ptc))
             found = selectPath(startNode_, startYaw_, {});
@@ -256,6 +271,11 @@ namespace hire::planners
     void HIRE::notifyFlownPath(const std::vector<Vec3> &positions)
     {
         flown_.insert(flown_.end(), positions.begin(), positions.end());
+    }
+
+    double HIRE::minInformationGain() const
+    {
+        return params_.minInformationGain / calibration_.ratio();
     }
 
     double HIRE::viewGain(const Vec3 &p) const

@@ -16,7 +16,9 @@ namespace hire::planners
                           const std::unordered_set<std::size_t> &excluded)
     {
         retireNewNodes();
-        PathSelector selector(params_);
+        PathSelectionParams selection = params_;
+        selection.minInformationGain = minInformationGain();
+        PathSelector selector(selection);
         auto gainAt = [this](std::size_t i, double yaw)
         {
             const RoadmapNode &n = roadmap_.node(i);
@@ -38,6 +40,7 @@ namespace hire::planners
         if (!best)
             return false;
         ++goalVisits_[best->nodes.back()];
+        lastSelection_.emplace(roadmap_.node(best->nodes.back()).bestGain, map_->knownVoxelCount());
         publishPath(best->nodes, best->yaws);
         return true;
     }

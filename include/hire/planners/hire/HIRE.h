@@ -5,6 +5,7 @@
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/RandomNumbers.h>
 #include <memory>
+#include <optional>
 #include <unordered_set>
 #include <utility>
 #include <vector>
@@ -13,6 +14,7 @@
 #include "hire/map/OccupancyMap.h"
 #include "hire/planners/ExplorationPlanner.h"
 #include "hire/planners/hire/FrontierRegion.h"
+#include "hire/planners/hire/GainCalibration.h"
 #include "hire/planners/hire/InformationGain.h"
 #include "hire/planners/hire/PathSelector.h"
 #include "hire/planners/hire/Roadmap.h"
@@ -59,7 +61,12 @@ namespace hire::planners
         /// clearance and shortcutClearance (PathShortcut.h); false = node to node (Alg. 2).
         bool pathShortcut{true};
         double shortcutClearance{0.5};  ///< (m), [0, 5]
-        int seed{1};                    ///< planner random seed, [0, 2^31)
+        /// Ours: the candidate threshold (minInformationGain) divided by the share of their
+        /// predicted gain the last gainCalibrationWindow goals got (GainCalibration), [0, 1000];
+        /// 0 = the threshold as set. That share counts at least gainCalibrationFloor, (0, 1].
+        int gainCalibrationWindow{10};
+        double gainCalibrationFloor{0.2};
+        int seed{1};  ///< planner random seed, [0, 2^31)
         /// Throws InvalidInput naming the first field out of range (or min > max edge).
         void validate() const;
         /// Keys, ranges and meanings (the OMPL parameters), PathSelectionParams' included.
@@ -120,7 +127,8 @@ namespace hire::planners
         ComponentTimes componentTimes() const override { return stats_; }
         double viewGain(const Vec3 &p) const override;
         double viewYaw(const Vec3 &p) const override;
-        double minInformationGain() const override { return params_.minInformationGain; }
+        /// minInformationGain over GainCalibration::ratio() (HIREParams::gainCalibrationWindow).
+        double minInformationGain() const override;
         /// Every roadmap node carries a gain the next iteration re-evaluates: a goal left on
         /// the way keeps what its view still offers.
         bool replansOnTheWay() const override { return true; }
@@ -210,6 +218,10 @@ namespace hire::planners
         bool complete_{false};
         HIREIterationStats stats_;
         std::unique_ptr<spaces::PositionChecker> positions_;  ///< made by setup()
+        GainCalibration calibration_{0, 1.0};                 ///< made by setup()
+        /// The last selection's goal gain (voxels) and the map's known voxels then, until the
+        /// next solve() records their outcome.
+        std::optional<std::pair<double, std::size_t>> lastSelection_;
     };
 
     using HIREPtr = std::shared_ptr<HIRE>;
