@@ -332,3 +332,25 @@ BOOST_AUTO_TEST_CASE(goals_that_see_nothing_raise_the_candidate_threshold)
     w.planner->solve(test::kIterationBudget);
     BOOST_TEST(w.planner->minInformationGain() == base);
 }
+
+BOOST_AUTO_TEST_CASE(a_grown_space_starts_the_calibration_again)
+{
+    // As when the loop gives the planner the space below the people back: the outcomes had
+    // above say nothing of the views below, and the threshold is the one set until the window
+    // fills again.
+    World w;
+    auto *space = w.space.get();
+    const Box3 full = space->bounds();
+    Box3 raised = full;
+    raised.min().z() = 1.0;
+    space->setBounds(raised);
+    w.planner->hireParams().gainCalibrationWindow = 2;
+    w.planner->setup();  // setup() makes the calibration from the parameters
+    const double base = w.planner->hireParams().minInformationGain;
+    for (int i = 0; i < 3; ++i)
+        w.planner->solve(test::kIterationBudget);
+    BOOST_TEST(w.planner->minInformationGain() == 5.0 * base);  // floor 0.2
+    space->setBounds(full);
+    w.planner->solve(test::kIterationBudget);
+    BOOST_TEST(w.planner->minInformationGain() == base);
+}

@@ -136,6 +136,7 @@ namespace hire::planners
         rng_ = ompl::RNG(std::uint_fast32_t(params_.seed));
         calibration_ = GainCalibration(params_.gainCalibrationWindow, params_.gainCalibrationFloor);
         lastSelection_.reset();
+        calibratedBounds_.reset();
         // Pruning needs the robot's size; with a checker other than ours, assume a point robot
         // inflated by one voxel.
         const auto *checker = dynamic_cast<const validity::OctomapValidityChecker *>(
@@ -159,6 +160,7 @@ namespace hire::planners
         unseen_.clear();
         calibration_.clear();
         lastSelection_.reset();
+        calibratedBounds_.reset();
         retiredChecked_ = 0;
         lastPath_.clear();
         startNode_ = Roadmap::kNone;
@@ -208,9 +210,13 @@ namespace hire::planners
         stats_.pruneGainMs = millisecondsSince(t0);
 
         t0 = SteadyClock::now();
-        if (lastSelection_)
+        const Box3 bounds = si_->getStateSpace()->as<PositionYawStateSpace>()->bounds();
+        if (calibratedBounds_ && !calibratedBounds_->isApprox(bounds))
+            calibration_.clear();
+        else if (lastSelection_)
             calibration_.record(lastSelection_->first,
                                 double(map_->knownVoxelCount()) - double(lastSelection_->second));
+        calibratedBounds_ = bounds;
         lastSelection_.reset();
         bool found = selectPath(startNode_, startYaw_, {});
         if (!found && !ptc && reconnectStart(ptc))

@@ -222,6 +222,10 @@ namespace hire::planners
         /// The last selection's goal gain (voxels) and the map's known voxels then, until the
         /// next solve() records their outcome.
         std::optional<std::pair<double, std::size_t>> lastSelection_;
+        /// The state space's bounds the calibration's outcomes were had in: views in a space
+        /// that grew (the loop gives the planner the space below the people back) are not like
+        /// those before, and the calibration starts again.
+        std::optional<Box3> calibratedBounds_;
     };
 
     using HIREPtr = std::shared_ptr<HIRE>;
