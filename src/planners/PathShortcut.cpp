@@ -23,6 +23,34 @@ namespace hire::planners
         return kept;
     }
 
+    std::vector<Vec3> shortcutKeepingClearance(
+        const std::vector<Vec3> &points, const std::function<double(const Vec3 &)> &clearanceAt,
+        double step, const std::function<bool(const Vec3 &, const Vec3 &)> &segmentValid)
+    {
+        std::vector<double> clear(points.size());
+        for (std::size_t k = 0; k < points.size(); ++k)
+            clear[k] = clearanceAt(points[k]);
+        auto segmentOk = [&](std::size_t i, std::size_t k)
+        {
+            const double wanted =
+                *std::min_element(clear.begin() + long(i), clear.begin() + long(k) + 1);
+            return keepsClearance(points[i], points[k], wanted, step, clearanceAt) &&
+                   segmentValid(points[i], points[k]);
+        };
+        std::vector<Vec3> kept;
+        for (std::size_t k : shortcutPath(points.size(), segmentOk))
+            kept.push_back(points[k]);
+        return kept;
+    }
+
+    double clearanceInBounds(const OccupancyMap &map, const Vec3 &p, double cap)
+    {
+        const Box3 &b = map.bounds();
+        const double toBounds =
+            std::max(0.0, std::min((p - b.min()).minCoeff(), (b.max() - p).minCoeff()));
+        return std::min({map.distance(p), toBounds, cap});
+    }
+
     std::vector<Vec3> splitLongSegments(const std::vector<Vec3> &points, double maxSegment)
     {
         std::vector<Vec3> out;

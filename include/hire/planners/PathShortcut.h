@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "hire/core/Types.h"
+#include "hire/map/OccupancyMap.h"
 
 namespace hire::planners
 {
@@ -21,6 +22,20 @@ namespace hire::planners
      * point). Like OMPL's PathSimplifier::reduceVertices, but deterministic and in one pass.
      */
     std::vector<std::size_t> shortcutPath(std::size_t count, const ShortcutTest &segmentOk);
+
+    /**
+     * shortcutPath over points where a segment a-b replacing points i..k keeps their smallest
+     * clearance (keepsClearance, sampled every step) and passes segmentValid(a, b); the kept
+     * points. The shortcut rule HIRE and the frontier grid share.
+     */
+    std::vector<Vec3> shortcutKeepingClearance(
+        const std::vector<Vec3> &points, const std::function<double(const Vec3 &)> &clearanceAt,
+        double step, const std::function<bool(const Vec3 &, const Vec3 &)> &segmentValid);
+
+    /// The distance field at p, no more than cap and than p's distance to the map's bounds:
+    /// beyond them the validity checker calls space unknown, and the worlds' floor lies there,
+    /// which the distance field does not see.
+    double clearanceInBounds(const OccupancyMap &map, const Vec3 &p, double cap);
 
     /// The polyline with every segment longer than maxSegment (> 0) split evenly into the fewest
     /// pieces no longer than it; the new points lie on the segments.

@@ -167,13 +167,7 @@ namespace hire::planners
 
     double FreeSpaceGrid::clearanceAt(const Vec3 &p) const
     {
-        // Beyond the map bounds the robot may not go (the validity checker calls it unknown) and
-        // the worlds' floor lies there, which the distance field does not see: the bounds count
-        // as obstacles.
-        const Box3 &b = map_->bounds();
-        const double toBounds =
-            std::max(0.0, std::min((p - b.min()).minCoeff(), (b.max() - p).minCoeff()));
-        return std::min({map_->distance(p), toBounds, cost_.clearance});
+        return clearanceInBounds(*map_, p, cost_.clearance);
     }
 
     double FreeSpaceGrid::clearance(Cell c) const
@@ -261,19 +255,9 @@ namespace hire::planners
         for (std::size_t i = 1; i < points.size(); ++i)
             if (!checkMotion(points[i - 1], points[i]))
                 return kept;
-        std::vector<double> clear(points.size());
-        for (std::size_t k = 0; k < points.size(); ++k)
-            clear[k] = clearanceAt(points[k]);
-        auto clearance = [this](const Vec3 &p) { return clearanceAt(p); };
-        // A shortcut a-b replacing points i..k must keep their smallest clearance and stay out
-        // of the blocked spheres.
-        auto segmentOk = [&](std::size_t i, std::size_t k)
+        // A shortcut must also stay out of the blocked spheres.
+        auto segmentValid = [this](const Vec3 &a, const Vec3 &b)
         {
-            const Vec3 &a = points[i], &b = points[k];
-            const double wanted =
-                *std::min_element(clear.begin() + long(i), clear.begin() + long(k) + 1);
-            if (!keepsClearance(a, b, wanted, map_->resolution(), clearance))
-                return false;
             for (const auto &[q, r] : blocked_)
             {
                 const Vec3 d = b - a;
@@ -285,8 +269,9 @@ namespace hire::planners
             }
             return checkMotion(a, b);
         };
-        for (std::size_t k : shortcutPath(points.size(), segmentOk))
-            kept.push_back(points[k]);
+        kept = shortcutKeepingClearance(
+            points, [this](const Vec3 &p) { return clearanceAt(p); }, map_->resolution(),
+            segmentValid);
         return splitLongSegments(kept, maxSegment);
     }
 

@@ -77,32 +77,19 @@ namespace hire::planners
 
     std::vector<Vec3> HIRE::shortcutPoints(const std::vector<Vec3> &points) const
     {
-        // The map's bounds count as obstacles (beyond them the checker calls space unknown).
-        const Box3 &bounds = map_->bounds();
-        auto clearanceAt = [&](const Vec3 &p)
-        {
-            const double toBounds = std::max(
-                0.0, std::min((p - bounds.min()).minCoeff(), (bounds.max() - p).minCoeff()));
-            return std::min({map_->distance(p), toBounds, params_.shortcutClearance});
-        };
-        std::vector<double> clear(points.size());
-        for (std::size_t k = 0; k < points.size(); ++k)
-            clear[k] = clearanceAt(points[k]);
         ompl::base::State *a = si_->allocState();
         ompl::base::State *b = si_->allocState();
-        auto segmentOk = [&](std::size_t i, std::size_t k)
+        auto segmentValid = [&](const Vec3 &p, const Vec3 &q)
         {
-            const double wanted =
-                *std::min_element(clear.begin() + long(i), clear.begin() + long(k) + 1);
-            if (!keepsClearance(points[i], points[k], wanted, map_->resolution(), clearanceAt))
-                return false;
-            PositionYawStateSpace::set(a, points[i], 0.0);
-            PositionYawStateSpace::set(b, points[k], 0.0);
+            PositionYawStateSpace::set(a, p, 0.0);
+            PositionYawStateSpace::set(b, q, 0.0);
             return si_->checkMotion(a, b);
         };
-        std::vector<Vec3> kept;
-        for (std::size_t k : shortcutPath(points.size(), segmentOk))
-            kept.push_back(points[k]);
+        const std::vector<Vec3> kept = shortcutKeepingClearance(
+            points,
+            [this](const Vec3 &p)
+            { return clearanceInBounds(*map_, p, params_.shortcutClearance); },
+            map_->resolution(), segmentValid);
         si_->freeState(a);
         si_->freeState(b);
         return splitLongSegments(kept, params_.maxEdgeLength);
