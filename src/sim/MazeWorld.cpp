@@ -133,14 +133,15 @@ namespace hire::sim
             {
                 if ((i == 0 && j == 0) || !rng.chance(p.pillarProbability))
                     continue;
-                const Vec3 half(0.5 * rng.uniform(p.pillarSizeMin, p.pillarSizeMax),
-                                0.5 * rng.uniform(p.pillarSizeMin, p.pillarSizeMax), 0.5 * H);
+                const Vec3 half = 0.5 * rng.uniform(Vec3(p.pillarSizeMin, p.pillarSizeMin, H),
+                                                    Vec3(p.pillarSizeMax, p.pillarSizeMax, H));
                 const double offX = 0.5 * (cx - t) - half.x() - p.pillarClearance;
                 const double offY = 0.5 * (cy - t) - half.y() - p.pillarClearance;
                 if (offX < 0.0 || offY < 0.0)
                     continue;
-                const Vec3 c(0.5 * (lineX(i) + lineX(i + 1)) + rng.uniform(-offX, offX),
-                             0.5 * (lineY(j) + lineY(j + 1)) + rng.uniform(-offY, offY), 0.5 * H);
+                const Vec3 c = Vec3(0.5 * (lineX(i) + lineX(i + 1)),
+                                    0.5 * (lineY(j) + lineY(j + 1)), 0.5 * H) +
+                               rng.uniform(Vec3(-offX, -offY, 0.0), Vec3(offX, offY, 0.0));
                 w.boxes.push_back(boxBetween(
                     "pillar_" + std::to_string(i) + "_" + std::to_string(j), c - half, c + half));
             }

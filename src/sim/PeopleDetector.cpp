@@ -4,6 +4,20 @@
 
 namespace hire::sim
 {
+    namespace
+    {
+        /// Three draws of d as a vector, z first, in statements of their own: the order of a
+        /// call's arguments is unspecified (GCC evaluates them last to first, clang first to
+        /// last); z-y-x is the order GCC's builds drew in.
+        Vec3 drawZYX(std::normal_distribution<double> &d, std::mt19937_64 &rng)
+        {
+            const double z = d(rng);
+            const double y = d(rng);
+            const double x = d(rng);
+            return Vec3(x, y, z);
+        }
+    }  // namespace
+
     const ParamTable<PeopleDetectorParams> &PeopleDetectorParams::table()
     {
         using P = PeopleDetectorParams;
@@ -98,9 +112,9 @@ namespace hire::sim
             o.size = person.size;
             o.stamp = stamp;
             if (params_.positionNoiseStd > 0.0)
-                o.position += Vec3(posNoise(rng_), posNoise(rng_), posNoise(rng_));
+                o.position += drawZYX(posNoise, rng_);
             if (params_.velocityNoiseStd > 0.0)
-                o.velocity += Vec3(velNoise(rng_), velNoise(rng_), velNoise(rng_));
+                o.velocity += drawZYX(velNoise, rng_);
             out.push_back(o);
         }
         return out;

@@ -24,6 +24,16 @@ namespace hire::sim::detail
         /// Uniform integer in [0, n).
         std::size_t index(std::size_t n) { return n ? std::size_t(unit() * double(n)) % n : 0; }
         bool chance(double p) { return unit() < p; }
+        /// Uniform in the box [lo, hi] per axis (uniform() each), drawn z, y, x in statements of
+        /// their own: the order of a call's arguments is unspecified (GCC evaluates them last
+        /// to first, clang first to last); z-y-x is the order GCC's builds drew the worlds in.
+        Vec3 uniform(const Vec3 &lo, const Vec3 &hi)
+        {
+            const double z = uniform(lo.z(), hi.z());
+            const double y = uniform(lo.y(), hi.y());
+            const double x = uniform(lo.x(), hi.x());
+            return Vec3(x, y, z);
+        }
 
     private:
         std::mt19937_64 engine_;

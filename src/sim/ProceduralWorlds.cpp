@@ -119,16 +119,18 @@ namespace hire::sim
             for (int k = 0; k < p.furnitureMax; ++k)
                 for (int attempt = 0; attempt < p.placementAttempts; ++attempt)
                 {
-                    const Vec3 half(0.5 * rng.uniform(p.furnitureSizeMin, p.furnitureSizeMax),
-                                    0.5 * rng.uniform(p.furnitureSizeMin, p.furnitureSizeMax),
-                                    0.5 * rng.uniform(p.furnitureHeightMin, p.furnitureHeightMax));
+                    const Vec3 half =
+                        0.5 *
+                        rng.uniform(
+                            Vec3(p.furnitureSizeMin, p.furnitureSizeMin, p.furnitureHeightMin),
+                            Vec3(p.furnitureSizeMax, p.furnitureSizeMax, p.furnitureHeightMax));
                     const double m = p.furnitureClearance;
                     const Vec3 cmin = lo + Vec3(m + half.x(), m + half.y(), 0);
                     const Vec3 cmax = hi - Vec3(m + half.x(), m + half.y(), 0);
                     if (cmin.x() > cmax.x() || cmin.y() > cmax.y())
                         continue;
-                    const Vec3 c(rng.uniform(cmin.x(), cmax.x()), rng.uniform(cmin.y(), cmax.y()),
-                                 half.z());
+                    const Vec3 c = rng.uniform(Vec3(cmin.x(), cmin.y(), half.z()),
+                                               Vec3(cmax.x(), cmax.y(), half.z()));
                     const Box3 footprint(c - half - Vec3(m, m, 0), c + half + Vec3(m, m, 0));
                     if (std::any_of(placed.begin(), placed.end(),
                                     [&](const Box3 &b) { return b.intersects(footprint); }))

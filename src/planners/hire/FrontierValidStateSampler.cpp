@@ -51,8 +51,11 @@ namespace hire::planners
             if (regions_->empty())
                 fallback_->sampleUniform(state);
             else
-                PositionYawStateSpace::set(state, samplePoint(*regions_, rng_),
-                                           rng_.uniformReal(-M_PI, M_PI));
+            {
+                // The yaw first, as GCC's builds drew it (see uniformInBox).
+                const double yaw = rng_.uniformReal(-M_PI, M_PI);
+                PositionYawStateSpace::set(state, samplePoint(*regions_, rng_), yaw);
+            }
             if (si_->satisfiesBounds(state) && si_->isValid(state))
                 return true;
         }

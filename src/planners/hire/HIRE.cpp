@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "hire/planners/PlannerParams.h"
+#include "hire/planners/RandomPoint.h"
 #include "hire/planners/hire/FrontierValidStateSampler.h"
 #include "hire/spaces/PositionChecker.h"
 #include "hire/spaces/PositionYawStateSpace.h"
@@ -328,9 +329,7 @@ namespace hire::planners
 
     Vec3 HIRE::uniformIn(const Box3 &box)
     {
-        return Vec3(rng_.uniformReal(box.min().x(), box.max().x()),
-                    rng_.uniformReal(box.min().y(), box.max().y()),
-                    rng_.uniformReal(box.min().z(), box.max().z()));
+        return uniformInBox(rng_, box);
     }
 
     Vec3 HIRE::uniformInBall(const Vec3 &centre, double radius)

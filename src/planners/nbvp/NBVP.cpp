@@ -8,6 +8,7 @@
 
 #include "hire/planners/HeightBand.h"
 #include "hire/planners/PlannerParams.h"
+#include "hire/planners/RandomPoint.h"
 #include "hire/planners/hire/InformativeViewGoal.h"
 #include "hire/spaces/PositionChecker.h"
 #include "hire/spaces/PositionYawStateSpace.h"
@@ -224,9 +225,7 @@ namespace hire::planners
             if (nodes >= params_.maxNodes || failures >= params_.maxFailures ||
                 (nodes >= params_.initialNodes && best >= params_.minBranchGain))
                 break;
-            const Vec3 q(rng_.uniformReal(bounds.min().x(), bounds.max().x()),
-                         rng_.uniformReal(bounds.min().y(), bounds.max().y()),
-                         rng_.uniformReal(bounds.min().z(), bounds.max().z()));
+            const Vec3 q = uniformInBox(rng_, bounds);
             const std::size_t near = nearest(q);
             const Vec3 from = tree_[near].position;
             const Vec3 dir = q - from;
