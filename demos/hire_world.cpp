@@ -5,13 +5,14 @@
 // people, reachable free volume of the ground truth and the part of it the default robot can
 // reach and see (GroundTruth::computeRobotReach); with --reference, the known-map reference tour
 // (ReferenceTour: its length, coverage, views in tour order and the time it took; 0.5-2.5 s);
-// with --map, the coverage of an explored map (an episode's map.bt) of both; optionally exports
-// the ground truth as .bt and the world as the project's YAML world file (a starting point for
-// scenarios of one's own: add people or events to an SDF world). Exit codes: 0 ok, 1 export
-// failed, 2 bad input.
+// with --map, the coverage of an explored map (an episode's map.bt) of both and the largest
+// viewable regions it does not know; optionally exports the ground truth as .bt and the world as
+// the project's YAML world file (a starting point for scenarios of one's own: add people or
+// events to an SDF world). Exit codes: 0 ok, 1 export failed, 2 bad input.
 
 #include <CLI/CLI.hpp>
 #include <chrono>
+#include <cmath>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
@@ -135,10 +136,19 @@ int main(int argc, char **argv)
                 mp.resolution = truth.resolution();
                 mp.distanceField = false;
                 const auto map = hire::OccupancyMap::load(mapPath, mp);
+                // Where the mission fell short: the largest unseen viewable regions.
+                nlohmann::ordered_json unseen = nlohmann::ordered_json::array();
+                const double voxel = std::pow(truth.resolution(), 3);
+                for (const auto &r : truth.unseenViewableRegions(*map, 10))
+                    unseen.push_back({{"volume_m3", double(r.voxels) * voxel},
+                                      {"centroid", toJson(r.centroid)},
+                                      {"min", toJson(r.bounds.min())},
+                                      {"max", toJson(r.bounds.max())}});
                 j["map"] = {{"file", mapPath},
                             {"coverage", truth.coverage(*map)},
                             {"coverage_viewable", truth.viewableCoverage(*map)},
-                            {"false_free_voxels", truth.falseFreeCount(*map)}};
+                            {"false_free_voxels", truth.falseFreeCount(*map)},
+                            {"unseen_viewable_regions", unseen}};
             }
             if (!exportPath.empty())
             {

@@ -5,6 +5,7 @@
 
 #include <octomap/OcTree.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -274,6 +275,61 @@ namespace hire::sim
     {
         return viewableCount_ ? double(knownCount(map, viewableRuns_)) / double(viewableCount_)
                               : 0.0;
+    }
+
+    std::vector<UnseenRegion> GroundTruth::unseenViewableRegions(const OccupancyMap &map,
+                                                                 std::size_t maxRegions) const
+    {
+        std::vector<UnseenRegion> regions;
+        if (viewable_.empty())
+            return regions;
+        std::vector<std::uint64_t> unseen(viewable_.size(), 0);
+        Eigen::Vector3i idx;
+        for (const Run &r : viewableRuns_)
+            for (int x = r.x0; x < r.x0 + r.length; ++x)
+                if (!map.toIndex(voxelCenter(Eigen::Vector3i(x, r.y, r.z)), idx) ||
+                    map.stateAt(idx) == VoxelState::Unknown)
+                    set(unseen, linear(x, r.y, r.z));
+        const Vec3 half = Vec3::Constant(0.5 * res_);
+        std::vector<std::size_t> stack;
+        // Runs go in linear order, so regions are found by their lowest voxel index.
+        for (const Run &r : viewableRuns_)
+            for (int x = r.x0; x < r.x0 + r.length; ++x)
+            {
+                const std::size_t first = linear(x, r.y, r.z);
+                if (!bit(unseen, first))
+                    continue;
+                UnseenRegion region;
+                Vec3 sum = Vec3::Zero();
+                unset(unseen, first);
+                stack.push_back(first);
+                while (!stack.empty())
+                {
+                    const std::size_t i = stack.back();
+                    stack.pop_back();
+                    const Vec3 c = voxelCenter(coordsOf(i));
+                    ++region.voxels;
+                    sum += c;
+                    region.bounds.extend(Box3(c - half, c + half));
+                    forEachNeighbour(i,
+                                     [&](std::size_t j)
+                                     {
+                                         if (bit(unseen, j))
+                                         {
+                                             unset(unseen, j);
+                                             stack.push_back(j);
+                                         }
+                                     });
+                }
+                region.centroid = sum / double(region.voxels);
+                regions.push_back(region);
+            }
+        std::stable_sort(regions.begin(), regions.end(),
+                         [](const UnseenRegion &a, const UnseenRegion &b)
+                         { return a.voxels > b.voxels; });
+        if (regions.size() > maxRegions)
+            regions.resize(maxRegions);
+        return regions;
     }
 
     double GroundTruth::exploredVolume(const OccupancyMap &map) const

@@ -266,6 +266,31 @@ BOOST_AUTO_TEST_CASE(viewable_coverage_counts_known_viewable_voxels)
     BOOST_TEST(std::abs(gt.coverage(*map) - 4000.0 / 11660.0) < 1e-12);
 }
 
+BOOST_AUTO_TEST_CASE(unseen_viewable_regions_are_the_connected_gaps_largest_first)
+{
+    GroundTruth gt(slotWall());
+    std::unique_ptr<OccupancyMap> map(newMap(Box3(Vec3(0, 0, 0), Vec3(6, 2, 1)), 0.1));
+    BOOST_TEST(gt.unseenViewableRegions(*map, 10).empty());  // no robot reach yet
+    gt.computeRobotReach(Vec3(1, 1, 0.5), slotReach(0.25));
+    // The west part known but its corner x, y in [0, 0.5] (5 x 5 x 10 = 250 voxels): that corner
+    // and the slot (2 x 3 x 10 = 60 voxels, x in [2, 2.2], y in [0.8, 1.1]) are unseen, apart.
+    map->setBox(Box3(Vec3(0.5, 0, 0), Vec3(2, 2, 1)), VoxelState::Free);
+    map->setBox(Box3(Vec3(0, 0.5, 0), Vec3(0.5, 2, 1)), VoxelState::Free);
+    const auto regions = gt.unseenViewableRegions(*map, 10);
+    BOOST_TEST_REQUIRE(regions.size() == 2u);
+    BOOST_TEST(regions[0].voxels == 250u);
+    BOOST_TEST((regions[0].centroid - Vec3(0.25, 0.25, 0.5)).norm() < 1e-9);
+    BOOST_TEST((regions[0].bounds.min() - Vec3(0, 0, 0)).norm() < 1e-9);
+    BOOST_TEST((regions[0].bounds.max() - Vec3(0.5, 0.5, 1)).norm() < 1e-9);
+    BOOST_TEST(regions[1].voxels == 60u);
+    BOOST_TEST((regions[1].centroid - Vec3(2.1, 0.95, 0.5)).norm() < 1e-9);
+    BOOST_TEST((regions[1].bounds.max() - Vec3(2.2, 1.1, 1)).norm() < 1e-9);
+    // They are what viewable coverage misses: 310 of 4060.
+    BOOST_TEST(std::abs(gt.viewableCoverage(*map) - (4060.0 - 310.0) / 4060.0) < 1e-12);
+    BOOST_TEST(gt.unseenViewableRegions(*map, 1).size() == 1u);
+    BOOST_TEST(gt.unseenViewableRegions(*map, 1)[0].voxels == 250u);
+}
+
 BOOST_AUTO_TEST_CASE(robot_reach_does_not_look_through_pinholes)
 {
     // The slot wall with the slot closed but for one voxel at y 0.95, z 0.45: the east is free

@@ -39,6 +39,15 @@ namespace hire::sim
         void validate() const;  ///< throws InvalidInput naming the bad field
     };
 
+    /// A 6-connected set of viewable voxels a map does not know
+    /// (GroundTruth::unseenViewableRegions).
+    struct UnseenRegion
+    {
+        std::size_t voxels{0};
+        Vec3 centroid{Vec3::Zero()};  ///< mean voxel centre (m)
+        Box3 bounds;                  ///< the voxels' boxes' hull (m)
+    };
+
     /**
      * What "explored" is measured against (README, summary.json `coverage`): the free
      * voxels inside the world's bounds that are reachable from the start, by a 6-connected flood
@@ -118,6 +127,13 @@ namespace hire::sim
         bool isViewable(const Vec3 &p) const;
         /// Viewable voxels the map knows, over viewableCount() (0 when there are none).
         double viewableCoverage(const OccupancyMap &map) const;
+        /// Where the map falls short of the viewable space: the viewable voxels it does not know,
+        /// as 6-connected regions, largest first (ties: lowest first voxel index), at most
+        /// maxRegions of them; their voxels sum to viewableCount() x (1 - viewableCoverage())
+        /// when maxRegions allows all. Empty before computeRobotReach. A diagnostic for missions
+        /// that end short of complete (hire_world --map).
+        std::vector<UnseenRegion> unseenViewableRegions(const OccupancyMap &map,
+                                                        std::size_t maxRegions) const;
 
         /// Queries of grid voxel idx, 0 <= idx < gridSize() (not checked): inside static
         /// geometry; viewable; a centre the planner's box can be flown to. The last two are
@@ -189,6 +205,10 @@ namespace hire::sim
         static void set(std::vector<std::uint64_t> &b, std::size_t i)
         {
             b[i >> 6] |= std::uint64_t(1) << (i & 63);
+        }
+        static void unset(std::vector<std::uint64_t> &b, std::size_t i)
+        {
+            b[i >> 6] &= ~(std::uint64_t(1) << (i & 63));
         }
         void classify(const World &world, double time);
         void floodFill(const Vec3 &start);
