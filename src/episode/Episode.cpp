@@ -283,7 +283,7 @@ namespace hire::episode
     {
         static const std::vector<std::string> fields{
             "wall_time_s",      "real_time_factor", "planner_time_ms", "component_time_ms",
-            "reference_time_s", "budget_hits",      "peak_rss_mb"};
+            "reference_time_s", "budget_hits",      "peak_rss_mb",     "mapping_time_ms"};
         return fields;
     }
 
@@ -326,6 +326,7 @@ namespace hire::episode
                               m.simulator.uav().flownLength(), j);
             summariseSafety(m.simulator.monitor(), m.world, m.explorer, j);
             summariseIterations(m.explorer.iterations(), j);
+            j["mapping_time_ms"] = timeQuantiles(m.explorer.mappingTimes());
             j["time_to_coverage_s"] = m.log.milestones(false);
             j["time_to_viewable_coverage_s"] = m.log.milestones(true);
             j["start"] = {m.world.start.x(), m.world.start.y(), m.world.start.z()};

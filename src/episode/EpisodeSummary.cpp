@@ -18,6 +18,13 @@ namespace hire::episode
         }
     }  // namespace
 
+    nlohmann::json timeQuantiles(const std::vector<double> &ms)
+    {
+        return {{"median", percentile(ms, 0.5)},
+                {"p95", percentile(ms, 0.95)},
+                {"max", percentile(ms, 1.0)}};
+    }
+
     void summariseIterations(const std::vector<exploration::IterationRecord> &records,
                              nlohmann::json &j)
     {
@@ -48,9 +55,7 @@ namespace hire::episode
         }
         j["planner_iterations"] = plannerMs.size();
         j["backtrack_length_m"] = backtrack;
-        j["planner_time_ms"] = {{"median", percentile(plannerMs, 0.5)},
-                                {"p95", percentile(plannerMs, 0.95)},
-                                {"max", percentile(plannerMs, 1.0)}};
+        j["planner_time_ms"] = timeQuantiles(plannerMs);
         j["component_time_ms"] = {{"frontier", percentile(frontier, 0.5)},
                                   {"roadmap", percentile(roadmap, 0.5)},
                                   {"prune_ig", percentile(pruneIg, 0.5)},

@@ -25,6 +25,9 @@ namespace hire::episode
 
     /// The planner's iterations in the summary: counts by reason and status, timings,
     /// the spline fraction and the wall-clock safety nets that stopped work.
+    /// {median, p95, max} of durations (ms; 0 for none), as summary.json's *_time_ms give them.
+    nlohmann::json timeQuantiles(const std::vector<double> &ms);
+
     void summariseIterations(const std::vector<exploration::IterationRecord> &records,
                              nlohmann::json &j);
     /// Contacts and clearances (sim::CollisionMonitor) and the people module's counters.

@@ -66,6 +66,14 @@ namespace hire::exploration
     void Explorer::integrateDepth(const DepthImage &image, const CameraIntrinsics &intrinsics,
                                   const Eigen::Isometry3d &T_world_body, double t)
     {
+        const auto t0 = SteadyClock::now();
+        insertDepth(image, intrinsics, T_world_body, t);
+        mappingMs_.push_back(millisecondsSince(t0));
+    }
+
+    void Explorer::insertDepth(const DepthImage &image, const CameraIntrinsics &intrinsics,
+                               const Eigen::Isometry3d &T_world_body, double t)
+    {
         const Eigen::Isometry3d T_world_optical = T_world_body * opticalToBody();
         tracker_.observe(image, intrinsics, T_world_optical, t, params_.depthMaxRange);
         if (!tracker_.empty() && params_.depthMinRange > 0.0 && image.width == intrinsics.width &&

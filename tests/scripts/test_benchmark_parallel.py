@@ -19,7 +19,7 @@ def rows(db):
     con = sqlite3.connect(db)
     cols = [c[1] for c in con.execute("pragma table_info(runs)")]
     keep = [c for c in cols if c not in TIMING and c not in ("id", "experimentid", "plannerid")
-            and not c.startswith(("planner_time_ms", "component_time_ms"))]
+            and not c.startswith(("planner_time_ms", "component_time_ms", "mapping_time_ms"))]
     q = ("select p.name, " + ", ".join("r." + c for c in keep) +
          " from runs r join plannerConfigs p on r.plannerid = p.id")
     out = sorted(con.execute(q).fetchall(), key=repr)

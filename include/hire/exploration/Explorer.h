@@ -84,12 +84,19 @@ namespace hire::exploration
         /// Trajectories started against the people's own boxes only (freezeTimeout).
         int unfreezes() const { return unfreezes_; }
         const std::vector<IterationRecord> &iterations() const { return records_; }
+        /// Wall time (ms) of each integrateDepth call: people tracking, masking and the map's
+        /// insertion. The distance field's deferred update is not in it: it runs where the field
+        /// is next read (the planner's or the optimiser's time).
+        const std::vector<double> &mappingTimes() const { return mappingMs_; }
         const OccupancyMap &map() const { return *map_; }
         const ompl::base::PlannerPtr &planner() const { return planner_; }
         /// Waypoints of the path being flown.
         const std::vector<Vec3> &currentPath() const { return path_; }
 
     private:
+        /// integrateDepth's work, untimed.
+        void insertDepth(const DepthImage &image, const CameraIntrinsics &intrinsics,
+                         const Eigen::Isometry3d &T_world_body, double t);
         ReferenceState hover(double t) const;
         /// The trajectory's reference, or the hover point; a hover threatened by a person
         /// becomes a side-step first (also after completion).
@@ -399,6 +406,7 @@ namespace hire::exploration
         int unproductiveChecks_{0};   ///< completion-check flights in a row that gained little
         double spentCheckGain_{0.0};  ///< the most one of them predicted (m^3)
         std::vector<IterationRecord> records_;
+        std::vector<double> mappingMs_;     ///< mappingTimes()
         BacktrackMeter backtrack_;          ///< IterationRecord::backtrackLength
         double backtrackAtIteration_{0.0};  ///< backtrack_.total() at the last iteration
     };
