@@ -1,7 +1,7 @@
 # libFuzzer targets (issue 7, hardening): the world loaders, the .bt loader, depth-image
 # insertion, the mesh loader and the run configuration file. Built with clang and
 # HIRE_SANITIZE=ON (AddressSanitizer + UBSan, applied to every target by
-# cmake/HireTargets.cmake); scripts/fuzz configures build-fuzz that way and runs them.
+# cmake/HireTargets.cmake); scripts/asan-build configures that build (shared with scripts/sanitize), scripts/fuzz runs them.
 # The top-level CMakeLists.txt adds this folder when HIRE_BUILD_FUZZ is set (-DHIRE_BUILD_FUZZ=ON).
 option(HIRE_BUILD_FUZZ "Build the libFuzzer targets in fuzz/ (clang only)" OFF)
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
