@@ -69,6 +69,7 @@ map:  # the occupancy map (bounds come from the world)
   clamp_min: 0.12  # (0, 0.5); lower clamping probability
   clamp_max: 0.97  # (0.5, 1); upper clamping probability
   occupancy_threshold: 0.8  # (0.5, 1); a voxel is occupied above this probability (below clamp_max)
+  grazing_incidence_deg: 75  # [0, 90]; a depth ray meeting its surface more obliquely (deg from the normal) frees no occupied voxel; 90: every ray does, as OctoMap
 
 robot:  # the robot's collision box and how unknown space is treated
   size: [0.5, 0.5, 0.3]  # 3 numbers, each in (0, 10]; collision box edges x, y, z (m), axis-aligned

@@ -29,6 +29,40 @@ namespace hire
                                    ") must be below maxRange (" + std::to_string(maxRange) + ")");
         }
 
+        /// Per pixel (camera-frame surface points pts, NaN where a pixel saw none): whether its
+        /// ray meets the surface more obliquely than acos(cosMin) from the normal the pixel and
+        /// its right (else left) and lower (else upper) neighbours span. A pixel without such
+        /// neighbours sits on a silhouette, where rays skim a surface, and one without a surface
+        /// says nothing of what its ray crossed: both count as grazing.
+        std::vector<char> grazingPixels(const std::vector<Vec3> &pts, int width, int height,
+                                        double cosMin)
+        {
+            std::vector<char> grazing(pts.size(), 1);
+            const auto at = [&](int u, int v) -> const Vec3 *
+            {
+                if (u < 0 || v < 0 || u >= width || v >= height)
+                    return nullptr;
+                const Vec3 &q = pts[std::size_t(v) * std::size_t(width) + std::size_t(u)];
+                return std::isfinite(q.z()) ? &q : nullptr;
+            };
+            for (int v = 0; v < height; ++v)
+                for (int u = 0; u < width; ++u)
+                {
+                    const Vec3 *p = at(u, v);
+                    if (p == nullptr)
+                        continue;
+                    const Vec3 *r = at(u + 1, v), *l = at(u - 1, v), *d = at(u, v + 1),
+                               *up = at(u, v - 1);
+                    const std::size_t i = std::size_t(v) * std::size_t(width) + std::size_t(u);
+                    if ((r == nullptr && l == nullptr) || (d == nullptr && up == nullptr))
+                        continue;
+                    const Vec3 a = r != nullptr ? *r - *p : *p - *l;
+                    const Vec3 b = d != nullptr ? *d - *p : *p - *up;
+                    const Vec3 n = a.cross(b);
+                    grazing[i] = std::abs(n.dot(*p)) < cosMin * n.norm() * p->norm();
+                }
+            return grazing;
+        }
     }  // namespace
 
     void OccupancyMap::insertDepthImage(const DepthImage &image, const CameraIntrinsics &k,
@@ -58,6 +92,12 @@ namespace hire
 
         std::vector<Vec3> hits, clears;
         hits.reserve(n);
+        const double cosMin = std::cos(params_.sensor.grazingIncidenceDeg * M_PI / 180.0);
+        const bool judgeIncidence = params_.sensor.grazingIncidenceDeg < 90.0;
+        // camera-frame surface points by pixel (NaN: none), for the incidence of each ray
+        std::vector<Vec3> surface(judgeIncidence ? n : 0,
+                                  Vec3::Constant(std::numeric_limits<double>::quiet_NaN()));
+        std::vector<std::size_t> hitPixel, clearPixel;
         const Vec3 origin = T_world_optical.translation();
         for (int v = 0; v < k.height; ++v)
             for (int u = 0; u < k.width; ++u)
@@ -69,13 +109,32 @@ namespace hire
                 const Vec3 ray((u + 0.5 - k.cx) / k.fx, (v + 0.5 - k.cy) / k.fy, 1.0);
                 const double length = ray.norm();
                 const double farDepth = maxRange / length;
+                const std::size_t i = std::size_t(v) * std::size_t(k.width) + std::size_t(u);
+                // a surface, near or beyond the range (ignored pixels, people's, show none)
+                if (judgeIncidence && std::isfinite(d) && d * length >= minRange)
+                    surface[i] = ray * d;
                 if (!std::isfinite(d) || d == 0.0 || d > farDepth)
+                {
                     clears.push_back(T_world_optical * (ray * farDepth));  // no return: clear
+                    clearPixel.push_back(i);
+                }
                 else if (d * length >= minRange)
+                {
                     hits.push_back(T_world_optical * (ray * d));
+                    hitPixel.push_back(i);
+                }
                 // closer than minRange: ignored
             }
-        integrate(origin, hits, clears);
+        GrazingRays grazing;
+        if (judgeIncidence)
+        {
+            const std::vector<char> byPixel = grazingPixels(surface, k.width, k.height, cosMin);
+            for (const std::size_t i : hitPixel)
+                grazing.hits.push_back(byPixel[i]);
+            for (const std::size_t i : clearPixel)
+                grazing.clears.push_back(byPixel[i]);
+        }
+        integrate(origin, hits, clears, grazing);
     }
 
     void OccupancyMap::insertPointCloud(const std::vector<Vec3> &points, const Vec3 &origin,
@@ -115,13 +174,13 @@ namespace hire
     }  // namespace
 
     void OccupancyMap::integrate(const Vec3 &origin, const std::vector<Vec3> &hits,
-                                 const std::vector<Vec3> &clears)
+                                 const std::vector<Vec3> &clears, const GrazingRays &grazing)
     {
         const std::uint32_t freeTag = beginScan();
         // End cells first: within one scan a voxel that ends some ray is occupied even when
         // other rays pass through it (as OccupancyOcTreeBase::computeUpdate decides).
         markEndCells(hits, freeTag | grid::kOccupiedBit);
-        markRays(origin, hits, clears, freeTag);
+        markRays(origin, hits, clears, grazing, freeTag);
         queueOutsideUpdates();
         // One batched tree walk in octree order.
         ScanBuffers &buf = *scan_;
@@ -171,11 +230,14 @@ namespace hire
         }
     }
 
-    /// Every cell from the origin up to (not including) each ray's end cell is free.
+    /// Every cell from the origin up to (not including) each ray's end cell is free, but a
+    /// grazing ray leaves the cells the map holds occupied as they are.
     void OccupancyMap::markRays(const Vec3 &origin, const std::vector<Vec3> &hits,
-                                const std::vector<Vec3> &clears, std::uint32_t freeTag)
+                                const std::vector<Vec3> &clears, const GrazingRays &grazing,
+                                std::uint32_t freeTag)
     {
         ScanBuffers &buf = *scan_;
+        bool freesOccupied = true;  // the ray being traced
         auto visitFree = [&](const octomap::OcTreeKey &key, std::size_t lin)
         {
             if (lin == grid::kOutsideGrid)
@@ -184,19 +246,26 @@ namespace hire
                 return;
             }
             std::uint32_t &cell = cells_[lin];
-            if ((cell >> grid::kEpochShift) != epoch_)  // not yet seen in this scan
-            {
-                cell = freeTag | (cell & grid::kClampMask);
-                queueUpdate(buf, key, false, &cell);
-            }
+            if ((cell >> grid::kEpochShift) == epoch_)  // seen in this scan
+                return;
+            if (!freesOccupied && VoxelState(grid_[lin]) == VoxelState::Occupied)
+                return;  // another ray of this scan may still free it
+            cell = freeTag | (cell & grid::kClampMask);
+            queueUpdate(buf, key, false, &cell);
         };
         const grid::GridFrame frame{originKey_, size_};
         const octomap::point3d o = grid::toPoint(origin);
         const bool gridOnly = !params_.mapBeyondBounds;
-        for (const Vec3 &p : hits)
-            grid::traceRay(*tree_, o, grid::toPoint(p), frame, visitFree, gridOnly);
-        for (const Vec3 &p : clears)
-            grid::traceRay(*tree_, o, grid::toPoint(p), frame, visitFree, gridOnly);
+        const auto trace = [&](const std::vector<Vec3> &ends, const std::vector<char> &flags)
+        {
+            for (std::size_t i = 0; i < ends.size(); ++i)
+            {
+                freesOccupied = flags.empty() || !flags[i];
+                grid::traceRay(*tree_, o, grid::toPoint(ends[i]), frame, visitFree, gridOnly);
+            }
+        };
+        trace(hits, grazing.hits);
+        trace(clears, grazing.clears);
     }
 
     /// Voxels beyond the grid have no cell words: deduplicated by sorting, an occupied one

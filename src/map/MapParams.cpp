@@ -59,7 +59,11 @@ namespace hire
                       "SensorModel::clampMax", "upper clamping probability")
                 .real("occupancy_threshold", &S::occupancyThreshold, ParamRange::open(0.5, 1.0),
                       "SensorModel::occupancyThreshold",
-                      "a voxel is occupied above this probability (below clamp_max)");
+                      "a voxel is occupied above this probability (below clamp_max)")
+                .real("grazing_incidence_deg", &S::grazingIncidenceDeg, ParamRange::closed(0, 90),
+                      "SensorModel::grazingIncidenceDeg",
+                      "a depth ray meeting its surface more obliquely (deg from the normal) frees "
+                      "no occupied voxel; 90: every ray does, as OctoMap");
         return t;
     }
 

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <limits>
+#include <memory>
 
 #include "map/MapTestUtil.h"
 
@@ -225,6 +226,84 @@ BOOST_AUTO_TEST_CASE(point_cloud_equals_depth_image_of_the_same_points)
     BOOST_CHECK(c.state(Vec3(2.5, 0, 1.5)) == VoxelState::Free);
     BOOST_CHECK(c.state(Vec3(4.0, 0, 1.5)) == VoxelState::Unknown);
     BOOST_CHECK(c.state(Vec3(3.05, 0, 1.5)) == VoxelState::Unknown);
+}
+
+namespace
+{
+    /// A depth image of the plane x = faceX (y -1 .. 3, z 0 .. 2.5) from pose T; 0 elsewhere.
+    DepthImage faceImage(const CameraIntrinsics &k, const Eigen::Isometry3d &T, double faceX)
+    {
+        DepthImage img(k.width, k.height);  // 0: no return
+        for (int v = 0; v < k.height; ++v)
+            for (int u = 0; u < k.width; ++u)
+            {
+                const Vec3 r =
+                    T.linear() * Vec3((u + 0.5 - k.cx) / k.fx, (v + 0.5 - k.cy) / k.fy, 1.0);
+                if (r.x() <= 1e-9)
+                    continue;
+                const double depth = (faceX - T.translation().x()) / r.x();  // z-depth
+                const Vec3 q = T.translation() + depth * r;
+                if (q.y() >= -1.0 && q.y() <= 3.0 && q.z() >= 0.0 && q.z() <= 2.5)
+                    img.at(u, v) = float(depth);
+            }
+        return img;
+    }
+
+    /// The face x = 2.425 of a 0.15 m wall, a quarter voxel short of the centres of the layer
+    /// x in [2.4, 2.5). Two head-on point-cloud scans make that layer occupied at z 1.05,
+    /// y -0.5 .. 0.5. Then a robot flies along the wall 0.125 m from its face, looking along it
+    /// (+y), a depth frame (96 x 64, 86 deg) every 0.2 m from y = -3 to -1: its rays meet the
+    /// face at 85-88 deg from the normal and cross the layer's free quarter for their last metre.
+    std::unique_ptr<OccupancyMap> grazedWall(double grazingDeg)
+    {
+        MapParams p = wallParams();
+        p.sensor.grazingIncidenceDeg = grazingDeg;
+        auto map = std::make_unique<OccupancyMap>(p);
+        std::vector<Vec3> headOn;
+        for (int i = 0; i <= 50; ++i)
+            headOn.push_back(Vec3(2.425, -0.5 + 0.02 * i, 1.05));
+        for (int i = 0; i < 2; ++i)
+            map->insertPointCloud(headOn, Vec3(1.0, 0.0, 1.05), 10.0);
+        const CameraIntrinsics k = CameraIntrinsics::fromFov(96, 64, 86.0, 60.0);
+        for (int i = 0; i <= 10; ++i)
+        {
+            const Eigen::Isometry3d T =
+                bodyPose(Vec3(2.3, -3.0 + 0.2 * i, 1.05), M_PI / 2) * opticalToBody();
+            map->insertDepthImage(faceImage(k, T, 2.425), k, T, 0.1, 5.0);
+        }
+        return map;
+    }
+
+    int occupiedAlongTheFace(const OccupancyMap &m)
+    {
+        int n = 0;
+        for (int j = 0; j < 10; ++j)
+            n += m.state(Vec3(2.45, -0.45 + 0.1 * j, 1.05)) == VoxelState::Occupied;
+        return n;
+    }
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(rays_grazing_a_thin_walls_face_do_not_open_a_hole_in_it)
+{
+    // By default (75 deg) the grazing rays leave the face's occupied voxels alone: all 10 stay.
+    BOOST_TEST(occupiedAlongTheFace(*grazedWall(SensorModel().grazingIncidenceDeg)) == 10);
+    // OctoMap's rule (90: every ray frees what it crosses): the same frames carve the wall.
+    BOOST_TEST(occupiedAlongTheFace(*grazedWall(90.0)) < 5);
+}
+
+BOOST_AUTO_TEST_CASE(rays_that_meet_a_surface_head_on_free_what_they_cross)
+{
+    // The wall of rays_grazing_... gone, a camera 1.5 m west of it looks east at a surface
+    // 2 m behind it: its rays meet that surface within 50 deg of the normal and free the
+    // layer (from clamped, +3.48 log-odds, six misses of -0.62 take it below 0).
+    const auto map = grazedWall(SensorModel().grazingIncidenceDeg);
+    const CameraIntrinsics k = CameraIntrinsics::fromFov(96, 64, 86.0, 60.0);
+    const Eigen::Isometry3d T = bodyPose(Vec3(0.9, 0.0, 1.05), 0.0) * opticalToBody();
+    for (int i = 0; i < 6; ++i)
+        map->insertDepthImage(DepthImage(k.width, k.height, 3.5f), k, T, 0.1, 5.0);
+    BOOST_TEST(occupiedAlongTheFace(*map) == 0);
+    for (int j = 0; j < 10; ++j)
+        BOOST_TEST((map->state(Vec3(2.45, -0.45 + 0.1 * j, 1.05)) == VoxelState::Free));
 }
 
 BOOST_AUTO_TEST_CASE(mirror_stays_equal_to_octree_under_random_insertions)

@@ -49,7 +49,15 @@ namespace hire
         double clampMin{0.12};            ///< lower clamping probability, range (0, 0.5)
         double clampMax{0.97};            ///< upper clamping probability, range (0.5, 1)
         double occupancyThreshold{0.80};  ///< a voxel is occupied above this, range (0.5, 1)
-        void validate() const;            ///< throws InvalidInput naming the bad field
+        /// A depth pixel's ray that meets its surface more obliquely than this (deg between the
+        /// ray and the surface normal the image shows there, from the pixel's neighbours) frees
+        /// no voxel the map holds occupied, range [0, 90]; 90: every ray does, as OctoMap's
+        /// insertion. A wall thinner than two voxels reaches partly into both; rays grazing its
+        /// face cross each one's free part, and as the robot flies along the wall they free
+        /// both: the map shows a hole where there is wall. Point clouds carry no normals: there
+        /// every ray frees.
+        double grazingIncidenceDeg{75.0};
+        void validate() const;  ///< throws InvalidInput naming the bad field
         static const ParamTable<SensorModel> &table();  ///< keys, ranges and meanings
     };
 
@@ -266,17 +274,25 @@ namespace hire
         /// distance field (which consumes the octree's change detection).
         void syncChanges();
         void setGrid(std::size_t lin, VoxelState s);
+        /// Flags (empty: none) marking the rays to hits[i] and clears[i] that free no occupied
+        /// voxel (SensorModel::grazingIncidenceDeg).
+        struct GrazingRays
+        {
+            std::vector<char> hits, clears;
+        };
         /// Applies one scan with OctoMap's sensor model (paper Table I camera): every ray from
         /// origin to hits[i] marks its cells free and its end cell occupied; rays to clears[i] only
-        /// mark free. Each voxel is updated once per scan, occupied taking precedence.
+        /// mark free, but a grazing ray frees no occupied voxel. Each voxel is updated once per
+        /// scan, occupied taking precedence.
         void integrate(const Vec3 &origin, const std::vector<Vec3> &hits,
-                       const std::vector<Vec3> &clears);
+                       const std::vector<Vec3> &clears, const GrazingRays &grazing = {});
         /// integrate()'s steps: a new scan epoch (its free tag), the end cells occupied, the
         /// cells the rays pass free, the voxels beyond the grid deduplicated into the updates.
         std::uint32_t beginScan();
         void markEndCells(const std::vector<Vec3> &hits, std::uint32_t occTag);
         void markRays(const Vec3 &origin, const std::vector<Vec3> &hits,
-                      const std::vector<Vec3> &clears, std::uint32_t freeTag);
+                      const std::vector<Vec3> &clears, const GrazingRays &grazing,
+                      std::uint32_t freeTag);
         void queueOutsideUpdates();
         /// Grid cell of octree key components (may lie outside the grid).
         Eigen::Vector3i keyToIndex(const Eigen::Vector3i &key) const { return key - originKey_; }
