@@ -38,11 +38,13 @@ namespace hire
                                         double cosMin)
         {
             std::vector<char> grazing(pts.size(), 1);
+            const auto index = [width](int u, int v)
+            { return std::size_t(v) * std::size_t(width) + std::size_t(u); };
             const auto at = [&](int u, int v) -> const Vec3 *
             {
                 if (u < 0 || v < 0 || u >= width || v >= height)
                     return nullptr;
-                const Vec3 &q = pts[std::size_t(v) * std::size_t(width) + std::size_t(u)];
+                const Vec3 &q = pts[index(u, v)];
                 return std::isfinite(q.z()) ? &q : nullptr;
             };
             for (int v = 0; v < height; ++v)
@@ -53,13 +55,12 @@ namespace hire
                         continue;
                     const Vec3 *r = at(u + 1, v), *l = at(u - 1, v), *d = at(u, v + 1),
                                *up = at(u, v - 1);
-                    const std::size_t i = std::size_t(v) * std::size_t(width) + std::size_t(u);
                     if ((r == nullptr && l == nullptr) || (d == nullptr && up == nullptr))
                         continue;
                     const Vec3 a = r != nullptr ? *r - *p : *p - *l;
                     const Vec3 b = d != nullptr ? *d - *p : *p - *up;
                     const Vec3 n = a.cross(b);
-                    grazing[i] = std::abs(n.dot(*p)) < cosMin * n.norm() * p->norm();
+                    grazing[index(u, v)] = std::abs(n.dot(*p)) < cosMin * n.norm() * p->norm();
                 }
             return grazing;
         }
@@ -97,7 +98,8 @@ namespace hire
         // camera-frame surface points by pixel (NaN: none), for the incidence of each ray
         std::vector<Vec3> surface(judgeIncidence ? n : 0,
                                   Vec3::Constant(std::numeric_limits<double>::quiet_NaN()));
-        std::vector<std::size_t> hitPixel, clearPixel;
+        std::vector<std::size_t> hitPixel, clearPixel;  // each ray's pixel, when judged
+        hitPixel.reserve(judgeIncidence ? n : 0);
         const Vec3 origin = T_world_optical.translation();
         for (int v = 0; v < k.height; ++v)
             for (int u = 0; u < k.width; ++u)
@@ -116,12 +118,14 @@ namespace hire
                 if (!std::isfinite(d) || d == 0.0 || d > farDepth)
                 {
                     clears.push_back(T_world_optical * (ray * farDepth));  // no return: clear
-                    clearPixel.push_back(i);
+                    if (judgeIncidence)
+                        clearPixel.push_back(i);
                 }
                 else if (d * length >= minRange)
                 {
                     hits.push_back(T_world_optical * (ray * d));
-                    hitPixel.push_back(i);
+                    if (judgeIncidence)
+                        hitPixel.push_back(i);
                 }
                 // closer than minRange: ignored
             }
