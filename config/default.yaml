@@ -159,6 +159,8 @@ explorer:  # the exploration loop
   complete_after: 3  # an integer in [1, 100]; consecutive empty iterations (the planner reporting completion) that end exploration
   completion_check: true  # true or false; before ending, search known free space for a reachable view with the planner's minimum gain and fly there
   completion_check_spacing: 0.2  # [0.1, 2]; lattice spacing of that search (m)
+  completion_check_views: 4000  # an integer in [2, 1000000]; views one completion check evaluates at most: the nearest half, the other half spread over the reachable space beyond
+  completion_check_time_budget: 60  # [0.1, 600]; wall-clock safety net of one completion check (s); a check it stops is a budget hit
   completion_check_tries: 3  # an integer in [1, 100]; unproductive completion-check flights in a row after which it flies only to views predicting completion_check_gain_ratio times what they did
   completion_check_gain_ratio: 4  # [1, 1000000]; that search still flies to a view near a retired one when it predicts more than this many times the retired goal's gain
   idle_replan_period: 0.5  # [0.01, 60]; wait between iterations that found no path (s)

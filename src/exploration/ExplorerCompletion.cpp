@@ -5,6 +5,8 @@
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <unordered_set>
 
 #include "hire/exploration/Explorer.h"
 #include "hire/planners/frontier/FreeSpaceGrid.h"
@@ -15,9 +17,19 @@ namespace hire::exploration
     {
         using Cell = planners::FreeSpaceGrid::Cell;
 
-        /// Reachable cells on every other lattice index, nearest (by path cost) first.
+        /// Block of lattice coordinates ijk, blocks of side `side` cells, as one key.
+        std::uint64_t blockKey(const Eigen::Vector3i &ijk, int side)
+        {
+            const auto b = [&](int k) { return std::uint64_t(ijk[k] / side); };
+            return (b(0) << 42) | (b(1) << 21) | b(2);
+        }
+
+        /// The views the check evaluates (ExplorerParams::completionCheckViews), nearest (by
+        /// path cost) first: of the reachable cells on every other lattice index, the nearest
+        /// half of `views`, then, beyond them, the nearest cell of each block of those cells,
+        /// the blocks' side the least that leaves at most the other half.
         std::vector<Cell> candidateCells(const planners::FreeSpaceGrid &grid,
-                                         const planners::GridSearch &search)
+                                         const planners::GridSearch &search, std::size_t views)
         {
             std::vector<std::pair<double, Cell>> cells;
             for (Cell c = 0; c < grid.cellCount(); ++c)
@@ -28,10 +40,27 @@ namespace hire::exploration
                     cells.emplace_back(d, c);
             }
             std::sort(cells.begin(), cells.end());
+            const std::size_t nearCount = std::min(cells.size(), views / 2);
+            const std::size_t farViews = views - nearCount;
+            // Blocks of side 2 f lattice cells hold up to f^3 of the candidates.
+            std::unordered_set<std::uint64_t> blocks;
+            int side = 2;
+            for (;; side += 2)
+            {
+                blocks.clear();
+                for (std::size_t k = nearCount; k < cells.size() && blocks.size() <= farViews; ++k)
+                    blocks.insert(blockKey(grid.coords(cells[k].second), side));
+                if (blocks.size() <= farViews)
+                    break;
+            }
             std::vector<Cell> out;
-            out.reserve(cells.size());
-            for (const auto &dc : cells)
-                out.push_back(dc.second);
+            out.reserve(nearCount + blocks.size());
+            for (std::size_t k = 0; k < nearCount; ++k)
+                out.push_back(cells[k].second);
+            blocks.clear();
+            for (std::size_t k = nearCount; k < cells.size(); ++k)
+                if (blocks.insert(blockKey(grid.coords(cells[k].second), side)).second)
+                    out.push_back(cells[k].second);
             return out;
         }
 
@@ -106,7 +135,8 @@ namespace hire::exploration
         if (source == planners::FreeSpaceGrid::kNone ||
             !grid.checkMotion(position, grid.center(source)))
             return false;
-        const auto ptc = ompl::base::timedPlannerTerminationCondition(params_.plannerTimeBudget);
+        const auto ptc =
+            ompl::base::timedPlannerTerminationCondition(params_.completionCheckTimeBudget);
         planners::GridSearch search;
         search.run(grid, source, ptc);
         const double minGain = exploration_->minInformationGain();
@@ -129,10 +159,13 @@ namespace hire::exploration
         // Views a retired one hides by its prediction but not by its outcome, nearest first:
         // flown to only when no other view is left.
         std::vector<std::pair<Cell, double>> fallback;
-        for (const Cell c : candidateCells(grid, search))
+        for (const Cell c : candidateCells(grid, search, std::size_t(params_.completionCheckViews)))
         {
             if (ptc || attempts > params_.maxReselections)
+            {
+                rec.plannerBudgetHit = rec.plannerBudgetHit || bool(ptc);
                 return false;
+            }
             const Vec3 goal = grid.center(c);
             const double gain = exploration_->viewGain(goal);
             const double gainVolume = gain * std::pow(map_->resolution(), 3);  // m^3
@@ -149,7 +182,10 @@ namespace hire::exploration
         for (const auto &[c, gainVolume] : fallback)
         {
             if (ptc || attempts > params_.maxReselections)
+            {
+                rec.plannerBudgetHit = rec.plannerBudgetHit || bool(ptc);
                 break;
+            }
             if (fly(c, gainVolume))
                 return true;
         }

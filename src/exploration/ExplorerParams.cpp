@@ -150,6 +150,14 @@ namespace hire::exploration
                 .real("completion_check_spacing", &E::completionCheckSpacing, R::closed(0.1, 2),
                       "ExplorerParams::completionCheckSpacing",
                       "lattice spacing of that search (m)")
+                .integer("completion_check_views", &E::completionCheckViews, R::closed(2, 1e6),
+                         "ExplorerParams::completionCheckViews",
+                         "views one completion check evaluates at most: the nearest half, the "
+                         "other half spread over the reachable space beyond")
+                .real("completion_check_time_budget", &E::completionCheckTimeBudget,
+                      R::closed(0.1, 600), "ExplorerParams::completionCheckTimeBudget",
+                      "wall-clock safety net of one completion check (s); a check it stops is a "
+                      "budget hit")
                 .integer("completion_check_tries", &E::completionCheckTries, R::closed(1, 100),
                          "ExplorerParams::completionCheckTries",
                          "unproductive completion-check flights in a row after which it flies "

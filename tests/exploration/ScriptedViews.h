@@ -70,6 +70,7 @@ namespace hire::test
         /// except the one made uninformative (below minInformationGain).
         double viewGain(const Vec3 &p) const override
         {
+            ++gainQueries;
             if (informativeBeyond)
                 return p.x() > *informativeBeyond ? 1000.0 : 10.0;
             if (informativeNear)
@@ -88,11 +89,12 @@ namespace hire::test
         void retireViewsNear(const Vec3 &p, double /*radius*/) override { retired.push_back(p); }
 
         std::size_t flownTo() const { return next_; }
-        std::vector<Vec3> starts;           ///< every solve() call's start position
-        bool onTheWay{true};                ///< what replansOnTheWay() answers
-        std::vector<Vec3> retired;          ///< every retireViewsNear() call's point
-        std::vector<Vec3> blockedSeen;      ///< every point reselect() was told to avoid
-        std::optional<Vec3> uninformative;  ///< a view whose gain is below the threshold
+        std::vector<Vec3> starts;            ///< every solve() call's start position
+        bool onTheWay{true};                 ///< what replansOnTheWay() answers
+        std::vector<Vec3> retired;           ///< every retireViewsNear() call's point
+        std::vector<Vec3> blockedSeen;       ///< every point reselect() was told to avoid
+        mutable std::size_t gainQueries{0};  ///< viewGain() calls
+        std::optional<Vec3> uninformative;   ///< a view whose gain is below the threshold
         /// When set, only views beyond this x are informative (and uninformative is ignored).
         std::optional<double> informativeBeyond;
         /// When set (centre, radius), only views within radius of centre, or within 0.5 m of

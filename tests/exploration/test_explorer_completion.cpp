@@ -461,6 +461,44 @@ BOOST_AUTO_TEST_CASE(the_loop_flies_to_a_view_the_planner_missed_before_it_compl
     BOOST_TEST((control.ref.position - Vec3(1, 2, 1)).norm() < 1e-6);
 }
 
+// The completion check evaluates at most completion_check_views views, whatever the world's size:
+// the nearest half of them, and one per block of the lattice over all the rest. A region far
+// beyond the nearest views is still found (searched outward to a time budget instead, the check
+// covered a few metres around the robot on tree.bt and ended the mission there at 0.959 of what
+// could be seen).
+BOOST_AUTO_TEST_CASE(the_completion_check_evaluates_a_bounded_number_of_views_over_all_the_space)
+{
+    // Nothing informative: the one check evaluates every view it may, then the mission ends. The
+    // rig's box holds a few hundred lattice views (0.4 m apart), all evaluated by default.
+    Rig all({}, quietLoop());
+    all.planner->informativeBeyond = 100.0;
+    all.run(60.0);
+    BOOST_TEST(all.explorer->complete());
+    BOOST_TEST(all.planner->gainQueries > 200u);
+    ExplorerParams bounded = quietLoop();
+    bounded.completionCheckViews = 40;
+    Rig few({}, bounded);
+    few.planner->informativeBeyond = 100.0;
+    few.run(60.0);
+    BOOST_TEST(few.explorer->complete());
+    BOOST_TEST(few.planner->gainQueries <= 40u);
+    BOOST_TEST(few.planner->gainQueries >= 20u);  // the nearest half, then the blocks
+    // Informative only beyond x = 7, 6 m from the start at x = 1: the 20 nearest views lie
+    // within about 1.5 m of it, one of the blocks (about 1.6 m wide here) beyond x = 7.
+    Rig far({}, bounded);
+    far.planner->informativeBeyond = 7.0;
+    far.run(600.0);
+    BOOST_TEST(far.explorer->complete());
+    std::size_t checks = 0;
+    for (const exploration::IterationRecord &r : far.explorer->iterations())
+        if (r.action == LoopAction::CompletionCheck)
+        {
+            ++checks;
+            BOOST_TEST(r.goal.x() > 7.0);
+        }
+    BOOST_TEST(checks >= 1u);
+}
+
 // A retired view hides the views around it from the completion check only where they predict
 // what it did: one predicting more than completion_check_gain_ratio times its gain sees something
 // else (a stairwell's views over the slab's edge).

@@ -191,6 +191,17 @@ namespace hire::exploration
         /// doorway (jamb voxel centres 1.1 m apart) leaves a band of centres 0.2 m wide, which
         /// a 0.3 m lattice missed by its alignment and the check never passed the door.
         double completionCheckSpacing{0.2};
+        /// Views one completion check evaluates at most, [2, 1e6]: the nearest half of them on
+        /// the lattice's every other cell, the other half spread over all the reachable space
+        /// beyond (one per block of that lattice, the blocks as small as the half allows). A
+        /// gain evaluation costs milliseconds, so a bound in views, not in time, keeps the check
+        /// the same on any machine and still reaches a pit 20 m away in a large world; searched
+        /// outward from the robot to a time budget, the check had covered a few metres when it
+        /// ended the mission.
+        int completionCheckViews{4000};
+        /// Wall-clock safety net of one completion check (s), [0.1, 600]; completionCheckViews
+        /// bounds it. A check it stops counts as a budget hit (IterationRecord::plannerBudgetHit).
+        double completionCheckTimeBudget{60.0};
         /// Flights of the completion check in a row that turn out unproductive (as for
         /// stallVolume / stallFraction) after which the check flies only to views predicting
         /// more than completionCheckGainRatio times the most any of them predicted, until one is
