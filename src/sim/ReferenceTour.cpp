@@ -11,6 +11,7 @@
 #include <queue>
 
 #include "hire/core/OpenTour.h"
+#include "hire/core/VoxelTraversal.h"
 
 namespace hire::sim
 {
@@ -121,34 +122,15 @@ namespace hire::sim
         void castRay(const Grid &g, const std::vector<std::uint8_t> &voxel,
                      const Eigen::Vector3i &from, const Vec3 &d, double reach, F &&f)
         {
-            Eigen::Vector3i v = from;
-            Eigen::Vector3i step;
-            Vec3 tMax, tDelta;
-            for (int k = 0; k < 3; ++k)
-            {
-                step[k] = d[k] > 0 ? 1 : -1;
-                const double a = std::abs(d[k]);
-                tDelta[k] = a > 1e-12 ? 1.0 / a : HUGE_VAL;
-                tMax[k] = 0.5 * tDelta[k];  // from the voxel's centre to its face
-            }
-            const std::ptrdiff_t stride[3] = {1, std::ptrdiff_t(g.size.x()),
-                                              std::ptrdiff_t(g.size.x()) * g.size.y()};
-            std::size_t i = g.index(v);
-            while (true)
-            {
-                f(i, v);
-                int k = tMax.x() < tMax.y() ? (tMax.x() < tMax.z() ? 0 : 2)
-                                            : (tMax.y() < tMax.z() ? 1 : 2);
-                if (tMax[k] > reach)
-                    return;
-                v[k] += step[k];
-                if (v[k] < 0 || v[k] >= g.size[k])
-                    return;
-                tMax[k] += tDelta[k];
-                i = std::size_t(std::ptrdiff_t(i) + step[k] * stride[k]);
-                if (voxel[i] == kOccupied)
-                    return;
-            }
+            traverseVoxels(from, d, reach, g.size,
+                           [&](const Eigen::Vector3i &v)
+                           {
+                               const std::size_t i = g.index(v);
+                               if (v != from && voxel[i] == kOccupied)
+                                   return false;
+                               f(i, v);
+                               return true;
+                           });
         }
 
         /// Distances (m) over the passable cells from cell `from` (26-connected, between

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "hire/core/VoxelTraversal.h"
 #include "hire/sim/GroundTruth.h"
 
 namespace hire::sim
@@ -169,11 +170,19 @@ namespace hire::sim
         return centres;
     }
 
+    bool GroundTruth::inSight(const Eigen::Vector3i &from, const Eigen::Vector3i &to) const
+    {
+        return segmentClear(from, to, size_,
+                            [&](const Eigen::Vector3i &v)
+                            { return !bit(occupied_, linear(v.x(), v.y(), v.z())); });
+    }
+
     void GroundTruth::walkViewable(const std::vector<char> &body, const std::vector<char> &open,
                                    double range)
     {
         // Breadth-first walk through open space from the body set; each voxel carries the body
-        // voxel its walk started from and is viewable within range of it.
+        // voxel its walk started from and is viewable when it lies within range of it and in
+        // its sight. A voxel that fails either stays open to the walk from another body voxel.
         const std::size_t n = body.size();
         std::vector<std::uint64_t> viewable(reachable_.size(), 0);
         std::vector<char> seen(n, 0);
@@ -190,15 +199,18 @@ namespace hire::sim
             const auto [i, source] = walk[head];
             set(viewable, i);
             const Eigen::Vector3i from = coordsOf(source);
-            forEachNeighbour(i,
-                             [&, source = source](std::size_t j)
-                             {
-                                 if (seen[j] || !open[j])
-                                     return;
-                                 seen[j] = 1;
-                                 if (double((coordsOf(j) - from).squaredNorm()) <= limit)
-                                     walk.emplace_back(std::uint32_t(j), source);
-                             });
+            forEachNeighbour(
+                i,
+                [&, source = source](std::size_t j)
+                {
+                    if (seen[j] || !open[j])
+                        return;
+                    const Eigen::Vector3i to = coordsOf(j);
+                    if (double((to - from).squaredNorm()) > limit || !inSight(from, to))
+                        return;
+                    seen[j] = 1;
+                    walk.emplace_back(std::uint32_t(j), source);
+                });
         }
         viewableCount_ = walk.size();
         viewableRuns_ = runsOf(viewable);

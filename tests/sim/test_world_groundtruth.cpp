@@ -242,9 +242,13 @@ BOOST_AUTO_TEST_CASE(robot_reach_excludes_what_the_box_cannot_enter)
     BOOST_TEST(gt.isViewable(Vec3(2.15, 0.95, 0.5)));   // the slot's second layer
     BOOST_TEST(!gt.isViewable(Vec3(2.25, 0.95, 0.5)));  // the first east layer
     BOOST_TEST(std::abs(gt.viewableVolume() - 4.06) < 1e-9);
-    // A camera range beyond the world: everything the walk reaches.
+    // A camera range beyond the world: what a line from the west through the slot reaches, not
+    // the east part's corners behind the wall (a line from x <= 2.0 through the slot's
+    // y >= 0.8 at x 2.2 would need y 3.8 at x 2.0 to reach y 0.05 at x 2.25).
     gt.computeRobotReach(Vec3(1, 1, 0.5), slotReach(100));
-    BOOST_TEST(gt.viewableCount() == gt.reachableCount());
+    BOOST_TEST(gt.viewableCount() < gt.reachableCount());
+    BOOST_TEST(gt.isViewable(Vec3(5.95, 0.95, 0.5)));   // straight through the slot
+    BOOST_TEST(!gt.isViewable(Vec3(2.25, 0.05, 0.5)));  // behind the wall's south part
     // A box too tall for the room (0.5 m half height in a 1 m room with the bounds blocking):
     // nowhere to stand, nothing viewable.
     hire::sim::RobotReachParams tall = slotReach(5);
@@ -289,6 +293,40 @@ BOOST_AUTO_TEST_CASE(unseen_viewable_regions_are_the_connected_gaps_largest_firs
     BOOST_TEST(std::abs(gt.viewableCoverage(*map) - (4060.0 - 310.0) / 4060.0) < 1e-12);
     BOOST_TEST(gt.unseenViewableRegions(*map, 1).size() == 1u);
     BOOST_TEST(gt.unseenViewableRegions(*map, 1)[0].voxels == 250u);
+}
+
+BOOST_AUTO_TEST_CASE(robot_reach_sees_under_a_slab_only_what_lies_in_sight_through_its_hole)
+{
+    // A room 1 m tall over a 0.1 m slab (z 0.9-1.0) with a 0.4 x 0.4 m hole at x 1.0-1.4,
+    // y 1.3-1.7; below it a cave 0.9 m tall the 0.6 m box cannot enter (a sensor map's ground
+    // shell with the free space under it). The walk passes the hole (4 x 4 voxels) into the
+    // cave; only what a straight line from the room through the hole reaches is viewable.
+    GroundTruth gt(hire::sim::parseYamlWorld(
+        "bounds: {min: [0, 0, 0], max: [6, 3, 2]}\n"
+        "floor: false\n"
+        "start: {position: [3, 1.5, 1.5]}\n"
+        "boxes:\n"
+        "  - {name: west, center: [0.5, 1.5, 0.95], size: [1.0, 3, 0.1]}\n"
+        "  - {name: east, center: [3.7, 1.5, 0.95], size: [4.6, 3, 0.1]}\n"
+        "  - {name: south, center: [1.2, 0.65, 0.95], size: [0.4, 1.3, 0.1]}\n"
+        "  - {name: north, center: [1.2, 2.35, 0.95], size: [0.4, 1.3, 0.1]}\n",
+        "cave.yaml"));
+    hire::sim::RobotReachParams p;
+    p.halfExtents = Vec3(0.3, 0.3, 0.2);
+    p.centreBounds = Box3(Vec3(0, 0, 0), Vec3(6, 3, 2));
+    p.range = 5.0;
+    gt.computeRobotReach(Vec3(3, 1.5, 1.5), p);
+    BOOST_TEST(!gt.boxReachableAt(Eigen::Vector3i(30, 15, 4)));  // (3.05, 1.55, 0.45): no box
+    BOOST_TEST(gt.isViewable(Vec3(3, 1.5, 1.5)));                // the room
+    BOOST_TEST(gt.isViewable(Vec3(5.95, 0.05, 1.05)));           // its far corner, on the slab
+    BOOST_TEST(gt.isViewable(Vec3(1.25, 1.55, 0.45)));           // straight below the hole
+    BOOST_TEST(gt.isViewable(Vec3(1.25, 1.55, 0.05)));
+    // 2.6 m beside the hole at 0.45 m below the slab: a line through the hole to there crosses
+    // the slab's 0.1 m over at least 0.1 / (0.45 / 2.6) = 0.58 m of x, more than the hole's
+    // 0.4 m. The walk's bend round the hole's edge counted it, and all the cave within 5 m.
+    BOOST_TEST(!gt.isViewable(Vec3(4.05, 1.55, 0.45)));
+    BOOST_TEST(!gt.isViewable(Vec3(5.95, 2.95, 0.05)));
+    BOOST_TEST(gt.viewableCount() < gt.reachableCount());
 }
 
 BOOST_AUTO_TEST_CASE(robot_reach_does_not_look_through_pinholes)

@@ -105,16 +105,19 @@ namespace hire::sim
          * occupied voxel of the ground truth under it, its centre in p.centreBounds) are flood-
          * filled 6-connected from the start; the voxels the box covers there are the body set;
          * open space is the reachable free voxels that lie in some free 3 x 3 x 3 block; a voxel
-         * is viewable when a 6-connected walk through open space leads to it from the body set
-         * and it lies within p.range of the body voxel that walk started from. An
-         * approximation of what a camera could see, not a visibility proof: the walk bends
-         * round corners a ray cannot (counting too much), openings of one or two voxels pass
-         * no view (too little where a ray lines up with one), and a voxel is given only the
-         * first body voxel the breadth-first walk reaches it from (too little). What it removes
-         * is what the robot can neither enter nor look into: thin rays of free voxels through
-         * holes in real-sensor maps' walls and floors, space farther than the camera's range
-         * from anywhere the box fits. Call again to recompute; until the first call
-         * viewableCount() is 0. Throws InvalidInput for bad parameters.
+         * is viewable when a 6-connected walk through open space leads to it from the body set,
+         * and it lies within p.range of the body voxel that walk started from and in its sight
+         * (the segment between the two centres crosses no occupied voxel). An approximation of
+         * what a camera could see, not a visibility proof: the camera's field of view is not
+         * applied (a level camera does not see straight down), openings of one or two voxels
+         * pass no view (too little where a ray lines up with one), and a voxel is judged from
+         * the body voxels whose walks reach its neighbours first (too little where only
+         * another one sees it). What it removes is what the robot can neither enter nor look
+         * into: thin rays of free voxels through holes in real-sensor maps' walls and floors,
+         * the space beyond a corner (under a sensor map's ground shell, seen only through a
+         * hole), space farther than the camera's range from anywhere the box fits. Call again to
+         * recompute; until the first call viewableCount() is 0. Throws InvalidInput for bad
+         * parameters.
          */
         void computeRobotReach(const Vec3 &start, const RobotReachParams &p);
         /// Viewable voxels (0 before computeRobotReach, or when the box fits nowhere near the
@@ -230,6 +233,8 @@ namespace hire::sim
         std::vector<char> boxCentresFrom(std::size_t seed, const std::vector<char> &blocked,
                                          const Box3 &centreBounds);
         std::vector<char> openSpace() const;
+        /// No occupied voxel on the segment between the centres of voxels from and to.
+        bool inSight(const Eigen::Vector3i &from, const Eigen::Vector3i &to) const;
         void walkViewable(const std::vector<char> &body, const std::vector<char> &open,
                           double range);
         /// Voxels of runs the map knows (state Free or Occupied).
