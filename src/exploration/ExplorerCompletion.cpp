@@ -131,9 +131,8 @@ namespace hire::exploration
         const int stride = std::clamp(
             int(std::lround(params_.completionCheckSpacing / map_->resolution())), 1, 16);
         const planners::FreeSpaceGrid grid(si_, *map_, stride);
-        const Cell source = grid.nearestValid(position, 1.0);
-        if (source == planners::FreeSpaceGrid::kNone ||
-            !grid.checkMotion(position, grid.center(source)))
+        const Cell source = grid.nearestEntry(position, 1.0);
+        if (source == planners::FreeSpaceGrid::kNone)
             return false;
         const auto ptc =
             ompl::base::timedPlannerTerminationCondition(params_.completionCheckTimeBudget);

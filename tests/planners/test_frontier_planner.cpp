@@ -47,6 +47,20 @@ namespace
         }
     };
 
+    /// count boxes of random position (corner in x 0.5-13, y 0.5-5, z zMin-2.5) and edges
+    /// (0.1-maxEdge m) set to state in the 14 x 6 m room.
+    void scatter(OccupancyMap &map, std::mt19937_64 &rng, int count, VoxelState state, double zMin,
+                 double maxEdge)
+    {
+        std::uniform_real_distribution<double> ux(0.5, 13.0), uy(0.5, 5.0), uz(zMin, 2.5),
+            us(0.1, maxEdge);
+        for (int i = 0; i < count; ++i)
+        {
+            const Vec3 lo(ux(rng), uy(rng), uz(rng));
+            map.setBox(Box3(lo, lo + Vec3(us(rng), us(rng), us(rng))), state);
+        }
+    }
+
     Vec3 endOf(const ompl::geometric::PathGeometric &p)
     {
         return PositionYawStateSpace::position(p.getState(p.getStateCount() - 1));
@@ -86,12 +100,7 @@ BOOST_AUTO_TEST_CASE(lattice_moves_are_collision_free_and_shortcuts_stay_checked
     World w(14.0);
     // Clutter: boxes of random size and position.
     std::mt19937_64 rng(7);
-    std::uniform_real_distribution<double> ux(0.5, 13.0), uy(0.5, 5.0), uz(0.0, 2.5), us(0.1, 0.8);
-    for (int i = 0; i < 25; ++i)
-    {
-        const Vec3 lo(ux(rng), uy(rng), uz(rng));
-        w.map->setBox(Box3(lo, lo + Vec3(us(rng), us(rng), us(rng))), VoxelState::Occupied);
-    }
+    scatter(*w.map, rng, 25, VoxelState::Occupied, 0.0, 0.8);
     FreeSpaceGrid grid(w.si, *w.map, 2);
     std::uniform_int_distribution<FreeSpaceGrid::Cell> pick(0, grid.cellCount() - 1);
     int checked = 0;
@@ -134,6 +143,48 @@ BOOST_AUTO_TEST_CASE(lattice_moves_are_collision_free_and_shortcuts_stay_checked
         length += (way[k] - way[k - 1]).norm();
     }
     BOOST_TEST(length >= (pts.back() - pts.front()).norm() - 1e-9);
+}
+
+// Where a lattice search starts from a robot position: the nearest valid cell that one motion
+// reaches. Among unknown clutter (valid boxes avoid it, the distance field does not see it) the
+// nearest valid cell is sometimes behind a blob the robot's own box clears (two-floor seed 6:
+// the check started nowhere and the mission ended at 0.967 of the viewable space).
+BOOST_AUTO_TEST_CASE(a_search_starts_at_the_nearest_valid_cell_one_motion_reaches)
+{
+    World w(14.0);
+    std::mt19937_64 rng(11);
+    scatter(*w.map, rng, 120, VoxelState::Unknown, 0.3, 0.3);
+    std::uniform_real_distribution<double> ux(0.5, 13.0), uy(0.5, 5.0), uz(0.3, 2.5);
+    FreeSpaceGrid grid(w.si, *w.map, 2);
+    ob::State *s = w.si->allocState();
+    int positions = 0, differ = 0;
+    for (int i = 0; i < 4000; ++i)
+    {
+        const Vec3 p(ux(rng), uy(rng), uz(rng));
+        PositionYawStateSpace::set(s, p, 0.0);
+        if (!w.si->isValid(s))
+            continue;
+        ++positions;
+        const FreeSpaceGrid::Cell entry = grid.nearestEntry(p, 1.0);
+        const FreeSpaceGrid::Cell nearest = grid.nearestValid(p, 1.0);
+        if (entry == FreeSpaceGrid::kNone)
+        {
+            for (FreeSpaceGrid::Cell c : grid.cellsWithin(p, 1.0))
+                BOOST_TEST(!(grid.valid(c) && grid.checkMotion(p, grid.center(c))));
+            continue;
+        }
+        BOOST_TEST(grid.valid(entry));
+        BOOST_TEST(grid.checkMotion(p, grid.center(entry)));
+        const double d = (grid.center(entry) - p).norm();
+        BOOST_TEST(d <= 1.0 + 1e-9);
+        // No valid cell nearer is reached by one motion.
+        for (FreeSpaceGrid::Cell c : grid.cellsWithin(p, d - 1e-9))
+            BOOST_TEST(!(grid.valid(c) && grid.checkMotion(p, grid.center(c))));
+        differ += entry != nearest;
+    }
+    w.si->freeState(s);
+    BOOST_TEST(positions > 1000);
+    BOOST_TEST(differ > 0);  // the case exists: the nearest valid cell blocked, another reached
 }
 
 BOOST_AUTO_TEST_CASE(path_is_collision_free_and_ends_facing_the_nearest_frontier)

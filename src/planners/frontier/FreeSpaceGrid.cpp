@@ -232,6 +232,19 @@ namespace hire::planners
         return best;
     }
 
+    FreeSpaceGrid::Cell FreeSpaceGrid::nearestEntry(const Vec3 &p, double radius) const
+    {
+        std::vector<std::pair<double, Cell>> cells;
+        for (Cell c : cellsWithin(p, radius))
+            if (valid(c))
+                cells.emplace_back((center(c) - p).squaredNorm(), c);
+        std::sort(cells.begin(), cells.end());
+        for (const auto &dc : cells)
+            if (checkMotion(p, center(dc.second)))
+                return dc.second;
+        return kNone;
+    }
+
     void FreeSpaceGrid::block(const Vec3 &p, double radius, Cell keep)
     {
         for (Cell c : cellsWithin(p, radius))

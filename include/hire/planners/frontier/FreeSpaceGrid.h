@@ -94,6 +94,11 @@ namespace hire::planners
         bool valid(Cell c) const;
         /// Nearest valid cell to p whose centre is within radius, kNone if there is none.
         Cell nearestValid(const Vec3 &p, double radius) const;
+        /// Nearest valid cell to p within radius that one checkMotion() from p reaches, kNone if
+        /// there is none: where a search from p starts. The nearest valid cell may lie behind
+        /// unknown voxels that the robot's own box just clears (it hovers 0.6 m up where the
+        /// floor below is unknown, the cell is 0.55 m up).
+        Cell nearestEntry(const Vec3 &p, double radius) const;
         /// Cells whose centre lies within radius of p (valid or not).
         std::vector<Cell> cellsWithin(const Vec3 &p, double radius) const;
         /// Marks the cells whose centre is within radius of p invalid (e.g. people in the way),
