@@ -156,6 +156,15 @@ namespace hire::exploration
             std::make_unique<trajectory::Trajectory>(trajectory::Trajectory::fromWaypoints(
                 polyline, polylineYaws, startYaw, t, trapezoid, yawParams, lead, startSpeed));
         lookAlong(*trajectory_);
+        // The polyline is checked too: from a start beside a wall it may brake or join the path
+        // through a corner of it. Flown, it is cancelled at the next tick and the robot, having
+        // flown its first 0.1 s, creeps into that corner replan after replan (the tall tunnel's
+        // hanging arch, at 0.1 m/s, until it touched).
+        if (pathBlocked(t))
+        {
+            trajectory_.reset();
+            return TrajectoryKind::Failed;
+        }
         return personConflict(t) ? TrajectoryKind::Failed : TrajectoryKind::Polyline;
     }
 

@@ -183,3 +183,32 @@ BOOST_AUTO_TEST_CASE(a_flight_on_that_momentum_would_carry_out_of_known_space_is
     BOOST_TEST(edgeReach <= 9.7 + 1e-9, "reach " << edgeReach);
     BOOST_TEST(openReach > 7.35 + 0.3 + 0.05, "reach " << openReach);  // momentum: past the goal
 }
+
+// A polyline that its own box sweep finds blocked at the start is not flown. Flown, the next
+// tick cancels it and the robot, having flown its first 0.1 s, creeps on towards what blocks it
+// replan after replan (tall tunnel seed 6 touched a hanging arch so, at 0.1 m/s).
+BOOST_AUTO_TEST_CASE(a_polyline_blocked_from_its_start_is_not_flown)
+{
+    auto flightsTo = [](bool patch)
+    {
+        ExplorerParams ep = quietLoop();
+        ep.optimizeTrajectory = false;  // the polyline
+        ep.completionCheck = false;
+        Rig rig({Vec3(9, 2, 1)}, ep);
+        // 0.4 m ahead of the robot's centre at (1, 2, 1), across the straight path to the goal
+        // and past the sweep's 0.2 m start exemption: the robot box (0.25 m half width) clears
+        // it by 0.15 m where it stands.
+        if (patch)
+            rig.map->setBox(Box3(Vec3(1.4, 1.8, 0.8), Vec3(1.5, 2.2, 1.2)), VoxelState::Occupied);
+        rig.run(5.0);
+        std::size_t flights = 0;
+        for (const exploration::IterationRecord &r : rig.explorer->iterations())
+            flights += r.goal.allFinite() && (r.goal - Vec3(9, 2, 1)).norm() < 1e-6;
+        return std::make_pair(flights, rig.ref.position);
+    };
+    const auto [blocked, at] = flightsTo(true);
+    BOOST_TEST(blocked == 0u);
+    BOOST_TEST((at - Vec3(1, 2, 1)).norm() < 1e-6);  // it did not move
+    // Control: without the patch the same polyline is flown.
+    BOOST_TEST(flightsTo(false).first == 1u);
+}
