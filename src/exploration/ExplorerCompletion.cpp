@@ -24,6 +24,28 @@ namespace hire::exploration
             return (b(0) << 42) | (b(1) << 21) | b(2);
         }
 
+        /// The first cell of each block of side `side` among cells[from..] (in their order)
+        /// appended to out; false, with out as it was, once that exceeds `limit` cells.
+        bool appendFirstPerBlock(const planners::FreeSpaceGrid &grid,
+                                 const std::vector<std::pair<double, Cell>> &cells,
+                                 std::size_t from, int side, std::size_t limit,
+                                 std::vector<Cell> &out)
+        {
+            const std::size_t size = out.size();
+            std::unordered_set<std::uint64_t> blocks;
+            for (std::size_t k = from; k < cells.size(); ++k)
+                if (blocks.insert(blockKey(grid.coords(cells[k].second), side)).second)
+                {
+                    if (blocks.size() > limit)
+                    {
+                        out.resize(size);
+                        return false;
+                    }
+                    out.push_back(cells[k].second);
+                }
+            return true;
+        }
+
         /// The views the check evaluates (ExplorerParams::completionCheckViews), nearest (by
         /// path cost) first: of the reachable cells on every other lattice index, the nearest
         /// half of `views`, then, beyond them, the nearest cell of each block of those cells,
@@ -41,26 +63,16 @@ namespace hire::exploration
             }
             std::sort(cells.begin(), cells.end());
             const std::size_t nearCount = std::min(cells.size(), views / 2);
-            const std::size_t farViews = views - nearCount;
-            // Blocks of side 2 f lattice cells hold up to f^3 of the candidates.
-            std::unordered_set<std::uint64_t> blocks;
-            int side = 2;
-            for (;; side += 2)
-            {
-                blocks.clear();
-                for (std::size_t k = nearCount; k < cells.size() && blocks.size() <= farViews; ++k)
-                    blocks.insert(blockKey(grid.coords(cells[k].second), side));
-                if (blocks.size() <= farViews)
-                    break;
-            }
             std::vector<Cell> out;
-            out.reserve(nearCount + blocks.size());
+            out.reserve(views);
             for (std::size_t k = 0; k < nearCount; ++k)
                 out.push_back(cells[k].second);
-            blocks.clear();
-            for (std::size_t k = nearCount; k < cells.size(); ++k)
-                if (blocks.insert(blockKey(grid.coords(cells[k].second), side)).second)
-                    out.push_back(cells[k].second);
+            // Blocks of side 2 f lattice cells hold up to f^3 of the candidates.
+            for (int side = 2;
+                 !appendFirstPerBlock(grid, cells, nearCount, side, views - nearCount, out);
+                 side += 2)
+            {
+            }
             return out;
         }
 
@@ -161,10 +173,7 @@ namespace hire::exploration
         for (const Cell c : candidateCells(grid, search, std::size_t(params_.completionCheckViews)))
         {
             if (ptc || attempts > params_.maxReselections)
-            {
-                rec.plannerBudgetHit = rec.plannerBudgetHit || bool(ptc);
-                return false;
-            }
+                break;  // the fallback's loop stops at once as well
             const Vec3 goal = grid.center(c);
             const double gain = exploration_->viewGain(goal);
             const double gainVolume = gain * std::pow(map_->resolution(), 3);  // m^3
@@ -181,13 +190,11 @@ namespace hire::exploration
         for (const auto &[c, gainVolume] : fallback)
         {
             if (ptc || attempts > params_.maxReselections)
-            {
-                rec.plannerBudgetHit = rec.plannerBudgetHit || bool(ptc);
                 break;
-            }
             if (fly(c, gainVolume))
                 return true;
         }
+        rec.plannerBudgetHit = rec.plannerBudgetHit || bool(ptc);
         return false;
     }
 }  // namespace hire::exploration

@@ -134,16 +134,10 @@ namespace hire::exploration
                         result.spline, result.waypointTimes, yaws, startYaw, t, yawParams, lead));
                 lookAlong(*trajectory_);
                 // The optimiser checked the curve's clearance (a sphere inside the robot box);
-                // the box itself is checked here, and a curve whose box cuts a known wall (past
-                // its end) gives way to the polyline, which keeps to the planner's checked edges.
-                // The hover at its end (arrivalHold) is checked here too: the polyline ends there
-                // as well, nothing to fall back to.
-                if (pathBlocked(t))
-                    trajectory_.reset();  // on to the polyline
-                else if (!personConflict(t))
-                    return TrajectoryKind::Spline;
-                else
-                    return TrajectoryKind::Failed;
+                // a curve whose box cuts a known wall (past its end) gives way to the polyline,
+                // which keeps to the planner's checked edges.
+                if (keepIfClear(t))
+                    return personConflict(t) ? TrajectoryKind::Failed : TrajectoryKind::Spline;
             }
         }
         trajectory::TrapezoidParams trapezoid;
@@ -156,16 +150,22 @@ namespace hire::exploration
             std::make_unique<trajectory::Trajectory>(trajectory::Trajectory::fromWaypoints(
                 polyline, polylineYaws, startYaw, t, trapezoid, yawParams, lead, startSpeed));
         lookAlong(*trajectory_);
-        // The polyline is checked too: from a start beside a wall it may brake or join the path
-        // through a corner of it. Flown, it is cancelled at the next tick and the robot, having
-        // flown its first 0.1 s, creeps into that corner replan after replan (the tall tunnel's
-        // hanging arch, at 0.1 m/s, until it touched).
-        if (pathBlocked(t))
-        {
-            trajectory_.reset();
+        if (!keepIfClear(t))
             return TrajectoryKind::Failed;
-        }
         return personConflict(t) ? TrajectoryKind::Failed : TrajectoryKind::Polyline;
+    }
+
+    bool Explorer::keepIfClear(double t)
+    {
+        // Every trajectory is box-checked as it starts, the spline and its polyline fallback
+        // alike (and the hover at the end, arrivalHold, with them). A blocked one flown would be
+        // cancelled at the next tick, and the robot, having flown its first 0.1 s, would creep
+        // on into what blocks it replan after replan: from a start beside a wall a polyline may
+        // brake or join the path through a corner of it.
+        if (!pathBlocked(t))
+            return true;
+        trajectory_.reset();
+        return false;
     }
 
     double Explorer::brakeFirst(std::vector<Vec3> &points, std::vector<double> &yaws,

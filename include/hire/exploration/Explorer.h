@@ -137,6 +137,9 @@ namespace hire::exploration
         void flyToGoal(double t, const Vec3 &position, const Vec3 &velocity, double yaw,
                        bool solved, FlightStart start, IterationRecord &rec);
         bool pathBlocked(double t) const;
+        /// Keeps the trajectory just started when pathBlocked() finds it clear; else drops it
+        /// (trajectory_ reset) and returns false.
+        bool keepIfClear(double t);
         /// True when the new trajectory, while the robot could still be braking from its start
         /// speed (speed / max acceleration, and the map resolution's flight), puts the planner's
         /// box (robot box + margin) on a voxel not known free. A flight on at speed curves

@@ -216,32 +216,32 @@ namespace hire::planners
         return out;
     }
 
-    FreeSpaceGrid::Cell FreeSpaceGrid::nearestValid(const Vec3 &p, double radius) const
-    {
-        Cell best = kNone;
-        double bestD = kInfinity;
-        for (Cell c : cellsWithin(p, radius))
-        {
-            const double d = (center(c) - p).squaredNorm();
-            if (d < bestD && valid(c))
-            {
-                bestD = d;
-                best = c;
-            }
-        }
-        return best;
-    }
-
-    FreeSpaceGrid::Cell FreeSpaceGrid::nearestEntry(const Vec3 &p, double radius) const
+    std::vector<FreeSpaceGrid::Cell> FreeSpaceGrid::validByDistance(const Vec3 &p,
+                                                                    double radius) const
     {
         std::vector<std::pair<double, Cell>> cells;
         for (Cell c : cellsWithin(p, radius))
             if (valid(c))
                 cells.emplace_back((center(c) - p).squaredNorm(), c);
         std::sort(cells.begin(), cells.end());
+        std::vector<Cell> out;
+        out.reserve(cells.size());
         for (const auto &dc : cells)
-            if (checkMotion(p, center(dc.second)))
-                return dc.second;
+            out.push_back(dc.second);
+        return out;
+    }
+
+    FreeSpaceGrid::Cell FreeSpaceGrid::nearestValid(const Vec3 &p, double radius) const
+    {
+        const std::vector<Cell> cells = validByDistance(p, radius);
+        return cells.empty() ? kNone : cells.front();
+    }
+
+    FreeSpaceGrid::Cell FreeSpaceGrid::nearestEntry(const Vec3 &p, double radius) const
+    {
+        for (const Cell c : validByDistance(p, radius))
+            if (checkMotion(p, center(c)))
+                return c;
         return kNone;
     }
 

@@ -96,8 +96,7 @@ namespace hire::planners
         Cell nearestValid(const Vec3 &p, double radius) const;
         /// Nearest valid cell to p within radius that one checkMotion() from p reaches, kNone if
         /// there is none: where a search from p starts. The nearest valid cell may lie behind
-        /// unknown voxels that the robot's own box just clears (it hovers 0.6 m up where the
-        /// floor below is unknown, the cell is 0.55 m up).
+        /// unknown voxels that the robot's own box just clears.
         Cell nearestEntry(const Vec3 &p, double radius) const;
         /// Cells whose centre lies within radius of p (valid or not).
         std::vector<Cell> cellsWithin(const Vec3 &p, double radius) const;
@@ -154,6 +153,8 @@ namespace hire::planners
         /// Lattice indices (first, last) along axis whose cell centres lie in [a, b], clamped into
         /// the lattice (first > last: none).
         std::pair<int, int> indexRange(int axis, double a, double b) const;
+        /// The valid cells whose centre is within radius of p, nearest first (ties by cell).
+        std::vector<Cell> validByDistance(const Vec3 &p, double radius) const;
         /// Bit k set: moves_[k] is allowed out of c (0 for an invalid c); cached.
         std::uint32_t moveMask(Cell c) const;
 
