@@ -34,6 +34,16 @@ namespace
                                       Vec3(3, 2, 1.8), Vec3(1, 2, 1.8)};
 
     const Vec3 kGoal(5, 2, 1), kAlternative(2, 3, 2);
+
+    /// The iterations that started a completion-check flight, in order.
+    std::vector<exploration::IterationRecord> checkFlights(const Rig &rig)
+    {
+        std::vector<exploration::IterationRecord> out;
+        for (const exploration::IterationRecord &r : rig.explorer->iterations())
+            if (r.action == LoopAction::CompletionCheck)
+                out.push_back(r);
+        return out;
+    }
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(unproductive_goals_retire_views_but_do_not_end_the_mission)
@@ -427,14 +437,13 @@ BOOST_AUTO_TEST_CASE(the_loop_flies_to_a_view_the_planner_missed_before_it_compl
     rig.planner->informativeBeyond = 7.0;
     rig.run(600.0);
     BOOST_TEST(rig.explorer->complete());
-    std::size_t checks = 0;
-    for (const exploration::IterationRecord &r : rig.explorer->iterations())
-        if (r.action == LoopAction::CompletionCheck)
-        {
-            ++checks;
-            BOOST_TEST(r.goal.x() > 7.0);
-            BOOST_TEST(std::abs(r.goalGain - 1.0) < 1e-9);  // 1000 voxels of 0.1 m
-        }
+    const std::vector<exploration::IterationRecord> flights = checkFlights(rig);
+    const std::size_t checks = flights.size();
+    for (const exploration::IterationRecord &r : flights)
+    {
+        BOOST_TEST(r.goal.x() > 7.0);
+        BOOST_TEST(std::abs(r.goalGain - 1.0) < 1e-9);  // 1000 voxels of 0.1 m
+    }
     BOOST_TEST(checks >= 1u);
     // Every check's goal was retired on arrival; the region x in (7, 9.7) is within 2 m of them.
     BOOST_TEST(rig.planner->retired.size() == checks);
@@ -489,13 +498,10 @@ BOOST_AUTO_TEST_CASE(the_completion_check_evaluates_a_bounded_number_of_views_ov
     far.planner->informativeBeyond = 7.0;
     far.run(600.0);
     BOOST_TEST(far.explorer->complete());
-    std::size_t checks = 0;
-    for (const exploration::IterationRecord &r : far.explorer->iterations())
-        if (r.action == LoopAction::CompletionCheck)
-        {
-            ++checks;
-            BOOST_TEST(r.goal.x() > 7.0);
-        }
+    const std::vector<exploration::IterationRecord> flights = checkFlights(far);
+    const std::size_t checks = flights.size();
+    for (const exploration::IterationRecord &r : flights)
+        BOOST_TEST(r.goal.x() > 7.0);
     BOOST_TEST(checks >= 1u);
 }
 
@@ -514,9 +520,9 @@ BOOST_AUTO_TEST_CASE(a_retired_view_hides_only_views_that_predict_no_more_than_i
         rig.run(600.0);
         BOOST_REQUIRE(!rig.planner->retired.empty());
         BOOST_TEST((rig.planner->retired.front() - spent).norm() < 0.3);
-        for (const exploration::IterationRecord &r : rig.explorer->iterations())
-            if (r.action == LoopAction::CompletionCheck)
-                return std::make_pair(r.goal, r.goalGain);
+        const std::vector<exploration::IterationRecord> flights = checkFlights(rig);
+        if (!flights.empty())
+            return std::make_pair(flights.front().goal, flights.front().goalGain);
         BOOST_FAIL("no completion check flight");
         return std::make_pair(Vec3(Vec3::Zero()), 0.0);
     };
@@ -550,9 +556,8 @@ BOOST_AUTO_TEST_CASE(the_views_a_retired_one_hides_are_flown_to_when_no_other_is
         BOOST_REQUIRE(!rig.planner->retired.empty());
         BOOST_TEST((rig.planner->retired.front() - spent).norm() < 0.3);
         std::vector<Vec3> goals;
-        for (const exploration::IterationRecord &r : rig.explorer->iterations())
-            if (r.action == LoopAction::CompletionCheck)
-                goals.push_back(r.goal);
+        for (const exploration::IterationRecord &r : checkFlights(rig))
+            goals.push_back(r.goal);
         return goals;
     };
     // 1 m^3 <= 4 x 1 m^3 predicted: hidden; > 4 x 0 gained: flown to, nearest first, until
@@ -573,7 +578,7 @@ BOOST_AUTO_TEST_CASE(the_views_a_retired_one_hides_are_flown_to_when_no_other_is
 // predicted (the far end's 10 m^3 > 4 x 1), and ends after that one (40 m^3 would be needed).
 BOOST_AUTO_TEST_CASE(past_the_spent_tries_the_check_flies_only_to_views_predicting_far_more)
 {
-    const auto checkFlights = [](double ratio)
+    const auto flightsWith = [](double ratio)
     {
         ExplorerParams ep = quietLoop();
         ep.completionCheckTries = 1;
@@ -582,20 +587,16 @@ BOOST_AUTO_TEST_CASE(past_the_spent_tries_the_check_flies_only_to_views_predicti
         rig.planner->richBeyond = 8.5;
         rig.run(900.0);
         BOOST_TEST(rig.explorer->complete());
-        std::vector<exploration::IterationRecord> flights;
-        for (const exploration::IterationRecord &r : rig.explorer->iterations())
-            if (r.action == LoopAction::CompletionCheck)
-                flights.push_back(r);
-        return flights;
+        return checkFlights(rig);
     };
-    const auto flights = checkFlights(4.0);
+    const auto flights = flightsWith(4.0);
     BOOST_REQUIRE(flights.size() == 2u);
     BOOST_TEST(flights[0].goal.x() < 8.5);
     BOOST_TEST(std::abs(flights[0].goalGain - 1.0) < 1e-9);
     BOOST_TEST(flights[1].goal.x() > 8.5);
     BOOST_TEST(std::abs(flights[1].goalGain - 10.0) < 1e-9);
     // Control: with a ratio above 10 the spent try ends the mission near the start.
-    const auto control = checkFlights(20.0);
+    const auto control = flightsWith(20.0);
     BOOST_REQUIRE(control.size() == 1u);
     BOOST_TEST(control[0].goal.x() < 8.5);
 }
