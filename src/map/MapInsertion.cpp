@@ -18,6 +18,23 @@ namespace hire
         /// Largest deviation of R^T R from identity accepted for a camera pose.
         constexpr double kRigidTolerance = 1e-6;
 
+        /// How far along its ray a hit's end voxel is looked up, in voxel sizes: a surface point
+        /// on the face between two voxels belongs to the one the ray enters there, the voxel
+        /// behind the surface. Ground truth built of voxels (OctoMap worlds) or of boxes at round
+        /// coordinates puts every return on a face, where the float coordinate falls on either
+        /// side at random: half the returns would mark the free voxel in front of the surface
+        /// occupied, narrowing every opening by a voxel on each side. Well above float
+        /// precision at a map's coordinates, far below any sensor's accuracy.
+        constexpr double kFaceStep = 1e-3;
+
+        /// p moved kFaceStep voxels further along the ray from origin (p itself at the origin).
+        Vec3 behindFace(const Vec3 &origin, const Vec3 &p, double resolution)
+        {
+            const Vec3 d = p - origin;
+            const double r = d.norm();
+            return r > 0.0 ? Vec3(p + d * (kFaceStep * resolution / r)) : p;
+        }
+
         void requireRanges(double minRange, double maxRange)
         {
             if (!(std::isfinite(minRange) && std::isfinite(maxRange)))
@@ -123,7 +140,8 @@ namespace hire
                 }
                 else if (d * length >= minRange)
                 {
-                    hits.push_back(T_world_optical * (ray * d));
+                    hits.push_back(
+                        behindFace(origin, T_world_optical * (ray * d), params_.resolution));
                     if (judgeIncidence)
                         hitPixel.push_back(i);
                 }
@@ -157,7 +175,7 @@ namespace hire
         {
             const double r = (p - origin).norm();
             if (r <= maxRange)
-                hits.push_back(p);
+                hits.push_back(behindFace(origin, p, params_.resolution));
             else
                 clears.push_back(origin + (p - origin) * (maxRange / r));
         }

@@ -827,7 +827,9 @@ BOOST_AUTO_TEST_CASE(a_side_step_started_in_flight_starts_at_the_robots_velocity
     sim::World w = walledWorld("corridor", Vec3(12, 3, 2.5));
     w.start = Vec3(1.5, 1.5, 1.0);
     w.startYaw = 0.0;
-    w.people.push_back(walking("oncoming", Vec3(9.0, 1.5, 0.0), Vec3(0.5, 1.5, 0.0), 1.0));
+    // At 1.5 m/s the walker meets the robot while it flies its first goals (at 1 m/s it came
+    // when the robot hovered at one, and every side-step started from rest).
+    w.people.push_back(walking("oncoming", Vec3(9.0, 1.5, 0.0), Vec3(0.5, 1.5, 0.0), 1.5));
     ExplorerParams ep;
     ep.initialSpin = false;
     // The scenario needs the robot flying into the walker's way; re-selection that avoids where

@@ -122,6 +122,39 @@ BOOST_AUTO_TEST_CASE(wall_takes_two_hits_and_matches_octomap_reference)
     BOOST_CHECK_EQUAL(test::mirrorMismatches(map), 0u);
 }
 
+BOOST_AUTO_TEST_CASE(a_return_on_a_voxel_face_ends_in_the_voxel_behind_the_surface)
+{
+    // A wall whose face lies on the voxel boundary x = 3.0 (as every face of a voxel ground
+    // truth does): z-depth 3.0 puts each return exactly on it, where float rounding alone
+    // would pick the side. The rays enter layer [3.0, 3.1) there: that layer is the wall, and
+    // the layer in front of it, [2.9, 3.0), is free space every ray crossed.
+    const CameraIntrinsics k = CameraIntrinsics::fromFov(32, 24, 86.0, 57.0);
+    const DepthImage img(k.width, k.height, 3.0f);
+    OccupancyMap map(wallParams());
+    map.insertDepthImage(img, k, cameraPose(), 0.1, 5.0);
+    map.insertDepthImage(img, k, cameraPose(), 0.1, 5.0);
+    octomap::KeySet gotFree, gotOcc;
+    knownKeys(map, gotFree, gotOcc);
+    const octomap::key_type wallKey = octomap::key_type(32768 + 30);
+    BOOST_TEST(gotOcc.size() > 300u);
+    for (const auto &key : gotOcc)
+        BOOST_REQUIRE_EQUAL(key[0], wallKey);
+    BOOST_CHECK(map.state(Vec3(2.95, 0, 1.5)) == VoxelState::Free);
+    BOOST_CHECK(map.state(Vec3(3.05, 0, 1.5)) == VoxelState::Occupied);
+    // The same for a point cloud of those returns.
+    OccupancyMap cloudMap(wallParams());
+    std::vector<Vec3> pts;
+    for (int v = 0; v < k.height; ++v)
+        for (int u = 0; u < k.width; ++u)
+            pts.push_back(pixelPoint(k, u, v, 3.0));
+    cloudMap.insertPointCloud(pts, kCamera, 5.0);
+    cloudMap.insertPointCloud(pts, kCamera, 5.0);
+    gotFree.clear();
+    octomap::KeySet cloudOcc;
+    knownKeys(cloudMap, gotFree, cloudOcc);
+    BOOST_TEST(same(cloudOcc, gotOcc));
+}
+
 BOOST_AUTO_TEST_CASE(no_return_and_far_pixels_clear_up_to_max_range_only)
 {
     const CameraIntrinsics k = CameraIntrinsics::fromFov(16, 12, 86.0, 57.0);

@@ -129,7 +129,8 @@ namespace hire
         /// crosses before it free; pixels with no return (0, NaN, infinity) or range > maxRange
         /// clear the voxels up to the point at range maxRange on their ray (as insertPointCloud;
         /// never farther than a camera of that range saw); pixels closer than minRange are
-        /// ignored. The ray casting is OctoMap's
+        /// ignored. A return on the face between two voxels ends in the one its ray enters there
+        /// (the voxel behind the surface). The ray casting is OctoMap's
         /// (computeRayKeys); a voxel that ends any ray of the image counts as a hit only, and each
         /// voxel is updated once per image. Throws InvalidInput (map unchanged) for a non-finite
         /// or non-rigid pose, invalid intrinsics, an image or depth vector whose size does not
