@@ -163,6 +163,7 @@ explorer:  # the exploration loop
   completion_check_time_budget: 60  # [0.1, 600]; wall-clock safety net of one completion check (s); a check it stops is a budget hit
   completion_check_tries: 3  # an integer in [1, 100]; unproductive completion-check flights in a row after which it flies only to views predicting completion_check_gain_ratio times what they did
   completion_check_gain_ratio: 4  # [1, 1000000]; that search still flies to a view near a retired one when it predicts more than this many times the retired goal's gain
+  completion_check_gate_distance: 1  # [0, 5]; when no view is left, fly this far short of the unknown voxels that close the way to an informative view and look at them (m; 0: off)
   idle_replan_period: 0.5  # [0.01, 60]; wait between iterations that found no path (s)
   takeoff_clearance: [0.35, 0.35, 0.25]  # 3 numbers, each in [0, 100]; half extents of the box set free around the start at take-off, M_init (m)
 

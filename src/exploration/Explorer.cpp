@@ -199,7 +199,9 @@ namespace hire::exploration
             return ReplanReason::PersonConflict;
         if (pathBlocked(t))
             return ReplanReason::PathBlocked;
-        if (t - lastInformativeCheck_ >= params_.informativeCheckPeriod && !path_.empty())
+        // A gate is flown to for the unknown voxels beyond it, not for its own view's gain.
+        if (t - lastInformativeCheck_ >= params_.informativeCheckPeriod && !path_.empty() &&
+            goalSource_ != GoalSource::CompletionGate)
         {
             lastInformativeCheck_ = t;
             if (exploration_->viewGain(path_.back()) < exploration_->minInformationGain())
@@ -309,7 +311,6 @@ namespace hire::exploration
         {
             if (params_.completionCheck && flyToRemainingView(t, position, velocity, yaw, rec))
             {
-                goalSource_ = GoalSource::CompletionCheck;
                 emptyIterations_ = 0;
                 records_.push_back(rec);
                 return;
@@ -411,7 +412,7 @@ namespace hire::exploration
             records_.back().flownLength = polylineLength(flown_);
             records_.back().backtrackLength = backtrack_.total() - backtrackAtIteration_;
         }
-        const bool checkFlight = goalSource_ == GoalSource::CompletionCheck;
+        const bool checkFlight = goalSource_ != GoalSource::Planner;
         goalSource_ = GoalSource::Planner;
         if (arrived)
         {

@@ -6,16 +6,19 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <unordered_set>
 
 #include "hire/exploration/Explorer.h"
 #include "hire/planners/frontier/FreeSpaceGrid.h"
+#include "hire/validity/OctomapValidity.h"
 
 namespace hire::exploration
 {
     namespace
     {
         using Cell = planners::FreeSpaceGrid::Cell;
+        constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
         /// Block of lattice coordinates ijk, blocks of side `side` cells, as one key.
         std::uint64_t blockKey(const Eigen::Vector3i &ijk, int side)
@@ -125,10 +128,12 @@ namespace hire::exploration
     }
 
     bool Explorer::startCheckFlight(double t, const std::vector<Vec3> &pts, double yaw,
-                                    const Vec3 &velocity, double gainVolume, IterationRecord &rec)
+                                    const Vec3 &velocity, double gainVolume, double arrivalYaw,
+                                    IterationRecord &rec)
     {
         const Vec3 &goal = pts.back();
-        const std::vector<double> yaws = travelYaws(pts, yaw, exploration_->viewYaw(goal));
+        const std::vector<double> yaws = travelYaws(
+            pts, yaw, std::isfinite(arrivalYaw) ? arrivalYaw : exploration_->viewYaw(goal));
         const TrajectoryKind kind = startTrajectory(t, pts, yaws, yaw, velocity, rec);
         if (kind == TrajectoryKind::Failed)
             return false;
@@ -158,14 +163,10 @@ namespace hire::exploration
         const auto fly = [&](Cell c, double gainVolume)
         {
             ++attempts;
-            std::vector<Vec3> centres;
-            for (const Cell k : search.path(c))
-                centres.push_back(grid.center(k));
-            std::vector<Vec3> pts = grid.shortcut(centres, 1.5);
-            if (pts.empty())
+            if (!flyAlong(grid, search.path(c), position, yaw, velocity, gainVolume, kNaN, t, rec))
                 return false;
-            pts.insert(pts.begin(), position);
-            return startCheckFlight(t, pts, yaw, velocity, gainVolume, rec);
+            goalSource_ = GoalSource::CompletionCheck;
+            return true;
         };
         // Views a retired one hides by its prediction but not by its outcome, nearest first:
         // flown to only when no other view is left.
@@ -195,6 +196,84 @@ namespace hire::exploration
                 return true;
         }
         rec.plannerBudgetHit = rec.plannerBudgetHit || bool(ptc);
+        if (ptc || pastTries || attempts > params_.maxReselections ||
+            params_.completionCheckGateDistance <= 0.0 || !checker_)
+            return false;
+        return flyToGate(t, position, velocity, yaw, grid, search, source, rec);
+    }
+
+    bool Explorer::flyToGate(double t, const Vec3 &position, const Vec3 &velocity, double yaw,
+                             const planners::FreeSpaceGrid &grid, const planners::GridSearch &known,
+                             Cell source, IterationRecord &rec)
+    {
+        // The same lattice with unknown voxels passable: its cells and indices are the known
+        // grid's.
+        auto si = std::make_shared<ompl::base::SpaceInformation>(si_->getStateSpace());
+        validity::installOctomapValidity(si, map_, checker_->box(), UnknownPolicy::Free);
+        si->setup();
+        const planners::FreeSpaceGrid open(si, *map_, grid.stride());
+        const auto ptc =
+            ompl::base::timedPlannerTerminationCondition(params_.completionCheckTimeBudget);
+        planners::GridSearch search;
+        search.run(open, source, ptc);
+        const double minGain = exploration_->minInformationGain();
+        for (const Cell c : candidateCells(open, search, std::size_t(params_.completionCheckViews)))
+        {
+            if (ptc)
+                break;
+            // An informative view the robot could stand at once the way is seen.
+            if (std::isfinite(known.distance(c)) || !grid.valid(c))
+                continue;
+            const Vec3 view = grid.center(c);
+            const double gain = exploration_->viewGain(view);
+            const double gainVolume = gain * std::pow(map_->resolution(), 3);
+            if (gain < minGain || hiddenByRetiredView(view, gainVolume, Hiding::ByPrediction))
+                continue;
+            const std::vector<Cell> way = search.path(c);
+            const auto closed = std::find_if(
+                way.begin(), way.end(), [&](Cell k) { return !std::isfinite(known.distance(k)); });
+            if (closed == way.begin() || closed == way.end())
+                continue;
+            // Back along the known part by the gate distance: the camera sees the voxels ahead
+            // of the box, not those beside it.
+            auto gate = closed - 1;
+            double back = 0.0;
+            while (gate != way.begin() && back < params_.completionCheckGateDistance)
+            {
+                back += (grid.center(*gate) - grid.center(*(gate - 1))).norm();
+                --gate;
+            }
+            const Vec3 at = grid.center(*gate);
+            if (std::any_of(gatesFlown_.begin(), gatesFlown_.end(),
+                            [&](const Vec3 &g) { return (g - at).norm() <= params_.stallRadius; }))
+                continue;
+            const Vec3 ahead = grid.center(*closed) - at;
+            const double lookYaw = std::atan2(ahead.y(), ahead.x());
+            const double gateGain = exploration_->viewGain(at) * std::pow(map_->resolution(), 3);
+            gatesFlown_.push_back(at);
+            if (flyAlong(grid, known.path(*gate), position, yaw, velocity, gateGain, lookYaw, t,
+                         rec))
+            {
+                goalSource_ = GoalSource::CompletionGate;
+                rec.action = LoopAction::CompletionGate;
+                return true;
+            }
+        }
+        rec.plannerBudgetHit = rec.plannerBudgetHit || bool(ptc);
         return false;
+    }
+
+    bool Explorer::flyAlong(const planners::FreeSpaceGrid &grid, const std::vector<Cell> &cells,
+                            const Vec3 &position, double yaw, const Vec3 &velocity,
+                            double gainVolume, double arrivalYaw, double t, IterationRecord &rec)
+    {
+        std::vector<Vec3> centres;
+        for (const Cell k : cells)
+            centres.push_back(grid.center(k));
+        std::vector<Vec3> pts = grid.shortcut(centres, 1.5);
+        if (pts.empty())
+            return false;
+        pts.insert(pts.begin(), position);
+        return startCheckFlight(t, pts, yaw, velocity, gainVolume, arrivalYaw, rec);
     }
 }  // namespace hire::exploration

@@ -166,6 +166,10 @@ namespace hire::exploration
                       R::closed(1, 1e6), "ExplorerParams::completionCheckGainRatio",
                       "that search still flies to a view near a retired one when it predicts more "
                       "than this many times the retired goal's gain")
+                .real("completion_check_gate_distance", &E::completionCheckGateDistance,
+                      R::closed(0, 5), "ExplorerParams::completionCheckGateDistance",
+                      "when no view is left, fly this far short of the unknown voxels that close "
+                      "the way to an informative view and look at them (m; 0: off)")
                 .real("idle_replan_period", &E::idleReplanPeriod, R::closed(0.01, 60),
                       "ExplorerParams::idleReplanPeriod",
                       "wait between iterations that found no path (s)")

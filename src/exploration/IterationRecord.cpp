@@ -15,7 +15,7 @@ namespace hire::exploration
     const char *toString(LoopAction action)
     {
         static const char *const names[] = {"planned", "spin",    "recovery", "completion check",
-                                            "climb",   "descent", "flew on"};
+                                            "climb",   "descent", "flew on",  "completion gate"};
         return names[int(action)];
     }
 

@@ -35,12 +35,12 @@ namespace
 
     const Vec3 kGoal(5, 2, 1), kAlternative(2, 3, 2);
 
-    /// The iterations that started a completion-check flight, in order.
+    /// The iterations that started a completion-check flight (to a view or a gate), in order.
     std::vector<exploration::IterationRecord> checkFlights(const Rig &rig)
     {
         std::vector<exploration::IterationRecord> out;
         for (const exploration::IterationRecord &r : rig.explorer->iterations())
-            if (r.action == LoopAction::CompletionCheck)
+            if (r.action == LoopAction::CompletionCheck || r.action == LoopAction::CompletionGate)
                 out.push_back(r);
         return out;
     }
@@ -601,6 +601,61 @@ BOOST_AUTO_TEST_CASE(past_the_spent_tries_the_check_flies_only_to_views_predicti
     BOOST_TEST(control[0].goal.x() < 8.5);
 }
 
+// A doorway whose voxels were never seen closes the known free room beyond it to the robot's box,
+// and no view of the doorway itself reaches the minimum gain (tree.bt: a cave under the ground
+// shell, known free from above, its sloping entrance's roof unknown). With no view left, the
+// check flies to the gate completion_check_gate_distance before the doorway, facing it; once the
+// camera has seen the doorway free, the room's views are flown to.
+BOOST_AUTO_TEST_CASE(a_way_closed_by_unknown_voxels_is_looked_at_from_its_gate)
+{
+    const Box3 wall(Vec3(5.0, 0.0, 0.0), Vec3(5.2, 4.0, 3.0));
+    const Box3 door(Vec3(5.0, 1.0, 0.3), Vec3(5.2, 3.0, 2.7));
+    const auto closedRoom = [&](const ExplorerParams &ep)
+    {
+        auto rig = std::make_unique<Rig>(std::vector<Vec3>{}, ep);
+        rig->map->setBox(wall, VoxelState::Occupied);
+        rig->map->setBox(door, VoxelState::Unknown);
+        rig->planner->informativeBeyond = 6.0;  // the room's views; the doorway's gain 10 voxels
+        return rig;
+    };
+    const auto beforeDoor = [](const exploration::IterationRecord &r) { return r.goal.x() < 5.0; };
+    // Nothing opens the doorway here: one flight to its gate, then the mission ends there,
+    // the robot facing the doorway.
+    auto closed = closedRoom(quietLoop());
+    closed->run(600.0);
+    BOOST_TEST(closed->explorer->complete());
+    const auto flights = checkFlights(*closed);
+    BOOST_REQUIRE(flights.size() == 1u);
+    BOOST_TEST(beforeDoor(flights[0]));
+    BOOST_TEST(flights[0].status() == "completion gate");
+    // 1 m back along the way from the doorway's first closed lattice cell (x 4.9 or so)
+    BOOST_TEST(flights[0].goal.x() > 3.5);
+    BOOST_TEST(flights[0].goal.x() < 4.3);
+    BOOST_TEST(std::abs(closed->ref.yaw) < 0.5);  // the 86 deg camera sees 0.75 rad aside
+    BOOST_TEST((closed->ref.position - flights[0].goal).norm() < 0.05);
+    // The camera sees the doorway free when the robot faces it from the gate: the room's views
+    // are then flown to.
+    auto opened = closedRoom(quietLoop());
+    opened->run(600.0,
+                [&](double)
+                {
+                    if (opened->ref.position.x() > 3.5 && std::abs(opened->ref.yaw) < 0.5)
+                        opened->map->setBox(door, VoxelState::Free);
+                });
+    const auto after = checkFlights(*opened);
+    BOOST_REQUIRE(after.size() >= 2u);
+    BOOST_TEST(beforeDoor(after[0]));
+    BOOST_TEST(after[1].goal.x() > 6.0);
+    // Control: with the gate distance 0 the mission ends where it started.
+    ExplorerParams off = quietLoop();
+    off.completionCheckGateDistance = 0.0;
+    auto control = closedRoom(off);
+    control->run(600.0);
+    BOOST_TEST(control->explorer->complete());
+    BOOST_TEST(checkFlights(*control).empty());
+    BOOST_TEST((control->ref.position - Vec3(1, 2, 1)).norm() < 1e-6);
+}
+
 BOOST_AUTO_TEST_CASE(replan_reasons_and_loop_actions_keep_their_csv_names)
 {
     // iterations.csv and summary.json's replan_reasons / planner_statuses are read by scripts
@@ -625,4 +680,5 @@ BOOST_AUTO_TEST_CASE(replan_reasons_and_loop_actions_keep_their_csv_names)
     BOOST_TEST(std::string(toString(LoopAction::Climb)) == "climb");
     BOOST_TEST(std::string(toString(LoopAction::Descent)) == "descent");
     BOOST_TEST(std::string(toString(LoopAction::FlewOn)) == "flew on");
+    BOOST_TEST(std::string(toString(LoopAction::CompletionGate)) == "completion gate");
 }

@@ -24,6 +24,12 @@
 #include "hire/trajectory/TrajectoryOptimizer.h"
 #include "hire/validity/OctomapValidityChecker.h"
 
+namespace hire::planners
+{
+    class FreeSpaceGrid;
+    class GridSearch;
+}  // namespace hire::planners
+
 namespace hire::exploration
 {
     /**
@@ -258,10 +264,22 @@ namespace hire::exploration
         /// space leads to (sets the trajectory and path_, fills rec); false when there is none.
         bool flyToRemainingView(double t, const Vec3 &position, const Vec3 &velocity, double yaw,
                                 IterationRecord &rec);
+        /// ExplorerParams::completionCheckGateDistance: with no view left on grid (searched from
+        /// source as `known`), flies to the gate before the unknown voxels that close the way to
+        /// one; false when there is none.
+        bool flyToGate(double t, const Vec3 &position, const Vec3 &velocity, double yaw,
+                       const planners::FreeSpaceGrid &grid, const planners::GridSearch &known,
+                       std::uint32_t source, IterationRecord &rec);
+        /// Starts a check flight along the lattice path cells (shortcut), from position.
+        bool flyAlong(const planners::FreeSpaceGrid &grid, const std::vector<std::uint32_t> &cells,
+                      const Vec3 &position, double yaw, const Vec3 &velocity, double gainVolume,
+                      double arrivalYaw, double t, IterationRecord &rec);
         /// Starts the check's flight along pts (the robot's position first, the view last),
-        /// predicted to gain gainVolume (m^3); false if no trajectory follows them.
+        /// predicted to gain gainVolume (m^3), arriving at arrivalYaw (NaN: the view's best);
+        /// false if no trajectory follows them.
         bool startCheckFlight(double t, const std::vector<Vec3> &pts, double yaw,
-                              const Vec3 &velocity, double gainVolume, IterationRecord &rec);
+                              const Vec3 &velocity, double gainVolume, double arrivalYaw,
+                              IterationRecord &rec);
         /// Where a robot at position moving with velocity comes to rest braking straight at
         /// maxAcceleration (the start of a move that cannot go on from the velocity it has).
         Vec3 stoppingPoint(const Vec3 &position, const Vec3 &velocity) const;
@@ -395,6 +413,7 @@ namespace hire::exploration
             double gained;
         };
         std::vector<RetiredView> retiredViews_;
+        std::vector<Vec3> gatesFlown_;      ///< completion-check gates, each flown to once
         std::size_t knownAtIteration_{0};   ///< known voxels at the last planner call
         std::size_t knownAtGoalFlight_{0};  ///< ... when the flight to the goal began
         bool askedAhead_{false};            ///< replanAhead asked during this flight
@@ -403,7 +422,8 @@ namespace hire::exploration
         enum class GoalSource
         {
             Planner,
-            CompletionCheck
+            CompletionCheck,
+            CompletionGate  ///< a check flight to look at unknown voxels in the way
         };
         GoalSource goalSource_{GoalSource::Planner};
         int unproductiveChecks_{0};   ///< completion-check flights in a row that gained little

@@ -221,6 +221,14 @@ namespace hire::exploration
         /// ratio over the spent tries (completionCheckTries) bounds all these flights: each
         /// raises the bar by this factor.
         double completionCheckGainRatio{4.0};
+        /// Ours: when the check finds no view, it searches again with unknown voxels passable
+        /// for an informative view in known free space beyond them, and flies to the cell of that
+        /// path this far (m, along the path) before its first cell the robot cannot enter,
+        /// looking along it, [0, 5]; 0 = off. A few voxels never seen (the roof of a passage
+        /// sloping down under a ground shell) can close a known free cave to the box, and no
+        /// view of those few voxels reaches the minimum gain. Each such place is flown to once;
+        /// the flights count as check flights (completionCheckTries).
+        double completionCheckGateDistance{1.0};
         double idleReplanPeriod{
             0.5};  ///< wait between iterations that found no path (s), [0.01, 60]
         /// M_init (paper Sec. III): half extents of the box set free around the start at the

@@ -42,7 +42,8 @@ namespace hire::exploration
         CompletionCheck,  ///< a flight to a view the planner missed (completionCheck)
         Climb,            ///< the climb to the overflight altitude
         Descent,          ///< the planner's bounds lowered again (Overflight::Released)
-        FlewOn            ///< asked while Arriving: the same goal or none, the flight goes on
+        FlewOn,           ///< asked while Arriving: the same goal or none, the flight goes on
+        CompletionGate    ///< a check flight to look at unknown voxels closing a way
     };
     /// The action as the CSV and the summary write it ("spin", ...).
     const char *toString(LoopAction action);

@@ -77,6 +77,7 @@ namespace hire::planners
         Cell cellCount() const { return Cell(valid_.size()); }
         const Eigen::Vector3i &size() const { return size_; }
         double spacing() const { return spacing_; }
+        int stride() const { return stride_; }  ///< in map voxels
         Vec3 center(Cell c) const;
         Eigen::Vector3i coords(Cell c) const;
         /// Cell of lattice coordinates, kNone outside the lattice.
