@@ -79,6 +79,19 @@ namespace hire::exploration
             return out;
         }
 
+        /// The cell of way at least `distance` (m, along it) before `closed`, or its first:
+        /// the camera sees the voxels ahead of the box, not those beside it.
+        std::vector<Cell>::const_iterator gateBefore(const planners::FreeSpaceGrid &grid,
+                                                     const std::vector<Cell> &way,
+                                                     std::vector<Cell>::const_iterator closed,
+                                                     double distance)
+        {
+            auto gate = closed - 1;
+            for (double back = 0.0; gate != way.begin() && back < distance; --gate)
+                back += (grid.center(*gate) - grid.center(*(gate - 1))).norm();
+            return gate;
+        }
+
         /// Yaws for a flight through pts: along each segment (yaw while hovering in place), and
         /// arrivalYaw at the end, the view's best, unless it is NaN (no preferred heading). A
         /// view the check flies to is judged by what the camera sees there: arriving along the
@@ -138,7 +151,6 @@ namespace hire::exploration
         if (kind == TrajectoryKind::Failed)
             return false;
         beginGoalFlight(t, pts, gainVolume, kind, rec);
-        rec.action = LoopAction::CompletionCheck;
         return true;
     }
 
@@ -163,10 +175,8 @@ namespace hire::exploration
         const auto fly = [&](Cell c, double gainVolume)
         {
             ++attempts;
-            if (!flyAlong(grid, search.path(c), position, yaw, velocity, gainVolume, kNaN, t, rec))
-                return false;
-            goalSource_ = GoalSource::CompletionCheck;
-            return true;
+            return flyAlong(grid, search.path(c), position, yaw, velocity, gainVolume, kNaN,
+                            GoalSource::CompletionCheck, t, rec);
         };
         // Views a retired one hides by its prediction but not by its outcome, nearest first:
         // flown to only when no other view is left.
@@ -177,7 +187,7 @@ namespace hire::exploration
                 break;  // the fallback's loop stops at once as well
             const Vec3 goal = grid.center(c);
             const double gain = exploration_->viewGain(goal);
-            const double gainVolume = gain * std::pow(map_->resolution(), 3);  // m^3
+            const double gainVolume = gain * voxelVolume();  // m^3
             if (gain < minGain || (pastTries && gainVolume <= spentBar))
                 continue;
             if (!hiddenByRetiredView(goal, gainVolume, Hiding::ByPrediction))
@@ -226,7 +236,7 @@ namespace hire::exploration
                 continue;
             const Vec3 view = grid.center(c);
             const double gain = exploration_->viewGain(view);
-            const double gainVolume = gain * std::pow(map_->resolution(), 3);
+            const double gainVolume = gain * voxelVolume();
             if (gain < minGain || hiddenByRetiredView(view, gainVolume, Hiding::ByPrediction))
                 continue;
             const std::vector<Cell> way = search.path(c);
@@ -234,30 +244,18 @@ namespace hire::exploration
                 way.begin(), way.end(), [&](Cell k) { return !std::isfinite(known.distance(k)); });
             if (closed == way.begin() || closed == way.end())
                 continue;
-            // Back along the known part by the gate distance: the camera sees the voxels ahead
-            // of the box, not those beside it.
-            auto gate = closed - 1;
-            double back = 0.0;
-            while (gate != way.begin() && back < params_.completionCheckGateDistance)
-            {
-                back += (grid.center(*gate) - grid.center(*(gate - 1))).norm();
-                --gate;
-            }
+            const auto gate = gateBefore(grid, way, closed, params_.completionCheckGateDistance);
             const Vec3 at = grid.center(*gate);
             if (std::any_of(gatesFlown_.begin(), gatesFlown_.end(),
                             [&](const Vec3 &g) { return (g - at).norm() <= params_.stallRadius; }))
                 continue;
             const Vec3 ahead = grid.center(*closed) - at;
             const double lookYaw = std::atan2(ahead.y(), ahead.x());
-            const double gateGain = exploration_->viewGain(at) * std::pow(map_->resolution(), 3);
+            const double gateGain = exploration_->viewGain(at) * voxelVolume();
             gatesFlown_.push_back(at);
-            if (flyAlong(grid, known.path(*gate), position, yaw, velocity, gateGain, lookYaw, t,
-                         rec))
-            {
-                goalSource_ = GoalSource::CompletionGate;
-                rec.action = LoopAction::CompletionGate;
+            if (flyAlong(grid, known.path(*gate), position, yaw, velocity, gateGain, lookYaw,
+                         GoalSource::CompletionGate, t, rec))
                 return true;
-            }
         }
         rec.plannerBudgetHit = rec.plannerBudgetHit || bool(ptc);
         return false;
@@ -265,7 +263,8 @@ namespace hire::exploration
 
     bool Explorer::flyAlong(const planners::FreeSpaceGrid &grid, const std::vector<Cell> &cells,
                             const Vec3 &position, double yaw, const Vec3 &velocity,
-                            double gainVolume, double arrivalYaw, double t, IterationRecord &rec)
+                            double gainVolume, double arrivalYaw, GoalSource source, double t,
+                            IterationRecord &rec)
     {
         std::vector<Vec3> centres;
         for (const Cell k : cells)
@@ -274,6 +273,11 @@ namespace hire::exploration
         if (pts.empty())
             return false;
         pts.insert(pts.begin(), position);
-        return startCheckFlight(t, pts, yaw, velocity, gainVolume, arrivalYaw, rec);
+        if (!startCheckFlight(t, pts, yaw, velocity, gainVolume, arrivalYaw, rec))
+            return false;
+        goalSource_ = source;
+        rec.action = source == GoalSource::CompletionGate ? LoopAction::CompletionGate
+                                                          : LoopAction::CompletionCheck;
+        return true;
     }
 }  // namespace hire::exploration

@@ -27,12 +27,11 @@ namespace hire
         /// precision at a map's coordinates, far below any sensor's accuracy.
         constexpr double kFaceStep = 1e-3;
 
-        /// p moved kFaceStep voxels further along the ray from origin (p itself at the origin).
-        Vec3 behindFace(const Vec3 &origin, const Vec3 &p, double resolution)
+        /// p, at range r from origin, moved kFaceStep voxels further along its ray (p itself at
+        /// the origin). The callers know r already.
+        Vec3 behindFace(const Vec3 &origin, const Vec3 &p, double r, double resolution)
         {
-            const Vec3 d = p - origin;
-            const double r = d.norm();
-            return r > 0.0 ? Vec3(p + d * (kFaceStep * resolution / r)) : p;
+            return r > 0.0 ? Vec3(p + (p - origin) * (kFaceStep * resolution / r)) : p;
         }
 
         void requireRanges(double minRange, double maxRange)
@@ -140,8 +139,8 @@ namespace hire
                 }
                 else if (d * length >= minRange)
                 {
-                    hits.push_back(
-                        behindFace(origin, T_world_optical * (ray * d), params_.resolution));
+                    hits.push_back(behindFace(origin, T_world_optical * (ray * d), d * length,
+                                              params_.resolution));
                     if (judgeIncidence)
                         hitPixel.push_back(i);
                 }
@@ -175,7 +174,7 @@ namespace hire
         {
             const double r = (p - origin).norm();
             if (r <= maxRange)
-                hits.push_back(behindFace(origin, p, params_.resolution));
+                hits.push_back(behindFace(origin, p, r, params_.resolution));
             else
                 clears.push_back(origin + (p - origin) * (maxRange / r));
         }

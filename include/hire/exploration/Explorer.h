@@ -2,6 +2,7 @@
 #define HIRE_EXPLORATION_EXPLORER_H
 
 #include <ompl/base/Planner.h>
+#include <cmath>
 #include <functional>
 #include <limits>
 #include <memory>
@@ -270,10 +271,14 @@ namespace hire::exploration
         bool flyToGate(double t, const Vec3 &position, const Vec3 &velocity, double yaw,
                        const planners::FreeSpaceGrid &grid, const planners::GridSearch &known,
                        std::uint32_t source, IterationRecord &rec);
-        /// Starts a check flight along the lattice path cells (shortcut), from position.
+        enum class GoalSource;
+        /// Starts a check flight along the lattice path cells (shortcut), from position; the
+        /// goal's source and the record's action follow `source`.
         bool flyAlong(const planners::FreeSpaceGrid &grid, const std::vector<std::uint32_t> &cells,
                       const Vec3 &position, double yaw, const Vec3 &velocity, double gainVolume,
-                      double arrivalYaw, double t, IterationRecord &rec);
+                      double arrivalYaw, GoalSource source, double t, IterationRecord &rec);
+        /// Volume of one map voxel (m^3): what turns the planner's gains (voxels) into m^3.
+        double voxelVolume() const { return std::pow(map_->resolution(), 3); }
         /// Starts the check's flight along pts (the robot's position first, the view last),
         /// predicted to gain gainVolume (m^3), arriving at arrivalYaw (NaN: the view's best);
         /// false if no trajectory follows them.
