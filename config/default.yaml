@@ -213,6 +213,6 @@ people:  # the dynamic module: people tracks and the hard check
 
 enclosed:  # the enclosed-unknown filter
   enabled: true  # true or false; fill unknown space enclosed by observed surfaces
-  min_occupied_boundary: 0.5  # [0.5, 1]; fraction of boundary faces that must be occupied
+  min_occupied_boundary: 0.4  # [0.3, 1]; fraction of boundary faces that must be occupied
   max_volume: 5  # [0, 10000]; largest component filled (m^3)
   period: 10  # [0, 10000]; simulated seconds between runs

@@ -13,7 +13,7 @@ namespace hire::exploration
                 .flag("enabled", &E::enabled, "EnclosedUnknownParams::enabled",
                       "fill unknown space enclosed by observed surfaces")
                 .real("min_occupied_boundary", &E::minOccupiedBoundary,
-                      ParamRange::closed(0.5, 1.0), "EnclosedUnknownParams::minOccupiedBoundary",
+                      ParamRange::closed(0.3, 1.0), "EnclosedUnknownParams::minOccupiedBoundary",
                       "fraction of boundary faces that must be occupied")
                 .real("max_volume", &E::maxVolume, ParamRange::closed(0.0, 1e4),
                       "EnclosedUnknownParams::maxVolume", "largest component filled (m^3)")

@@ -62,6 +62,35 @@ BOOST_AUTO_TEST_CASE(fills_a_box_one_of_whose_long_faces_is_mapped_free)
     BOOST_TEST(exploration::EnclosedUnknownFilter(strict).apply(*m) == 0u);
 }
 
+BOOST_AUTO_TEST_CASE(fills_a_cabinet_seen_from_two_sides_and_leaves_the_space_under_a_table)
+{
+    // A 1.6 x 0.8 x 2 m cabinet on the floor whose west and north faces were seen; its south
+    // and east faces and its top were not, and rays passing by freed the voxels in front of
+    // them. The unknown inside (15 x 7 x 20 voxels) has 7 x 20 + 15 x 20 = 440 occupied
+    // boundary faces of 440 + 440 + 105 = 985 (the floor is the map's bound and counts neither
+    // way): 0.45, filled by the default 0.4, not by 0.5.
+    auto make = []
+    {
+        auto m = knownRoom();
+        m->setBox(Box3(Vec3(2.0, 2.0, 0), Vec3(3.6, 2.8, 2.0)), VoxelState::Unknown);
+        m->setBox(Box3(Vec3(2.0, 2.0, 0), Vec3(2.1, 2.8, 2.0)), VoxelState::Occupied);
+        m->setBox(Box3(Vec3(2.0, 2.7, 0), Vec3(3.6, 2.8, 2.0)), VoxelState::Occupied);
+        // A table's top (1 x 1 m, 0.1 m thick) over unknown down to the floor: 100 occupied
+        // faces of 100 + 4 x 70 = 380, 0.26; the space is open from the sides.
+        m->setBox(Box3(Vec3(7.0, 2.0, 0), Vec3(8.0, 3.0, 0.7)), VoxelState::Unknown);
+        m->setBox(Box3(Vec3(7.0, 2.0, 0.7), Vec3(8.0, 3.0, 0.8)), VoxelState::Occupied);
+        return m;
+    };
+    auto m = make();
+    BOOST_TEST(exploration::EnclosedUnknownFilter().apply(*m) == 15u * 7u * 20u);
+    BOOST_TEST((m->state(Vec3(3.0, 2.35, 1.0)) == VoxelState::Occupied));
+    BOOST_TEST((m->state(Vec3(7.5, 2.5, 0.35)) == VoxelState::Unknown));
+    exploration::EnclosedUnknownParams half;
+    half.minOccupiedBoundary = 0.5;
+    m = make();
+    BOOST_TEST(exploration::EnclosedUnknownFilter(half).apply(*m) == 0u);
+}
+
 BOOST_AUTO_TEST_CASE(leaves_unexplored_rooms_and_open_unknown_alone)
 {
     auto m = knownRoom();

@@ -12,12 +12,13 @@ namespace hire::exploration
     {
         bool enabled{true};
         /// A component is enclosed when at least this fraction of its boundary faces are occupied
-        /// voxels, [0.5, 1]. In the depth-camera maps of the corridor's 2 m boxes 0.3-0.8 of the
-        /// faces around their unknown insides are occupied (rays grazing a face free much of the
-        /// voxel layer it cuts; most above 0.55), of an unexplored pocket's 0-0.3. 0.75 left most
-        /// insides unknown, and HIRE chased views into them for minutes (static corridor, seeds
-        /// 1-10: 357 s to completion, 227 s with 0.5, coverage 1.000 in both).
-        double minOccupiedBoundary{0.5};
+        /// voxels, [0.3, 1] (the map's bounds count neither way). Rays grazing a face free much
+        /// of the voxel layer it cuts: the insides of the corridor's 2 m boxes have 0.3-0.8 of
+        /// their faces occupied, a cabinet seen from two sides (the two others unseen, their
+        /// voxels in front freed by rays passing by) about 0.4; an unexplored pocket (under a
+        /// table, behind a box) 0-0.3. Too high a fraction leaves insides unknown, and HIRE
+        /// flies to views of them that see only their faces (docs/design.md).
+        double minOccupiedBoundary{0.4};
         /// Largest component (m^3) that may be filled: a 1.8 x 1 x 2 m box holds 3.6 m^3; a small
         /// unexplored room (>= 2 x 2 x 2.5 m) must never be filled, [0, 1e4].
         double maxVolume{5.0};
