@@ -40,3 +40,22 @@ add_test(NAME web/test_replay
                  ${CMAKE_CURRENT_BINARY_DIR}/replay-episode ${CMAKE_CURRENT_BINARY_DIR}/replay-mid.png)
 set_tests_properties(web/test_replay PROPERTIES FIXTURES_REQUIRED replay_episode LABELS web
                      TIMEOUT 300)
+
+# Without timings of its own (a clean clone, as in CI) CTest starts tests in descending COST:
+# the long ones first, so that both cores stay busy to the end. Under scripts/sanitize the
+# people and overfly tests take 2-3 minutes each; started last, as in declaration order, they
+# left one core idle for about 3 of the suite's 9.6 minutes (CPU 774 s over 575 s of wall
+# time). The costs are the suite's seconds under ASan (e2e/test_episode: Release, 4x).
+foreach(_cost
+    "exploration/test_explorer_people 165" "exploration/test_explorer_overfly 136"
+    "e2e/test_episode 120" "planners/test_information_gain 91" "e2e/test_soak 71"
+    "exploration/test_explorer_completion 58" "planners/test_hire 29" "e2e/test_bad_input 28"
+    "planners/test_path_shortcut 22" "scripts/test_benchmark_parallel 21"
+    "planners/test_frontier_identity 20" "exploration/test_enclosed_unknown 15")
+  string(REPLACE " " ";" _pair "${_cost}")
+  list(GET _pair 0 _name)
+  list(GET _pair 1 _seconds)
+  if(TEST ${_name})
+    set_tests_properties(${_name} PROPERTIES COST ${_seconds})
+  endif()
+endforeach()
