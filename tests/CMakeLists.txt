@@ -45,13 +45,16 @@ set_tests_properties(web/test_replay PROPERTIES FIXTURES_REQUIRED replay_episode
 # the long ones first, so that both cores stay busy to the end. Under scripts/sanitize the
 # people and overfly tests take 2-3 minutes each; started last, as in declaration order, they
 # left one core idle for about 3 of the suite's 9.6 minutes (CPU 774 s over 575 s of wall
-# time). The costs are the suite's seconds under ASan (e2e/test_episode: Release, 4x).
+# time). The costs are the suite's seconds under ASan (e2e/test_episode: Release, 4x); a test
+# left out ends the suite alone (sim/test_world_mesh, 81 s, before it had a cost).
 foreach(_cost
     "exploration/test_explorer_people 165" "exploration/test_explorer_overfly 136"
     "e2e/test_episode 120" "planners/test_information_gain 91" "e2e/test_soak 71"
     "exploration/test_explorer_completion 58" "planners/test_hire 29" "e2e/test_bad_input 28"
     "planners/test_path_shortcut 22" "scripts/test_benchmark_parallel 21"
-    "planners/test_frontier_identity 20" "exploration/test_enclosed_unknown 15")
+    "planners/test_frontier_identity 20" "exploration/test_enclosed_unknown 15"
+    "sim/test_world_mesh 81" "sim/test_world_cli 71" "sim/test_sensors_world 57"
+    "sim/test_sensors_camera 15")
   string(REPLACE " " ";" _pair "${_cost}")
   list(GET _pair 0 _name)
   list(GET _pair 1 _seconds)
