@@ -49,16 +49,15 @@ set_tests_properties(web/test_replay PROPERTIES FIXTURES_REQUIRED replay_episode
 # left out ends the suite alone (sim/test_world_mesh, 81 s, before it had a cost).
 foreach(_cost
     "exploration/test_explorer_people 165" "exploration/test_explorer_overfly 136"
-    "e2e/test_episode 120" "planners/test_information_gain 91" "e2e/test_soak 71"
-    "exploration/test_explorer_completion 58" "planners/test_hire 29" "e2e/test_bad_input 28"
+    "e2e/test_episode 120" "planners/test_information_gain 91" "sim/test_world_mesh 81"
+    "e2e/test_soak 71" "sim/test_world_cli 71" "exploration/test_explorer_completion 58"
+    "sim/test_sensors_world 57" "planners/test_hire 29" "e2e/test_bad_input 28"
     "planners/test_path_shortcut 22" "scripts/test_benchmark_parallel 21"
     "planners/test_frontier_identity 20" "exploration/test_enclosed_unknown 15"
-    "sim/test_world_mesh 81" "sim/test_world_cli 71" "sim/test_sensors_world 57"
     "sim/test_sensors_camera 15")
+  # A name that no longer names a test stops the configuration here.
   string(REPLACE " " ";" _pair "${_cost}")
   list(GET _pair 0 _name)
   list(GET _pair 1 _seconds)
-  if(TEST ${_name})
-    set_tests_properties(${_name} PROPERTIES COST ${_seconds})
-  endif()
+  set_tests_properties(${_name} PROPERTIES COST ${_seconds})
 endforeach()

@@ -1,6 +1,5 @@
 #include "hire/exploration/EnclosedUnknownFilter.h"
 
-#include <cmath>
 #include <vector>
 
 namespace hire::exploration
@@ -39,7 +38,7 @@ namespace hire::exploration
             return 0;
         const Eigen::Vector3i n = map.gridSize();
         const std::size_t total = std::size_t(n.x()) * n.y() * n.z();
-        const double voxel = std::pow(map.resolution(), 3);
+        const double voxel = map.voxelVolume();
         const std::size_t maxVoxels = std::size_t(params_.maxVolume / voxel);
         auto lin = [&](const Eigen::Vector3i &i)
         { return (std::size_t(i.z()) * n.y() + i.y()) * n.x() + i.x(); };

@@ -400,7 +400,7 @@ namespace hire::exploration
         const bool arrived = reason == ReplanReason::GoalReached && !path_.empty();
         // What the map gained since the last iteration (m^3): the previous record's outcome
         // (expected against obtained).
-        const double voxel = voxelVolume();
+        const double voxel = map_->voxelVolume();
         const double sinceIteration =
             (double(map_->knownVoxelCount()) - double(knownAtIteration_)) * voxel;
         // What the flight to the goal gained: the same but after a replanAhead that flew on.
@@ -510,8 +510,8 @@ namespace hire::exploration
             }
             if (kind != TrajectoryKind::Failed)
             {
-                beginGoalFlight(t, pts, exploration_->viewGain(pts.back()) * voxelVolume(), kind,
-                                rec);
+                beginGoalFlight(t, pts, exploration_->viewGain(pts.back()) * map_->voxelVolume(),
+                                kind, rec);
                 unfreezes_ += unfrozen_ ? 1 : 0;
                 return;
             }

@@ -187,7 +187,7 @@ namespace hire::exploration
                 break;  // the fallback's loop stops at once as well
             const Vec3 goal = grid.center(c);
             const double gain = exploration_->viewGain(goal);
-            const double gainVolume = gain * voxelVolume();  // m^3
+            const double gainVolume = gain * map_->voxelVolume();  // m^3
             if (gain < minGain || (pastTries && gainVolume <= spentBar))
                 continue;
             if (!hiddenByRetiredView(goal, gainVolume, Hiding::ByPrediction))
@@ -236,7 +236,7 @@ namespace hire::exploration
                 continue;
             const Vec3 view = grid.center(c);
             const double gain = exploration_->viewGain(view);
-            const double gainVolume = gain * voxelVolume();
+            const double gainVolume = gain * map_->voxelVolume();
             if (gain < minGain || hiddenByRetiredView(view, gainVolume, Hiding::ByPrediction))
                 continue;
             const std::vector<Cell> way = search.path(c);
@@ -251,7 +251,7 @@ namespace hire::exploration
                 continue;
             const Vec3 ahead = grid.center(*closed) - at;
             const double lookYaw = std::atan2(ahead.y(), ahead.x());
-            const double gateGain = exploration_->viewGain(at) * voxelVolume();
+            const double gateGain = exploration_->viewGain(at) * map_->voxelVolume();
             gatesFlown_.push_back(at);
             if (flyAlong(grid, known.path(*gate), position, yaw, velocity, gateGain, lookYaw,
                          GoalSource::CompletionGate, t, rec))

@@ -283,6 +283,11 @@ namespace hire
         return tree_->isNodeOccupied(node) ? VoxelState::Occupied : VoxelState::Free;
     }
 
+    double OccupancyMap::voxelVolume() const
+    {
+        return std::pow(params_.resolution, 3);
+    }
+
     double OccupancyMap::exploredVolume(const Box3 &region) const
     {
         requireFinite(region.min(), "exploredVolume region min corner");
@@ -290,7 +295,7 @@ namespace hire
         Eigen::Vector3i lo, hi;
         if (region.isEmpty() || !grid::centreRange(region, invRes_, lo, hi))
             return 0.0;
-        const double voxel = std::pow(params_.resolution, 3);
+        const double voxel = voxelVolume();
         const Eigen::Vector3i glo = lo - originCell_, ghi = hi - originCell_;
         std::size_t count = 0;
         if (inGrid(glo) && inGrid(ghi))

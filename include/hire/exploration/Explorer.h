@@ -2,7 +2,6 @@
 #define HIRE_EXPLORATION_EXPLORER_H
 
 #include <ompl/base/Planner.h>
-#include <cmath>
 #include <functional>
 #include <limits>
 #include <memory>
@@ -271,14 +270,18 @@ namespace hire::exploration
         bool flyToGate(double t, const Vec3 &position, const Vec3 &velocity, double yaw,
                        const planners::FreeSpaceGrid &grid, const planners::GridSearch &known,
                        std::uint32_t source, IterationRecord &rec);
-        enum class GoalSource;
+        /// Who chose the goal being flown to.
+        enum class GoalSource
+        {
+            Planner,
+            CompletionCheck,
+            CompletionGate  ///< a check flight to look at unknown voxels in the way
+        };
         /// Starts a check flight along the lattice path cells (shortcut), from position; the
         /// goal's source and the record's action follow `source`.
         bool flyAlong(const planners::FreeSpaceGrid &grid, const std::vector<std::uint32_t> &cells,
                       const Vec3 &position, double yaw, const Vec3 &velocity, double gainVolume,
                       double arrivalYaw, GoalSource source, double t, IterationRecord &rec);
-        /// Volume of one map voxel (m^3): what turns the planner's gains (voxels) into m^3.
-        double voxelVolume() const { return std::pow(map_->resolution(), 3); }
         /// Starts the check's flight along pts (the robot's position first, the view last),
         /// predicted to gain gainVolume (m^3), arriving at arrivalYaw (NaN: the view's best);
         /// false if no trajectory follows them.
@@ -423,13 +426,6 @@ namespace hire::exploration
         std::size_t knownAtGoalFlight_{0};  ///< ... when the flight to the goal began
         bool askedAhead_{false};            ///< replanAhead asked during this flight
         double goalGain_{0.0};              ///< predicted gain (m^3) of the goal being flown to
-        /// Who chose the goal being flown to.
-        enum class GoalSource
-        {
-            Planner,
-            CompletionCheck,
-            CompletionGate  ///< a check flight to look at unknown voxels in the way
-        };
         GoalSource goalSource_{GoalSource::Planner};
         int unproductiveChecks_{0};   ///< completion-check flights in a row that gained little
         double spentCheckGain_{0.0};  ///< the most one of them predicted (m^3)

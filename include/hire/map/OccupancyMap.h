@@ -120,6 +120,8 @@ namespace hire
 
         const MapParams &params() const { return params_; }
         double resolution() const { return params_.resolution; }
+        /// Volume of one voxel (m^3), resolution cubed: what turns voxel counts into m^3.
+        double voxelVolume() const;
         const Box3 &bounds() const { return params_.bounds; }
 
         /// Integrates a depth image taken from T_world_optical (optical frame: x right, y down,
