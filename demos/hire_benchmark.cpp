@@ -1,5 +1,5 @@
-// hire_benchmark: the exploration benchmark. Runs planners x worlds x seeds 1..N,
-// each episode a hire_explore child process, and writes OMPL-format logs, the SQLite database
+// hire_benchmark: the exploration benchmark. Runs planners x worlds x seeds S..S+N-1 (--first-seed
+// S), each episode a hire_explore child process, and writes OMPL-format logs, the SQLite database
 // (ompl_benchmark_statistics), exploration-rate plots and a Markdown report.
 #include <CLI/CLI.hpp>
 #include <cmath>
@@ -186,7 +186,7 @@ namespace
 int main(int argc, char **argv)
 {
     CLI::App app{
-        "HIRE exploration benchmark: runs planners x worlds x seeds 1..N as hire_explore child "
+        "HIRE exploration benchmark: runs planners x worlds x seeds S..S+N-1 as hire_explore child "
         "processes into DIR/episodes/<world>/<planner>/seed_<k>/, then writes one OMPL benchmark "
         "log per world (DIR/<world>.log), DIR/results.db (ompl_benchmark_statistics, for Planner "
         "Arena), DIR/exploration_rate_<world>.png and DIR/report.md."};
@@ -208,7 +208,10 @@ int main(int argc, char **argv)
                    "comma-separated exploration planners; a variant is written "
                    "planner[name=value,...], e.g. 'hire,hire[tour_order=0],tour'")
         ->capture_default_str();
-    app.add_option("--runs", sp.runs, "runs per planner and world (seeds 1..N)")
+    app.add_option("--runs", sp.runs, "runs per planner and world (seeds S..S+N-1)")
+        ->capture_default_str();
+    app.add_option("--first-seed", sp.firstSeed,
+                   "first seed S, e.g. 11 with --runs 10 for a confirmation sweep on seeds 11-20")
         ->capture_default_str();
     app.add_option("--out", outDir, "output directory")->required();
     app.add_option("--jobs", sp.jobs, "episodes run in parallel processes")->capture_default_str();

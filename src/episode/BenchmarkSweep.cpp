@@ -201,6 +201,7 @@ namespace hire::episode
                 throw InvalidInput("planner '" + p +
                                    "' listed twice (or two variants share a folder)");
         requireInRange(runs, 1, 100000, "runs per planner and world");
+        requireInRange(firstSeed, 1, 1000000, "first seed");
         requireInRange(timeLimit, 1e-3, 1e6, "time limit (simulated s)");
         if (plannerBudget)
             requireInRange(*plannerBudget, 1e-3, 60, "planner budget (s)");
@@ -234,7 +235,7 @@ namespace hire::episode
             if (!fresh)
                 throw InvalidInput("worlds '" + it->second + "' and '" + w +
                                    "' have the same tag '" + tag + "'");
-            for (int seed = 1; seed <= params.runs; ++seed)
+            for (int seed = params.firstSeed; seed < params.firstSeed + params.runs; ++seed)
                 for (const std::string &p : params.planners)
                     all.push_back({w, tag, p, seed, all.size()});
         }

@@ -33,10 +33,9 @@ namespace hire::episode
         start.range = R::closed(-1e6, 1e6);
         start.get = [](const C &c)
         {
-            return c.start
-                       ? formatParamNumber(c.start->x()) + ", " + formatParamNumber(c.start->y()) +
-                             ", " + formatParamNumber(c.start->z())
-                       : std::string();
+            return c.start ? formatNumber(c.start->x()) + ", " + formatNumber(c.start->y()) + ", " +
+                                 formatNumber(c.start->z())
+                           : std::string();
         };
         start.set = [](C &c, const std::string &text, const std::string &what)
         {
@@ -277,7 +276,7 @@ namespace hire::episode
             if (isBoolParam(p))
                 return v == "1" || v == "true" ? "true" : "false";
             double x;
-            return param_detail::parseNumber(v, x) ? formatParamNumber(x) : v;
+            return param_detail::parseNumber(v, x) ? formatNumber(x) : v;
         }
 
         /// YAML text of an entry's value.

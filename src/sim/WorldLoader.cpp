@@ -28,8 +28,8 @@ namespace hire::sim
         void requireOpenClosed(double value, double lo, double hi, const std::string &what)
         {
             if (!(value > lo && value <= hi))
-                throw InvalidInput(what + " must be in (" + std::to_string(lo) + ", " +
-                                   std::to_string(hi) + "], got " + std::to_string(value));
+                throw InvalidInput(what + " must be in (" + formatNumber(lo) + ", " +
+                                   formatNumber(hi) + "], got " + formatNumber(value));
         }
 
         std::string lowerExtension(const std::string &spec)

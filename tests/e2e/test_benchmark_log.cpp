@@ -311,6 +311,18 @@ BOOST_AUTO_TEST_CASE(shards_cover_every_episode_once)
     dup = sp;
     dup.runs = 0;
     BOOST_CHECK_THROW(enumerateEpisodes(dup), hire::InvalidInput);
+    // A confirmation sweep: seeds 11..15, the same canonical order, nothing of seeds 1..10.
+    SweepParams later = sp;
+    later.firstSeed = 11;
+    const std::vector<EpisodeSpec> confirm = enumerateEpisodes(later);
+    BOOST_REQUIRE(confirm.size() == all.size());
+    BOOST_TEST(confirm.front().seed == 11);
+    BOOST_TEST(confirm.back().relativeDir() == "episodes/maze/tour/seed_15");
+    later.firstSeed = 0;
+    BOOST_CHECK_EXCEPTION(
+        enumerateEpisodes(later), hire::InvalidInput,
+        [](const hire::InvalidInput &e)
+        { return std::string(e.what()) == "first seed must be in [1, 1000000], got 0"; });
     BOOST_TEST(worldTag("/a/b/corridor_dynamic 9.world") == "corridor_dynamic_9");
 }
 

@@ -1,5 +1,5 @@
-#ifndef HIRE_MAP_DYNAMIC_OBSTACLE_H
-#define HIRE_MAP_DYNAMIC_OBSTACLE_H
+#ifndef HIRE_CORE_DYNAMIC_OBSTACLE_H
+#define HIRE_CORE_DYNAMIC_OBSTACLE_H
 
 #include <algorithm>
 #include <vector>

@@ -1,5 +1,5 @@
-#ifndef HIRE_MAP_FILE_ACCESS_H
-#define HIRE_MAP_FILE_ACCESS_H
+#ifndef HIRE_CORE_FILE_ACCESS_H
+#define HIRE_CORE_FILE_ACCESS_H
 
 #include <functional>
 #include <iosfwd>

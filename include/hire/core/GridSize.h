@@ -1,5 +1,5 @@
-#ifndef HIRE_MAP_GRID_SIZE_H
-#define HIRE_MAP_GRID_SIZE_H
+#ifndef HIRE_CORE_GRID_SIZE_H
+#define HIRE_CORE_GRID_SIZE_H
 
 #include <cstddef>
 #include <string>

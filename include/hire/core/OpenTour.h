@@ -1,5 +1,5 @@
-#ifndef HIRE_MAP_OPEN_TOUR_H
-#define HIRE_MAP_OPEN_TOUR_H
+#ifndef HIRE_CORE_OPEN_TOUR_H
+#define HIRE_CORE_OPEN_TOUR_H
 
 #include <Eigen/Core>
 #include <functional>

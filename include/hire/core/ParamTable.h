@@ -1,5 +1,5 @@
-#ifndef HIRE_MAP_PARAM_TABLE_H
-#define HIRE_MAP_PARAM_TABLE_H
+#ifndef HIRE_CORE_PARAM_TABLE_H
+#define HIRE_CORE_PARAM_TABLE_H
 
 #include <cmath>
 #include <cstdio>
@@ -35,28 +35,10 @@ namespace hire
         std::string text() const;
     };
 
-    /// Shortest decimal text of v that reads back as exactly v ("0.1", "1e-05", "2147483647").
-    inline std::string formatParamNumber(double v)
-    {
-        char buf[40];
-        if (v == std::floor(v) && std::fabs(v) < 1e15)
-        {
-            std::snprintf(buf, sizeof buf, "%.0f", v);
-            return buf;
-        }
-        for (int precision = 1; precision <= 17; ++precision)
-        {
-            std::snprintf(buf, sizeof buf, "%.*g", precision, v);
-            if (std::strtod(buf, nullptr) == v)
-                break;
-        }
-        return buf;
-    }
-
     inline std::string ParamRange::text() const
     {
-        return std::string(loOpen ? "(" : "[") + formatParamNumber(lo) + ", " +
-               formatParamNumber(hi) + (hiOpen ? ")" : "]");
+        return std::string(loOpen ? "(" : "[") + formatNumber(lo) + ", " + formatNumber(hi) +
+               (hiOpen ? ")" : "]");
     }
 
     /// What kind of value a parameter holds (how it is parsed and written).
@@ -141,7 +123,7 @@ namespace hire
                                const std::string &prefix = "in ")
         {
             if (!r.contains(v))
-                refuse(what, prefix + r.text(), formatParamNumber(v));
+                refuse(what, prefix + r.text(), formatNumber(v));
         }
     }  // namespace param_detail
 
@@ -156,7 +138,7 @@ namespace hire
                          const std::string &field, const std::string &doc)
         {
             Entry e = base(key, field, doc, ParamKind::Real, range);
-            e.get = [m](const T &t) { return formatParamNumber(t.*m); };
+            e.get = [m](const T &t) { return formatNumber(t.*m); };
             e.set = [m, range](T &t, const std::string &text, const std::string &what)
             {
                 double v;
@@ -222,8 +204,8 @@ namespace hire
             e.get = [m](const T &t)
             {
                 const Vec3 &v = t.*m;
-                return formatParamNumber(v.x()) + ", " + formatParamNumber(v.y()) + ", " +
-                       formatParamNumber(v.z());
+                return formatNumber(v.x()) + ", " + formatNumber(v.y()) + ", " +
+                       formatNumber(v.z());
             };
             e.set = [m, range](T &t, const std::string &text, const std::string &what)
             {

@@ -1,5 +1,5 @@
-#ifndef HIRE_MAP_REFERENCE_STATE_H
-#define HIRE_MAP_REFERENCE_STATE_H
+#ifndef HIRE_CORE_REFERENCE_STATE_H
+#define HIRE_CORE_REFERENCE_STATE_H
 
 #include "hire/core/Types.h"
 

@@ -1,5 +1,5 @@
-#ifndef HIRE_MAP_STOPWATCH_H
-#define HIRE_MAP_STOPWATCH_H
+#ifndef HIRE_CORE_STOPWATCH_H
+#define HIRE_CORE_STOPWATCH_H
 
 #include <chrono>
 

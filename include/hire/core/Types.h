@@ -1,7 +1,10 @@
-#ifndef HIRE_MAP_TYPES_H
-#define HIRE_MAP_TYPES_H
+#ifndef HIRE_CORE_TYPES_H
+#define HIRE_CORE_TYPES_H
 
 #include <Eigen/Geometry>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -39,7 +42,6 @@ namespace hire
             throw InvalidInput(what + " must be finite (got NaN or infinity)");
     }
 
-    /// Throws InvalidInput("<what> must be in [lo, hi]") unless lo <= value <= hi.
     /// Summed length of the segments between consecutive points (0 for fewer than two).
     inline double polylineLength(const std::vector<Vec3> &points)
     {
@@ -49,11 +51,31 @@ namespace hire
         return length;
     }
 
+    /// Shortest decimal text of v that reads back as exactly v ("0.1", "1e-05", "2147483647"); for
+    /// messages, configuration files and the documents.
+    inline std::string formatNumber(double v)
+    {
+        char buf[40];
+        if (v == std::floor(v) && std::fabs(v) < 1e15)
+        {
+            std::snprintf(buf, sizeof buf, "%.0f", v);
+            return buf;
+        }
+        for (int precision = 1; precision <= 17; ++precision)
+        {
+            std::snprintf(buf, sizeof buf, "%.*g", precision, v);
+            if (std::strtod(buf, nullptr) == v)
+                break;
+        }
+        return buf;
+    }
+
+    /// Throws InvalidInput("<what> must be in [lo, hi], got <value>") unless lo <= value <= hi.
     inline void requireInRange(double value, double lo, double hi, const std::string &what)
     {
         if (!(value >= lo && value <= hi))
-            throw InvalidInput(what + " must be in [" + std::to_string(lo) + ", " +
-                               std::to_string(hi) + "], got " + std::to_string(value));
+            throw InvalidInput(what + " must be in [" + formatNumber(lo) + ", " + formatNumber(hi) +
+                               "], got " + formatNumber(value));
     }
 }  // namespace hire
 

@@ -43,12 +43,13 @@ namespace hire::episode
         void validate() const;
     };
 
-    /// What hire_benchmark runs (README): planners x worlds x seeds 1..runs.
+    /// What hire_benchmark runs (README): planners x worlds x seeds firstSeed..firstSeed+runs-1.
     struct SweepParams
     {
         std::vector<std::string> worlds;    ///< non-empty; tags must be distinct
         std::vector<std::string> planners;  ///< non-empty, distinct, file-name-safe
-        int runs{10};                       ///< seeds 1..runs, [1, 100000] (paper Sec. V: 10)
+        int runs{10};                       ///< seeds per planner and world, [1, 100000]
+        int firstSeed{1};                   ///< [1, 1e6]; 11 for confirmation seeds 11..20
         double timeLimit{1800.0};           ///< hire_explore --time-limit (simulated s), (0, 1e6]
         /// hire_explore --planner-budget (wall s per iteration), (0, 60]; unset = its default.
         std::optional<double> plannerBudget;

@@ -44,8 +44,7 @@ namespace hire::planners
         double step = 1.0;
         if (e.kind != ParamKind::Integer && e.range.hi > e.range.lo)
             step = std::pow(10.0, std::floor(std::log10((e.range.hi - e.range.lo) / 100.0)));
-        return formatParamNumber(e.range.lo) + ":" + formatParamNumber(step) + ":" +
-               formatParamNumber(e.range.hi);
+        return formatNumber(e.range.lo) + ":" + formatNumber(step) + ":" + formatNumber(e.range.hi);
     }
 
     /// A ParamTable row of a parameters struct T bound to one instance of it, as an OMPL
