@@ -90,6 +90,7 @@ namespace hire::episode
         reach.halfExtents = cfg.robot.checkedHalfExtents();
         reach.centreBounds = planningBounds(world, cfg);
         reach.range = sensorRange(cfg);
+        reach.vfovDeg = cfg.simulator.camera.vfovDeg;
         return reach;
     }
 

@@ -15,6 +15,7 @@ namespace hire::sim
         for (int k = 0; k < 3; ++k)
             requireInRange(halfExtents[k], 1e-6, 10.0, "RobotReachParams::halfExtents");
         requireInRange(range, 1e-6, 100.0, "RobotReachParams::range");
+        requireInRange(vfovDeg, 1.0, 180.0, "RobotReachParams::vfovDeg");
     }
 
     namespace
@@ -111,7 +112,7 @@ namespace hire::sim
         // opening). A camera cannot look along a ray of free voxels one or two wide (a real
         // sensor's rays through holes in walls and floors), and the walk does not pass
         // through them.
-        walkViewable(body, openSpace(), p.range);
+        walkViewable(body, openSpace(), p);
     }
 
     std::size_t GroundTruth::reachSeed(const Vec3 &start, const std::vector<char> &blocked,
@@ -177,12 +178,46 @@ namespace hire::sim
                             { return !bit(occupied_, linear(v.x(), v.y(), v.z())); });
     }
 
+    bool GroundTruth::levelCameraSees(const std::vector<char> &body, const Eigen::Vector3i &source,
+                                      const Eigen::Vector3i &target, double range,
+                                      double tanHalf) const
+    {
+        // Half a voxel of slack: the camera sees a voxel when part of it lies in the frustum.
+        const auto inView = [&](const Eigen::Vector3i &from)
+        {
+            const Eigen::Vector3i d = target - from;
+            return std::abs(d.z()) - 0.5 <= tanHalf * std::hypot(double(d.x()), double(d.y()));
+        };
+        if (inView(source))
+            return true;
+        const double needed =
+            std::max(1.0, (std::abs(target.z() - source.z()) - 0.5) / std::max(tanHalf, 1e-9));
+        constexpr double kAzimuthStep = 0.78539816339744831;  // pi / 4
+        for (const double factor : {1.0, 1.5, 2.0, 3.0})
+            for (int k = 0; k < 8; ++k)
+            {
+                const double a = k * kAzimuthStep, r = factor * needed;
+                const Eigen::Vector3i from(int(std::lround(target.x() + r * std::cos(a))),
+                                           int(std::lround(target.y() + r * std::sin(a))),
+                                           source.z());
+                if ((from.array() < 0).any() || (from.array() >= size_.array()).any() ||
+                    !body[linear(from.x(), from.y(), from.z())])
+                    continue;
+                if (double((target - from).squaredNorm()) <= range * range && inView(from) &&
+                    inSight(from, target))
+                    return true;
+            }
+        return false;
+    }
+
     void GroundTruth::walkViewable(const std::vector<char> &body, const std::vector<char> &open,
-                                   double range)
+                                   const RobotReachParams &p)
     {
         // Breadth-first walk through open space from the body set; each voxel carries the body
-        // voxel its walk started from and is viewable when it lies within range of it and in
+        // voxel its walk started from and is walked on when it lies within range of it and in
         // its sight. A voxel that fails either stays open to the walk from another body voxel.
+        // A walked voxel is viewable when a level camera sees it (levelCameraSees); the walk
+        // goes on through the others, which a camera elsewhere may look past.
         const std::size_t n = body.size();
         std::vector<std::uint64_t> viewable(reachable_.size(), 0);
         std::vector<char> seen(n, 0);
@@ -193,12 +228,18 @@ namespace hire::sim
                 walk.emplace_back(std::uint32_t(i), std::uint32_t(i));
                 seen[i] = 1;
             }
-        const double limit = std::pow(range / res_, 2);
+        const double range = p.range / res_, limit = range * range;
+        const double tanHalf = std::tan(p.vfovDeg * 3.14159265358979323846 / 360.0);
+        std::size_t count = 0;
         for (std::size_t head = 0; head < walk.size(); ++head)
         {
             const auto [i, source] = walk[head];
-            set(viewable, i);
             const Eigen::Vector3i from = coordsOf(source);
+            if (p.vfovDeg >= 180.0 || levelCameraSees(body, from, coordsOf(i), range, tanHalf))
+            {
+                set(viewable, i);
+                ++count;
+            }
             forEachNeighbour(
                 i,
                 [&, source = source](std::size_t j)
@@ -212,7 +253,7 @@ namespace hire::sim
                     walk.emplace_back(std::uint32_t(j), source);
                 });
         }
-        viewableCount_ = walk.size();
+        viewableCount_ = count;
         viewableRuns_ = runsOf(viewable);
         viewable_ = std::move(viewable);
     }

@@ -221,6 +221,15 @@ namespace
         p.range = range;
         return p;
     }
+
+    /// The 0.6 x 0.6 x 0.4 m box anywhere in the bounds [0, boundsMax], a 5 m camera.
+    hire::sim::RobotReachParams boxReach(const Vec3 &boundsMax, double vfovDeg)
+    {
+        hire::sim::RobotReachParams p = slotReach(5.0);
+        p.centreBounds = Box3(Vec3(0, 0, 0), boundsMax);
+        p.vfovDeg = vfovDeg;
+        return p;
+    }
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(robot_reach_excludes_what_the_box_cannot_enter)
@@ -311,11 +320,8 @@ BOOST_AUTO_TEST_CASE(robot_reach_sees_under_a_slab_only_what_lies_in_sight_throu
         "  - {name: south, center: [1.2, 0.65, 0.95], size: [0.4, 1.3, 0.1]}\n"
         "  - {name: north, center: [1.2, 2.35, 0.95], size: [0.4, 1.3, 0.1]}\n",
         "cave.yaml"));
-    hire::sim::RobotReachParams p;
-    p.halfExtents = Vec3(0.3, 0.3, 0.2);
-    p.centreBounds = Box3(Vec3(0, 0, 0), Vec3(6, 3, 2));
-    p.range = 5.0;
-    gt.computeRobotReach(Vec3(3, 1.5, 1.5), p);
+    // Sight alone (a level camera's limit: the next test).
+    gt.computeRobotReach(Vec3(3, 1.5, 1.5), boxReach(Vec3(6, 3, 2), 180));
     BOOST_TEST(!gt.boxReachableAt(Eigen::Vector3i(30, 15, 4)));  // (3.05, 1.55, 0.45): no box
     BOOST_TEST(gt.isViewable(Vec3(3, 1.5, 1.5)));                // the room
     BOOST_TEST(gt.isViewable(Vec3(5.95, 0.05, 1.05)));           // its far corner, on the slab
@@ -327,6 +333,50 @@ BOOST_AUTO_TEST_CASE(robot_reach_sees_under_a_slab_only_what_lies_in_sight_throu
     BOOST_TEST(!gt.isViewable(Vec3(4.05, 1.55, 0.45)));
     BOOST_TEST(!gt.isViewable(Vec3(5.95, 2.95, 0.05)));
     BOOST_TEST(gt.viewableCount() < gt.reachableCount());
+}
+
+BOOST_AUTO_TEST_CASE(a_level_camera_sees_into_a_shaft_only_as_deep_as_its_field_of_view_reaches)
+{
+    // A room 2 m tall (z 2-4) over solid ground with a 0.5 x 0.5 m shaft (x 2.75-3.25,
+    // y 1.25-1.75) down to z 0, narrower than the 0.6 m box: 4 x 4 free voxels across (those
+    // whose centres lie on its faces count occupied), 20 deep. The box's lowest centre is at
+    // z 2.2, so the body set begins at z 2.0 (voxel centre 2.05, layer 20).
+    GroundTruth gt(hire::sim::parseYamlWorld(
+        "bounds: {min: [0, 0, 0], max: [6, 3, 4]}\n"
+        "floor: false\n"
+        "start: {position: [1, 1.5, 3]}\n"
+        "boxes:\n"
+        "  - {name: west, center: [1.375, 1.5, 1], size: [2.75, 3, 2]}\n"
+        "  - {name: east, center: [4.625, 1.5, 1], size: [2.75, 3, 2]}\n"
+        "  - {name: south, center: [3, 0.625, 1], size: [0.5, 1.25, 2]}\n"
+        "  - {name: north, center: [3, 2.375, 1], size: [0.5, 1.25, 2]}\n",
+        "shaft.yaml"));
+    hire::sim::RobotReachParams p = boxReach(Vec3(6, 3, 4), 180);
+    gt.computeRobotReach(Vec3(1, 1.5, 3), p);
+    // Without a field of view the whole shaft lies in sight from the body voxels above it.
+    BOOST_TEST(gt.isViewable(Vec3(3.05, 1.55, 1.05)));
+    BOOST_TEST(gt.isViewable(Vec3(3.05, 1.55, 0.05)));
+    const std::size_t unlimited = gt.viewableCount();
+    p.vfovDeg = 57;  // 28.5 deg below the horizontal: tan = 0.543
+    gt.computeRobotReach(Vec3(1, 1.5, 3), p);
+    // 0.2 m below the body (z 1.85, by the shaft's west wall at x 2.85): seen at 28.5 deg from
+    // 0.28 m or more east at z 2.05; from 0.3 m east the line falls 0.05 m over 0.075 m and
+    // crosses z 2.0 at x 3.08, inside the opening.
+    BOOST_TEST(gt.isViewable(Vec3(2.85, 1.55, 1.85)));
+    // 1 m below: 1.75 m or more away at z 2.05, where a 28.5 deg line crosses z 2.0 1.66 m
+    // from the shaft's axis, on the ground, not in the 0.25 m half-wide opening.
+    BOOST_TEST(!gt.isViewable(Vec3(3.05, 1.55, 1.05)));
+    BOOST_TEST(!gt.isViewable(Vec3(3.05, 1.55, 0.05)));
+    BOOST_TEST(gt.isViewable(Vec3(3.05, 1.55, 2.05)));  // the room itself, the floor's voxels
+    BOOST_TEST(gt.isViewable(Vec3(0.05, 0.05, 2.05)));  // the room's corner at floor level
+    BOOST_TEST(gt.isViewable(Vec3(5.95, 2.95, 3.95)));  // and at the ceiling
+    // Layers 19 and 18 stay (0.1 and 0.2 m down: from layer 20 on the far side a line crosses
+    // z 2.0 within 0.23 m of the voxel). From layer 17 a 28.5 deg line starts 0.46 m or more
+    // away and crosses z 2.0 0.38 m or more from the voxel, past the 0.4 m opening's far edge
+    // (at most 0.35 m from a voxel's centre). The other 18 layers of 16 voxels are gone.
+    BOOST_TEST(unlimited - gt.viewableCount() == 4u * 4u * 18u);
+    p.vfovDeg = 0.5;
+    BOOST_CHECK_THROW(gt.computeRobotReach(Vec3(1, 1.5, 3), p), hire::InvalidInput);
 }
 
 BOOST_AUTO_TEST_CASE(robot_reach_does_not_look_through_pinholes)

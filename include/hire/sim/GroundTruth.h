@@ -36,6 +36,9 @@ namespace hire::sim
         /// Camera range (m), (0, 100]: free voxels farther than this from every place the box
         /// can occupy do not count as viewable.
         double range{5.0};
+        /// Full vertical field of view of the level camera (deg), [1, 180]: a voxel counts only
+        /// from where it lies within half of it above or below the horizontal; 180 = no limit.
+        double vfovDeg{57.0};
         void validate() const;  ///< throws InvalidInput naming the bad field
     };
 
@@ -106,16 +109,21 @@ namespace hire::sim
          * filled 6-connected from the start; the voxels the box covers there are the body set;
          * open space is the reachable free voxels that lie in some free 3 x 3 x 3 block; a voxel
          * is viewable when a 6-connected walk through open space leads to it from the body set,
-         * and it lies within p.range of the body voxel that walk started from and in its sight
-         * (the segment between the two centres crosses no occupied voxel). An approximation of
-         * what a camera could see, not a visibility proof: the camera's field of view is not
-         * applied (a level camera does not see straight down), openings of one or two voxels
-         * pass no view (too little where a ray lines up with one), and a voxel is judged from
-         * the body voxels whose walks reach its neighbours first (too little where only
-         * another one sees it). What it removes is what the robot can neither enter nor look
-         * into: thin rays of free voxels through holes in real-sensor maps' walls and floors,
-         * the space beyond a corner (under a sensor map's ground shell, seen only through a
-         * hole), space farther than the camera's range from anywhere the box fits. Call again to
+         * it lies within p.range of the body voxel that walk started from and in its sight
+         * (the segment between the two centres crosses no occupied voxel), and a level camera
+         * sees it within half of p.vfovDeg above or below the horizontal: from that body voxel
+         * or, when it lies too steeply above or below, from a body voxel at the same height in
+         * one of 8 directions at 1, 1.5, 2 or 3 times the horizontal distance that angle needs
+         * (in range and in sight). An approximation of what a camera could see, not a
+         * visibility proof: openings of one or two voxels pass no view (too little where a ray
+         * lines up with one), a voxel is judged from the body voxels whose walks reach its
+         * neighbours first and from those few others (too little where only another one sees
+         * it), and a body voxel stands for a camera position (the camera is at the box's centre:
+         * too much by up to the box's half extents). What it removes is what the robot can
+         * neither enter nor look into: thin rays of free voxels through holes in real-sensor
+         * maps' walls and floors, the space beyond a corner (under a sensor map's ground shell,
+         * seen only through a hole), pits and shafts deeper than a level camera looks from their
+         * rim, space farther than the camera's range from anywhere the box fits. Call again to
          * recompute; until the first call viewableCount() is 0. Throws InvalidInput for bad
          * parameters.
          */
@@ -236,7 +244,12 @@ namespace hire::sim
         /// No occupied voxel on the segment between the centres of voxels from and to.
         bool inSight(const Eigen::Vector3i &from, const Eigen::Vector3i &to) const;
         void walkViewable(const std::vector<char> &body, const std::vector<char> &open,
-                          double range);
+                          const RobotReachParams &p);
+        /// Whether a level camera at some body voxel sees target: from source (within range, in
+        /// sight) or, when target lies outside source's vertical field of view, from a body
+        /// voxel at source's height farther away horizontally. Lengths in voxels.
+        bool levelCameraSees(const std::vector<char> &body, const Eigen::Vector3i &source,
+                             const Eigen::Vector3i &target, double range, double tanHalf) const;
         /// Voxels of runs the map knows (state Free or Occupied).
         std::size_t knownCount(const OccupancyMap &map, const std::vector<Run> &runs) const;
 
