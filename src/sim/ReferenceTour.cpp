@@ -31,8 +31,6 @@ namespace hire::sim
 
     namespace
     {
-        constexpr double kPi = 3.14159265358979323846;
-
         /// Voxels of the ground truth's grid, linearised x fastest.
         struct Grid
         {

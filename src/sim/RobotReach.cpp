@@ -190,9 +190,8 @@ namespace hire::sim
         };
         if (inView(source))
             return true;
-        const double needed =
-            std::max(1.0, (std::abs(target.z() - source.z()) - 0.5) / std::max(tanHalf, 1e-9));
-        constexpr double kAzimuthStep = 0.78539816339744831;  // pi / 4
+        const double needed = std::max(1.0, (std::abs(target.z() - source.z()) - 0.5) / tanHalf);
+        constexpr double kAzimuthStep = kPi / 4;
         for (const double factor : {1.0, 1.5, 2.0, 3.0})
             for (int k = 0; k < 8; ++k)
             {
@@ -229,7 +228,7 @@ namespace hire::sim
                 seen[i] = 1;
             }
         const double range = p.range / res_, limit = range * range;
-        const double tanHalf = std::tan(p.vfovDeg * 3.14159265358979323846 / 360.0);
+        const double tanHalf = std::tan(p.vfovDeg * kPi / 360.0);
         std::size_t count = 0;
         for (std::size_t head = 0; head < walk.size(); ++head)
         {

@@ -15,6 +15,7 @@
 #include <sstream>
 
 #include "hire/core/FileAccess.h"
+#include "hire/core/ParamTable.h"
 #include "hire/map/OctomapFile.h"
 #include "hire/sim/ProceduralWorlds.h"
 #include "hire/sim/SdfLoader.h"
@@ -27,9 +28,10 @@ namespace hire::sim
         /// Throws InvalidInput unless lo < value <= hi.
         void requireOpenClosed(double value, double lo, double hi, const std::string &what)
         {
-            if (!(value > lo && value <= hi))
-                throw InvalidInput(what + " must be in (" + formatNumber(lo) + ", " +
-                                   formatNumber(hi) + "], got " + formatNumber(value));
+            const ParamRange r = ParamRange::openClosed(lo, hi);
+            if (!r.contains(value))
+                throw InvalidInput(what + " must be in " + r.text() + ", got " +
+                                   formatNumber(value));
         }
 
         std::string lowerExtension(const std::string &spec)

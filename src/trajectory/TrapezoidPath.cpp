@@ -11,7 +11,6 @@ namespace hire::trajectory
         constexpr double kMinSegmentLength = 1e-9;
         /// Turning angles below this (rad) count as straight (no corner speed cap).
         constexpr double kStraightAngle = 1e-9;
-        constexpr double kPi = 3.14159265358979323846;
     }  // namespace
 
     void TrapezoidParams::validate() const

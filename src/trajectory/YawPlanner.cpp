@@ -7,11 +7,6 @@
 
 namespace hire::trajectory
 {
-    namespace
-    {
-        constexpr double kPi = 3.14159265358979323846;
-    }
-
     void YawParams::validate() const
     {
         requireInRange(maxYawRate, 1e-9, 10.0, "YawParams::maxYawRate");

@@ -18,6 +18,8 @@ namespace hire
     using Box3 = Eigen::AlignedBox3d;
     /// Positive infinity: "no hit", "no limit", the start of a minimum.
     inline constexpr double kInfinity = std::numeric_limits<double>::infinity();
+    /// The circle's half turn (rad).
+    inline constexpr double kPi = 3.14159265358979323846;
 
     /// Thrown for every bad input (NaN pose, malformed file, out-of-range parameter...). The
     /// message names the problem; the object that threw is left unchanged.
